@@ -1,0 +1,204 @@
+"""Route 1 — the paper's route: VOC pullback by Lie brackets, averaging, equilibrium, output means.
+
+Steps (§5.1–5.2, Appendix A), each with ε bookkeeping (5.2):
+
+1. Inputs u = (α̈, ḧ) of the motion (3.1); their zero-mean antiderivatives Q_j (the velocities).
+   A non-zero-mean antiderivative would shift the pulled-back state and the results.
+2. The pullback (5.6)/(5.8) of f along the flow of G = Σ_j g_j u_j to second order,
+
+       F = f + Σ_j Q_j [g_j, f] + Σ_{j,l} Q_jl [g_j, [g_l, f]],
+
+   where the iterated integral Q_jl = ∫ u_j Q_l splits into ½ Q_j Q_l plus a Lévy-area part that
+   multiplies [g_j, g_l] − which vanishes for this ROM (checked, not assumed).  Third-order
+   brackets are O(ε³) after scaling.
+3. The pulled-back system ż = F(z, t): its kinematic part gives z_α(t) = α* + ∫Q_α, an O(ε)
+   oscillation.  Its aerodynamic part is linear with a constant matrix M, so the averaged
+   equilibrium (5.10)–(5.11) is z̄ = −M⁻¹ F̄_r, with the cycle mean taken *along* z_α(t) (second
+   -order averaging); the oscillating part is the near-identity averaging transformation.
+   ``truncation="first"`` freezes z_α = α* as the paper's first-order averaging does.
+4. Outputs: x = Φ_t(z) (the fast flow), and the exact cycle mean of Ψ(x[, u]) (5.12).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+
+import sympy as sp
+
+from .corrections import OUTPUTS, MeanResult, from_means
+from .harmonics import EXACT, SeriesEvaluator, TrigSeries, constant
+from .lie import lie_bracket
+from .model import ROM, SYM, ROMOptions, build_rom
+from .scaling import (
+    OMEGA0,
+    Scaling,
+    kinematics,
+    lag_response,
+    lift_gain,
+    matrix_response,
+    parameter_map,
+)
+
+__all__ = ["voc_pullback", "voc_average"]
+
+Q_SYMBOLS = {"alpha": sp.Symbol("Q_alpha", real=True), "h": sp.Symbol("Q_h", real=True)}
+
+
+def voc_pullback(rom: ROM) -> tuple[sp.Matrix, sp.Matrix]:
+    """Pullback F of f along the input flow to second order (5.8), and the flow map Φ − id.
+
+    Returns
+    -------
+    F, displacement
+        ``F(z; Q_alpha, Q_h)`` and ``Φ(z) − z`` to second order in Q, both symbolic.
+    """
+    x = rom.states
+    g = {"alpha": rom.g_alpha, "h": rom.g_h}
+    comm = sp.simplify(lie_bracket(g["alpha"], g["h"], x))
+    if comm != sp.zeros(*comm.shape):
+        raise NotImplementedError(
+            "input fields do not commute: the Lévy-area term of (5.8) would be needed"
+        )
+    Q = Q_SYMBOLS
+    F = rom.f
+    disp = sp.zeros(len(x), 1)
+    for j in g:
+        ad_j = lie_bracket(g[j], rom.f, x)
+        F = F + Q[j] * ad_j
+        disp = disp + Q[j] * g[j]
+        for ell in g:
+            F = F + Q[j] * Q[ell] / 2 * lie_bracket(g[j], lie_bracket(g[ell], rom.f, x), x)
+            disp = disp + Q[j] * Q[ell] / 2 * g[ell].jacobian(sp.Matrix(x)) * g[j]
+    return F, disp
+
+
+def _evaluator(env: Mapping[sp.Symbol, TrigSeries], work: int) -> SeriesEvaluator:
+    return SeriesEvaluator({SYM.eps: constant(1, EXACT, p=1), **env}, work, SYM.alpha_star, SYM.derivative)
+
+
+def _linear_split(rom: ROM, F: sp.Matrix) -> tuple[sp.Matrix, sp.Matrix]:
+    """F_lin = M z_lin + r(z_kin): return M (constant) and r."""
+    idx = [rom.index[s] for s in rom.aerodynamic_states]
+    F_lin = sp.Matrix([F[i] for i in idx])
+    z_lin = sp.Matrix(rom.aerodynamic_states)
+    M = F_lin.jacobian(z_lin)
+    if M.free_symbols & set(rom.states):
+        raise ValueError("the aerodynamic block is not linear with constant coefficients")
+    r = sp.expand(F_lin - M * z_lin)
+    return M, r
+
+
+def voc_average(
+    motion: str,
+    scaling: Scaling | None = None,
+    suction: str = "constant",
+    order: int = 2,
+    truncation: str = "second",
+    work_order: int = 4,
+) -> dict[str, MeanResult]:
+    """Cycle means of lift, drag and separation to O(ε²) by VOC + averaging.
+
+    Parameters
+    ----------
+    motion
+        ``"plunge"``, ``"pitch"`` or ``"combined"`` (3.1).
+    scaling
+        Lift-dynamics and added-mass scalings (:class:`rom.scaling.Scaling`).
+    suction
+        ``"constant"`` k_S or ``"alpha"``: k_S(α_eff) (gives the (5.18) terms).
+    order
+        Order n of the lift dynamics; the results do not depend on it.
+    truncation
+        ``"second"`` (correct to O(ε²)) or ``"first"``: the paper's first-order averaging,
+        which freezes the pulled-back angle of attack at α*.
+    work_order
+        Working ε-order of the series (the result must be known to ε²).
+    """
+    scaling = scaling or Scaling()
+    if truncation not in ("first", "second"):
+        raise ValueError(f"truncation must be 'first' or 'second', got {truncation!r}")
+    rom = build_rom(ROMOptions(order=order, tau_v=scaling.model_tau_v, suction=suction))
+    pm = parameter_map(scaling)
+    F, disp = voc_pullback(rom)
+    F = F.subs(pm)
+    disp = disp.subs(pm)
+    kin = kinematics(motion)
+    s = SYM
+    Qser = {
+        Q_SYMBOLS["alpha"]: kin[s.u_alpha].antiderivative(OMEGA0),
+        Q_SYMBOLS["h"]: kin[s.u_h].antiderivative(OMEGA0),
+    }
+
+    # 3a. the kinematic part of the pulled-back system, solved to a fixed point
+    z: dict[sp.Symbol, TrigSeries] = {
+        s.alpha: constant(s.alpha_star, EXACT),
+        s.alphadot: constant(0, EXACT),
+        s.hdot: constant(0, EXACT),
+    }
+    kin_states = rom.kinematic_states
+    for _ in range(6):
+        ev = _evaluator({**z, **Qser}, work_order)
+        new = {}
+        for st in kin_states:
+            rate = ev(F[rom.index[st]])
+            base = s.alpha_star if st == s.alpha else 0
+            new[st] = rate.antiderivative(OMEGA0) + base
+        if truncation == "first":
+            new[s.alpha] = constant(s.alpha_star, EXACT)
+        if all(new[k].terms == z[k].terms for k in kin_states):
+            break
+        z = new
+    else:  # pragma: no cover - the chain is nilpotent
+        raise RuntimeError("kinematic part of the pulled-back system did not settle")
+
+    # 3b. the linear aerodynamic block: equilibrium and oscillation
+    M, r = _linear_split(rom, F)
+    ev = _evaluator({**z, **Qser}, work_order)
+    aero = list(rom.aerodynamic_states)
+    n = order
+    A, B, C, D = rom.lift_block
+    lift_idx = [aero.index(v) for v in rom.lift_states]
+    zlin: dict[sp.Symbol, TrigSeries] = {}
+    if scaling.lift_dynamics == "paper":
+        rc = [ev(r[i]) for i in lift_idx]
+        zc = matrix_response(M[lift_idx, lift_idx], rc, work_order)
+        c_xc = constant(0, EXACT)
+        for i in range(n):
+            if C[0, i] != 0:
+                c_xc = c_xc + zc[i] * C[0, i]
+    else:
+        # r_c = B γ: the lift block sees the scalar γ; C x_c = (G(ink) − D) γ harmonic by harmonic
+        rc_sym = sp.Matrix([r[i] for i in lift_idx])
+        gamma = sp.cancel(rc_sym[n - 1] / B[n - 1])
+        if sp.simplify(rc_sym - B * gamma) != sp.zeros(n, 1):
+            raise ValueError("lift-block forcing is not along B")
+        dc = sp.simplify((-C * A.inv() * B)[0, 0])  # = 1 − D by the unit DC gain
+        gser = ev(gamma)
+        c_xc = gser.map_harmonics(lambda m: dc if m == 0 else lift_gain(m, scaling) - D)
+    for st in aero:
+        if st in rom.lift_states:
+            continue
+        i = aero.index(st)
+        rate = sp.simplify(-M[i, i])
+        zlin[st] = lag_response(ev(r[i]), rate, work_order)
+
+    # 4. back through the fast flow: x = z + Φ displacement, then the outputs
+    env = {**z, **zlin, **Qser}
+    ev = _evaluator(env, work_order)
+    xser: dict[sp.Symbol, TrigSeries] = {}
+    for st in rom.states:
+        if st in rom.lift_states:
+            continue
+        xser[st] = env[st] + ev(disp[rom.index[st]])
+    xser[rom.lift_states[-1]] = c_xc  # outputs see x_c only through C x_c = x_cn
+    xser[s.u_alpha] = kin[s.u_alpha]
+    xser[s.u_h] = kin[s.u_h]
+    ev = _evaluator(xser, work_order)
+    outs = {}
+    for name in OUTPUTS:
+        expr = rom.outputs[name].subs(pm)
+        extra = expr.free_symbols & set(rom.lift_states[:-1])
+        if extra:
+            raise ValueError(f"output {name} depends on {extra} beyond C x_c")
+        outs[name] = ev(expr)
+    return from_means(outs)

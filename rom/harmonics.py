@@ -1,0 +1,402 @@
+"""Exact cycle means: truncated ε-series whose coefficients are trigonometric polynomials.
+
+A periodic signal of the small-amplitude, high-frequency limit (5.2) is written as
+
+    s(θ; ε) = Σ_{p ≤ P} Σ_n c[p, n] ε^p e^{i n θ},      θ = ω t,  ω = ω0/ε,
+
+with symbolic coefficients ``c[p, n]``.  Products, Taylor expansions of smooth functions
+(sin, tan, arctan, the steady lift curve C_L,s, ...), time derivatives and zero-mean
+antiderivatives are exact operations on these coefficients, so the cycle mean of any
+polynomial expression is the coefficient of e^{i0θ}: no numerical or symbolic integration is
+ever done.  Both derivation routes (:mod:`rom.averaging`, :mod:`rom.periodic_orbit`) use this
+algebra; neither uses ``sympy.integrate``.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass
+from math import factorial
+
+import symengine as se
+import sympy as sp
+
+__all__ = [
+    "TrigSeries",
+    "SeriesEvaluator",
+    "harmonic",
+    "constant",
+    "cos_wave",
+    "sin_wave",
+]
+
+_ZERO = se.Integer(0)
+EXACT = 10**6  # truncation order of a series that is exact (a finite trigonometric polynomial)
+
+
+_SYMBOLS: dict[str, sp.Symbol] = {}  # sympy symbols (with assumptions) seen, by name
+
+
+def _clean(expr: sp.Expr | se.Basic) -> se.Basic:
+    # Coefficients live in symengine: expanding products of the many-symbol polynomials that
+    # arise here is the hot path, and symengine's expand is an order of magnitude faster.
+    if isinstance(expr, sp.Basic):
+        for sym in expr.free_symbols:
+            _SYMBOLS.setdefault(sym.name, sym)
+    return se.expand(se.sympify(expr))
+
+
+def to_sympy(expr: se.Basic | sp.Expr) -> sp.Expr:
+    """A coefficient as a sympy expression, with the original symbols (and assumptions)."""
+    out = sp.sympify(expr)
+    return out.xreplace(
+        {s: _SYMBOLS[s.name] for s in out.free_symbols if s.name in _SYMBOLS}
+    )
+
+
+@dataclass(frozen=True)
+class TrigSeries:
+    """Truncated Laurent series in ε with trigonometric-polynomial coefficients.
+
+    Parameters
+    ----------
+    terms
+        Mapping ``(p, n) -> coefficient`` of ``ε^p e^{i n θ}``; zero coefficients are dropped.
+    order
+        Highest power of ε that is kept; everything above is truncated.
+    """
+
+    terms: Mapping[tuple[int, int], sp.Expr]
+    order: int
+
+    # -- construction -------------------------------------------------------------------------
+    @staticmethod
+    def make(terms: Mapping[tuple[int, int], sp.Expr], order: int) -> TrigSeries:
+        clean: dict[tuple[int, int], sp.Expr] = {}
+        for key, val in terms.items():
+            if key[0] > order:
+                continue
+            val = _clean(val)
+            if val != 0:
+                clean[key] = val
+        return TrigSeries(clean, order)
+
+    # -- inspection ---------------------------------------------------------------------------
+    def min_order(self) -> int | None:
+        """Lowest power of ε present (``None`` for the zero series)."""
+        return min((p for p, _ in self.terms), default=None)
+
+    def leading_order(self) -> int:
+        """Lowest power of ε that may be non-zero (order + 1 for a series known to vanish)."""
+        mo = self.min_order()
+        return self.order + 1 if mo is None else mo
+
+    def coeff(self, p: int, n: int = 0) -> sp.Expr:
+        return self.terms.get((p, n), _ZERO)
+
+    def mean(self) -> dict[int, sp.Expr]:
+        """Cycle mean, as ``{p: coefficient of ε^p}`` (the e^{i0θ} coefficients)."""
+        return {p: c for (p, n), c in self.terms.items() if n == 0}
+
+    def harmonic_part(self, n: int) -> TrigSeries:
+        return TrigSeries({k: v for k, v in self.terms.items() if k[1] == n}, self.order)
+
+    def is_zero(self) -> bool:
+        return not self.terms
+
+    def split_constant(self) -> tuple[sp.Expr, TrigSeries]:
+        """Return ``(c00, rest)`` where ``c00`` (sympy) is the ε^0 e^{i0θ} coefficient."""
+        mo = self.min_order()
+        if mo is not None and mo < 0:
+            raise ValueError("series with negative powers of ε has no finite constant part")
+        c0 = to_sympy(self.coeff(0, 0))
+        rest = {k: v for k, v in self.terms.items() if k != (0, 0)}
+        return c0, TrigSeries(rest, self.order)
+
+    # -- arithmetic ---------------------------------------------------------------------------
+    def __add__(self, other: TrigSeries | sp.Expr | int | float) -> TrigSeries:
+        other = _as_series(other, self.order)
+        order = min(self.order, other.order)
+        terms = dict(self.terms)
+        for k, v in other.terms.items():
+            terms[k] = terms.get(k, _ZERO) + v
+        return TrigSeries.make(terms, order)
+
+    __radd__ = __add__
+
+    def __neg__(self) -> TrigSeries:
+        return TrigSeries({k: -v for k, v in self.terms.items()}, self.order)
+
+    def __sub__(self, other: TrigSeries | sp.Expr | int | float) -> TrigSeries:
+        return self + (-_as_series(other, self.order))
+
+    def __rsub__(self, other: TrigSeries | sp.Expr | int | float) -> TrigSeries:
+        return _as_series(other, self.order) - self
+
+    def __mul__(self, other: TrigSeries | sp.Expr | int | float) -> TrigSeries:
+        if not isinstance(other, TrigSeries):
+            c = se.sympify(other)
+            return TrigSeries.make({k: v * c for k, v in self.terms.items()}, self.order)
+        # a product is known to the order of its least-known factor times the other's leading term
+        order = min(
+            self.order + other.leading_order(), other.order + self.leading_order(), EXACT
+        )
+        terms: dict[tuple[int, int], sp.Expr] = {}
+        for (p1, n1), v1 in self.terms.items():
+            for (p2, n2), v2 in other.terms.items():
+                p = p1 + p2
+                if p > order:
+                    continue
+                key = (p, n1 + n2)
+                terms[key] = terms.get(key, _ZERO) + v1 * v2
+        return TrigSeries.make(terms, order)
+
+    __rmul__ = __mul__
+
+    def shift(self, p: int) -> TrigSeries:
+        """Multiply by ε^p (exact)."""
+        return TrigSeries.make({(q + p, n): v for (q, n), v in self.terms.items()}, self.order)
+
+    def map_harmonics(self, fn: Callable[[int], sp.Expr]) -> TrigSeries:
+        """Multiply the e^{inθ} coefficients by ``fn(n)`` (a linear time-invariant filter)."""
+        return TrigSeries.make({(p, n): v * fn(n) for (p, n), v in self.terms.items()}, self.order)
+
+    def inverse(self, work_order: int = EXACT) -> TrigSeries:
+        """1/s for a series whose leading ε-power is a pure constant.
+
+        With s = c ε^p0 (1 + δ) known to ε^P, 1/s = c⁻¹ ε^-p0 Σ (−δ)^k is known to ε^(P − 2 p0).
+        """
+        p0 = self.min_order()
+        if p0 is None:
+            raise ZeroDivisionError("inverse of the zero series")
+        lead = {n: v for (p, n), v in self.terms.items() if p == p0}
+        if set(lead) != {0}:
+            raise ValueError("inverse needs a constant leading term")
+        c = lead[0]
+        if len(self.terms) == 1:  # a monomial: exact inverse
+            order = EXACT if self.order >= EXACT else self.order - 2 * p0
+            return TrigSeries.make({(-p0, 0): 1 / c}, order)
+        known = min(self.order, work_order) - p0  # order to which δ is known
+        delta = TrigSeries.make(
+            {(p - p0, n): v / c for (p, n), v in self.terms.items() if (p, n) != (p0, 0)},
+            known,
+        )
+        total = constant(1, known)
+        power = constant(1, known)
+        for _ in range(_taylor_terms(delta)):
+            power = power * (-delta)
+            total = total + power
+        return TrigSeries.make(
+            {(p - p0, n): v / c for (p, n), v in total.terms.items()}, known - p0
+        )
+
+    def time_derivative(self, omega0: sp.Expr) -> TrigSeries:
+        """d/dt with θ = ω0 t / ε: multiplies e^{inθ} by i n ω0 / ε."""
+        return TrigSeries.make(
+            {(p - 1, n): v * sp.I * n * omega0 for (p, n), v in self.terms.items() if n != 0},
+            self.order - 1,
+        )
+
+    def antiderivative(self, omega0: sp.Expr) -> TrigSeries:
+        """The zero-mean antiderivative in t (θ = ω0 t / ε); the series must have zero mean."""
+        if any(n == 0 for (_, n) in self.terms):
+            raise ValueError("a signal with non-zero cycle mean has no periodic antiderivative")
+        return TrigSeries.make(
+            {(p + 1, n): v / (sp.I * n * omega0) for (p, n), v in self.terms.items()},
+            self.order + 1,
+        )
+
+    def truncate(self, order: int) -> TrigSeries:
+        return TrigSeries.make(dict(self.terms), min(order, self.order))
+
+    def conjugate_check(self) -> bool:
+        """True when the series is real (c[p,-n] is the conjugate of c[p,n])."""
+        for (p, n), v in self.terms.items():
+            w = to_sympy(self.terms.get((p, -n), _ZERO))
+            if sp.expand(sp.expand_complex(sp.conjugate(to_sympy(v)) - w)) != 0:
+                return False
+        return True
+
+
+def _taylor_terms(delta: TrigSeries) -> int:
+    mo = delta.min_order()
+    if mo is None:
+        return 0
+    if mo <= 0:
+        raise ValueError("Taylor expansion needs an argument perturbation of positive ε-order")
+    return delta.order // mo
+
+
+def _as_series(x: TrigSeries | sp.Expr | int | float, order: int) -> TrigSeries:
+    if isinstance(x, TrigSeries):
+        return x
+    return constant(x, EXACT)
+
+
+def constant(value: sp.Expr | int | float, order: int, p: int = 0) -> TrigSeries:
+    """The series ``value · ε^p``."""
+    return TrigSeries.make({(p, 0): sp.sympify(value)}, order)
+
+
+def harmonic(n: int, coeff: sp.Expr, order: int, p: int = 0) -> TrigSeries:
+    """``coeff ε^p e^{i n θ}``."""
+    return TrigSeries.make({(p, n): sp.sympify(coeff)}, order)
+
+
+def cos_wave(amplitude: sp.Expr, order: int, p: int = 0, phase: sp.Expr = 0) -> TrigSeries:
+    """``amplitude ε^p cos(θ + phase)``."""
+    e = sp.exp(sp.I * phase)
+    return TrigSeries.make({(p, 1): amplitude * e / 2, (p, -1): amplitude / e / 2}, order)
+
+
+def sin_wave(amplitude: sp.Expr, order: int, p: int = 0, phase: sp.Expr = 0) -> TrigSeries:
+    """``amplitude ε^p sin(θ + phase)``."""
+    e = sp.exp(sp.I * phase)
+    return TrigSeries.make(
+        {(p, 1): amplitude * e / (2 * sp.I), (p, -1): -amplitude / e / (2 * sp.I)}, order
+    )
+
+
+def taylor_compose(
+    derivative: Callable[[int], sp.Expr], arg: TrigSeries, work_order: int
+) -> TrigSeries:
+    """F(a0 + δ) = Σ_k F^(k)(a0) δ^k / k!, with ``derivative(k) = F^(k)(a0)``.
+
+    The result is known to the order of ``arg`` (at most ``work_order``).
+    """
+    _, delta = arg.split_constant()
+    order = min(arg.order, work_order)
+    delta = delta.truncate(order)
+    total = constant(derivative(0), order)
+    power = constant(1, EXACT)
+    for k in range(1, _taylor_terms(delta) + 1):
+        power = power * delta
+        dk = derivative(k)
+        if dk != 0:
+            total = total + power * (dk / factorial(k))
+    return total.truncate(order)
+
+
+_ELEMENTARY = (sp.sin, sp.cos, sp.tan, sp.atan, sp.exp, sp.log, sp.cot, sp.sec, sp.csc)
+
+
+class SeriesEvaluator:
+    """Evaluate a sympy expression on :class:`TrigSeries` arguments.
+
+    Parameters
+    ----------
+    env
+        Series substituted for symbols.  Symbols not in ``env`` are constants.
+    order
+        Working truncation order in ε.
+    operating_point
+        The symbol α*; undefined functions (C_L,s, x0, k_S) may only be expanded about it, and
+        their k-th derivative there becomes the symbol returned by ``derivative_symbol``.
+    derivative_symbol
+        ``(function name, k) -> symbol`` for the k-th derivative of an undefined function at α*.
+    """
+
+    def __init__(
+        self,
+        env: Mapping[sp.Symbol, TrigSeries],
+        order: int,
+        operating_point: sp.Symbol,
+        derivative_symbol: Callable[[str, int], sp.Symbol],
+    ) -> None:
+        self.env = dict(env)
+        self.order = order
+        self.op = operating_point
+        self.derivative_symbol = derivative_symbol
+        self._memo: dict[sp.Basic, TrigSeries] = {}
+        self._elem_cache: dict[tuple[type, sp.Expr, int], sp.Expr] = {}
+
+    def __call__(self, expr: sp.Basic) -> TrigSeries:
+        expr = sp.sympify(expr)
+        hit = self._memo.get(expr)
+        if hit is not None:
+            return hit
+        out = self._eval(expr)
+        self._memo[expr] = out
+        return out
+
+    # -- helpers ------------------------------------------------------------------------------
+    def _elementary_derivative(self, func: type, a0: sp.Expr, k: int) -> sp.Expr:
+        key = (func, a0, k)
+        if key not in self._elem_cache:
+            x = sp.Dummy("x")
+            self._elem_cache[key] = sp.simplify(sp.diff(func(x), x, k).subs(x, a0))
+        return self._elem_cache[key]
+
+    def _undefined(self, name: str, m: int, arg: TrigSeries) -> TrigSeries:
+        a0, _ = arg.split_constant()
+        if sp.simplify(a0 - self.op) != 0:
+            raise ValueError(f"{name} must be expanded about {self.op}, got {a0}")
+        return taylor_compose(lambda k: self.derivative_symbol(name, m + k), arg, self.order)
+
+    def _eval(self, e: sp.Basic) -> TrigSeries:
+        order = self.order
+        if isinstance(e, sp.Symbol):
+            if e in self.env:
+                return self.env[e]
+            return constant(e, EXACT)
+        if e.is_Number or isinstance(e, sp.NumberSymbol) or e == sp.I:
+            return constant(e, EXACT)
+        if not e.free_symbols & set(self.env) and not e.atoms(sp.core.function.AppliedUndef):
+            return constant(e, EXACT)
+        if isinstance(e, sp.Add):
+            total = constant(0, EXACT)
+            for a in e.args:
+                total = total + self(a)
+            return total
+        if isinstance(e, sp.Mul):
+            prod = constant(1, EXACT)
+            for a in e.args:
+                prod = prod * self(a)
+            return prod
+        if isinstance(e, sp.Pow):
+            base, ex = e.args
+            if ex.is_Integer:
+                b = self(base)
+                n = int(ex)
+                if n < 0:
+                    b = b.inverse(order)
+                    n = -n
+                out = constant(1, EXACT)
+                for _ in range(n):
+                    out = out * b
+                return out
+            if ex.is_Rational:
+                b = self(base)
+                c0, _ = b.split_constant()
+                return taylor_compose(lambda k: sp.ff(ex, k) * c0 ** (ex - k), b, order)
+            raise NotImplementedError(f"power with exponent {ex}")
+        if isinstance(e, _ELEMENTARY):
+            arg = self(e.args[0])
+            a0, _ = arg.split_constant()
+            func = type(e)
+            return taylor_compose(
+                lambda k: self._elementary_derivative(func, a0, k), arg, order
+            )
+        if isinstance(e, sp.core.function.AppliedUndef):
+            return self._undefined(type(e).__name__, 0, self(e.args[0]))
+        if isinstance(e, sp.Derivative):
+            fexpr = e.expr
+            if not isinstance(fexpr, sp.core.function.AppliedUndef) or len(e.variables) == 0:
+                raise NotImplementedError(f"derivative {e}")
+            var = fexpr.args[0]
+            if any(v != var for v in e.variables):
+                raise NotImplementedError(f"derivative {e}")
+            return self._undefined(type(fexpr).__name__, len(e.variables), self(var))
+        if isinstance(e, sp.Subs):
+            inner, variables, points = e.args
+            if (
+                isinstance(inner, sp.Derivative)
+                and isinstance(inner.expr, sp.core.function.AppliedUndef)
+                and len(variables) == 1
+                and inner.expr.args[0] == variables[0]
+            ):
+                return self._undefined(
+                    type(inner.expr).__name__, len(inner.variables), self(points[0])
+                )
+            raise NotImplementedError(f"substitution {e}")
+        raise NotImplementedError(f"cannot expand {type(e).__name__}: {e}")
