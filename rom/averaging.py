@@ -15,7 +15,8 @@ Steps (§5.1–5.2, Appendix A), each with ε bookkeeping (5.2):
    oscillation.  Its aerodynamic part is linear with a constant matrix M, so the averaged
    equilibrium (5.10)–(5.11) is z̄ = −M⁻¹ F̄_r, with the cycle mean taken *along* z_α(t) (second
    -order averaging); the oscillating part is the near-identity averaging transformation.
-   ``truncation="first"`` freezes z_α = α* as the paper's first-order averaging does.
+   ``truncation="first"`` evaluates the averaged field at z_α = α*, as the paper's first-order
+   averaging does, while the output step still sees α(t): this reproduces the printed results.
 4. Outputs: x = Φ_t(z) (the fast flow), and the exact cycle mean of Ψ(x[, u]) (5.12).
 """
 
@@ -143,17 +144,19 @@ def voc_average(
             rate = ev(F[rom.index[st]])
             base = s.alpha_star if st == s.alpha else 0
             new[st] = rate.antiderivative(OMEGA0) + base
-        if truncation == "first":
-            new[s.alpha] = constant(s.alpha_star, EXACT)
         if all(new[k].terms == z[k].terms for k in kin_states):
             break
         z = new
     else:  # pragma: no cover - the chain is nilpotent
         raise RuntimeError("kinematic part of the pulled-back system did not settle")
 
-    # 3b. the linear aerodynamic block: equilibrium and oscillation
+    # 3b. the linear aerodynamic block: equilibrium and oscillation.  First-order averaging
+    # (the paper's) evaluates the averaged field at the frozen angle z_α = α*.
     M, r = _linear_split(rom, F)
-    ev = _evaluator({**z, **Qser}, work_order)
+    z_aero = dict(z)
+    if truncation == "first":
+        z_aero[s.alpha] = constant(s.alpha_star, EXACT)
+    ev = _evaluator({**z_aero, **Qser}, work_order)
     aero = list(rom.aerodynamic_states)
     n = order
     A, B, C, D = rom.lift_block

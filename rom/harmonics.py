@@ -37,13 +37,17 @@ EXACT = 10**6  # truncation order of a series that is exact (a finite trigonomet
 _SYMBOLS: dict[str, sp.Symbol] = {}  # sympy symbols (with assumptions) seen, by name
 
 
-def _clean(expr: sp.Expr | se.Basic) -> se.Basic:
-    # Coefficients live in symengine: expanding products of the many-symbol polynomials that
-    # arise here is the hot path, and symengine's expand is an order of magnitude faster.
+def _to_se(expr: sp.Expr | se.Basic | int | float) -> se.Basic:
     if isinstance(expr, sp.Basic):
         for sym in expr.free_symbols:
             _SYMBOLS.setdefault(sym.name, sym)
-    return se.expand(se.sympify(expr))
+    return se.sympify(expr)
+
+
+def _clean(expr: sp.Expr | se.Basic) -> se.Basic:
+    # Coefficients live in symengine: expanding products of the many-symbol polynomials that
+    # arise here is the hot path, and symengine's expand is an order of magnitude faster.
+    return se.expand(_to_se(expr))
 
 
 def to_sympy(expr: se.Basic | sp.Expr) -> sp.Expr:
@@ -135,7 +139,7 @@ class TrigSeries:
 
     def __mul__(self, other: TrigSeries | sp.Expr | int | float) -> TrigSeries:
         if not isinstance(other, TrigSeries):
-            c = se.sympify(other)
+            c = _to_se(other)
             return TrigSeries.make({k: v * c for k, v in self.terms.items()}, self.order)
         # a product is known to the order of its least-known factor times the other's leading term
         order = min(
@@ -159,7 +163,8 @@ class TrigSeries:
 
     def map_harmonics(self, fn: Callable[[int], sp.Expr]) -> TrigSeries:
         """Multiply the e^{inθ} coefficients by ``fn(n)`` (a linear time-invariant filter)."""
-        return TrigSeries.make({(p, n): v * fn(n) for (p, n), v in self.terms.items()}, self.order)
+        gains = {n: _to_se(fn(n)) for n in {m for (_, m) in self.terms}}
+        return TrigSeries.make({(p, n): v * gains[n] for (p, n), v in self.terms.items()}, self.order)
 
     def inverse(self, work_order: int = EXACT) -> TrigSeries:
         """1/s for a series whose leading ε-power is a pure constant.

@@ -76,10 +76,10 @@ def parameter_map(scaling: Scaling) -> dict[sp.Symbol, sp.Expr]:
         s.tau_1: s.tau_1_hat * s.b * eps / U0,
         s.m_v: s.mu_v * sp.pi * s.rho * s.b**2,
     }
-    out = {key: val.subs({s.b: 1, s.rho: 1}) for key, val in out.items()}
-    out.update({s.b: sp.Integer(1), s.rho: sp.Integer(1)})
     if scaling.tau_v == "convective":
         out[s.tau_v] = s.tau_v_hat * s.b * eps / U0
+    out = {key: val.subs({s.b: 1, s.rho: 1}) for key, val in out.items()}
+    out.update({s.b: sp.Integer(1), s.rho: sp.Integer(1)})
     return out
 
 
