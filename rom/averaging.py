@@ -74,7 +74,9 @@ def voc_pullback(rom: ROM) -> tuple[sp.Matrix, sp.Matrix]:
 
 
 def _evaluator(env: Mapping[sp.Symbol, TrigSeries], work: int) -> SeriesEvaluator:
-    return SeriesEvaluator({SYM.eps: constant(1, EXACT, p=1), **env}, work, SYM.alpha_star, SYM.derivative)
+    return SeriesEvaluator(
+        {SYM.eps: constant(1, EXACT, p=1), **env}, work, SYM.alpha_star, SYM.derivative
+    )
 
 
 def _linear_split(rom: ROM, F: sp.Matrix) -> tuple[sp.Matrix, sp.Matrix]:

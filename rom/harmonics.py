@@ -53,9 +53,7 @@ def _clean(expr: sp.Expr | se.Basic) -> se.Basic:
 def to_sympy(expr: se.Basic | sp.Expr) -> sp.Expr:
     """A coefficient as a sympy expression, with the original symbols (and assumptions)."""
     out = sp.sympify(expr)
-    return out.xreplace(
-        {s: _SYMBOLS[s.name] for s in out.free_symbols if s.name in _SYMBOLS}
-    )
+    return out.xreplace({s: _SYMBOLS[s.name] for s in out.free_symbols if s.name in _SYMBOLS})
 
 
 @dataclass(frozen=True)
@@ -142,9 +140,7 @@ class TrigSeries:
             c = _to_se(other)
             return TrigSeries.make({k: v * c for k, v in self.terms.items()}, self.order)
         # a product is known to the order of its least-known factor times the other's leading term
-        order = min(
-            self.order + other.leading_order(), other.order + self.leading_order(), EXACT
-        )
+        order = min(self.order + other.leading_order(), other.order + self.leading_order(), EXACT)
         terms: dict[tuple[int, int], sp.Expr] = {}
         for (p1, n1), v1 in self.terms.items():
             for (p2, n2), v2 in other.terms.items():
@@ -164,7 +160,9 @@ class TrigSeries:
     def map_harmonics(self, fn: Callable[[int], sp.Expr]) -> TrigSeries:
         """Multiply the e^{inθ} coefficients by ``fn(n)`` (a linear time-invariant filter)."""
         gains = {n: _to_se(fn(n)) for n in {m for (_, m) in self.terms}}
-        return TrigSeries.make({(p, n): v * gains[n] for (p, n), v in self.terms.items()}, self.order)
+        return TrigSeries.make(
+            {(p, n): v * gains[n] for (p, n), v in self.terms.items()}, self.order
+        )
 
     def inverse(self, work_order: int = EXACT) -> TrigSeries:
         """1/s for a series whose leading ε-power is a pure constant.
@@ -379,9 +377,7 @@ class SeriesEvaluator:
             arg = self(e.args[0])
             a0, _ = arg.split_constant()
             func = type(e)
-            return taylor_compose(
-                lambda k: self._elementary_derivative(func, a0, k), arg, order
-            )
+            return taylor_compose(lambda k: self._elementary_derivative(func, a0, k), arg, order)
         if isinstance(e, sp.core.function.AppliedUndef):
             return self._undefined(type(e).__name__, 0, self(e.args[0]))
         if isinstance(e, sp.Derivative):

@@ -122,7 +122,9 @@ class ROMOptions:
 
     def __post_init__(self) -> None:
         if not isinstance(self.order, int) or isinstance(self.order, bool) or self.order < 1:
-            raise ValueError(f"order n of the lift dynamics must be an integer >= 1, got {self.order!r}")
+            raise ValueError(
+                f"order n of the lift dynamics must be an integer >= 1, got {self.order!r}"
+            )
         if self.tau_v not in TAU_V_CHOICES:
             raise ValueError(f"tau_v must be one of {TAU_V_CHOICES}, got {self.tau_v!r}")
         if self.suction not in SUCTION_CHOICES:
@@ -305,13 +307,19 @@ class NumericROM:
             for name, expr in self.rom.outputs.items()
         }
 
-    def rhs(self, x: np.ndarray, u_alpha: float | np.ndarray, u_h: float | np.ndarray) -> np.ndarray:
+    def rhs(
+        self, x: np.ndarray, u_alpha: float | np.ndarray, u_h: float | np.ndarray
+    ) -> np.ndarray:
         """ẋ for state(s) ``x`` (shape (n_states,) or (n_states, m))."""
         vals = self._rhs(*x, u_alpha, u_h)
         return np.array(np.broadcast_arrays(*vals), dtype=float)
 
     def output(
-        self, name: str, x: np.ndarray, u_alpha: float | np.ndarray = 0.0, u_h: float | np.ndarray = 0.0
+        self,
+        name: str,
+        x: np.ndarray,
+        u_alpha: float | np.ndarray = 0.0,
+        u_h: float | np.ndarray = 0.0,
     ) -> np.ndarray:
         """Output ``name`` (``lift``, ``drag``, ``separation``) for state(s) ``x``."""
         return np.asarray(self._out[name](*x, u_alpha, u_h), dtype=float)

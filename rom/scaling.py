@@ -57,7 +57,9 @@ class Scaling:
 
     def __post_init__(self) -> None:
         if self.lift_dynamics not in LIFT_DYNAMICS:
-            raise ValueError(f"lift dynamics must be one of {LIFT_DYNAMICS}, got {self.lift_dynamics!r}")
+            raise ValueError(
+                f"lift dynamics must be one of {LIFT_DYNAMICS}, got {self.lift_dynamics!r}"
+            )
         if self.tau_v not in TAU_V_SCALINGS:
             raise ValueError(f"tau_v must be one of {TAU_V_SCALINGS}, got {self.tau_v!r}")
 
@@ -140,9 +142,7 @@ def lag_response(r: TrigSeries, rate: sp.Expr, work_order: int) -> TrigSeries:
                 filt = constant(1 / lam0, EXACT)
             else:
                 s0 = sp.I * n * OMEGA0
-                terms = {
-                    (j + 1, 0): (-lam0) ** j / s0 ** (j + 1) for j in range(work_order + 4)
-                }
+                terms = {(j + 1, 0): (-lam0) ** j / s0 ** (j + 1) for j in range(work_order + 4)}
                 filt = TrigSeries.make(terms, work_order + 4)
         else:
             raise ValueError(f"unsupported ε-scaling of the rate {rate}")
@@ -150,9 +150,7 @@ def lag_response(r: TrigSeries, rate: sp.Expr, work_order: int) -> TrigSeries:
     return out.truncate(work_order)
 
 
-def matrix_response(
-    M: sp.Matrix, r: list[TrigSeries], work_order: int
-) -> list[TrigSeries]:
+def matrix_response(M: sp.Matrix, r: list[TrigSeries], work_order: int) -> list[TrigSeries]:
     """Periodic solution of ż = M z + r(t) for a constant matrix M fixed as ε → 0.
 
     Harmonic 0: z̄ = −M⁻¹ r̄ (the averaged equilibrium); harmonic n ≠ 0:
@@ -193,5 +191,3 @@ def lift_gain(n: int, scaling: Scaling) -> sp.Expr:
     re = sp.Symbol(f"G{abs(n)}_re", real=True)
     im = sp.Symbol(f"G{abs(n)}_im", real=True)
     return re + sp.sign(n) * sp.I * im
-
-
