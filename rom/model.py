@@ -277,41 +277,55 @@ def build_rom(options: ROMOptions | None = None) -> ROM:
 
 @dataclass
 class NumericROM:
-    """Lambdified right-hand side and outputs of a ROM for given numbers and functions.
+    """Lambdified right-hand side and outputs of a ROM.
 
     Parameters
     ----------
     rom
         The symbolic model.
-    parameters
-        Values for every parameter symbol (U, b, rho, a_i, b_i, k_hf, τ's, ...).
     functions
         Vectorised callables for ``C_Ls``, ``x_0`` and (with α-dependent suction) ``k_S``.
+    parameters
+        Fixed values substituted before lambdifying.
+    free
+        Parameter symbols left as call-time arguments (arrays broadcast against the states), so
+        one compiled model serves many cases at once.
     """
 
     rom: ROM
-    parameters: Mapping[sp.Symbol, float]
     functions: Mapping[str, Callable[[np.ndarray], np.ndarray]]
+    parameters: Mapping[sp.Symbol, float] = field(default_factory=dict)
+    free: tuple[sp.Symbol, ...] = ()
 
     def __post_init__(self) -> None:
-        args = [*self.rom.states, SYM.u_alpha, SYM.u_h]
+        args = [*self.rom.states, SYM.u_alpha, SYM.u_h, *self.free]
         modules = [dict(self.functions), "numpy"]
         subs = {k: sp.Float(v) for k, v in self.parameters.items()}
         rhs = (self.rom.f + self.rom.g_alpha * SYM.u_alpha + self.rom.g_h * SYM.u_h).subs(subs)
-        missing = rhs.free_symbols - set(args)
+        outs = {name: expr.subs(subs) for name, expr in self.rom.outputs.items()}
+        missing = (rhs.free_symbols | set().union(*(e.free_symbols for e in outs.values()))) - set(
+            args
+        )
         if missing:
             raise ValueError(f"missing parameter values: {sorted(map(str, missing))}")
-        self._rhs = sp.lambdify(args, list(rhs), modules=modules)
+        self._rhs = sp.lambdify(args, list(rhs), modules=modules, cse=True)
         self._out = {
-            name: sp.lambdify(args, expr.subs(subs), modules=modules)
-            for name, expr in self.rom.outputs.items()
+            name: sp.lambdify(args, expr, modules=modules, cse=True) for name, expr in outs.items()
         }
 
+    def _args(self, x, u_alpha, u_h, values: Mapping[sp.Symbol, object] | None):
+        values = values or {}
+        return (*x, u_alpha, u_h, *(values[p] for p in self.free))
+
     def rhs(
-        self, x: np.ndarray, u_alpha: float | np.ndarray, u_h: float | np.ndarray
+        self,
+        x: np.ndarray,
+        u_alpha: float | np.ndarray,
+        u_h: float | np.ndarray,
+        values: Mapping[sp.Symbol, object] | None = None,
     ) -> np.ndarray:
-        """ẋ for state(s) ``x`` (shape (n_states,) or (n_states, m))."""
-        vals = self._rhs(*x, u_alpha, u_h)
+        """ẋ for state(s) ``x`` of shape (n_states,) or (n_states, m)."""
+        vals = self._rhs(*self._args(x, u_alpha, u_h, values))
         return np.array(np.broadcast_arrays(*vals), dtype=float)
 
     def output(
@@ -320,6 +334,7 @@ class NumericROM:
         x: np.ndarray,
         u_alpha: float | np.ndarray = 0.0,
         u_h: float | np.ndarray = 0.0,
+        values: Mapping[sp.Symbol, object] | None = None,
     ) -> np.ndarray:
         """Output ``name`` (``lift``, ``drag``, ``separation``) for state(s) ``x``."""
-        return np.asarray(self._out[name](*x, u_alpha, u_h), dtype=float)
+        return np.asarray(self._out[name](*self._args(x, u_alpha, u_h, values)), dtype=float)

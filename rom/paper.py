@@ -129,3 +129,34 @@ def printed(equation: str) -> PrintedFormula:
         return PRINTED[equation]
     except KeyError:
         raise KeyError(f"no printed formula {equation!r}; known: {sorted(PRINTED)}") from None
+
+
+def printed_prediction(motion: str, output: str, tau_v: str, suction: str) -> sp.Expr:
+    """What the paper's printed formulas predict for the mean change of ``output``.
+
+    Plunge drag is (5.14) + (5.18), pitch drag (5.19), lift (5.13), separation (5.20); a combined
+    motion adds the pure parts (the paper calls coupled effects higher order); τ_v = 0 adds the
+    added-mass terms (5.22), (5.23).  Constant suction sets k_S' = k_S'' = 0 and reads the
+    printed k_S as the constant.
+    """
+    pure = {"plunge": {A: 0}, "pitch": {H: 0}, "combined": {}}[motion]
+    if output == "lift":
+        expr = PRINTED["5.13"].expr
+        if tau_v == "zero":
+            expr = expr + PRINTED["5.22"].expr
+    elif output == "drag":
+        expr = sp.Integer(0)
+        if motion in ("plunge", "combined"):
+            expr = expr + PRINTED["5.14"].expr + PRINTED["5.18"].expr
+        if motion in ("pitch", "combined"):
+            expr = expr + PRINTED["5.19"].expr
+        if tau_v == "zero":
+            expr = expr + PRINTED["5.23"].expr
+    elif output == "separation":
+        expr = PRINTED["5.20"].expr
+    else:
+        raise ValueError(f"unknown output {output!r}")
+    expr = expr.subs(pure)
+    if suction == "constant":
+        expr = expr.subs({K1: 0, K2: 0}).subs(K0, s.k_S)
+    return sp.expand(expr)

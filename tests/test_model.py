@@ -98,7 +98,7 @@ def test_numeric_counterpart_matches_symbolic():
         "x_0": lambda u: np.cos(u) ** 2,
         "k_S": lambda u: 2 * np.pi + 0 * u,
     }
-    num = NumericROM(rom, params, funcs)
+    num = NumericROM(rom, funcs, params)
     x = np.array([0.1, -0.2, 0.3, 0.6, 0.25, 0.4, -0.3])
     ua, uh = 0.7, -1.1
     sub = {

@@ -1,0 +1,261 @@
+"""The ε → 0 verification study: simulated cycle means against derived and printed formulas.
+
+For ε in a decreasing sequence the motion is scaled as (5.2): U = U0/ε, ω = ω0/ε, A_α = ε A0,
+H = ε H0 (U0 = b = 1, k = ω0 b/U0 fixed).  For each analytic steady curve, motion and model
+option the study records the simulated change of the mean, (mean − steady), the derived and the
+printed predictions, and the observed order p of |simulated − predicted| between successive ε:
+a correct O(ε²) result leaves an O(ε³) (or smaller) error, p ≥ 3; a wrong O(ε²) coefficient
+leaves p ≈ 2.
+"""
+
+from __future__ import annotations
+
+import itertools
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass
+
+import numpy as np
+import pandas as pd
+import sympy as sp
+
+from .derive import DeriveOptions, derive
+from .paper import printed_prediction
+from .predict import evaluate
+from .simulate import JONES_WAGNER, Case, ModelParameters, simulate_periodic
+
+__all__ = ["AnalyticCurve", "CURVES", "StudyConfig", "run_study", "observed_orders", "EPS"]
+
+EPS = (0.2, 0.1, 0.05, 0.025, 0.0125)
+ORDER_PAIR = (0.05, 0.025)  # the pair the verdicts use (unless the error changes sign there)
+_x = sp.Symbol("x", real=True)
+
+
+@dataclass(frozen=True)
+class AnalyticCurve:
+    """Steady curves with exact derivatives: C_L,s(α), x0(α), k_S(α), and the α* to test at."""
+
+    name: str
+    lift: sp.Expr
+    separation: sp.Expr
+    suction: sp.Expr
+    alpha_star: float
+
+    def derivatives(self, which: str, upto: int = 4) -> list[float]:
+        expr = {"C_Ls": self.lift, "x_0": self.separation, "k_S": self.suction}[which]
+        return [float(sp.diff(expr, _x, j).subs(_x, self.alpha_star)) for j in range(upto + 1)]
+
+    def function(self, which: str):
+        expr = {"C_Ls": self.lift, "x_0": self.separation, "k_S": self.suction}[which]
+        return sp.lambdify(_x, expr, modules="numpy")
+
+
+CURVES = {
+    # C'' < 0 at α*: a stall-peak-like lift curve (peak at α = 0.26 rad ≈ 15°)
+    "peak": AnalyticCurve(
+        "peak",
+        1.25 * sp.sin(sp.pi * _x / 0.52),
+        1 / (1 + sp.exp((_x - 0.28) / 0.04)),
+        2 * sp.pi * (1 + 0.6 * sp.sin(4 * _x)),
+        0.26,
+    ),
+    # C'' > 0 at α*: a post-stall trough (minimum at α = 0.35 rad ≈ 20°)
+    "trough": AnalyticCurve(
+        "trough",
+        0.9 - 0.25 * sp.cos(6 * (_x - 0.35)),
+        0.2 + 0.15 * sp.cos(5 * (_x - 0.35)) ** 2,
+        2 * sp.pi * (0.7 + 0.5 * sp.cos(3 * _x)),
+        0.35,
+    ),
+    # the potential-flow line: Garrick's regime (C'' = 0, k_S = 2π)
+    "potential": AnalyticCurve(
+        "potential",
+        2 * sp.pi * _x,
+        1 - 0.5 * _x**2,
+        2 * sp.pi + 0 * _x,
+        0.05,
+    ),
+}
+
+
+@dataclass(frozen=True)
+class StudyConfig:
+    """Amplitudes at ε = 1 and the fixed non-dimensional constants of the study."""
+
+    A0: float = 0.25
+    H0: float = 0.5
+    k: float = 0.5
+    hinge_a: float = -0.5
+    mu_v: float = 1.0
+    tau_v_hat: float = 0.8  # for the convective added-mass lag
+    tau1_hat: float = 2.0
+    tau2_hat: float = 0.5
+
+
+MOTION_SET = (("plunge", 0.0), ("pitch", 0.0), ("combined", 0.0), ("combined", np.pi / 2))
+
+
+def _amplitudes(motion: str, cfg: StudyConfig) -> tuple[float, float]:
+    return (
+        cfg.A0 if motion in ("pitch", "combined") else 0.0,
+        cfg.H0 if motion in ("plunge", "combined") else 0.0,
+    )
+
+
+def _parameters(curve: AnalyticCurve, suction: str, tau_v: str, lift: str, cfg: StudyConfig):
+    tv = {"zero": 0.0, "finite": None, "convective": cfg.tau_v_hat}[tau_v]
+    ks = curve.function("k_S") if suction == "alpha" else 2 * np.pi
+    return ModelParameters(
+        lift_curve=curve.function("C_Ls"),
+        separation_curve=curve.function("x_0"),
+        suction=ks,
+        lift_dynamics=JONES_WAGNER,
+        lift_scaling=lift,
+        hinge_a=cfg.hinge_a,
+        mu_v=cfg.mu_v,
+        tau_v_hat=tv,
+        tau1_hat=cfg.tau1_hat,
+        tau2_hat=cfg.tau2_hat,
+    )
+
+
+def _values(
+    curve: AnalyticCurve,
+    suction: str,
+    motion: str,
+    phase: float,
+    cfg: StudyConfig,
+    eps: float,
+    params: ModelParameters,
+) -> dict[str, object]:
+    A0, H0 = _amplitudes(motion, cfg)
+    g = complex(params.lift_dynamics.transfer(1j * cfg.k))
+    vals: dict[str, object] = {
+        "alpha_star": curve.alpha_star,
+        "A_alpha": eps * A0,
+        "H": eps * H0,
+        "k": cfg.k,
+        "phi": phase,
+        "k_hf": params.lift_dynamics.k_hf,
+        "k_alphadot": params.k_ad,
+        "a": cfg.hinge_a,
+        "mu_v": cfg.mu_v,
+        "tauhat_2": cfg.tau2_hat,
+        "tauhat_v": cfg.tau_v_hat,
+        "G_re": g.real,
+        "G_im": g.imag,
+        "k_S": 2 * np.pi,
+    }
+    for name in ("C_Ls", "x_0", "k_S"):
+        for j, d in enumerate(curve.derivatives(name)):
+            vals[f"{name}_{j}"] = d
+    if suction == "constant":
+        vals["k_S_0"], vals["k_S_1"], vals["k_S_2"] = 2 * np.pi, 0.0, 0.0
+    return vals
+
+
+def run_study(
+    curves: Iterable[str] = CURVES,
+    motions: Sequence[tuple[str, float]] = MOTION_SET,
+    suctions: Sequence[str] = ("constant", "alpha"),
+    tau_vs: Sequence[str] = ("zero", "finite", "convective"),
+    lifts: Sequence[str] = ("paper", "convective"),
+    eps: Sequence[float] = EPS,
+    cfg: StudyConfig | None = None,
+) -> pd.DataFrame:
+    """Run the study; one row per (curve, motion, phase, option set, output, ε)."""
+    cfg = cfg or StudyConfig()
+    rows = []
+    for cname, suction, tau_v, lift in itertools.product(curves, suctions, tau_vs, lifts):
+        curve = CURVES[cname]
+        params = _parameters(curve, suction, tau_v, lift, cfg)
+        cases, keys = [], []
+        for (motion, phase), e in itertools.product(motions, eps):
+            A0, H0 = _amplitudes(motion, cfg)
+            cases.append(Case(curve.alpha_star, e * A0, e * H0, phase, cfg.k, 1.0 / e))
+            keys.append((motion, phase, e))
+        sim = simulate_periodic(params, cases)
+        for i, (motion, phase, e) in enumerate(keys):
+            opts = DeriveOptions(motion, lift, tau_v, suction)
+            derived = derive(opts)
+            vals = _values(curve, suction, motion, phase, cfg, e, params)
+            for out, mean, steady in (
+                ("lift", sim.CL_mean[i], sim.CL_s[i]),
+                ("drag", sim.CD_mean[i], sim.CD_s[i]),
+                ("separation", sim.xs_mean[i], sim.xs_0[i]),
+            ):
+                d = evaluate(derived[out].correction, vals)
+                tv_printed = "zero" if tau_v == "zero" else "finite"
+                pr = evaluate(printed_prediction(motion, out, tv_printed, suction), vals)
+                change = mean - steady
+                rows.append(
+                    {
+                        "curve": cname,
+                        "motion": motion,
+                        "phase_deg": round(np.degrees(phase)),
+                        "suction": suction,
+                        "tau_v": tau_v,
+                        "lift_dynamics": lift,
+                        "output": out,
+                        "eps": e,
+                        "sim_change_over_eps2": change / e**2,
+                        "derived_over_eps2": d / e**2,
+                        "printed_over_eps2": pr / e**2,
+                        "err_derived": change - d,
+                        "err_printed": change - pr,
+                    }
+                )
+    return observed_orders(pd.DataFrame(rows))
+
+
+NOISE = 1e-11  # below this an error is round-off of the simulation (rtol 1e-11), not a trend
+
+
+def observed_orders(df: pd.DataFrame) -> pd.DataFrame:
+    """Add the observed orders p = log|e_i/e_j| / log(ε_i/ε_j) of the signed errors e.
+
+    ``order_*`` is p between successive ε; ``verdict_order_*`` is p on :data:`ORDER_PAIR`, or,
+    where the error changes sign across that pair or the one before it (an accidental
+    cancellation of two error terms, which makes a two-point order meaningless), on the next
+    smaller pair; ``verdict_pair_*`` names the pair used.  Errors below :data:`NOISE` at both
+    ends count as exact (p = inf).
+    """
+    df = df.sort_values(_GROUP + ["eps"], ascending=[True] * len(_GROUP) + [False])
+    df = df.reset_index(drop=True)
+    groups = [df[c] for c in _GROUP]
+    for col in ("derived", "printed"):
+        err = df[f"err_{col}"]
+        prev_err = err.groupby(groups).shift(1)
+        prev_eps = df["eps"].groupby(groups).shift(1)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            p = np.log(np.abs(prev_err / err)) / np.log(prev_eps / df["eps"])
+        p[(err.abs() < NOISE) & (prev_err.abs() < NOISE)] = np.inf
+        df[f"order_{col}"] = p
+    verdict_rows = []
+    eps_list = sorted(df["eps"].unique(), reverse=True)
+    for key, g in df.groupby(_GROUP, sort=False):
+        g = g.set_index("eps")
+        row = dict(zip(_GROUP, key, strict=True))
+        for col in ("derived", "printed"):
+            e = g[f"err_{col}"]
+            o = g[f"order_{col}"]
+            i = eps_list.index(ORDER_PAIR[1])
+            pair = ORDER_PAIR
+            crossing = np.sign(e[eps_list[i - 2]]) != np.sign(e[eps_list[i - 1]]) or np.sign(
+                e[eps_list[i - 1]]
+            ) != np.sign(e[eps_list[i]])
+            noisy = abs(e[eps_list[i]]) < NOISE
+            if crossing and not noisy and i + 1 < len(eps_list):
+                pair = (eps_list[i], eps_list[i + 1])
+            row[f"verdict_order_{col}"] = o[pair[1]]
+            row[f"verdict_pair_{col}"] = f"{pair[0]:g}-{pair[1]:g}"
+            row[f"crossing_{col}"] = bool(crossing and not noisy)
+            # E(ε) = c2 ε² + c3 ε³ + c4 ε⁴ through the three smallest ε: c2 is the error of the
+            # O(ε²) coefficient itself (≈ 0 for a correct formula, up to c5 ε³ leakage)
+            small = eps_list[-3:]
+            V = np.array([[x**2, x**3, x**4] for x in small])
+            row[f"c2_{col}"] = float(np.linalg.solve(V, e[small].to_numpy())[0])
+        verdict_rows.append(row)
+    return df.merge(pd.DataFrame(verdict_rows), on=_GROUP)
+
+
+_GROUP = ["curve", "motion", "phase_deg", "suction", "tau_v", "lift_dynamics", "output"]
