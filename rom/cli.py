@@ -65,7 +65,46 @@ def build_parser() -> argparse.ArgumentParser:
     )
     d.add_argument("--out", type=Path, help="directory for --all (JSON and LaTeX)")
     d.add_argument("--no-cache", action="store_true")
+    v = sub.add_parser(
+        "verify",
+        help="run the eps -> 0 verification study against brute-force simulation",
+        description="Simulate the time-periodic ROM for a decreasing sequence of eps in the "
+        "scaling (5.2) and compare the cycle means with the derived and printed formulas.",
+    )
+    v.add_argument("--out", type=Path, default=Path("results/verification"))
+    v.add_argument(
+        "--quick", action="store_true", help="a small subset (two curves, three motions)"
+    )
     return parser
+
+
+def _cmd_verify(args: argparse.Namespace) -> int:
+    import time
+
+    from .verify import run_study, summary, write_study
+
+    t0 = time.perf_counter()
+    if args.quick:
+        table = run_study(
+            curves=("peak", "trough"),
+            motions=(("plunge", 0.0), ("pitch", 0.0), ("combined", 1.5707963267948966)),
+            suctions=("alpha",),
+            tau_vs=("zero", "finite"),
+            lifts=("convective",),
+        )
+    else:
+        table = run_study()
+    paths = write_study(args.out, table)
+    s = summary(table)
+    elapsed = time.perf_counter() - t0
+    print(f"{len(s)} case groups, {len(table)} simulations in {elapsed:.1f} s")
+    print(
+        f"derived: min observed order {s['verdict_order_derived'].min():.2f}, "
+        f"max |c2| {s['c2_derived'].abs().max():.2e}"
+    )
+    for p in paths:
+        print(f"wrote {p}")
+    return 0
 
 
 def _cmd_derive(args: argparse.Namespace) -> int:
@@ -126,6 +165,8 @@ def main(argv: list[str] | None = None) -> int:
     try:
         if args.command == "derive":
             return _cmd_derive(args)
+        if args.command == "verify":
+            return _cmd_verify(args)
     except (ValueError, ArithmeticError) as exc:
         print(f"rom {args.command}: error: {exc}", file=sys.stderr)
         return 2

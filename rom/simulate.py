@@ -349,11 +349,45 @@ def _compiled(params: ModelParameters) -> _Compiled:
     return hit
 
 
+def _rk4(fun, T: float, y0: np.ndarray, steps: int, samples: int):
+    """Classical RK4 over [0, T] with ``steps`` steps (a multiple of ``samples``)."""
+    if steps % samples:
+        raise ValueError("steps must be a multiple of samples")
+    h = T / steps
+    y = y0.copy()
+    out = np.empty((y0.size, samples))
+    every = steps // samples
+    for i in range(steps):
+        if i % every == 0:
+            out[:, i // every] = y
+        t = i * h
+        k1 = fun(t, y)
+        k2 = fun(t + h / 2, y + h / 2 * k1)
+        k3 = fun(t + h / 2, y + h / 2 * k2)
+        k4 = fun(t + h, y + h * k3)
+        y = y + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+    return y, out
+
+
+def _integrate(model, y0, T, theta, rtol, atol, steps):
+    """One period from y0: (end state, states on the θ grid)."""
+    if steps is not None:
+        return _rk4(model.dy_dtheta, T, y0, steps, theta.size)
+    grid = np.append(theta, T)
+    sol = solve_ivp(
+        model.dy_dtheta, (0.0, T), y0, method="DOP853", rtol=rtol, atol=atol, t_eval=grid
+    )
+    if not sol.success:
+        raise RuntimeError(f"integration failed: {sol.message}")
+    return sol.y[:, -1], sol.y[:, :-1]
+
+
 def simulate_periodic(
     params: ModelParameters,
     cases: Sequence[Case],
     samples: int = 256,
     rtol: float = 1e-11,
+    steps: int | None = None,
 ) -> PeriodicResult:
     """Periodic orbit of the ROM for each case by shooting (one period + one linear solve).
 
@@ -368,34 +402,23 @@ def simulate_periodic(
         rule is spectrally accurate for a smooth periodic signal).
     rtol
         Relative tolerance of the DOP853 integration.
+    steps
+        If given, classical RK4 with this many fixed steps per period instead (for
+        step-refinement studies).
     """
     model = _Model(params, cases)
     m, na = model.m, model.na
     atol = 1e-3 * rtol * model.scale()
     T = 2 * np.pi
-    part = solve_ivp(
-        model.dy_dtheta, (0.0, T), np.zeros(na * m), method="DOP853", rtol=rtol, atol=atol
-    )
-    if not part.success:
-        raise RuntimeError(f"integration failed: {part.message}")
-    yp = part.y[:, -1].reshape(na, m)
+    theta = np.linspace(0.0, T, samples, endpoint=False)
+    yp, _ = _integrate(model, np.zeros(na * m), T, theta, rtol, atol, steps)
+    yp = yp.reshape(na, m)
     y0 = np.empty((na, m))
     for i in range(m):
         Phi = expm(model.M[i] * T / model.omega[i])  # monodromy over one period
         y0[:, i] = np.linalg.solve(np.eye(na) - Phi, yp[:, i])
-    theta = np.linspace(0.0, T, samples, endpoint=False)
-    orbit = solve_ivp(
-        model.dy_dtheta,
-        (0.0, T),
-        y0.ravel(),
-        method="DOP853",
-        rtol=rtol,
-        atol=atol,
-        t_eval=theta,
-    )
-    if not orbit.success:
-        raise RuntimeError(f"integration failed: {orbit.message}")
-    y = orbit.y.reshape(na, m, samples)
+    end, ygrid = _integrate(model, y0.ravel(), T, theta, rtol, atol, steps)
+    y = ygrid.reshape(na, m, samples)
     CL, CD, xs = model.outputs(theta, y)
     cl_s, cd_s, x0 = model.steady()
     return PeriodicResult(list(cases), theta, CL, CD, xs, cl_s, cd_s, x0)

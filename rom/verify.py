@@ -259,3 +259,44 @@ def observed_orders(df: pd.DataFrame) -> pd.DataFrame:
 
 
 _GROUP = ["curve", "motion", "phase_deg", "suction", "tau_v", "lift_dynamics", "output"]
+
+
+def summary(table: pd.DataFrame) -> pd.DataFrame:
+    """One row per case group: coefficients, observed orders and fitted ε² residuals."""
+    cols = _GROUP + [
+        "derived_over_eps2",
+        "printed_over_eps2",
+        "verdict_order_derived",
+        "verdict_pair_derived",
+        "crossing_derived",
+        "c2_derived",
+        "verdict_order_printed",
+        "verdict_pair_printed",
+        "crossing_printed",
+        "c2_printed",
+    ]
+    out = table.drop_duplicates(_GROUP)[cols].reset_index(drop=True)
+    return out.rename(
+        columns={
+            "derived_over_eps2": "derived_coefficient",
+            "printed_over_eps2": "printed_coefficient",
+        }
+    )
+
+
+def write_study(out_dir, table: pd.DataFrame) -> list:
+    """Write the table, its summary (CSV) and the figure under ``out_dir``."""
+    from pathlib import Path
+
+    from .figures import save, verification_figure
+
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    paths = []
+    for name, df in (("verification.csv", table), ("verification_summary.csv", summary(table))):
+        tmp = out_dir / (name + ".tmp")
+        df.to_csv(tmp, index=False)
+        tmp.replace(out_dir / name)
+        paths.append(out_dir / name)
+    paths += save(verification_figure(table), out_dir / "verification")
+    return paths
