@@ -1,0 +1,196 @@
+"""Fits of a static polar: C_L,s and its derivatives, C_D,f, C_S (5.16), k_S(α) (5.17), x0(α) (5.21).
+
+* C_L,s: a smoothing cubic spline in α (radians), as the paper smooths its URANS curve "by cubic
+  splines" (§6.2).  The smoothing parameter is chosen from the data by generalised
+  cross-validation (GCV, ``scipy.interpolate.make_smoothing_spline``) unless given.  Derivatives
+  are per radian.
+* C_D,f, the skin-friction drag of (5.16): by default the drag at zero lift (the interpolated C_D
+  where C_L,s = 0), so that the suction C_S of (5.16) vanishes with the lift as (5.17) requires;
+  overridable.
+* k_S(α) = 4π² C_S / C_L² (5.17) is 0/0 where C_L → 0: below |C_L| < ``ks_min_cl`` it is held at
+  its value at the nearest angle where |C_L| ≥ ``ks_min_cl`` (flagged); the held k_S is then
+  smoothed like C_L,s for its derivatives k_S′, k_S″ (5.18).
+* x0(α) from Kirchhoff (5.21), √x0 = 2√(C_L/(2π sin α)) − 1, clipped to [0, 1] and flagged where
+  it falls outside.  Near α = 0 the ratio C_L/(2π sin α) is taken from the slope C′(0)/2π.
+  A ratio far above 1 (the lift exceeds potential flow) stops with an error there.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+from scipy.interpolate import BSpline, make_interp_spline, make_smoothing_spline
+
+from .polars import Polar, PolarError
+
+__all__ = ["PolarFit", "fit_polar", "KIRCHHOFF_RATIO_MAX"]
+
+KIRCHHOFF_RATIO_MAX = 1.25  # C_L/(2π sin α) above this is not a separated-flow lift: refuse x0
+
+
+@dataclass
+class PolarFit:
+    """Fitted curves of one polar (α in radians)."""
+
+    polar: Polar
+    cl_spline: BSpline
+    cd_spline: BSpline
+    ks_spline: BSpline
+    cd_friction: float
+    lam_cl: float
+    ks_held: np.ndarray = field(repr=False)  # on the polar's angles: k_S held (|C_L| small)
+    cd_friction_source: str = "zero-lift drag"
+
+    @property
+    def alpha_min(self) -> float:
+        return float(self.polar.alpha[0])
+
+    @property
+    def alpha_max(self) -> float:
+        return float(self.polar.alpha[-1])
+
+    def check_range(self, lo: float, hi: float, what: str = "requested angles") -> None:
+        """Refuse angles outside the data (no silent extrapolation); radians."""
+        if lo < self.alpha_min - 1e-12 or hi > self.alpha_max + 1e-12:
+            raise PolarError(
+                f"{self.polar.source}: {what} {np.degrees(lo):.3g}..{np.degrees(hi):.3g} deg lie "
+                f"outside the polar's range {np.degrees(self.alpha_min):.3g}..{np.degrees(self.alpha_max):.3g} "
+                "deg; use a polar that covers them (or --mirror for a symmetric airfoil), or "
+                "reduce the amplitude"
+            )
+
+    def cl(self, alpha: np.ndarray | float, nu: int = 0) -> np.ndarray:
+        """C_L,s and its ν-th derivative (per radian^ν)."""
+        return self.cl_spline(alpha, nu)
+
+    def cd(self, alpha: np.ndarray | float) -> np.ndarray:
+        return self.cd_spline(alpha)
+
+    def suction(self, alpha: np.ndarray | float) -> np.ndarray:
+        """C_S = C_L tan α − (C_D − C_D,f), (5.16)."""
+        a = np.asarray(alpha, float)
+        return self.cl(a) * np.tan(a) - (self.cd(a) - self.cd_friction)
+
+    def ks(self, alpha: np.ndarray | float, nu: int = 0) -> np.ndarray:
+        """k_S(α) of (5.17) (held where C_L → 0, then smoothed) and its derivatives."""
+        return self.ks_spline(alpha, nu)
+
+    def kirchhoff_ratio(self, alpha: np.ndarray | float) -> np.ndarray:
+        """C_L,s/(2π sin α), with its limit C′(0)/2π within 1° of α = 0."""
+        a = np.atleast_1d(np.asarray(alpha, float))
+        ratio = np.empty_like(a)
+        small = np.abs(a) < np.radians(1.0)
+        ratio[~small] = self.cl(a[~small]) / (2 * np.pi * np.sin(a[~small]))
+        ratio[small] = self.cl(0.0, 1) / (2 * np.pi)
+        if np.any(ratio < 0):
+            i = int(np.argmax(ratio < 0))
+            raise PolarError(
+                f"{self.polar.source}: C_L/(2π sin α) is negative at {np.degrees(a[i]):.3g} deg; "
+                "Kirchhoff's x0 needs lift of the sign of α (use angles of one sign, or mirror)"
+            )
+        return ratio
+
+    def x0(self, alpha: np.ndarray | float, strict: bool = True) -> np.ndarray:
+        """Kirchhoff separation point x0 ∈ [0, 1] (5.21), clipped (see :meth:`x0_flags`)."""
+        a = np.atleast_1d(np.asarray(alpha, float))
+        ratio = self.kirchhoff_ratio(a)
+        if strict and np.any(ratio > KIRCHHOFF_RATIO_MAX):
+            i = int(np.argmax(ratio))
+            raise PolarError(
+                f"{self.polar.source}: C_L/(2π sin α) = {ratio[i]:.2f} at {np.degrees(a[i]):.3g} deg, "
+                f"far above 1 (limit {KIRCHHOFF_RATIO_MAX}): Kirchhoff's x0 (5.21) is undefined; "
+                "check the polar's units or leave this angle out of the separation analysis"
+            )
+        root = 2 * np.sqrt(ratio) - 1
+        return np.clip(np.where(root < 0, 0.0, root**2), 0.0, 1.0)  # √x0 < 0: fully separated
+
+    def x0_flags(self, alpha: np.ndarray | float) -> np.ndarray:
+        """True where Kirchhoff's x0 was clipped to [0, 1]."""
+        root = 2 * np.sqrt(self.kirchhoff_ratio(alpha)) - 1
+        return (root < 0) | (root > 1)
+
+    def x0_derivatives(
+        self, alpha: float, h: float = np.radians(0.5)
+    ) -> tuple[float, float, float]:
+        """x0, x0′, x0″ at α (central differences of the clipped curve, step h)."""
+        v = self.x0(np.array([alpha - h, alpha, alpha + h]))
+        return float(v[1]), float((v[2] - v[0]) / (2 * h)), float((v[2] - 2 * v[1] + v[0]) / h**2)
+
+    def extrema(self) -> dict[str, list[float]]:
+        """Peaks and troughs of C_L,s (degrees): sign changes of C′ with C″ < 0 / > 0."""
+        a = np.linspace(self.alpha_min, self.alpha_max, 2001)
+        d1 = self.cl(a, 1)
+        d2 = self.cl(a, 2)
+        idx = np.flatnonzero(np.sign(d1[:-1]) != np.sign(d1[1:]))
+        peaks, troughs = [], []
+        for i in idx:
+            root = a[i] - d1[i] * (a[i + 1] - a[i]) / (d1[i + 1] - d1[i])
+            (peaks if d2[i] < 0 else troughs).append(float(np.degrees(root)))
+        return {"peaks_deg": peaks, "troughs_deg": troughs}
+
+    def curvature_sign_changes(self) -> list[float]:
+        """Angles (degrees) where C″_L,s changes sign (the edges of the shaded bands of Fig. 4)."""
+        a = np.linspace(self.alpha_min, self.alpha_max, 2001)
+        d2 = self.cl(a, 2)
+        idx = np.flatnonzero(np.sign(d2[:-1]) != np.sign(d2[1:]))
+        return [
+            float(np.degrees(a[i] - d2[i] * (a[i + 1] - a[i]) / (d2[i + 1] - d2[i]))) for i in idx
+        ]
+
+
+def _smooth(x: np.ndarray, y: np.ndarray, lam: float | None) -> tuple[BSpline, float]:
+    spl = make_smoothing_spline(x, y, lam=lam)
+    if lam is None:
+        lam = float("nan")  # chosen by GCV inside SciPy (not exposed)
+    return spl, lam
+
+
+def fit_polar(
+    polar: Polar,
+    lam: float | None = None,
+    cd_friction: float | None = None,
+    ks_min_cl: float = 0.1,
+) -> PolarFit:
+    """Fit the curves of a polar.
+
+    Parameters
+    ----------
+    polar
+        The static polar.
+    lam
+        Smoothing parameter of the C_L,s spline (``None``: chosen by GCV).
+    cd_friction
+        Skin-friction drag C_D,f of (5.16) (``None``: the drag at zero lift).
+    ks_min_cl
+        Below this |C_L| the suction parameter is held (0/0 in (5.17)).
+    """
+    a = polar.alpha
+    cl_spline, lam_used = _smooth(a, polar.cl, lam)
+    cd_spline = make_interp_spline(a, polar.cd, k=1)  # drag enters only through its value
+    source = "given"
+    if cd_friction is None:
+        source = "zero-lift drag"
+        zero = np.flatnonzero(np.sign(polar.cl[:-1]) != np.sign(polar.cl[1:]))
+        if np.any(np.isclose(polar.cl, 0.0)):
+            cd_friction = float(polar.cd[np.isclose(polar.cl, 0.0)][0])
+        elif zero.size:
+            i = zero[0]
+            t = polar.cl[i] / (polar.cl[i] - polar.cl[i + 1])
+            cd_friction = float(polar.cd[i] + t * (polar.cd[i + 1] - polar.cd[i]))
+        else:
+            cd_friction = float(polar.cd[np.argmin(np.abs(polar.cl))])
+            source = "drag at the smallest |C_L| (no zero-lift angle in the polar)"
+    cs = polar.cl * np.tan(a) - (polar.cd - cd_friction)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        ks = 4 * np.pi**2 * cs / polar.cl**2
+    held = np.abs(polar.cl) < ks_min_cl
+    if held.all():
+        raise PolarError(f"{polar.source}: |C_L| < {ks_min_cl} everywhere; k_S (5.17) is undefined")
+    ok = np.flatnonzero(~held)
+    for i in np.flatnonzero(held):
+        ks[i] = ks[ok[np.argmin(np.abs(ok - i))]]
+    ks_spline, _ = _smooth(a, ks, None)
+    return PolarFit(
+        polar, cl_spline, cd_spline, ks_spline, float(cd_friction), lam_used, held, source
+    )

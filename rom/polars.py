@@ -1,0 +1,366 @@
+"""Static airfoil polars: the :class:`Polar` record and readers with clear errors.
+
+Formats: the project's CSV (``alpha_deg,cl,cd[,cm]``, ``#`` comment lines, optional
+``# key: value`` metadata lines), XFOIL polar save files (``PACC``), and OpenFAST/AeroDyn airfoil
+tables (``NumAlf`` followed by α, C_l, C_d[, C_m] rows).  Every problem with a file stops with a
+:class:`PolarError` that names the file, the row/column or value, and the fix; nothing partial is
+returned.
+"""
+
+from __future__ import annotations
+
+import re
+import warnings
+from dataclasses import dataclass, field, replace
+from pathlib import Path
+
+import numpy as np
+
+__all__ = [
+    "Polar",
+    "PolarError",
+    "read_polar",
+    "read_csv",
+    "read_xfoil",
+    "read_aerodyn",
+    "MIN_POINTS",
+]
+
+MIN_POINTS = 8  # a smoothing cubic spline with a meaningful curvature needs this many angles
+
+
+class PolarError(ValueError):
+    """A polar that cannot be used, with what is wrong and how to fix it."""
+
+
+@dataclass(frozen=True)
+class Polar:
+    """A static polar: angle of attack (degrees), C_L, C_D, optional C_m, and provenance.
+
+    ``confidence`` (NeuralFoil's analysis confidence) and ``converged`` (XFOIL, per requested
+    angle) are kept when the source provides them.
+    """
+
+    alpha_deg: np.ndarray
+    cl: np.ndarray
+    cd: np.ndarray
+    cm: np.ndarray | None = None
+    airfoil: str = ""
+    reynolds: float | None = None
+    mach: float | None = None
+    source: str = ""
+    confidence: np.ndarray | None = None
+    notes: tuple[str, ...] = field(default_factory=tuple)
+
+    @property
+    def alpha(self) -> np.ndarray:
+        """Angle of attack in radians."""
+        return np.radians(self.alpha_deg)
+
+    @property
+    def alpha_range_deg(self) -> tuple[float, float]:
+        return float(self.alpha_deg[0]), float(self.alpha_deg[-1])
+
+    def mirrored(self) -> Polar:
+        """Extend a symmetric airfoil's polar to negative α: C_L(−α) = −C_L(α), C_D(−α) = C_D(α)."""
+        pos = self.alpha_deg > 0
+        if not np.any(np.isclose(self.alpha_deg, 0.0)) and self.alpha_deg[0] > 0:
+            raise PolarError(f"{self.source}: mirroring needs data at α = 0 deg or below")
+        neg = lambda v, sign: None if v is None else np.concatenate([sign * v[pos][::-1], v])  # noqa: E731
+        return replace(
+            self,
+            alpha_deg=np.concatenate([-self.alpha_deg[pos][::-1], self.alpha_deg]),
+            cl=neg(self.cl, -1),
+            cd=neg(self.cd, 1),
+            cm=neg(self.cm, -1),
+            confidence=neg(self.confidence, 1),
+            notes=(*self.notes, "mirrored to negative angles (symmetric airfoil)"),
+        )
+
+    def window(self, lo_deg: float, hi_deg: float) -> Polar:
+        """The rows with lo ≤ α ≤ hi (degrees)."""
+        m = (self.alpha_deg >= lo_deg) & (self.alpha_deg <= hi_deg)
+        pick = lambda v: None if v is None else v[m]  # noqa: E731
+        return replace(
+            self,
+            alpha_deg=self.alpha_deg[m],
+            cl=self.cl[m],
+            cd=self.cd[m],
+            cm=pick(self.cm),
+            confidence=pick(self.confidence),
+        )
+
+
+def _read_text(path: Path) -> str:
+    try:
+        raw = path.read_bytes()
+    except FileNotFoundError:
+        raise PolarError(
+            f"{path}: no such file; give the path of a polar (CSV, XFOIL .pol, AeroDyn .dat)"
+        ) from None
+    if not raw.strip():
+        raise PolarError(
+            f"{path}: the file is empty; it needs a header and at least {MIN_POINTS} rows"
+        )
+    if b"\x00" in raw[:4096]:
+        raise PolarError(
+            f"{path}: this is a binary file, not a text polar; export the polar as CSV"
+        )
+    try:
+        return raw.decode("utf-8")
+    except UnicodeDecodeError:
+        try:
+            return raw.decode("latin-1")
+        except UnicodeDecodeError:  # pragma: no cover - latin-1 decodes everything
+            raise PolarError(f"{path}: not a text file") from None
+
+
+def _meta_from_name(path: Path) -> dict[str, object]:
+    meta: dict[str, object] = {}
+    m = re.search(r"(naca\d{4,5})", path.stem, re.IGNORECASE)
+    if m:
+        meta["airfoil"] = m.group(1).upper().replace("NACA", "NACA ")
+    m = re.search(r"re(\d+(?:\.\d+)?(?:e\d+)?)", path.stem, re.IGNORECASE)
+    if m:
+        meta["reynolds"] = float(m.group(1))
+    return meta
+
+
+def _check_angles(path: Path, alpha: np.ndarray, cl: np.ndarray, unit: str) -> None:
+    """Catch radians in a degree column (and the reverse) from the pre-stall lift slope."""
+    small = np.abs(alpha) <= (8.0 if unit == "deg" else np.radians(8.0))
+    if small.sum() >= 3 and np.ptp(alpha[small]) > 0:
+        slope = np.polyfit(alpha[small], cl[small], 1)[0]
+        if unit == "deg" and abs(slope) > 1.0:
+            raise PolarError(
+                f"{path}: column alpha_deg looks like radians (lift slope {slope:.2f} per unit, "
+                "about 0.11 per degree is typical); convert the angles to degrees or name the "
+                "column alpha_rad"
+            )
+        if unit == "rad" and abs(slope) < 0.5 and np.ptp(alpha) > 2 * np.pi:
+            raise PolarError(
+                f"{path}: column alpha_rad looks like degrees (lift slope {slope:.3f} per "
+                "unit, about 2π per radian is typical); name the column alpha_deg"
+            )
+    elif (
+        unit == "deg"
+        and np.ptp(alpha) < np.pi
+        and alpha.size >= MIN_POINTS
+        and np.abs(alpha).max() < 1.6
+    ):
+        raise PolarError(
+            f"{path}: all angles lie within ±1.6 in a degree column; if they are radians, "
+            "name the column alpha_rad"
+        )
+
+
+def _finalize(path: Path, alpha_deg, cl, cd, cm=None, **meta) -> Polar:
+    alpha_deg = np.asarray(alpha_deg, dtype=float)
+    cols = {"alpha": alpha_deg, "cl": np.asarray(cl, float), "cd": np.asarray(cd, float)}
+    if cm is not None:
+        cols["cm"] = np.asarray(cm, float)
+    for name, v in cols.items():
+        bad = ~np.isfinite(v)
+        if bad.any():
+            i = int(np.argmax(bad))
+            raise PolarError(
+                f"{path}: {name} is {v[i]} at data row {i + 1}; remove or fill the row"
+            )
+    if alpha_deg.size < MIN_POINTS:
+        raise PolarError(
+            f"{path}: {alpha_deg.size} angles; the smoothing spline needs at least {MIN_POINTS}"
+        )
+    notes: list[str] = list(meta.pop("notes", ()))
+    order = np.argsort(alpha_deg, kind="stable")
+    if np.any(np.diff(alpha_deg) < 0):
+        warnings.warn(f"{path}: angles were not sorted; sorted them", stacklevel=3)
+        notes.append("rows sorted by angle")
+        cols = {k: v[order] for k, v in cols.items()}
+        alpha_deg = cols["alpha"]
+    dup = np.isclose(np.diff(alpha_deg), 0.0)
+    if dup.any():
+        keep = np.ones(alpha_deg.size, bool)
+        for i in np.flatnonzero(dup):
+            same = all(np.isclose(cols[k][i], cols[k][i + 1]) for k in cols)
+            if not same:
+                raise PolarError(
+                    f"{path}: angle {alpha_deg[i]:g} deg appears twice with different values "
+                    f"(cl {cols['cl'][i]:g} vs {cols['cl'][i + 1]:g}); keep one row per angle"
+                )
+            keep[i + 1] = False
+        warnings.warn(f"{path}: dropped {int((~keep).sum())} repeated identical rows", stacklevel=3)
+        notes.append("repeated identical rows dropped")
+        cols = {k: v[keep] for k, v in cols.items()}
+        alpha_deg = cols["alpha"]
+    return Polar(
+        alpha_deg,
+        cols["cl"],
+        cols["cd"],
+        cols.get("cm"),
+        source=str(path),
+        notes=tuple(notes),
+        **meta,
+    )
+
+
+def read_csv(path: str | Path) -> Polar:
+    """The project's CSV: header ``alpha_deg,cl,cd[,cm]`` (or ``alpha_rad``); ``#`` comments."""
+    path = Path(path)
+    text = _read_text(path)
+    meta = _meta_from_name(path)
+    rows: list[tuple[int, list[str]]] = []
+    header: list[str] | None = None
+    for lineno, line in enumerate(text.splitlines(), start=1):
+        s = line.strip()
+        if not s:
+            continue
+        if s.startswith("#"):
+            m = re.match(r"#\s*(airfoil|reynolds|re|mach|source)\s*[:=]\s*(.+)", s, re.IGNORECASE)
+            if m:
+                key = {"re": "reynolds"}.get(m.group(1).lower(), m.group(1).lower())
+                val = m.group(2).strip()
+                meta[key] = float(val) if key in ("reynolds", "mach") else val
+            continue
+        cells = [c.strip() for c in s.split(",")]
+        if header is None:
+            header = [c.lower() for c in cells]
+            continue
+        rows.append((lineno, cells))
+    if header is None:
+        raise PolarError(
+            f"{path}: no header line; the first data line must be alpha_deg,cl,cd[,cm]"
+        )
+    unit = "deg" if "alpha_deg" in header else "rad" if "alpha_rad" in header else None
+    missing = [c for c in ("cl", "cd") if c not in header]
+    if unit is None or missing:
+        need = (["alpha_deg"] if unit is None else []) + missing
+        raise PolarError(
+            f"{path}: column(s) {', '.join(need)} missing (found: {', '.join(header)}); the "
+            "header must read alpha_deg,cl,cd[,cm] (angle in degrees; alpha_rad for radians)"
+        )
+    idx = {c: header.index(c) for c in header}
+    a_col = "alpha_deg" if unit == "deg" else "alpha_rad"
+    wanted = [a_col, "cl", "cd"] + (["cm"] if "cm" in idx else [])
+    data = {c: [] for c in wanted}
+    for lineno, cells in rows:
+        if len(cells) != len(header):
+            raise PolarError(
+                f"{path}: line {lineno} has {len(cells)} cells, the header has {len(header)}; "
+                "fix the row"
+            )
+        for c in wanted:
+            try:
+                data[c].append(float(cells[idx[c]]))
+            except ValueError:
+                raise PolarError(
+                    f"{path}: line {lineno}, column {c}: {cells[idx[c]]!r} is not a number; fix "
+                    "the cell"
+                ) from None
+    alpha = np.array(data[a_col])
+    cl = np.array(data["cl"])
+    if alpha.size and np.all(np.isfinite(alpha)) and np.all(np.isfinite(cl)):
+        _check_angles(path, alpha, cl, unit)
+    alpha_deg = alpha if unit == "deg" else np.degrees(alpha)
+    return _finalize(path, alpha_deg, cl, data["cd"], data.get("cm"), **meta)
+
+
+def read_xfoil(path: str | Path) -> Polar:
+    """An XFOIL polar save file (``PACC``): header, then ``alpha CL CD CDp CM …`` rows."""
+    path = Path(path)
+    text = _read_text(path)
+    meta: dict[str, object] = {}
+    m = re.search(r"Calculated polar for:\s*(.+)", text)
+    if m:
+        meta["airfoil"] = m.group(1).strip()
+    m = re.search(r"Re\s*=\s*([\d.]+)\s*e\s*([+-]?\d+)", text)
+    if m:
+        meta["reynolds"] = float(m.group(1)) * 10 ** int(m.group(2))
+    m = re.search(r"Mach\s*=\s*([\d.]+)", text)
+    if m:
+        meta["mach"] = float(m.group(1))
+    lines = text.splitlines()
+    try:
+        head = next(i for i, ln in enumerate(lines) if re.match(r"\s*alpha\s+CL\s+CD", ln))
+    except StopIteration:
+        raise PolarError(
+            f"{path}: no 'alpha CL CD' header; is this an XFOIL polar save file?"
+        ) from None
+    names = lines[head].split()
+    rows = []
+    for lineno, ln in enumerate(lines[head + 1 :], start=head + 2):
+        if not ln.strip() or set(ln.strip()) <= {"-", " "}:
+            continue
+        try:
+            rows.append([float(v) for v in ln.split()])
+        except ValueError:
+            raise PolarError(f"{path}: line {lineno} is not numeric: {ln.strip()!r}") from None
+    if not rows:
+        raise PolarError(f"{path}: the XFOIL polar has no converged points")
+    arr = np.array(rows)
+    col = {n: i for i, n in enumerate(names)}
+    return _finalize(
+        path,
+        arr[:, col["alpha"]],
+        arr[:, col["CL"]],
+        arr[:, col["CD"]],
+        arr[:, col["CM"]] if "CM" in col else None,
+        **meta,
+    )
+
+
+def read_aerodyn(path: str | Path) -> Polar:
+    """An OpenFAST/AeroDyn airfoil file: the first table after ``NumAlf`` (α in degrees)."""
+    path = Path(path)
+    text = _read_text(path)
+    lines = text.splitlines()
+    meta: dict[str, object] = _meta_from_name(path)
+    n = None
+    start = None
+    for i, ln in enumerate(lines):
+        parts = ln.split()
+        if len(parts) >= 2 and parts[1] == "Re" and "reynolds" not in meta:
+            try:
+                meta["reynolds"] = float(parts[0]) * 1e6  # AeroDyn gives Re in millions
+            except ValueError:
+                pass
+        if len(parts) >= 2 and parts[1] == "NumAlf":
+            try:
+                n = int(float(parts[0]))
+            except ValueError:
+                raise PolarError(
+                    f"{path}: line {i + 1}: NumAlf {parts[0]!r} is not an integer"
+                ) from None
+            start = i + 1
+            break
+    if n is None:
+        raise PolarError(f"{path}: no NumAlf line; is this an AeroDyn airfoil table?")
+    rows = []
+    for j, ln in enumerate(lines[start:], start=start + 1):
+        s = ln.strip()
+        if not s or s.startswith("!"):
+            continue
+        try:
+            rows.append([float(v) for v in s.split()[:4]])
+        except ValueError:
+            raise PolarError(f"{path}: line {j}: {s!r} is not a numeric table row") from None
+        if len(rows) == n:
+            break
+    if len(rows) < n:
+        raise PolarError(f"{path}: NumAlf says {n} rows but the table has {len(rows)}")
+    arr = np.array(rows)
+    return _finalize(
+        path, arr[:, 0], arr[:, 1], arr[:, 2], arr[:, 3] if arr.shape[1] > 3 else None, **meta
+    )
+
+
+def read_polar(path: str | Path, mirror: bool = False) -> Polar:
+    """Read a polar of any supported format (by content and extension)."""
+    path = Path(path)
+    text = _read_text(path)
+    if "NumAlf" in text:
+        polar = read_aerodyn(path)
+    elif "XFOIL" in text.upper() and re.search(r"alpha\s+CL\s+CD", text):
+        polar = read_xfoil(path)
+    else:
+        polar = read_csv(path)
+    return polar.mirrored() if mirror else polar
