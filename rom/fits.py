@@ -1,4 +1,4 @@
-"""Fits of a static polar: C_L,s and its derivatives, C_D,f, C_S (5.16), k_S(α) (5.17), x0(α) (5.21).
+"""Fits of a static polar: C_L,s and derivatives, C_D,f, C_S (5.16), k_S (5.17), x0 (5.21).
 
 * C_L,s: a smoothing cubic spline in α (radians), as the paper smooths its URANS curve "by cubic
   splines" (§6.2).  The smoothing parameter is chosen from the data by generalised
@@ -55,9 +55,9 @@ class PolarFit:
         if lo < self.alpha_min - 1e-12 or hi > self.alpha_max + 1e-12:
             raise PolarError(
                 f"{self.polar.source}: {what} {np.degrees(lo):.3g}..{np.degrees(hi):.3g} deg lie "
-                f"outside the polar's range {np.degrees(self.alpha_min):.3g}..{np.degrees(self.alpha_max):.3g} "
-                "deg; use a polar that covers them (or --mirror for a symmetric airfoil), or "
-                "reduce the amplitude"
+                f"outside the polar's range {np.degrees(self.alpha_min):.3g}.."
+                f"{np.degrees(self.alpha_max):.3g} deg; use a polar that covers them (or "
+                "--mirror for a symmetric airfoil), or reduce the amplitude"
             )
 
     def cl(self, alpha: np.ndarray | float, nu: int = 0) -> np.ndarray:
@@ -98,7 +98,8 @@ class PolarFit:
         if strict and np.any(ratio > KIRCHHOFF_RATIO_MAX):
             i = int(np.argmax(ratio))
             raise PolarError(
-                f"{self.polar.source}: C_L/(2π sin α) = {ratio[i]:.2f} at {np.degrees(a[i]):.3g} deg, "
+                f"{self.polar.source}: C_L/(2π sin α) = {ratio[i]:.2f} at "
+                f"{np.degrees(a[i]):.3g} deg, "
                 f"far above 1 (limit {KIRCHHOFF_RATIO_MAX}): Kirchhoff's x0 (5.21) is undefined; "
                 "check the polar's units or leave this angle out of the separation analysis"
             )
