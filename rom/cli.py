@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import sys
 from pathlib import Path
 
@@ -30,6 +31,144 @@ def _positive_int(text: str) -> int:
     if value < 1:
         raise argparse.ArgumentTypeError(f"must be >= 1, got {value}")
     return value
+
+
+def _finite(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number, got {text!r}") from None
+    if not math.isfinite(value):
+        raise argparse.ArgumentTypeError(f"expected a finite number, got {text!r}")
+    return value
+
+
+def _nonnegative(text: str) -> float:
+    value = _finite(text)
+    if value < 0:
+        raise argparse.ArgumentTypeError(f"must be >= 0, got {value:g}")
+    return value
+
+
+def _positive(text: str) -> float:
+    value = _finite(text)
+    if value <= 0:
+        raise argparse.ArgumentTypeError(f"must be > 0, got {value:g}")
+    return value
+
+
+FIT_RANGE_DEG = (-40.0, 40.0)  # default window of the polar that is fitted
+
+
+def _add_polar_args(p: argparse.ArgumentParser) -> None:
+    p.add_argument(
+        "--polar",
+        type=Path,
+        required=True,
+        help="polar file: CSV alpha_deg,cl,cd[,cm], XFOIL .pol, or AeroDyn table",
+    )
+    p.add_argument(
+        "--mirror",
+        action="store_true",
+        help="symmetric airfoil: mirror the polar to negative angles",
+    )
+    p.add_argument(
+        "--fit-range-deg",
+        type=_finite,
+        nargs=2,
+        metavar=("LO", "HI"),
+        default=FIT_RANGE_DEG,
+        help="angles of the polar that are fitted (default: %(default)s)",
+    )
+    p.add_argument(
+        "--smoothing",
+        type=_positive,
+        default=None,
+        help="smoothing parameter of the C_L,s spline (default: GCV)",
+    )
+    p.add_argument(
+        "--cd-friction",
+        type=_nonnegative,
+        default=None,
+        help="skin-friction drag C_D,f of (5.16) (default: the drag at zero lift)",
+    )
+
+
+def _add_motion_args(p: argparse.ArgumentParser) -> None:
+    from .predict import ROMSettings
+
+    d = ROMSettings()
+    p.add_argument("--alpha-deg", type=_finite, required=True, help="mean angle of attack α*")
+    p.add_argument(
+        "--plunge-H",
+        type=_nonnegative,
+        default=0.0,
+        help="plunge amplitude H per half chord b, (3.1) (default: %(default)s)",
+    )
+    p.add_argument(
+        "--plunge-aeff-deg",
+        type=_nonnegative,
+        default=None,
+        help="alternatively, the plunge's effective-angle amplitude arctan(Hk)",
+    )
+    p.add_argument("--pitch-amplitude-deg", type=_nonnegative, default=0.0)
+    p.add_argument("--phase-deg", type=_finite, default=0.0, help="plunge phase φ of (3.1)")
+    p.add_argument(
+        "--k", type=_positive, default=0.5, help="reduced frequency ωb/U (default: %(default)s)"
+    )
+    p.add_argument(
+        "--khf",
+        type=_finite,
+        default=d.k_hf,
+        help="high-frequency lift gain (default: %(default)s)",
+    )
+    p.add_argument(
+        "--k-alphadot",
+        type=_finite,
+        default=None,
+        help="rotational circulation coefficient (default: π(1 − 2a), potential flow)",
+    )
+    p.add_argument(
+        "--hinge-a",
+        type=_finite,
+        default=d.hinge_a,
+        help="pitch axis a·b behind mid-chord (default: %(default)s, quarter chord)",
+    )
+    p.add_argument(
+        "--mu-v", type=_finite, default=d.mu_v, help="added mass / πρb² (default: %(default)s)"
+    )
+    p.add_argument(
+        "--tau-v-hat",
+        type=_nonnegative,
+        default=None,
+        help="added-mass lag Uτ_v/b; 0: algebraic law x_v = a_1/2; "
+        "omitted: the paper's finite lag (no added mass at O(ε²))",
+    )
+    p.add_argument(
+        "--tau1-hat",
+        type=_positive,
+        default=d.tau1_hat,
+        help="Goman–Khrabrov lag (default: %(default)s)",
+    )
+    p.add_argument(
+        "--tau2-hat",
+        type=_finite,
+        default=d.tau2_hat,
+        help="Goman–Khrabrov delay (default: %(default)s)",
+    )
+    p.add_argument(
+        "--lift-dynamics",
+        choices=LIFT_DYNAMICS,
+        default=d.lift_dynamics,
+        help="paper: G(iω) → k_hf; convective: R.T. Jones' Wagner approximation at k",
+    )
+    p.add_argument(
+        "--suction",
+        choices=SUCTION_CHOICES,
+        default=d.suction,
+        help="k_S(α) from the polar (default) or its constant value at α*",
+    )
+    p.add_argument("--json", action="store_true", help="print one JSON object")
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -65,6 +204,31 @@ def build_parser() -> argparse.ArgumentParser:
     )
     d.add_argument("--out", type=Path, help="directory for --all (JSON and LaTeX)")
     d.add_argument("--no-cache", action="store_true")
+    a = sub.add_parser(
+        "averaged",
+        help="cycle-mean lift, drag, separation predicted for a polar",
+        description="Evaluate the engine's derived O(ε²) corrections for a static polar.",
+    )
+    _add_polar_args(a)
+    _add_motion_args(a)
+    sm = sub.add_parser(
+        "simulate",
+        help="cycle means of the periodic orbit of the ROM for a polar",
+        description="Integrate the time-periodic ROM (4.17) to its periodic orbit.",
+    )
+    _add_polar_args(sm)
+    _add_motion_args(sm)
+    sm.add_argument(
+        "--eps",
+        type=_positive,
+        default=1.0,
+        help="U = 1/ε (b = 1): moves the paper scaling's fixed poles (default: %(default)s)",
+    )
+    f = sub.add_parser("fit", help="fitted curves of a polar on a grid")
+    _add_polar_args(f)
+    f.add_argument("--json", action="store_true")
+    f.add_argument("--csv", type=Path, help="write the fitted curves to this CSV")
+    f.add_argument("--step-deg", type=_positive, default=0.25)
     v = sub.add_parser(
         "verify",
         help="run the eps -> 0 verification study against brute-force simulation",
@@ -76,6 +240,116 @@ def build_parser() -> argparse.ArgumentParser:
         "--quick", action="store_true", help="a small subset (two curves, three motions)"
     )
     return parser
+
+
+def _load_fit(args: argparse.Namespace):
+    from .fits import fit_polar
+    from .polars import read_polar
+
+    polar = read_polar(args.polar, mirror=args.mirror)
+    lo, hi = args.fit_range_deg
+    polar = polar.window(lo, hi)
+    from .polars import MIN_POINTS, PolarError
+
+    if polar.alpha_deg.size < MIN_POINTS:
+        raise PolarError(
+            f"{args.polar}: only {polar.alpha_deg.size} angles in --fit-range-deg "
+            f"{lo:g} {hi:g}; widen the range"
+        )
+    return fit_polar(polar, lam=args.smoothing, cd_friction=args.cd_friction)
+
+
+def _kinematics(args: argparse.Namespace):
+    from .predict import Kinematics, ROMSettings
+
+    H = args.plunge_H
+    if args.plunge_aeff_deg is not None:
+        if H:
+            raise ValueError("give --plunge-H or --plunge-aeff-deg, not both")
+        H = math.tan(math.radians(args.plunge_aeff_deg)) / args.k
+    kin = Kinematics(args.alpha_deg, H, args.pitch_amplitude_deg, args.phase_deg, args.k)
+    settings = ROMSettings(
+        args.khf,
+        args.k_alphadot,
+        args.hinge_a,
+        args.mu_v,
+        args.tau_v_hat,
+        args.tau1_hat,
+        args.tau2_hat,
+        args.lift_dynamics,
+        args.suction,
+    )
+    return kin, settings
+
+
+def _print_record(rec: dict, as_json: bool) -> None:
+    clean = {k: (v.tolist() if hasattr(v, "tolist") else v) for k, v in rec.items()}
+    if as_json:
+        print(json.dumps(clean))
+    else:
+        for k, v in clean.items():
+            print(f"{k:>22s}  {v:.6g}" if isinstance(v, float) else f"{k:>22s}  {v}")
+
+
+def _cmd_averaged(args: argparse.Namespace) -> int:
+    from .predict import averaged
+
+    fit = _load_fit(args)
+    kin, settings = _kinematics(args)
+    _print_record(averaged(fit, kin, settings), args.json)
+    return 0
+
+
+def _cmd_simulate(args: argparse.Namespace) -> int:
+    from .predict import simulated
+
+    fit = _load_fit(args)
+    kin, settings = _kinematics(args)
+    _print_record(simulated(fit, kin, settings, eps=args.eps), args.json)
+    return 0
+
+
+def _cmd_fit(args: argparse.Namespace) -> int:
+    import numpy as np
+
+    fit = _load_fit(args)
+    grid = np.radians(
+        np.arange(fit.polar.alpha_deg[0], fit.polar.alpha_deg[-1] + 1e-9, args.step_deg)
+    )
+    table = {
+        "alpha_deg": np.degrees(grid),
+        "CL_s": fit.cl(grid),
+        "dCL_dalpha": fit.cl(grid, 1),
+        "d2CL_dalpha2": fit.cl(grid, 2),
+        "CD": fit.cd(grid),
+        "CS": fit.suction(grid),
+        "k_S": fit.ks(grid),
+        "x0": fit.x0(grid, strict=False),
+        "x0_clipped": fit.x0_flags(grid).astype(int),
+    }
+    meta = {
+        "polar": str(args.polar),
+        "airfoil": fit.polar.airfoil,
+        "reynolds": fit.polar.reynolds,
+        "cd_friction": fit.cd_friction,
+        "cd_friction_source": fit.cd_friction_source,
+        "smoothing": "GCV" if args.smoothing is None else args.smoothing,
+        **fit.extrema(),
+        "curvature_sign_changes_deg": fit.curvature_sign_changes(),
+    }
+    if args.csv:
+        import pandas as pd
+
+        args.csv.parent.mkdir(parents=True, exist_ok=True)
+        tmp = args.csv.with_suffix(".tmp")
+        pd.DataFrame(table).to_csv(tmp, index=False)
+        tmp.replace(args.csv)
+        print(f"wrote {args.csv}")
+    if args.json or not args.csv:
+        print(
+            json.dumps({**meta, **{k: v.tolist() for k, v in table.items()}} if args.json else meta)
+        )
+    return 0
 
 
 def _cmd_verify(args: argparse.Namespace) -> int:
@@ -167,6 +441,9 @@ def main(argv: list[str] | None = None) -> int:
             return _cmd_derive(args)
         if args.command == "verify":
             return _cmd_verify(args)
+        return {"averaged": _cmd_averaged, "simulate": _cmd_simulate, "fit": _cmd_fit}[
+            args.command
+        ](args)
     except (ValueError, ArithmeticError) as exc:
         print(f"rom {args.command}: error: {exc}", file=sys.stderr)
         return 2

@@ -9,6 +9,7 @@ cached ``lambdify``.
 from __future__ import annotations
 
 from collections.abc import Mapping
+from dataclasses import dataclass
 from functools import lru_cache
 
 import numpy as np
@@ -16,7 +17,15 @@ import sympy as sp
 
 from .model import SYM
 
-__all__ = ["evaluate", "symbol_values", "derivative_values"]
+__all__ = [
+    "evaluate",
+    "symbol_values",
+    "derivative_values",
+    "Kinematics",
+    "ROMSettings",
+    "averaged",
+    "simulated",
+]
 
 
 @lru_cache(maxsize=512)
@@ -65,3 +74,227 @@ def symbol_values(**kw: object) -> dict[str, object]:
         "k_S": SYM.k_S,
     }
     return {(table[k].name if k in table else k): v for k, v in kw.items()}
+
+
+@dataclass(frozen=True)
+class Kinematics:
+    """The motion (3.1): α* (degrees), plunge amplitude H (per half chord b), pitch amplitude
+    and phase (degrees), reduced frequency k = ωb/U."""
+
+    alpha_deg: float | np.ndarray
+    H: float = 0.0
+    pitch_amplitude_deg: float = 0.0
+    phase_deg: float = 0.0
+    k: float = 0.5
+
+    def __post_init__(self) -> None:
+        for name in ("H", "pitch_amplitude_deg", "phase_deg", "k"):
+            v = getattr(self, name)
+            if not np.isfinite(v):
+                raise ValueError(f"{name} = {v} is not a finite number")
+        if self.k <= 0:
+            raise ValueError(f"reduced frequency k must be > 0, got {self.k}")
+        if self.H < 0 or self.pitch_amplitude_deg < 0:
+            raise ValueError(
+                "amplitudes H and pitch amplitude must be >= 0 (use the phase for sign)"
+            )
+
+    @property
+    def motion(self) -> str:
+        if self.H > 0 and self.pitch_amplitude_deg > 0:
+            return "combined"
+        if self.pitch_amplitude_deg > 0:
+            return "pitch"
+        return "plunge"
+
+    @property
+    def a_eff(self) -> float:
+        """Largest excursion of α_eff from α*: A_α + arctan(Hk) (radians)."""
+        return float(np.radians(self.pitch_amplitude_deg) + np.arctan(self.H * self.k))
+
+
+@dataclass(frozen=True)
+class ROMSettings:
+    """ROM constants of a prediction; defaults follow the paper (k_hf = 1/2, μ_v = 1)."""
+
+    k_hf: float = 0.5
+    k_alphadot: float | None = None  # None: potential flow, π(1 − 2a)
+    hinge_a: float = -0.5
+    mu_v: float = 1.0
+    tau_v_hat: float | None = None  # None: the paper's finite lag; 0: algebraic; > 0: convective
+    tau1_hat: float = 2.0
+    tau2_hat: float = 0.0
+    lift_dynamics: str = "paper"
+    suction: str = "alpha"
+
+    @property
+    def k_ad(self) -> float:
+        return np.pi * (1 - 2 * self.hinge_a) if self.k_alphadot is None else self.k_alphadot
+
+    @property
+    def tau_v_scaling(self) -> str:
+        if self.tau_v_hat is None:
+            return "finite"
+        if self.tau_v_hat < 0:
+            raise ValueError(f"tau_v_hat must be >= 0, got {self.tau_v_hat}")
+        return "zero" if self.tau_v_hat == 0 else "convective"
+
+    def lift_transfer(self):
+        from .simulate import JONES_WAGNER
+
+        return JONES_WAGNER.with_high_frequency_gain(self.k_hf)
+
+
+def averaged(fit, kin: Kinematics, settings: ROMSettings | None = None) -> dict[str, object]:
+    """Cycle-mean lift, drag and separation of the paper's analysis for a fitted polar.
+
+    Evaluates the engine's derived O(ε²) corrections (``rom.derive``) with the fitted
+    C_L,s, k_S and Kirchhoff x0 and their derivatives at α*.  ``kin.alpha_deg`` may be an array.
+
+    Returns
+    -------
+    dict
+        ``CL_s, CL_mean, CD_s, CD_mean, chi_T`` (plunging only, else ``None``), ``xs_0,
+        xs_mean, dCL_dalpha, d2CL_dalpha2`` (per radian), ``k_S`` at α*, and context.
+    """
+    from .derive import DeriveOptions, derive, thrust_control_parameter
+    from .fits import kirchhoff_derivatives
+
+    settings = settings or ROMSettings()
+    scalar = np.ndim(kin.alpha_deg) == 0
+    alpha = np.atleast_1d(np.radians(np.asarray(kin.alpha_deg, dtype=float)))
+    lo, hi = float(np.min(alpha)) - kin.a_eff, float(np.max(alpha)) + kin.a_eff
+    fit.check_range(lo, hi, what="the oscillation α* ± A_eff spans")
+    opts = DeriveOptions(
+        kin.motion, settings.lift_dynamics, settings.tau_v_scaling, settings.suction
+    )
+    res = derive(opts)
+    g = complex(settings.lift_transfer().transfer(1j * kin.k))
+    x0d = kirchhoff_derivatives(fit, alpha)
+    vals: dict[str, object] = {
+        "alpha_star": alpha,
+        "A_alpha": np.radians(kin.pitch_amplitude_deg),
+        "H": kin.H,
+        "k": kin.k,
+        "phi": np.radians(kin.phase_deg),
+        "k_hf": settings.k_hf,
+        "k_alphadot": settings.k_ad,
+        "a": settings.hinge_a,
+        "mu_v": settings.mu_v,
+        "tauhat_2": settings.tau2_hat,
+        "tauhat_v": settings.tau_v_hat or 0.0,
+        "G_re": g.real,
+        "G_im": g.imag,
+        "k_S": fit.ks(alpha),
+    }
+    for j in range(5):
+        vals[f"C_Ls_{j}"] = fit.cl(alpha, j)
+        vals[f"k_S_{j}"] = fit.ks(alpha, j)
+    for j in range(3):
+        vals[f"x_0_{j}"] = x0d[j]
+    for j in range(3, 5):
+        vals[f"x_0_{j}"] = np.zeros_like(alpha)
+    d_lift = evaluate(res["lift"].correction, vals)
+    d_drag = evaluate(res["drag"].correction, vals)
+    d_sep = evaluate(res["separation"].correction, vals)
+    cl_s, cd_s, xs0 = fit.cl(alpha), fit.cd(alpha), x0d[0]
+    chi = None
+    if kin.motion == "plunge" and kin.H > 0:
+        chi = evaluate(thrust_control_parameter(res["drag"].correction, "plunge"), vals)
+
+    def out(v):
+        v = np.broadcast_to(np.asarray(v, dtype=float), alpha.shape)
+        return float(v[0]) if scalar else np.array(v)
+
+    return {
+        "alpha_deg": kin.alpha_deg if scalar else np.asarray(kin.alpha_deg, float),
+        "motion": kin.motion,
+        "k": kin.k,
+        "H": kin.H,
+        "pitch_amplitude_deg": kin.pitch_amplitude_deg,
+        "phase_deg": kin.phase_deg,
+        "A_eff_deg": float(np.degrees(kin.a_eff)),
+        "lift_dynamics": settings.lift_dynamics,
+        "tau_v": settings.tau_v_scaling,
+        "suction_model": settings.suction,
+        "CL_s": out(cl_s),
+        "CL_mean": out(cl_s + d_lift),
+        "CD_s": out(cd_s),
+        "CD_mean": out(cd_s + d_drag),
+        "chi_T": None if chi is None else out(chi),
+        "xs_0": out(xs0),
+        "xs_mean": out(xs0 + d_sep),
+        "xs_0_clipped": bool(np.any(fit.x0_flags(alpha))) if scalar else fit.x0_flags(alpha),
+        "dCL_dalpha": out(fit.cl(alpha, 1)),
+        "d2CL_dalpha2": out(fit.cl(alpha, 2)),
+        "k_S": out(fit.ks(alpha)),
+        "cd_friction": fit.cd_friction,
+    }
+
+
+def simulated(fit, kin: Kinematics, settings: ROMSettings | None = None, eps: float = 1.0):
+    """Cycle means of the ROM's periodic orbit for a fitted polar (same keys as :func:`averaged`).
+
+    The model is (4.17) with the fitted C_L,s, Kirchhoff x0 and k_S(α) (or its value at α*), at
+    the given finite amplitudes, with U = 1/ε and b = 1.  C_D adds the polar's skin friction: the
+    ROM's drag is C_D − C_D,f by the definition (5.16)–(5.17) of k_S.
+    """
+    from .simulate import Case, ModelParameters, simulate_periodic
+
+    settings = settings or ROMSettings()
+    if np.ndim(kin.alpha_deg) != 0:
+        raise ValueError("simulated() takes one mean angle at a time")
+    alpha = float(np.radians(kin.alpha_deg))
+    fit.check_range(alpha - kin.a_eff, alpha + kin.a_eff, what="the oscillation α* ± A_eff spans")
+    fit.x0(np.linspace(alpha - kin.a_eff, alpha + kin.a_eff, 41))  # refuse an undefined x0 now
+    params = ModelParameters(
+        lift_curve=fit.cl_spline,
+        separation_curve=lambda a: fit.x0(a, strict=False),
+        suction=fit.ks_spline if settings.suction == "alpha" else float(fit.ks(alpha)),
+        lift_dynamics=settings.lift_transfer(),
+        lift_scaling=settings.lift_dynamics,
+        hinge_a=settings.hinge_a,
+        k_alphadot=settings.k_ad,
+        mu_v=settings.mu_v,
+        tau_v_hat=settings.tau_v_hat,
+        tau1_hat=settings.tau1_hat,
+        tau2_hat=settings.tau2_hat,
+    )
+    case = Case(
+        alpha,
+        np.radians(kin.pitch_amplitude_deg),
+        kin.H,
+        np.radians(kin.phase_deg),
+        kin.k,
+        1.0 / eps,
+    )
+    r = simulate_periodic(params, [case])
+    cd_s = float(fit.cd(alpha))
+    d_drag = float(r.CD_mean[0] - r.CD_s[0])
+    chi = None
+    if kin.motion == "plunge" and kin.H > 0:
+        chi = -d_drag / (kin.H**2 * kin.k**2 / 4)  # (6.2) with the sign of χ_T
+    return {
+        "alpha_deg": kin.alpha_deg,
+        "motion": kin.motion,
+        "k": kin.k,
+        "H": kin.H,
+        "pitch_amplitude_deg": kin.pitch_amplitude_deg,
+        "phase_deg": kin.phase_deg,
+        "A_eff_deg": float(np.degrees(kin.a_eff)),
+        "eps": eps,
+        "lift_dynamics": settings.lift_dynamics,
+        "tau_v": settings.tau_v_scaling,
+        "suction_model": settings.suction,
+        "CL_s": float(r.CL_s[0]),
+        "CL_mean": float(r.CL_mean[0]),
+        "CD_s": cd_s,
+        "CD_mean": cd_s + d_drag,
+        "chi_T": chi,
+        "xs_0": float(r.xs_0[0]),
+        "xs_mean": float(r.xs_mean[0]),
+        "dCL_dalpha": float(fit.cl(alpha, 1)),
+        "d2CL_dalpha2": float(fit.cl(alpha, 2)),
+        "k_S": float(fit.ks(alpha)),
+        "cd_friction": fit.cd_friction,
+    }

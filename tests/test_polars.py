@@ -1,0 +1,206 @@
+"""Polar readers, the fits of §5 and the `rom averaged` / `rom fit` contract, with bad inputs."""
+
+import json
+import subprocess
+import sys
+import warnings
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from rom.fits import fit_polar, kirchhoff_derivatives
+from rom.polars import Polar, PolarError, read_polar
+
+FIX = Path(__file__).parent / "fixtures" / "polars"
+SHIPPED = Path(__file__).resolve().parents[1] / "resources" / "polars"
+DEFAULT = SHIPPED / "naca0012_re700000_sheldahl1981.csv"
+
+
+def cli(*args):
+    return subprocess.run(
+        [sys.executable, "-m", "rom.cli", *map(str, args)], capture_output=True, text=True
+    )
+
+
+@pytest.mark.parametrize("name", ["good.csv", "xfoil.pol", "aerodyn.dat"])
+def test_readers_agree_on_the_same_table(name):
+    ref = read_polar(FIX / "good.csv")
+    p = read_polar(FIX / name)
+    np.testing.assert_allclose(p.alpha_deg, ref.alpha_deg)
+    np.testing.assert_allclose(p.cl, ref.cl, atol=1e-4)
+    np.testing.assert_allclose(p.cd, ref.cd, atol=1e-5)
+    assert p.reynolds == pytest.approx(5e5)
+
+
+def test_metadata_and_shipped_polars():
+    assert read_polar(FIX / "good.csv").airfoil == "TEST 0012"
+    for path in SHIPPED.glob("*.csv"):
+        p = read_polar(path)
+        assert p.airfoil.startswith("NACA") and p.reynolds in (3.6e5, 7e5)
+        assert (path.with_suffix(".md")).exists()  # provenance next to the data
+
+
+def test_mirror_of_a_symmetric_airfoil():
+    p = read_polar(DEFAULT, mirror=True)
+    i = np.flatnonzero(p.alpha_deg == -10)[0]
+    j = np.flatnonzero(p.alpha_deg == 10)[0]
+    assert p.cl[i] == -p.cl[j] and p.cd[i] == p.cd[j]
+
+
+def test_unsorted_rows_are_sorted_and_announced():
+    with pytest.warns(UserWarning, match="sorted"):
+        p = read_polar(FIX / "unsorted.csv")
+    assert np.all(np.diff(p.alpha_deg) > 0)
+
+
+@pytest.mark.parametrize(
+    "name,needles",
+    [
+        ("misnamed_column.csv", ["alpha_deg", "missing", "alpha, cl, cd"]),
+        ("non_numeric.csv", ["line 6", "column cl", "'abc'"]),
+        ("nan_cell.csv", ["cl is nan", "row 7"]),
+        ("duplicate_angle.csv", ["7 deg", "twice"]),
+        ("radians_as_degrees.csv", ["radians", "alpha_rad"]),
+        ("too_few.csv", ["5 angles", "at least 8"]),
+        ("empty.csv", ["empty"]),
+        ("binary.csv", ["binary"]),
+        ("does_not_exist.csv", ["no such file"]),
+    ],
+)
+def test_bad_polars_stop_with_a_message_naming_file_and_fix(name, needles):
+    with pytest.raises(PolarError) as err, warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        read_polar(FIX / name)
+    msg = str(err.value)
+    assert name in msg
+    for n in needles:
+        assert n in msg
+    proc = cli("averaged", "--polar", FIX / name, "--alpha-deg", 5, "--plunge-H", 0.1)
+    assert proc.returncode == 2
+    assert len(proc.stderr.strip().splitlines()) == 1 and name in proc.stderr
+    assert "Traceback" not in proc.stderr and proc.stdout == ""
+
+
+def test_oscillation_outside_the_polar_and_lift_above_potential_flow_are_refused():
+    proc = cli("averaged", "--polar", FIX / "good.csv", "--alpha-deg", 18, "--plunge-aeff-deg", 5)
+    assert (
+        proc.returncode == 2
+        and "outside the polar's range" in proc.stderr
+        and "13..23" in proc.stderr
+    )
+    proc = cli(
+        "averaged",
+        "--polar",
+        FIX / "above_potential.csv",
+        "--alpha-deg",
+        10,
+        "--plunge-aeff-deg",
+        3,
+    )
+    assert proc.returncode == 2 and "far above 1" in proc.stderr
+
+
+def test_bad_numbers_on_the_command_line():
+    for args in (["--k", "-1"], ["--k", "fast"], ["--plunge-H", "nan"], ["--alpha-deg", "x"]):
+        base = ["averaged", "--polar", FIX / "good.csv", "--alpha-deg", "5"]
+        proc = cli(*base, *args)
+        assert proc.returncode == 2 and len(proc.stderr.strip().splitlines()) == 1
+        assert args[0] in proc.stderr
+
+
+def test_smoothing_spline_curvature_of_an_analytic_curve():
+    a = np.arange(0, 30.01, 0.25)
+    r = np.radians(a)
+    cl = 1.2 * np.sin(2 * r) + 0.3 * r**2 - 2.0 * r**3
+    exact2 = -4.8 * np.sin(2 * r) + 0.6 - 12 * r
+    fit = fit_polar(Polar(a, cl, 0.01 + 0.5 * r**2))
+    inner = (a > 5) & (a < 25)  # natural-spline end conditions (C'' = 0) act near the ends
+    rel = np.abs(fit.cl(r[inner], 2) - exact2[inner]) / np.abs(exact2[inner])
+    assert rel.max() < 0.01
+
+
+def test_suction_parameter_and_kirchhoff_separation_of_a_constructed_polar():
+    # a polar built from known x0(α) (Kirchhoff (4.15)) and k_S(α) ((5.16)–(5.17), C_D,f = 0.01)
+    a = np.arange(0, 25.01, 0.25)
+    r = np.radians(a)
+    x0 = 1 / (1 + np.exp((r - 0.25) / 0.04))
+    cl = 2 * np.pi * np.sin(r) * ((1 + np.sqrt(x0)) / 2) ** 2
+    ks = 2 * np.pi * (1 + 0.5 * np.sin(3 * r))
+    cd = cl * np.tan(r) - ks * cl**2 / (4 * np.pi**2) + 0.01
+    fit = fit_polar(Polar(a, cl, cd))
+    assert fit.cd_friction == pytest.approx(0.01, abs=1e-12)  # zero-lift drag
+    inner = (a > 5) & (a < 20)
+    np.testing.assert_allclose(fit.ks(r[inner]), ks[inner], rtol=2e-3)
+    np.testing.assert_allclose(fit.x0(r[inner]), x0[inner], atol=2e-3)
+    # the chain rule of (5.21), apart from smoothing: an (almost) interpolating spline
+    d = kirchhoff_derivatives(fit_polar(Polar(a, cl, cd), lam=1e-10), np.radians(14.0))
+    h = 1e-4
+    x0f = lambda t: 1 / (1 + np.exp((t - 0.25) / 0.04))  # noqa: E731
+    t = np.radians(14.0)
+    assert d[1, 0] == pytest.approx((x0f(t + h) - x0f(t - h)) / (2 * h), rel=1e-2)
+    assert d[2, 0] == pytest.approx((x0f(t + h) - 2 * x0f(t) + x0f(t - h)) / h**2, rel=3e-2)
+
+
+def test_x0_outside_unit_interval_is_clipped_and_flagged():
+    fit = fit_polar(read_polar(FIX / "good.csv"))
+    # this polar's lift slope is 0.95 × 2π: x0 would be (2√0.95 − 1)² < 1 — inside; a lift
+    # slope above 2π makes the raw x0 exceed 1, which must be clipped and flagged
+    steep = fit_polar(Polar(fit.polar.alpha_deg, fit.polar.cl * 1.1, fit.polar.cd))
+    r = np.radians(10.0)
+    assert steep.x0_flags(r)[0] and steep.x0(r)[0] == 1.0
+    assert not fit.x0_flags(r)[0]
+
+
+def test_averaged_json_contract_and_the_signs_of_the_lift_change():
+    fit = fit_polar(read_polar(DEFAULT, mirror=True).window(-40, 40))
+    ext = fit.extrema()
+    peak = min(ext["peaks_deg"], key=lambda x: abs(x - 11))
+    trough = min(ext["troughs_deg"], key=lambda x: abs(x - 16))
+    out = {}
+    for name, a in (("zero", 0.0), ("peak", peak), ("trough", trough)):
+        proc = cli(
+            "averaged",
+            "--polar",
+            DEFAULT,
+            "--mirror",
+            "--alpha-deg",
+            a,
+            "--plunge-aeff-deg",
+            5,
+            "--k",
+            0.5,
+            "--json",
+        )
+        assert proc.returncode == 0, proc.stderr
+        out[name] = json.loads(proc.stdout)
+    keys = {
+        "CL_s",
+        "CL_mean",
+        "CD_s",
+        "CD_mean",
+        "chi_T",
+        "xs_0",
+        "xs_mean",
+        "dCL_dalpha",
+        "d2CL_dalpha2",
+        "k_S",
+    }
+    assert keys <= set(out["zero"])
+    assert out["zero"]["CL_mean"] == pytest.approx(out["zero"]["CL_s"], abs=1e-9)
+    assert out["peak"]["CL_mean"] < out["peak"]["CL_s"]
+    assert out["trough"]["CL_mean"] > out["trough"]["CL_s"]
+    proc = cli(
+        "averaged", "--polar", DEFAULT, "--alpha-deg", 8, "--pitch-amplitude-deg", 2, "--json"
+    )
+    assert json.loads(proc.stdout)["chi_T"] is None  # χ_T is for plunging only
+
+
+def test_fit_cli_writes_curves(tmp_path):
+    out = tmp_path / "fit.csv"
+    proc = cli("fit", "--polar", DEFAULT, "--csv", out)
+    assert proc.returncode == 0, proc.stderr
+    import pandas as pd
+
+    df = pd.read_csv(out)
+    assert {"alpha_deg", "CL_s", "d2CL_dalpha2", "k_S", "x0", "x0_clipped"} <= set(df.columns)
