@@ -60,3 +60,117 @@ def verification_figure(table: pd.DataFrame) -> plt.Figure:
         "Averaged formulas against brute-force simulation of the ROM (4.17), scaling (5.2)"
     )
     return fig
+
+
+def _grid(fit, step_deg: float = 0.1, margin_deg: float = 0.0) -> np.ndarray:
+    lo = fit.alpha_min + np.radians(margin_deg)
+    hi = fit.alpha_max - np.radians(margin_deg)
+    return np.arange(lo, hi + 1e-12, np.radians(step_deg))
+
+
+def _label(fit) -> str:
+    p = fit.polar
+    re = f", Re = {p.reynolds:.3g}" if p.reynolds else ""
+    return f"{p.airfoil or 'polar'}{re}"
+
+
+def fig4_curvature(fit) -> plt.Figure:
+    """Fig. 4: the steady lift curve with the sign of its curvature C''_L,s shaded."""
+    a = _grid(fit)
+    deg = np.degrees(a)
+    fig, ax = plt.subplots(figsize=(7, 4.2))
+    d2 = fit.cl(a, 2)
+    ax.fill_between(
+        deg,
+        0,
+        1,
+        where=d2 > 0,
+        transform=ax.get_xaxis_transform(),
+        color="tab:green",
+        alpha=0.15,
+        label=r"$C''_{L,s}>0$: lift enhancement",
+    )
+    ax.fill_between(
+        deg,
+        0,
+        1,
+        where=d2 < 0,
+        transform=ax.get_xaxis_transform(),
+        color="tab:red",
+        alpha=0.12,
+        label=r"$C''_{L,s}<0$: lift deficiency",
+    )
+    ax.plot(fit.polar.alpha_deg, fit.polar.cl, "k.", ms=4, label="data")
+    ax.plot(deg, fit.cl(a), "k-", lw=1.5, label="smoothing cubic spline")
+    ext = fit.extrema()
+    for x in ext["peaks_deg"]:
+        ax.axvline(x, color="tab:red", lw=0.8, ls="--")
+    for x in ext["troughs_deg"]:
+        ax.axvline(x, color="tab:green", lw=0.8, ls="--")
+    ax.set_xlabel(r"$\alpha$ (deg)")
+    ax.set_ylabel(r"$C_{L,s}$")
+    ax.set_title(f"Curvature of the steady lift curve, {_label(fit)}")
+    ax.legend(fontsize=8, loc="upper left")
+    ax.grid(alpha=0.3)
+    return fig
+
+
+def fig5a_static(fit) -> plt.Figure:
+    """Fig. 5(a): C_L, C_D, C_L tan α, the suction C_S (5.16) and k_S (5.17) against α."""
+    a = _grid(fit)
+    deg = np.degrees(a)
+    fig, ax = plt.subplots(figsize=(7.5, 4.5))
+    ax.plot(deg, fit.cl(a), label=r"$C_L$")
+    ax.plot(deg, fit.cd(a), label=r"$C_D$")
+    ax.plot(deg, fit.cl(a) * np.tan(a), label=r"$C_L\tan\alpha$")
+    ax.plot(deg, fit.suction(a), label=r"$C_S$ (5.16)")
+    ax.set_xlabel(r"$\alpha$ (deg)")
+    ax.set_ylabel("coefficient")
+    ax.grid(alpha=0.3)
+    ax2 = ax.twinx()
+    ax2.plot(deg, fit.ks(a), "k--", label=r"$k_S$ (5.17)")
+    ax2.axhline(2 * np.pi, color="grey", lw=0.8, ls=":")
+    ax2.set_ylabel(r"$k_S$")
+    h1, l1 = ax.get_legend_handles_labels()
+    h2, l2 = ax2.get_legend_handles_labels()
+    ax.legend(h1 + h2, l1 + l2, fontsize=8, loc="upper left")
+    ax.set_title(
+        f"Static polar and suction parameter, {_label(fit)} ($C_{{D,f}}$ = {fit.cd_friction:.4f})"
+    )
+    return fig
+
+
+def fig7_separation(fit, kin_factory, settings=None, step_deg: float = 0.25) -> plt.Figure:
+    """Fig. 7: Kirchhoff's x0(α) and the mean separation x̄_s under plunging."""
+    from .predict import averaged
+
+    probe = kin_factory(0.0)
+    margin = np.degrees(probe.a_eff)
+    a = _grid(fit, step_deg, margin)
+    deg = np.degrees(a)
+    res = averaged(fit, kin_factory(deg), settings)
+    fig, ax = plt.subplots(figsize=(7, 4.2))
+    ax.plot(deg, fit.x0(a, strict=False), "k-", label=r"$x_0(\alpha)$ (5.21)")
+    ax.plot(
+        deg,
+        np.clip(res["xs_mean"], -0.2, 1.2),
+        "tab:blue",
+        label=rf"$\bar x_s$, plunging, $A_{{eff}}$ = {np.degrees(probe.a_eff):.3g}°, "
+        rf"$k$ = {probe.k:g}",
+    )
+    clipped = fit.x0_flags(a)
+    if clipped.any():
+        ax.plot(
+            deg[clipped],
+            fit.x0(a[clipped], strict=False),
+            "x",
+            color="tab:red",
+            ms=3,
+            label="x0 clipped to [0, 1]",
+        )
+    ax.set_xlabel(r"$\alpha^*$ (deg)")
+    ax.set_ylabel("separation point / chord")
+    ax.set_title(f"Steady and mean separation point, {_label(fit)}")
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    return fig

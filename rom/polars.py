@@ -51,6 +51,7 @@ class Polar:
     source: str = ""
     confidence: np.ndarray | None = None
     notes: tuple[str, ...] = field(default_factory=tuple)
+    missing_deg: tuple[float, ...] = ()  # requested angles a solver did not converge at
 
     @property
     def alpha(self) -> np.ndarray:
@@ -154,7 +155,9 @@ def _check_angles(path: Path, alpha: np.ndarray, cl: np.ndarray, unit: str) -> N
         )
 
 
-def _finalize(path: Path, alpha_deg, cl, cd, cm=None, **meta) -> Polar:
+def _finalize(
+    path: Path, alpha_deg, cl, cd, cm=None, min_points: int = MIN_POINTS, **meta
+) -> Polar:
     alpha_deg = np.asarray(alpha_deg, dtype=float)
     cols = {"alpha": alpha_deg, "cl": np.asarray(cl, float), "cd": np.asarray(cd, float)}
     if cm is not None:
@@ -166,9 +169,9 @@ def _finalize(path: Path, alpha_deg, cl, cd, cm=None, **meta) -> Polar:
             raise PolarError(
                 f"{path}: {name} is {v[i]} at data row {i + 1}; remove or fill the row"
             )
-    if alpha_deg.size < MIN_POINTS:
+    if alpha_deg.size < min_points:
         raise PolarError(
-            f"{path}: {alpha_deg.size} angles; the smoothing spline needs at least {MIN_POINTS}"
+            f"{path}: {alpha_deg.size} angles; the smoothing spline needs at least {min_points}"
         )
     notes: list[str] = list(meta.pop("notes", ()))
     order = np.argsort(alpha_deg, kind="stable")
@@ -264,7 +267,7 @@ def read_csv(path: str | Path) -> Polar:
     return _finalize(path, alpha_deg, cl, data["cd"], data.get("cm"), **meta)
 
 
-def read_xfoil(path: str | Path) -> Polar:
+def read_xfoil(path: str | Path, min_points: int = MIN_POINTS) -> Polar:
     """An XFOIL polar save file (``PACC``): header, then ``alpha CL CD CDp CM …`` rows."""
     path = Path(path)
     text = _read_text(path)
@@ -304,6 +307,7 @@ def read_xfoil(path: str | Path) -> Polar:
         arr[:, col["CL"]],
         arr[:, col["CD"]],
         arr[:, col["CM"]] if "CM" in col else None,
+        min_points=min_points,
         **meta,
     )
 
@@ -351,6 +355,37 @@ def read_aerodyn(path: str | Path) -> Polar:
     return _finalize(
         path, arr[:, 0], arr[:, 1], arr[:, 2], arr[:, 3] if arr.shape[1] > 3 else None, **meta
     )
+
+
+def write_csv(polar: Polar, path: str | Path) -> Path:
+    """Write a polar in the project's CSV format, metadata as ``# key: value`` lines (atomic)."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    head = [
+        f"# airfoil: {polar.airfoil}",
+        f"# reynolds: {polar.reynolds}",
+        f"# source: {polar.source}",
+    ]
+    if polar.mach is not None:
+        head.append(f"# mach: {polar.mach}")
+    head += [f"# note: {n}" for n in polar.notes]
+    if polar.missing_deg:
+        head.append(f"# not converged (deg): {', '.join(f'{x:g}' for x in polar.missing_deg)}")
+    cols = ["alpha_deg", "cl", "cd"] + (["cm"] if polar.cm is not None else [])
+    if polar.confidence is not None:
+        cols.append("confidence")
+    lines = [",".join(cols)]
+    for i in range(polar.alpha_deg.size):
+        row = [polar.alpha_deg[i], polar.cl[i], polar.cd[i]]
+        if polar.cm is not None:
+            row.append(polar.cm[i])
+        if polar.confidence is not None:
+            row.append(polar.confidence[i])
+        lines.append(",".join(f"{v:.8g}" for v in row))
+    tmp = path.with_suffix(path.suffix + ".tmp")
+    tmp.write_text("\n".join(head + lines) + "\n")
+    tmp.replace(path)
+    return path
 
 
 def read_polar(path: str | Path, mirror: bool = False) -> Polar:

@@ -1,0 +1,62 @@
+"""Polar sources that run real tools: XFOIL (Debian) and NeuralFoil (PyPI)."""
+
+import os
+import shutil
+
+import numpy as np
+import pytest
+
+from rom.fits import fit_polar
+from rom.sources import SourceError, neuralfoil_polar, parse_naca, xfoil_polar
+
+HAVE_XFOIL = shutil.which("xfoil") and shutil.which("xvfb-run")
+if not HAVE_XFOIL and os.environ.get("CI") == "true":
+    raise RuntimeError("CI needs XFOIL: `make test` installs Debian's xfoil and xvfb as root")
+needs_xfoil = pytest.mark.skipif(
+    not HAVE_XFOIL, reason="XFOIL not installed (apt-get install xfoil xvfb)"
+)
+
+
+# thin-airfoil theory: C_L ≈ 2π α before stall; a real 12 % section at Re 5e5 lies within
+# ±20 % of it at small angles (viscous decambering, thickness)
+def _thin_airfoil_check(polar):
+    m = (polar.alpha_deg > 1) & (polar.alpha_deg <= 6)
+    ratio = polar.cl[m] / (2 * np.pi * np.radians(polar.alpha_deg[m]))
+    assert np.all((ratio > 0.8) & (ratio < 1.2)), ratio
+
+
+def test_naca_designations():
+    assert parse_naca("NACA 0012") == "0012" and parse_naca("naca23012") == "23012"
+    for bad in ("NACA 12", "clark-y", "NACA 0000"):
+        with pytest.raises(SourceError, match="NACA"):
+            parse_naca(bad)
+
+
+@needs_xfoil
+def test_xfoil_polar_of_naca0012_at_re_5e5():
+    p = xfoil_polar("NACA 0012", 5e5, np.arange(0, 20.01, 1.0))
+    assert p.alpha_deg.size + len(p.missing_deg) == 21
+    _thin_airfoil_check(p)
+    assert p.reynolds == 5e5 and "xfoil" in p.source
+
+
+@needs_xfoil
+def test_xfoil_failures_are_reported():
+    with pytest.raises(SourceError, match="converged at only"):
+        xfoil_polar("NACA 0012", 2e3, np.arange(30, 60.01, 3), iterations=20)
+    with pytest.raises(SourceError, match="ran past"):
+        xfoil_polar("NACA 0012", 5e5, np.arange(0, 20.01, 0.5), timeout=0.01)
+    with pytest.raises(SourceError, match="Reynolds"):
+        xfoil_polar("NACA 0012", -1.0, np.arange(0, 20.01, 1.0))
+
+
+def test_neuralfoil_polar_keeps_confidence():
+    p = neuralfoil_polar("NACA 0012", 5e5, np.arange(0, 25.01, 0.5))
+    assert p.confidence is not None and p.confidence.shape == p.alpha_deg.shape
+    assert np.all((p.confidence >= 0) & (p.confidence <= 1))
+    _thin_airfoil_check(p)
+    ext = fit_polar(p).extrema()
+    # NACA 0012 at Re 5e5 stalls in the low-to-mid teens (the paper's URANS: peak near 15°)
+    assert any(10 < x < 18 for x in ext["peaks_deg"])
+    with pytest.raises(SourceError, match="incompressible"):
+        neuralfoil_polar("NACA 0012", 5e5, np.arange(0, 10.01, 1.0), mach=0.3)
