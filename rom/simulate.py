@@ -411,14 +411,16 @@ def simulate_periodic(
     atol = 1e-3 * rtol * model.scale()
     T = 2 * np.pi
     theta = np.linspace(0.0, T, samples, endpoint=False)
-    yp, _ = _integrate(model, np.zeros(na * m), T, theta, rtol, atol, steps)
-    yp = yp.reshape(na, m)
-    y0 = np.empty((na, m))
+    # one period of the particular solution (from y = 0) on the grid, then the periodic
+    # orbit y(θ) = y_p(θ) + Φ(θ) y0 with Φ(θ) = exp(M θ/ω) and y0 = (I − Φ(T))⁻¹ y_p(T)
+    yp_end, yp = _integrate(model, np.zeros(na * m), T, theta, rtol, atol, steps)
+    yp_end = yp_end.reshape(na, m)
+    yp = yp.reshape(na, m, samples)
+    y = np.empty((na, m, samples))
     for i in range(m):
-        Phi = expm(model.M[i] * T / model.omega[i])  # monodromy over one period
-        y0[:, i] = np.linalg.solve(np.eye(na) - Phi, yp[:, i])
-    end, ygrid = _integrate(model, y0.ravel(), T, theta, rtol, atol, steps)
-    y = ygrid.reshape(na, m, samples)
+        Phi = expm(model.M[i][None] * (np.append(theta, T) / model.omega[i])[:, None, None])
+        y0 = np.linalg.solve(np.eye(na) - Phi[-1], yp_end[:, i])
+        y[:, i, :] = yp[:, i, :] + np.einsum("tij,j->it", Phi[:-1], y0)
     CL, CD, xs = model.outputs(theta, y)
     cl_s, cd_s, x0 = model.steady()
     return PeriodicResult(list(cases), theta, CL, CD, xs, cl_s, cd_s, x0)
