@@ -9,7 +9,7 @@ import sys
 from pathlib import Path
 
 from .corrections import OUTPUTS
-from .derive import ROUTES, TRUNCATIONS, DeriveOptions, all_options, derive, derive_all, to_latex
+from .derive import ROUTES, TRUNCATIONS, DeriveOptions, derive, to_latex, write_all
 from .model import SUCTION_CHOICES
 from .scaling import LIFT_DYNAMICS, MOTIONS, TAU_V_SCALINGS
 
@@ -310,45 +310,20 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
 
 
 def _cmd_fit(args: argparse.Namespace) -> int:
-    import numpy as np
+    from .pipeline import fit_table
 
     fit = _load_fit(args)
-    grid = np.radians(
-        np.arange(fit.polar.alpha_deg[0], fit.polar.alpha_deg[-1] + 1e-9, args.step_deg)
-    )
-    table = {
-        "alpha_deg": np.degrees(grid),
-        "CL_s": fit.cl(grid),
-        "dCL_dalpha": fit.cl(grid, 1),
-        "d2CL_dalpha2": fit.cl(grid, 2),
-        "CD": fit.cd(grid),
-        "CS": fit.suction(grid),
-        "k_S": fit.ks(grid),
-        "x0": fit.x0(grid, strict=False),
-        "x0_clipped": fit.x0_flags(grid).astype(int),
-    }
-    meta = {
-        "polar": str(args.polar),
-        "airfoil": fit.polar.airfoil,
-        "reynolds": fit.polar.reynolds,
-        "cd_friction": fit.cd_friction,
-        "cd_friction_source": fit.cd_friction_source,
-        "smoothing": "GCV" if args.smoothing is None else args.smoothing,
-        **fit.extrema(),
-        "curvature_sign_changes_deg": fit.curvature_sign_changes(),
-    }
+    table, meta = fit_table(fit, args.step_deg)
     if args.csv:
-        import pandas as pd
-
         args.csv.parent.mkdir(parents=True, exist_ok=True)
         tmp = args.csv.with_suffix(".tmp")
-        pd.DataFrame(table).to_csv(tmp, index=False)
+        table.to_csv(tmp, index=False)
         tmp.replace(args.csv)
         print(f"wrote {args.csv}")
-    if args.json or not args.csv:
-        print(
-            json.dumps({**meta, **{k: v.tolist() for k, v in table.items()}} if args.json else meta)
-        )
+    if args.json:
+        print(json.dumps({**meta, **{k: v.tolist() for k, v in table.items()}}))
+    elif not args.csv:
+        print(json.dumps(meta))
     return 0
 
 
@@ -386,24 +361,8 @@ def _cmd_derive(args: argparse.Namespace) -> int:
         if args.out is None:
             print("rom derive: error: --all needs --out DIR", file=sys.stderr)
             return 2
-        results = derive_all(list(all_options()))
-        args.out.mkdir(parents=True, exist_ok=True)
-        table = []
-        for opts, res in results.items():
-            for name, r in res.items():
-                table.append(
-                    {
-                        **opts.__dict__,
-                        "output": name,
-                        "steady": str(r.steady),
-                        "correction": str(r.correction),
-                        "latex": to_latex(r.correction),
-                    }
-                )
-        tmp = args.out / "derived.json.tmp"
-        tmp.write_text(json.dumps(table, indent=1))
-        tmp.replace(args.out / "derived.json")
-        print(f"wrote {len(table)} derived corrections to {args.out / 'derived.json'}")
+        path, n = write_all(args.out)
+        print(f"wrote {n} derived corrections to {path}")
         return 0
     opts = DeriveOptions(
         args.motion,

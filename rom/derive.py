@@ -36,6 +36,8 @@ __all__ = [
     "to_latex",
     "specialize",
     "cache_dir",
+    "write_all",
+    "formulas_html",
 ]
 
 ROUTES = ("voc", "orbit")
@@ -307,3 +309,43 @@ def _latex_symbol_names(expr: sp.Expr) -> dict[sp.Symbol, str]:
 def to_latex(expr: sp.Expr) -> str:
     """LaTeX with the paper's notation (C''_{L,s} for the second derivative at α*, …)."""
     return sp.latex(expr, symbol_names=_latex_symbol_names(expr))
+
+
+def write_all(out_dir: Path | str) -> tuple[Path, int]:
+    """Derive every option set and write ``derived.json`` (a list of records) to ``out_dir``."""
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    table = []
+    for opts, res in derive_all(list(all_options())).items():
+        for name, r in res.items():
+            table.append({**asdict(opts), "output": name, "steady": str(r.steady),
+                          "correction": str(r.correction), "latex": to_latex(r.correction)})
+    path = out_dir / "derived.json"
+    tmp = path.with_suffix(".tmp")
+    tmp.write_text(json.dumps(table, indent=1))
+    tmp.replace(path)
+    return path, len(table)
+
+
+def formulas_html(records: list[dict]) -> str:
+    """A self-contained page of the derived corrections (plain text and LaTeX source)."""
+    import html
+
+    rows = []
+    for r in records:
+        label = (f"{r['motion']}, {r['output']}, lift dynamics {r['lift_dynamics']}, "
+                 f"τ_v {r['tau_v']}, k_S {r['suction']}")
+        rows.append(
+            f"<tr><td>{html.escape(label)}</td><td><code>{html.escape(r['correction'])}</code>"
+            f"</td><td><code>{html.escape(r['latex'])}</code></td></tr>"
+        )
+    return (
+        "<!DOCTYPE html><html><head><meta charset='utf-8'><title>Derived corrections</title>"
+        "<style>body{font-family:sans-serif;font-size:13px}td{border:1px solid #ccc;"
+        "padding:4px;vertical-align:top}code{white-space:pre-wrap}</style></head><body>"
+        "<h2>O(ε²) change of the cycle mean (mean − steady), derived by the engine</h2>"
+        "<p>Symbols: C_Ls_j = j-th derivative of C<sub>L,s</sub> at α*, x_0_j and k_S_j "
+        "likewise; A_alpha, H, k, phi the motion (3.1); G_re, G_im the lift transfer function "
+        "at the reduced frequency.</p><table><tr><th>case</th><th>correction</th>"
+        "<th>LaTeX</th></tr>" + "".join(rows) + "</table></body></html>"
+    )

@@ -174,3 +174,84 @@ def fig7_separation(fit, kin_factory, settings=None, step_deg: float = 0.25) -> 
     ax.legend(fontsize=8)
     ax.grid(alpha=0.3)
     return fig
+
+
+def fig5b_thrust(table: pd.DataFrame, title: str = "") -> plt.Figure:
+    """Fig. 5(b): χ_T of plunging vs α*: total, (5.14) alone, no suction, full suction."""
+    fig, ax = plt.subplots(figsize=(7, 4.2))
+    a = table["alpha_deg"]
+    ax.plot(a, table["chi_T_total"], "k-", lw=1.8, label=r"total, $k_S(\alpha)$: (5.14)+(5.18)")
+    ax.plot(a, table["chi_T_5_14"], "tab:blue", label=r"(5.14), no $k_S$-derivatives")
+    ax.plot(a, table["chi_T_no_suction"], "tab:orange", label=r"no suction, $k_S=0$")
+    ax.plot(a, table["chi_T_full_suction"], "tab:green", label=r"full suction, $k_S=2\pi$")
+    ax.axhline(0, color="grey", lw=0.8)
+    ax.set_xlabel(r"$\alpha^*$ (deg)")
+    ax.set_ylabel(r"$\chi_T$ (> 0: thrust)")
+    ax.set_title(f"Thrust control parameter of plunging{title}")
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    return fig
+
+
+def fig6_pitch_thrust(table: pd.DataFrame, title: str = "") -> plt.Figure:
+    """Fig. 6: χ_T of pitching vs α* for several k and pitch axes."""
+    fig, ax = plt.subplots(figsize=(7, 4.2))
+    styles = ["-", "--", ":", "-."]
+    for i, (k, g) in enumerate(table.groupby("k")):
+        for j, (a, h) in enumerate(g.groupby("hinge_a")):
+            ax.plot(h["alpha_deg"], h["chi_T"], styles[j % 4], color=f"C{i}",
+                    label=f"k = {k:g}, a = {a:g}")
+    ax.axhline(0, color="grey", lw=0.8)
+    ax.set_xlabel(r"$\alpha^*$ (deg)")
+    ax.set_ylabel(r"$\chi_T$ of pitching (> 0: thrust)")
+    ax.set_title(f"Thrust control parameter of pitching{title}")
+    ax.legend(fontsize=7, ncol=2)
+    ax.grid(alpha=0.3)
+    return fig
+
+
+def fig8_added_mass(table: pd.DataFrame, title: str = "") -> plt.Figure:
+    """Fig. 8: added-mass part of χ_T of pitching vs α* at several reduced frequencies."""
+    fig, ax = plt.subplots(figsize=(7, 4.2))
+    for k, g in table.groupby("k"):
+        ax.plot(g["alpha_deg"], g["chi_T_added_mass"], label=f"k = {k:g}")
+    ax.set_xlabel(r"$\alpha^*$ (deg)")
+    ax.set_ylabel(r"added-mass $\chi_T$")
+    ax.set_title(f"Added-mass thrust of pitching (τ_v = 0){title}")
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    return fig
+
+
+def fig9a_mean_lift(fit, table: pd.DataFrame, cfd: pd.DataFrame | None = None) -> plt.Figure:
+    """Fig. 9(a): the steady lift curve and the mean lift of plunging (theory, and CFD if any)."""
+    fig, ax = plt.subplots(figsize=(7, 4.2))
+    a = np.radians(table["alpha_deg"].to_numpy())
+    ax.plot(table["alpha_deg"], fit.cl(a), "k-", label=r"steady $C_{L,s}$")
+    ax.plot(table["alpha_deg"], table["CL_mean"], "tab:blue",
+            label=r"mean $\bar C_L$, plunging (theory, O($\epsilon^2$))")
+    if cfd is not None and len(cfd):
+        ax.plot(cfd["alpha_deg"], cfd["CL_mean"], "o", color="tab:red", label="URANS plunging")
+    ax.set_xlabel(r"$\alpha^*$ (deg)")
+    ax.set_ylabel(r"$C_L$")
+    ax.set_title(f"Lift enhancement and deficiency, {_label(fit)}")
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    return fig
+
+
+def fig12_lesp(table: pd.DataFrame, critical: float) -> plt.Figure:
+    """Fig. 12: LESP (6.1) over the plunging cycle with the critical value."""
+    fig, ax = plt.subplots(figsize=(7, 4.2))
+    for a, g in table.groupby("alpha_star_deg"):
+        ax.plot(g["t_over_T"], g["lesp"], label=rf"$\alpha^*$ = {a:g}°")
+        above = g[g["lesp"] > critical]
+        if len(above):
+            ax.plot(above["t_over_T"].iloc[0], above["lesp"].iloc[0], "kx")
+    ax.axhline(critical, color="k", ls="--", lw=1, label=f"critical LESP {critical:g}")
+    ax.set_xlabel("t / T")
+    ax.set_ylabel("LESP")
+    ax.set_title("Leading-edge suction parameter over the plunging cycle, Theodorsen C(k)")
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    return fig

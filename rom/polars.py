@@ -195,12 +195,15 @@ def _finalize(
         notes.append("repeated identical rows dropped")
         cols = {k: v[keep] for k, v in cols.items()}
         alpha_deg = cols["alpha"]
+    origin = meta.pop("source", None)  # a '# source:' line names where the data came from
+    if origin:
+        notes.append(f"read from {path}")
     return Polar(
         alpha_deg,
         cols["cl"],
         cols["cd"],
         cols.get("cm"),
-        source=str(path),
+        source=str(origin or path),
         notes=tuple(notes),
         **meta,
     )

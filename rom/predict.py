@@ -126,6 +126,7 @@ class ROMSettings:
     tau2_hat: float = 0.0
     lift_dynamics: str = "paper"
     suction: str = "alpha"
+    k_S_constant: float | None = None  # with suction="constant": this value (None: k_S(α*))
 
     @property
     def k_ad(self) -> float:
@@ -250,7 +251,9 @@ def simulated(fit, kin: Kinematics, settings: ROMSettings | None = None, eps: fl
     params = ModelParameters(
         lift_curve=fit.cl_spline,
         separation_curve=lambda a: fit.x0(a, strict=False),
-        suction=fit.ks_spline if settings.suction == "alpha" else float(fit.ks(alpha)),
+        suction=fit.ks_spline
+        if settings.suction == "alpha"
+        else float(fit.ks(alpha) if settings.k_S_constant is None else settings.k_S_constant),
         lift_dynamics=settings.lift_transfer(),
         lift_scaling=settings.lift_dynamics,
         hinge_a=settings.hinge_a,

@@ -1,0 +1,43 @@
+# Small, fast configuration for CI: one shipped polar, a coarse grid, the quick verification.
+polar_sets:
+  naca0015_re7e5_sheldahl:
+    source: file
+    path: resources/polars/naca0015_re700000_sheldahl1981.csv
+    airfoil: NACA 0015
+    reynolds: 700000
+    mach: 0.0
+    n_crit: 9.0
+    alpha_deg: [0.0, 27.0, 1.0]
+    mirror: true
+    fit_range_deg: [-30.0, 30.0]
+    smoothing: null
+    cd_friction: null
+active_polar_sets: [naca0015_re7e5_sheldahl]
+kinematics:
+  k: 0.5
+  a_eff_deg: 5.0
+  pitch_amplitude_deg: 1.0
+  pitch_k: [1.0, 2.0]
+  pitch_axes_a: [-0.5, 0.5]
+  added_mass_k: [1.0, 2.0]
+  phase_deg: 90.0
+rom:
+  k_hf: 0.5
+  lift_dynamics: paper
+  hinge_a: -0.5
+  k_alphadot: null
+  mu_v: 1.0
+  tau_v_hat: null
+  tau1_hat: 2.0
+  tau2_hat: 0.0
+alpha_grid:
+  start_deg: 0.0
+  stop_deg: 24.0
+  step_deg: 1.0
+lesp:
+  critical: 0.35
+  alpha_star_deg: [15.0, 20.0]
+verification:
+  quick: true
+cfd:
+  enabled: false

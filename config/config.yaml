@@ -1,0 +1,59 @@
+# Main configuration of the workflow. Every key is documented in config/README.md and validated
+# against workflow/schemas/config.schema.yaml; every default is written out here.
+
+# Polar sets to build, side by side under results/<name>/.
+polar_sets:
+  naca0012_re7e5_sheldahl:
+    source: file          # file | xfoil | neuralfoil
+    path: resources/polars/naca0012_re700000_sheldahl1981.csv
+    airfoil: NACA 0012
+    reynolds: 700000
+    mach: 0.0
+    n_crit: 9.0
+    alpha_deg: [0.0, 27.0, 1.0]   # start, stop, step: the grid a tool runs (unused for files)
+    mirror: true                  # symmetric airfoil: mirror to negative angles
+    fit_range_deg: [-30.0, 30.0]
+    smoothing: null               # smoothing parameter of the C_L,s spline; null: GCV
+    cd_friction: null             # skin-friction drag C_D,f; null: the drag at zero lift
+
+active_polar_sets: [naca0012_re7e5_sheldahl]
+
+# Kinematics (3.1) of the predictions and figures.
+kinematics:
+  k: 0.5                          # reduced frequency of plunging (Figs 5b, 7, 9a, 12)
+  a_eff_deg: 5.0                  # plunge amplitude as arctan(Hk)
+  pitch_amplitude_deg: 1.0        # small pitch amplitude for chi_T of pitching (Fig 6)
+  pitch_k: [1.0, 2.0]             # reduced frequencies of Fig 6
+  pitch_axes_a: [-0.5, 0.0, 0.5]  # hinge positions a (x b behind mid-chord) of Fig 6
+  added_mass_k: [0.5, 1.0, 2.0, 3.0]  # reduced frequencies of Fig 8
+  phase_deg: 90.0                 # plunge phase of combined motions
+
+# ROM constants (defaults follow the paper).
+rom:
+  k_hf: 0.5
+  lift_dynamics: paper            # paper | convective
+  hinge_a: -0.5                   # quarter chord
+  k_alphadot: null                # null: potential flow pi (1 - 2a)
+  mu_v: 1.0
+  tau_v_hat: null                 # null: the paper's finite lag; 0: algebraic; > 0: convective
+  tau1_hat: 2.0
+  tau2_hat: 0.0
+
+# Mean angles of attack of the predictions (degrees).
+alpha_grid:
+  start_deg: 0.0
+  stop_deg: 25.0
+  step_deg: 0.25
+
+# Leading-edge suction parameter (6.1), Fig 12.
+lesp:
+  critical: 0.35
+  alpha_star_deg: [15.0, 20.0]
+
+# The eps -> 0 verification of the averaged formulas against simulation.
+verification:
+  quick: false
+
+# URANS with OpenFOAM (Figs 9b, 10, 14, 15): off until CFD results are configured.
+cfd:
+  enabled: false

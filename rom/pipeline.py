@@ -1,0 +1,277 @@
+"""The workflow's library side: config checks, polar sets, fits and the prediction tables.
+
+The Snakemake rules (``workflow/``) call these through thin scripts; nothing here knows
+Snakemake.  A config is the validated ``config/config.yaml`` as a dict.
+"""
+
+from __future__ import annotations
+
+import contextlib
+from collections.abc import Mapping
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from .fits import PolarFit, fit_polar
+from .polars import MIN_POINTS, Polar, PolarError, read_polar, write_csv
+from .predict import Kinematics, ROMSettings, averaged
+from .theodorsen import lesp_plunge
+
+__all__ = [
+    "ConfigError",
+    "check_config",
+    "make_polar",
+    "load_fit",
+    "settings_from_config",
+    "plunge_kinematics",
+    "alpha_grid",
+    "plunge_table",
+    "pitch_table",
+    "added_mass_table",
+    "lesp_table",
+    "fit_table",
+]
+
+
+class ConfigError(ValueError):
+    """A configuration that cannot run, naming the key and the fix."""
+
+
+def alpha_grid(config: Mapping) -> np.ndarray:
+    g = config["alpha_grid"]
+    if g["stop_deg"] <= g["start_deg"]:
+        raise ConfigError(
+            f"alpha_grid: stop_deg {g['stop_deg']} must exceed start_deg {g['start_deg']}"
+        )
+    return np.arange(g["start_deg"], g["stop_deg"] + 1e-9, g["step_deg"])
+
+
+def plunge_kinematics(config: Mapping, alpha_deg) -> Kinematics:
+    kin = config["kinematics"]
+    H = float(np.tan(np.radians(kin["a_eff_deg"])) / kin["k"])
+    return Kinematics(alpha_deg, H=H, k=kin["k"])
+
+
+def settings_from_config(config: Mapping, **changes) -> ROMSettings:
+    r = config["rom"]
+    base = {
+        "k_hf": r["k_hf"],
+        "k_alphadot": r["k_alphadot"],
+        "hinge_a": r["hinge_a"],
+        "mu_v": r["mu_v"],
+        "tau_v_hat": r["tau_v_hat"],
+        "tau1_hat": r["tau1_hat"],
+        "tau2_hat": r["tau2_hat"],
+        "lift_dynamics": r["lift_dynamics"],
+    }
+    base.update(changes)
+    return ROMSettings(**base)
+
+
+def _polar_range(spec: Mapping, base: Path, name: str) -> tuple[float, float]:
+    """The α range (degrees) the fitted polar of a set will cover."""
+    lo_fit, hi_fit = spec["fit_range_deg"]
+    if spec["source"] == "file":
+        if "path" not in spec:
+            raise ConfigError(f"polar_sets.{name}.path: a 'file' source needs a path")
+        path = base / spec["path"]
+        if not path.exists():
+            raise ConfigError(
+                f"polar_sets.{name}.path: {spec['path']} does not exist; give an existing "
+                "polar file (CSV, XFOIL .pol, AeroDyn table)"
+            )
+        try:
+            polar = read_polar(path, mirror=spec["mirror"])
+        except PolarError as err:
+            raise ConfigError(f"polar_sets.{name}.path: {err}") from None
+        lo, hi = polar.alpha_range_deg
+    else:
+        start, stop, step = spec["alpha_deg"]
+        if step <= 0 or stop <= start:
+            raise ConfigError(f"polar_sets.{name}.alpha_deg: need start < stop and step > 0")
+        lo, hi = (-stop, stop) if spec["mirror"] else (start, stop)
+    return max(lo, lo_fit), min(hi, hi_fit)
+
+
+def check_config(config: Mapping, base: Path | str = ".") -> None:
+    """Checks beyond the schema: names, files, and that every oscillation stays on the polar."""
+    base = Path(base)
+    sets = config["polar_sets"]
+    for name in config["active_polar_sets"]:
+        if name not in sets:
+            raise ConfigError(
+                f"active_polar_sets: {name!r} is not defined under polar_sets "
+                f"(defined: {', '.join(sets)})"
+            )
+    grid = alpha_grid(config)
+    kin = config["kinematics"]
+    a_eff = kin["a_eff_deg"]
+    for name in config["active_polar_sets"]:
+        spec = sets[name]
+        lo, hi = _polar_range(spec, base, name)
+        need_lo, need_hi = grid[0] - a_eff, grid[-1] + a_eff
+        if need_lo < lo - 1e-9 or need_hi > hi + 1e-9:
+            raise ConfigError(
+                f"alpha_grid with kinematics.a_eff_deg = {a_eff:g}: the oscillations span "
+                f"{need_lo:g}..{need_hi:g} deg but polar set {name!r} covers {lo:g}..{hi:g} deg; "
+                "narrow alpha_grid, reduce a_eff_deg, widen fit_range_deg or set mirror: true"
+            )
+        for a in config["lesp"]["alpha_star_deg"]:
+            if not lo <= a <= hi:
+                raise ConfigError(
+                    f"lesp.alpha_star_deg: {a:g} deg lies outside polar set {name!r} "
+                    f"({lo:g}..{hi:g} deg)"
+                )
+
+
+def make_polar(spec: Mapping, base: Path | str = ".", log: Path | None = None) -> Polar:
+    """The static polar of a polar set: read a file, or run XFOIL / NeuralFoil."""
+    source = spec["source"]
+    if source == "file":
+        polar = read_polar(Path(base) / spec["path"])
+    else:
+        start, stop, step = spec["alpha_deg"]
+        grid = np.arange(start, stop + 1e-9, step)
+        if source == "xfoil":
+            from .sources import xfoil_polar
+
+            polar = xfoil_polar(spec["airfoil"], spec["reynolds"], grid, spec["mach"],
+                                spec["n_crit"], log=log)
+        elif source == "neuralfoil":
+            from .sources import neuralfoil_polar
+
+            polar = neuralfoil_polar(spec["airfoil"], spec["reynolds"], grid, spec["mach"],
+                                     spec["n_crit"])
+        else:  # pragma: no cover - the schema restricts the sources
+            raise ConfigError(f"unknown polar source {source!r}")
+    from dataclasses import replace
+
+    return replace(polar, airfoil=polar.airfoil or spec["airfoil"],
+                   reynolds=polar.reynolds or spec["reynolds"])
+
+
+def save_polar(polar: Polar, path: Path) -> Path:
+    return write_csv(polar, path)
+
+
+def load_fit(polar_csv: Path | str, spec: Mapping) -> PolarFit:
+    """Fit the polar of a set as configured (mirror, window, smoothing, C_D,f)."""
+    polar = read_polar(polar_csv, mirror=spec["mirror"])
+    lo, hi = spec["fit_range_deg"]
+    polar = polar.window(lo, hi)
+    if polar.alpha_deg.size < MIN_POINTS:
+        raise PolarError(f"{polar_csv}: fewer than {MIN_POINTS} angles in fit_range_deg")
+    return fit_polar(polar, lam=spec["smoothing"], cd_friction=spec["cd_friction"])
+
+
+def fit_table(fit: PolarFit, step_deg: float = 0.25) -> tuple[pd.DataFrame, dict]:
+    """The fitted curves on a grid, and the fit's metadata (extrema, C_D,f, smoothing)."""
+    grid = np.radians(np.arange(fit.polar.alpha_deg[0], fit.polar.alpha_deg[-1] + 1e-9, step_deg))
+    table = pd.DataFrame({
+        "alpha_deg": np.degrees(grid), "CL_s": fit.cl(grid), "dCL_dalpha": fit.cl(grid, 1),
+        "d2CL_dalpha2": fit.cl(grid, 2), "CD": fit.cd(grid), "CS": fit.suction(grid),
+        "k_S": fit.ks(grid), "x0": fit.x0(grid, strict=False),
+        "x0_clipped": fit.x0_flags(grid).astype(int),
+    })
+    meta = {
+        "polar": fit.polar.source, "airfoil": fit.polar.airfoil, "reynolds": fit.polar.reynolds,
+        "cd_friction": fit.cd_friction, "cd_friction_source": fit.cd_friction_source,
+        "smoothing": "GCV" if np.isnan(fit.lam_cl) else fit.lam_cl, **fit.extrema(),
+        "curvature_sign_changes_deg": fit.curvature_sign_changes(),
+        "not_converged_deg": list(fit.polar.missing_deg), "notes": list(fit.polar.notes),
+    }
+    return table, meta
+
+
+def plunge_table(fit: PolarFit, config: Mapping) -> pd.DataFrame:
+    """Plunging at A_eff over the α* grid: mean lift, drag, separation and χ_T (Figs 5b, 7, 9a).
+
+    χ_T variants of Fig. 5(b): total with k_S(α) ((5.14) + (5.18)); (5.14) alone (k_S at α*, no
+    k_S-derivatives); no suction (k_S = 0); full suction (k_S = 2π).
+    """
+    grid = alpha_grid(config)
+    kin = plunge_kinematics(config, grid)
+    total = averaged(fit, kin, settings_from_config(config, suction="alpha"))
+    table = pd.DataFrame({
+        "alpha_deg": grid,
+        "CL_s": total["CL_s"], "CL_mean": total["CL_mean"],
+        "CD_s": total["CD_s"], "CD_mean": total["CD_mean"],
+        "xs_0": total["xs_0"], "xs_mean": total["xs_mean"], "xs_0_clipped": total["xs_0_clipped"],
+        "d2CL_dalpha2": total["d2CL_dalpha2"], "k_S": total["k_S"],
+        "chi_T_total": total["chi_T"],
+    })
+    for col, ks in (("chi_T_5_14", None), ("chi_T_no_suction", 0.0),
+                    ("chi_T_full_suction", 2 * np.pi)):
+        res = averaged(fit, kin, settings_from_config(config, suction="constant",
+                                                      k_S_constant=ks))
+        table[col] = res["chi_T"]
+    table.attrs["H"] = kin.H
+    return table
+
+
+def pitch_table(fit: PolarFit, config: Mapping) -> pd.DataFrame:
+    """χ_T of pitching (the bracket of (5.19)) for each k and pitch axis (Fig. 6)."""
+    grid = alpha_grid(config)
+    kin_cfg = config["kinematics"]
+    amp = kin_cfg["pitch_amplitude_deg"]
+    rows = []
+    for k in kin_cfg["pitch_k"]:
+        for a in kin_cfg["pitch_axes_a"]:
+            kin = Kinematics(grid, pitch_amplitude_deg=amp, k=k)
+            res = averaged(fit, kin, settings_from_config(config, hinge_a=a, k_alphadot=None))
+            chi = -(res["CD_mean"] - res["CD_s"]) / (np.radians(amp) ** 2 / 4)
+            rows.append(pd.DataFrame({"alpha_deg": grid, "k": k, "hinge_a": a, "chi_T": chi}))
+    return pd.concat(rows, ignore_index=True)
+
+
+def added_mass_table(fit: PolarFit, config: Mapping) -> pd.DataFrame:
+    """Added-mass part of χ_T of pitching at the configured axis, for each k (Fig. 8).
+
+    The difference between the algebraic added-mass law (τ_v = 0, (5.23)) and the paper's
+    finite lag (no added mass at O(ε²)).
+    """
+    grid = alpha_grid(config)
+    kin_cfg = config["kinematics"]
+    amp = kin_cfg["pitch_amplitude_deg"]
+    rows = []
+    for k in kin_cfg["added_mass_k"]:
+        kin = Kinematics(grid, pitch_amplitude_deg=amp, k=k)
+        zero = averaged(fit, kin, settings_from_config(config, tau_v_hat=0.0))
+        lag = averaged(fit, kin, settings_from_config(config, tau_v_hat=None))
+        chi = -(zero["CD_mean"] - lag["CD_mean"]) / (np.radians(amp) ** 2 / 4)
+        rows.append(pd.DataFrame({"alpha_deg": grid, "k": k, "chi_T_added_mass": chi}))
+    return pd.concat(rows, ignore_index=True)
+
+
+def lesp_table(config: Mapping, samples: int = 201) -> pd.DataFrame:
+    """LESP (6.1) over one plunging cycle at each configured α* (Fig. 12)."""
+    theta = np.linspace(0, 2 * np.pi, samples)
+    kin = config["kinematics"]
+    H = np.tan(np.radians(kin["a_eff_deg"])) / kin["k"]
+    rows = []
+    for a in config["lesp"]["alpha_star_deg"]:
+        lesp = lesp_plunge(theta, np.radians(a), H, kin["k"])
+        rows.append(pd.DataFrame({"t_over_T": theta / (2 * np.pi), "alpha_star_deg": a,
+                                  "lesp": lesp}))
+    return pd.concat(rows, ignore_index=True)
+
+
+@contextlib.contextmanager
+def logged(path: str | Path):
+    """Send a rule's output to its log; on error, write the traceback there and re-raise."""
+    import sys
+    import traceback
+
+    Path(path).parent.mkdir(parents=True, exist_ok=True)
+    out, err = sys.stdout, sys.stderr
+    with open(path, "w") as log:
+        sys.stdout = sys.stderr = log
+        try:
+            yield log
+        except BaseException:
+            traceback.print_exc(file=log)
+            log.flush()
+            raise
+        finally:
+            sys.stdout, sys.stderr = out, err

@@ -1,0 +1,51 @@
+# Config validation, project checks and the input functions shared by the rules.
+from pathlib import Path
+
+from snakemake.utils import validate
+
+from rom.pipeline import ConfigError, check_config
+
+
+validate(config, schema="../schemas/config.schema.yaml")
+try:
+    check_config(config, Path(workflow.basedir))
+except ConfigError as err:
+    raise ValueError(f"config: {err}") from None
+
+POLAR_SETS = config["active_polar_sets"]
+ENGINE = sorted(str(p) for p in Path(workflow.basedir, "rom").glob("*.py"))
+FIGURES = ["fig4", "fig5a", "fig5b", "fig6", "fig7", "fig8", "fig9a", "fig12"]
+
+
+wildcard_constraints:
+    ps="|".join(POLAR_SETS),
+    fig="fig[0-9]+[ab]?",
+
+
+def polar_spec(wildcards):
+    return config["polar_sets"][wildcards.ps]
+
+
+def polar_source_input(wildcards):
+    spec = polar_spec(wildcards)
+    return [spec["path"]] if spec["source"] == "file" else []
+
+
+def all_targets():
+    targets = [
+        "results/derived/derived.json",
+        "results/derived/formulas.html",
+        "results/verification/verification_summary.csv",
+        "results/report/errata.html",
+    ]
+    for ps in POLAR_SETS:
+        targets += [f"results/{ps}/fit.csv", f"results/{ps}/predictions_plunge.csv"]
+        targets += [f"results/{ps}/figures/{fig}.png" for fig in FIGURES]
+    targets += cfd_targets()
+    return targets
+
+
+def startup_message():
+    sets = ", ".join(POLAR_SETS)
+    cfd = "on" if config["cfd"]["enabled"] else "off (Figs 9b, 10, 14, 15 are skipped)"
+    return f"polar sets: {sets}; CFD: {cfd}"

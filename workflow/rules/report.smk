@@ -1,0 +1,19 @@
+# Material for the HTML report (`snakemake --report results/report.html`).
+
+
+rule errata_page:
+    input:
+        "docs/errata.md",
+    output:
+        report(
+            "results/report/errata.html",
+            caption="../report/errata.rst",
+            category="Errata",
+        ),
+    log:
+        "results/report/logs/errata.log",
+    resources:
+        runtime=2,
+        mem_mb=500,
+    script:
+        "../scripts/errata_page.py"

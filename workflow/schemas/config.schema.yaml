@@ -1,0 +1,112 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+description: Configuration of the geometric-control averaging workflow (config/README.md).
+type: object
+additionalProperties: false
+definitions:
+  number_or_null:
+    type: [number, "null"]
+  polar_set:
+    type: object
+    additionalProperties: false
+    properties:
+      source:
+        type: string
+        enum: [file, xfoil, neuralfoil]
+        description: where the static polar comes from
+      path:
+        type: string
+        description: polar file (CSV, XFOIL .pol, AeroDyn table) for source 'file'
+      airfoil:
+        type: string
+        description: airfoil designation (NACA 4- or 5-digit for the tools)
+      reynolds:
+        type: number
+        exclusiveMinimum: 0
+      mach:
+        type: number
+        minimum: 0
+        maximum: 0.7
+      n_crit:
+        type: number
+        exclusiveMinimum: 0
+      alpha_deg:
+        type: array
+        items: {type: number}
+        minItems: 3
+        maxItems: 3
+        description: start, stop, step of the angles a tool runs
+      mirror:
+        type: boolean
+      fit_range_deg:
+        type: array
+        items: {type: number}
+        minItems: 2
+        maxItems: 2
+      smoothing:
+        $ref: "#/definitions/number_or_null"
+      cd_friction:
+        $ref: "#/definitions/number_or_null"
+    required: [source, airfoil, reynolds, mach, n_crit, alpha_deg, mirror, fit_range_deg,
+               smoothing, cd_friction]
+properties:
+  polar_sets:
+    type: object
+    minProperties: 1
+    additionalProperties: {$ref: "#/definitions/polar_set"}
+  active_polar_sets:
+    type: array
+    items: {type: string}
+    minItems: 1
+  kinematics:
+    type: object
+    additionalProperties: false
+    properties:
+      k: {type: number, exclusiveMinimum: 0}
+      a_eff_deg: {type: number, exclusiveMinimum: 0, maximum: 30}
+      pitch_amplitude_deg: {type: number, exclusiveMinimum: 0, maximum: 30}
+      pitch_k: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 1}
+      pitch_axes_a: {type: array, items: {type: number}, minItems: 1}
+      added_mass_k: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 1}
+      phase_deg: {type: number}
+    required: [k, a_eff_deg, pitch_amplitude_deg, pitch_k, pitch_axes_a, added_mass_k, phase_deg]
+  rom:
+    type: object
+    additionalProperties: false
+    properties:
+      k_hf: {type: number}
+      lift_dynamics: {type: string, enum: [paper, convective]}
+      hinge_a: {type: number}
+      k_alphadot: {$ref: "#/definitions/number_or_null"}
+      mu_v: {type: number}
+      tau_v_hat: {type: [number, "null"], minimum: 0}
+      tau1_hat: {type: number, exclusiveMinimum: 0}
+      tau2_hat: {type: number}
+    required: [k_hf, lift_dynamics, hinge_a, k_alphadot, mu_v, tau_v_hat, tau1_hat, tau2_hat]
+  alpha_grid:
+    type: object
+    additionalProperties: false
+    properties:
+      start_deg: {type: number}
+      stop_deg: {type: number}
+      step_deg: {type: number, exclusiveMinimum: 0}
+    required: [start_deg, stop_deg, step_deg]
+  lesp:
+    type: object
+    additionalProperties: false
+    properties:
+      critical: {type: number, exclusiveMinimum: 0}
+      alpha_star_deg: {type: array, items: {type: number}, minItems: 1}
+    required: [critical, alpha_star_deg]
+  verification:
+    type: object
+    additionalProperties: false
+    properties:
+      quick: {type: boolean}
+    required: [quick]
+  cfd:
+    type: object
+    additionalProperties: true
+    properties:
+      enabled: {type: boolean}
+    required: [enabled]
+required: [polar_sets, active_polar_sets, kinematics, rom, alpha_grid, lesp, verification, cfd]

@@ -1,0 +1,16 @@
+"""Rule derive: every derived correction of the symbolic engine, as JSON and an HTML page."""
+
+import json
+import time
+from pathlib import Path
+
+from rom.derive import formulas_html, write_all
+
+from rom.pipeline import logged
+
+with logged(snakemake.log[0]):
+    t0 = time.perf_counter()
+    path, n = write_all(Path(snakemake.output.json).parent)
+    records = json.loads(path.read_text())
+    Path(snakemake.output.html).write_text(formulas_html(records))
+    print(f"{n} corrections in {time.perf_counter() - t0:.1f} s")

@@ -1,0 +1,13 @@
+"""Rule fit: smoothing spline of C_L,s, k_S(α), Kirchhoff x0(α) on a grid, with the metadata."""
+
+import json
+
+from rom.pipeline import fit_table, load_fit, logged
+
+with logged(snakemake.log[0]):
+    fit = load_fit(snakemake.input[0], snakemake.params.spec)
+    table, meta = fit_table(fit)
+    table.to_csv(snakemake.output.csv, index=False)
+    with open(snakemake.output.json, "w") as f:
+        json.dump(meta, f, indent=1)
+    print(json.dumps(meta, indent=1))

@@ -1,0 +1,12 @@
+"""Rule polar: the static polar of a polar set (file, XFOIL or NeuralFoil) as project CSV."""
+
+from pathlib import Path
+
+from rom.pipeline import logged, make_polar, save_polar
+
+with logged(snakemake.log[0]):
+    spec = snakemake.params.spec
+    log_path = Path(snakemake.log[0]).with_name(f"{spec['source']}.log")
+    polar = make_polar(spec, Path("."), log=log_path)
+    save_polar(polar, Path(snakemake.output[0]))
+    print(f"{polar.source}: {polar.alpha_deg.size} angles; notes: {list(polar.notes)}")
