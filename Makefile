@@ -3,13 +3,32 @@ PYTHON ?= python3
 VENV   := .venv
 BIN    := $(VENV)/bin
 
-.PHONY: all test venv install install-dev system-tools derive bench clean
+SNAKEMAKE := $(BIN)/snakemake
 
-all: install derive
+.PHONY: all test venv install install-dev system-tools workflow-checks bench clean
+
+# The main job: every figure and table from the shipped polar, then the HTML report.
+all: install
+	$(SNAKEMAKE) --cores 2
+	$(SNAKEMAKE) --report results/report.html
+	@echo "report: results/report.html"
 
 test: system-tools install-dev
-	$(BIN)/ruff check rom tests benchmarks
+	$(BIN)/ruff check rom tests benchmarks workflow/scripts
+	$(MAKE) workflow-checks
 	$(BIN)/pytest -q
+
+# Lint, format check, dry runs (their job summaries are the CI report) and the small .test
+# configuration for real.
+workflow-checks:
+	$(SNAKEMAKE) --lint
+	$(BIN)/snakefmt --check Snakefile workflow/rules
+	@echo "== dry run: default configuration"
+	$(SNAKEMAKE) -n --quiet rules
+	@echo "== dry run: .test configuration"
+	$(SNAKEMAKE) -n --quiet rules --configfile .test/config/config.yaml
+	@echo "== .test configuration, for real"
+	$(SNAKEMAKE) --cores 2 --quiet rules --configfile .test/config/config.yaml
 
 # External tools the tests run for real (XFOIL under a virtual display).  Installed from
 # Debian when missing and we are root; otherwise their tests skip with a message (and fail
@@ -32,11 +51,10 @@ install: venv
 install-dev: venv
 	$(BIN)/pip install -q -e '.[dev]'
 
-derive:
-	$(BIN)/rom derive --all --out results/derived
-
 bench: install-dev
 	$(BIN)/python benchmarks/bench_derive.py
+	$(BIN)/python benchmarks/bench_predict.py
+	$(BIN)/python benchmarks/bench_simulate.py
 
 clean:
-	rm -rf results/derived .pytest_cache
+	rm -rf results/derived results/verification results/report .test/results .pytest_cache

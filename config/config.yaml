@@ -1,6 +1,9 @@
 # Main configuration of the workflow. Every key is documented in config/README.md and validated
 # against workflow/schemas/config.schema.yaml; every default is written out here.
 
+# Directory of every output of the workflow.
+results_dir: results
+
 # Polar sets to build, side by side under results/<name>/.
 polar_sets:
   naca0012_re7e5_sheldahl:

@@ -318,8 +318,15 @@ def write_all(out_dir: Path | str) -> tuple[Path, int]:
     table = []
     for opts, res in derive_all(list(all_options())).items():
         for name, r in res.items():
-            table.append({**asdict(opts), "output": name, "steady": str(r.steady),
-                          "correction": str(r.correction), "latex": to_latex(r.correction)})
+            table.append(
+                {
+                    **asdict(opts),
+                    "output": name,
+                    "steady": str(r.steady),
+                    "correction": str(r.correction),
+                    "latex": to_latex(r.correction),
+                }
+            )
     path = out_dir / "derived.json"
     tmp = path.with_suffix(".tmp")
     tmp.write_text(json.dumps(table, indent=1))
@@ -333,8 +340,10 @@ def formulas_html(records: list[dict]) -> str:
 
     rows = []
     for r in records:
-        label = (f"{r['motion']}, {r['output']}, lift dynamics {r['lift_dynamics']}, "
-                 f"τ_v {r['tau_v']}, k_S {r['suction']}")
+        label = (
+            f"{r['motion']}, {r['output']}, lift dynamics {r['lift_dynamics']}, "
+            f"τ_v {r['tau_v']}, k_S {r['suction']}"
+        )
         rows.append(
             f"<tr><td>{html.escape(label)}</td><td><code>{html.escape(r['correction'])}</code>"
             f"</td><td><code>{html.escape(r['latex'])}</code></td></tr>"

@@ -199,8 +199,13 @@ def fig6_pitch_thrust(table: pd.DataFrame, title: str = "") -> plt.Figure:
     styles = ["-", "--", ":", "-."]
     for i, (k, g) in enumerate(table.groupby("k")):
         for j, (a, h) in enumerate(g.groupby("hinge_a")):
-            ax.plot(h["alpha_deg"], h["chi_T"], styles[j % 4], color=f"C{i}",
-                    label=f"k = {k:g}, a = {a:g}")
+            ax.plot(
+                h["alpha_deg"],
+                h["chi_T"],
+                styles[j % 4],
+                color=f"C{i}",
+                label=f"k = {k:g}, a = {a:g}",
+            )
     ax.axhline(0, color="grey", lw=0.8)
     ax.set_xlabel(r"$\alpha^*$ (deg)")
     ax.set_ylabel(r"$\chi_T$ of pitching (> 0: thrust)")
@@ -228,8 +233,12 @@ def fig9a_mean_lift(fit, table: pd.DataFrame, cfd: pd.DataFrame | None = None) -
     fig, ax = plt.subplots(figsize=(7, 4.2))
     a = np.radians(table["alpha_deg"].to_numpy())
     ax.plot(table["alpha_deg"], fit.cl(a), "k-", label=r"steady $C_{L,s}$")
-    ax.plot(table["alpha_deg"], table["CL_mean"], "tab:blue",
-            label=r"mean $\bar C_L$, plunging (theory, O($\epsilon^2$))")
+    ax.plot(
+        table["alpha_deg"],
+        table["CL_mean"],
+        "tab:blue",
+        label=r"mean $\bar C_L$, plunging (theory, O($\epsilon^2$))",
+    )
     if cfd is not None and len(cfd):
         ax.plot(cfd["alpha_deg"], cfd["CL_mean"], "o", color="tab:red", label="URANS plunging")
     ax.set_xlabel(r"$\alpha^*$ (deg)")

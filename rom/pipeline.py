@@ -136,19 +136,22 @@ def make_polar(spec: Mapping, base: Path | str = ".", log: Path | None = None) -
         if source == "xfoil":
             from .sources import xfoil_polar
 
-            polar = xfoil_polar(spec["airfoil"], spec["reynolds"], grid, spec["mach"],
-                                spec["n_crit"], log=log)
+            polar = xfoil_polar(
+                spec["airfoil"], spec["reynolds"], grid, spec["mach"], spec["n_crit"], log=log
+            )
         elif source == "neuralfoil":
             from .sources import neuralfoil_polar
 
-            polar = neuralfoil_polar(spec["airfoil"], spec["reynolds"], grid, spec["mach"],
-                                     spec["n_crit"])
+            polar = neuralfoil_polar(
+                spec["airfoil"], spec["reynolds"], grid, spec["mach"], spec["n_crit"]
+            )
         else:  # pragma: no cover - the schema restricts the sources
             raise ConfigError(f"unknown polar source {source!r}")
     from dataclasses import replace
 
-    return replace(polar, airfoil=polar.airfoil or spec["airfoil"],
-                   reynolds=polar.reynolds or spec["reynolds"])
+    return replace(
+        polar, airfoil=polar.airfoil or spec["airfoil"], reynolds=polar.reynolds or spec["reynolds"]
+    )
 
 
 def save_polar(polar: Polar, path: Path) -> Path:
@@ -168,18 +171,30 @@ def load_fit(polar_csv: Path | str, spec: Mapping) -> PolarFit:
 def fit_table(fit: PolarFit, step_deg: float = 0.25) -> tuple[pd.DataFrame, dict]:
     """The fitted curves on a grid, and the fit's metadata (extrema, C_D,f, smoothing)."""
     grid = np.radians(np.arange(fit.polar.alpha_deg[0], fit.polar.alpha_deg[-1] + 1e-9, step_deg))
-    table = pd.DataFrame({
-        "alpha_deg": np.degrees(grid), "CL_s": fit.cl(grid), "dCL_dalpha": fit.cl(grid, 1),
-        "d2CL_dalpha2": fit.cl(grid, 2), "CD": fit.cd(grid), "CS": fit.suction(grid),
-        "k_S": fit.ks(grid), "x0": fit.x0(grid, strict=False),
-        "x0_clipped": fit.x0_flags(grid).astype(int),
-    })
+    table = pd.DataFrame(
+        {
+            "alpha_deg": np.degrees(grid),
+            "CL_s": fit.cl(grid),
+            "dCL_dalpha": fit.cl(grid, 1),
+            "d2CL_dalpha2": fit.cl(grid, 2),
+            "CD": fit.cd(grid),
+            "CS": fit.suction(grid),
+            "k_S": fit.ks(grid),
+            "x0": fit.x0(grid, strict=False),
+            "x0_clipped": fit.x0_flags(grid).astype(int),
+        }
+    )
     meta = {
-        "polar": fit.polar.source, "airfoil": fit.polar.airfoil, "reynolds": fit.polar.reynolds,
-        "cd_friction": fit.cd_friction, "cd_friction_source": fit.cd_friction_source,
-        "smoothing": "GCV" if np.isnan(fit.lam_cl) else fit.lam_cl, **fit.extrema(),
+        "polar": fit.polar.source,
+        "airfoil": fit.polar.airfoil,
+        "reynolds": fit.polar.reynolds,
+        "cd_friction": fit.cd_friction,
+        "cd_friction_source": fit.cd_friction_source,
+        "smoothing": "GCV" if np.isnan(fit.lam_cl) else fit.lam_cl,
+        **fit.extrema(),
         "curvature_sign_changes_deg": fit.curvature_sign_changes(),
-        "not_converged_deg": list(fit.polar.missing_deg), "notes": list(fit.polar.notes),
+        "not_converged_deg": list(fit.polar.missing_deg),
+        "notes": list(fit.polar.notes),
     }
     return table, meta
 
@@ -193,18 +208,27 @@ def plunge_table(fit: PolarFit, config: Mapping) -> pd.DataFrame:
     grid = alpha_grid(config)
     kin = plunge_kinematics(config, grid)
     total = averaged(fit, kin, settings_from_config(config, suction="alpha"))
-    table = pd.DataFrame({
-        "alpha_deg": grid,
-        "CL_s": total["CL_s"], "CL_mean": total["CL_mean"],
-        "CD_s": total["CD_s"], "CD_mean": total["CD_mean"],
-        "xs_0": total["xs_0"], "xs_mean": total["xs_mean"], "xs_0_clipped": total["xs_0_clipped"],
-        "d2CL_dalpha2": total["d2CL_dalpha2"], "k_S": total["k_S"],
-        "chi_T_total": total["chi_T"],
-    })
-    for col, ks in (("chi_T_5_14", None), ("chi_T_no_suction", 0.0),
-                    ("chi_T_full_suction", 2 * np.pi)):
-        res = averaged(fit, kin, settings_from_config(config, suction="constant",
-                                                      k_S_constant=ks))
+    table = pd.DataFrame(
+        {
+            "alpha_deg": grid,
+            "CL_s": total["CL_s"],
+            "CL_mean": total["CL_mean"],
+            "CD_s": total["CD_s"],
+            "CD_mean": total["CD_mean"],
+            "xs_0": total["xs_0"],
+            "xs_mean": total["xs_mean"],
+            "xs_0_clipped": total["xs_0_clipped"],
+            "d2CL_dalpha2": total["d2CL_dalpha2"],
+            "k_S": total["k_S"],
+            "chi_T_total": total["chi_T"],
+        }
+    )
+    for col, ks in (
+        ("chi_T_5_14", None),
+        ("chi_T_no_suction", 0.0),
+        ("chi_T_full_suction", 2 * np.pi),
+    ):
+        res = averaged(fit, kin, settings_from_config(config, suction="constant", k_S_constant=ks))
         table[col] = res["chi_T"]
     table.attrs["H"] = kin.H
     return table
@@ -252,8 +276,9 @@ def lesp_table(config: Mapping, samples: int = 201) -> pd.DataFrame:
     rows = []
     for a in config["lesp"]["alpha_star_deg"]:
         lesp = lesp_plunge(theta, np.radians(a), H, kin["k"])
-        rows.append(pd.DataFrame({"t_over_T": theta / (2 * np.pi), "alpha_star_deg": a,
-                                  "lesp": lesp}))
+        rows.append(
+            pd.DataFrame({"t_over_T": theta / (2 * np.pi), "alpha_star_deg": a, "lesp": lesp})
+        )
     return pd.concat(rows, ignore_index=True)
 
 

@@ -1,3 +1,4 @@
+results_dir: .test/results
 # Small, fast configuration for CI: one shipped polar, a coarse grid, the quick verification.
 polar_sets:
   naca0015_re7e5_sheldahl:

@@ -5,13 +5,13 @@ from snakemake.utils import validate
 
 from rom.pipeline import ConfigError, check_config
 
-
 validate(config, schema="../schemas/config.schema.yaml")
 try:
     check_config(config, Path(workflow.basedir))
 except ConfigError as err:
     raise ValueError(f"config: {err}") from None
 
+R = config["results_dir"]  # every output lives under this directory
 POLAR_SETS = config["active_polar_sets"]
 ENGINE = sorted(str(p) for p in Path(workflow.basedir, "rom").glob("*.py"))
 FIGURES = ["fig4", "fig5a", "fig5b", "fig6", "fig7", "fig8", "fig9a", "fig12"]
@@ -33,14 +33,14 @@ def polar_source_input(wildcards):
 
 def all_targets():
     targets = [
-        "results/derived/derived.json",
-        "results/derived/formulas.html",
-        "results/verification/verification_summary.csv",
-        "results/report/errata.html",
+        f"{R}/derived/derived.json",
+        f"{R}/derived/formulas.html",
+        f"{R}/verification/verification_summary.csv",
+        f"{R}/report/errata.html",
     ]
     for ps in POLAR_SETS:
-        targets += [f"results/{ps}/fit.csv", f"results/{ps}/predictions_plunge.csv"]
-        targets += [f"results/{ps}/figures/{fig}.png" for fig in FIGURES]
+        targets += [f"{R}/{ps}/fit.csv", f"{R}/{ps}/predictions_plunge.csv"]
+        targets += [f"{R}/{ps}/figures/{fig}.png" for fig in FIGURES]
     targets += cfd_targets()
     return targets
 

@@ -3,25 +3,27 @@
 
 rule figure:
     input:
-        polar="results/{ps}/polar.csv",
-        plunge="results/{ps}/predictions_plunge.csv",
-        pitch="results/{ps}/predictions_pitch.csv",
-        added_mass="results/{ps}/predictions_added_mass.csv",
-        lesp="results/{ps}/lesp.csv",
+        polar=f"{R}/{{ps}}/polar.csv",
+        plunge=f"{R}/{{ps}}/predictions_plunge.csv",
+        pitch=f"{R}/{{ps}}/predictions_pitch.csv",
+        added_mass=f"{R}/{{ps}}/predictions_added_mass.csv",
+        lesp=f"{R}/{{ps}}/lesp.csv",
     output:
         png=report(
-            "results/{ps}/figures/{fig}.png",
+            f"{R}/{{ps}}/figures/{{fig}}.png",
             caption="../report/figure.rst",
             category="{ps}",
             subcategory="{fig}",
         ),
-        pdf="results/{ps}/figures/{fig}.pdf",
+        pdf=f"{R}/{{ps}}/figures/{{fig}}.pdf",
     log:
-        "results/{ps}/logs/{fig}.log",
-    params:
-        spec=polar_spec,
+        f"{R}/{{ps}}/logs/{{fig}}.log",
+    conda:
+        "../envs/rom.yaml"
     resources:
         runtime=5,
         mem_mb=1000,
+    params:
+        spec=polar_spec,
     script:
         "../scripts/figure.py"

@@ -5,30 +5,34 @@ rule polar:
     input:
         polar_source_input,
     output:
-        "results/{ps}/polar.csv",
+        f"{R}/{{ps}}/polar.csv",
     log:
-        "results/{ps}/logs/polar.log",
-    params:
-        spec=polar_spec,
+        f"{R}/{{ps}}/logs/polar.log",
+    conda:
+        "../envs/rom.yaml"
     resources:
         runtime=30,
         mem_mb=2000,
+    params:
+        spec=polar_spec,
     script:
         "../scripts/polar.py"
 
 
 rule fit:
     input:
-        "results/{ps}/polar.csv",
+        f"{R}/{{ps}}/polar.csv",
     output:
-        csv="results/{ps}/fit.csv",
-        json="results/{ps}/fit.json",
+        csv=f"{R}/{{ps}}/fit.csv",
+        json=f"{R}/{{ps}}/fit.json",
     log:
-        "results/{ps}/logs/fit.log",
-    params:
-        spec=polar_spec,
+        f"{R}/{{ps}}/logs/fit.log",
+    conda:
+        "../envs/rom.yaml"
     resources:
         runtime=5,
         mem_mb=1000,
+    params:
+        spec=polar_spec,
     script:
         "../scripts/fit.py"

@@ -3,19 +3,21 @@
 
 rule predictions:
     input:
-        polar="results/{ps}/polar.csv",
-        derived="results/derived/derived.json",
+        polar=f"{R}/{{ps}}/polar.csv",
+        derived=f"{R}/derived/derived.json",
     output:
-        plunge="results/{ps}/predictions_plunge.csv",
-        pitch="results/{ps}/predictions_pitch.csv",
-        added_mass="results/{ps}/predictions_added_mass.csv",
-        lesp="results/{ps}/lesp.csv",
+        plunge=f"{R}/{{ps}}/predictions_plunge.csv",
+        pitch=f"{R}/{{ps}}/predictions_pitch.csv",
+        added_mass=f"{R}/{{ps}}/predictions_added_mass.csv",
+        lesp=f"{R}/{{ps}}/lesp.csv",
     log:
-        "results/{ps}/logs/predictions.log",
-    params:
-        spec=polar_spec,
+        f"{R}/{{ps}}/logs/predictions.log",
+    conda:
+        "../envs/rom.yaml"
     resources:
         runtime=10,
         mem_mb=2000,
+    params:
+        spec=polar_spec,
     script:
         "../scripts/predictions.py"

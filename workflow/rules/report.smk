@@ -6,12 +6,14 @@ rule errata_page:
         "docs/errata.md",
     output:
         report(
-            "results/report/errata.html",
+            f"{R}/report/errata.html",
             caption="../report/errata.rst",
             category="Errata",
         ),
     log:
-        "results/report/logs/errata.log",
+        f"{R}/report/logs/errata.log",
+    conda:
+        "../envs/rom.yaml"
     resources:
         runtime=2,
         mem_mb=500,

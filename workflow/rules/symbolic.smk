@@ -5,14 +5,16 @@ rule derive:
     input:
         ENGINE,
     output:
-        json="results/derived/derived.json",
+        json=f"{R}/derived/derived.json",
         html=report(
-            "results/derived/formulas.html",
+            f"{R}/derived/formulas.html",
             caption="../report/formulas.rst",
             category="Derived formulas",
         ),
     log:
-        "results/derived/logs/derive.log",
+        f"{R}/derived/logs/derive.log",
+    conda:
+        "../envs/rom.yaml"
     threads: 2
     resources:
         runtime=10,

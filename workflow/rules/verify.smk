@@ -5,25 +5,27 @@ rule verification:
     input:
         ENGINE,
     output:
-        table="results/verification/verification.csv",
+        table=f"{R}/verification/verification.csv",
         summary=report(
-            "results/verification/verification_summary.csv",
+            f"{R}/verification/verification_summary.csv",
             caption="../report/verification_table.rst",
             category="Verification",
         ),
         png=report(
-            "results/verification/verification.png",
+            f"{R}/verification/verification.png",
             caption="../report/verification.rst",
             category="Verification",
         ),
-        pdf="results/verification/verification.pdf",
+        pdf=f"{R}/verification/verification.pdf",
     log:
-        "results/verification/logs/verification.log",
-    params:
-        quick=config["verification"]["quick"],
+        f"{R}/verification/logs/verification.log",
+    conda:
+        "../envs/rom.yaml"
     threads: 1
     resources:
         runtime=10,
         mem_mb=4000,
+    params:
+        quick=config["verification"]["quick"],
     script:
         "../scripts/verification.py"

@@ -49,6 +49,9 @@ definitions:
     required: [source, airfoil, reynolds, mach, n_crit, alpha_deg, mirror, fit_range_deg,
                smoothing, cd_friction]
 properties:
+  results_dir:
+    type: string
+    description: directory of every output
   polar_sets:
     type: object
     minProperties: 1
@@ -109,4 +112,4 @@ properties:
     properties:
       enabled: {type: boolean}
     required: [enabled]
-required: [polar_sets, active_polar_sets, kinematics, rom, alpha_grid, lesp, verification, cfd]
+required: [results_dir, polar_sets, active_polar_sets, kinematics, rom, alpha_grid, lesp, verification, cfd]

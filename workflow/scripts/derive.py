@@ -5,7 +5,6 @@ import time
 from pathlib import Path
 
 from rom.derive import formulas_html, write_all
-
 from rom.pipeline import logged
 
 with logged(snakemake.log[0]):

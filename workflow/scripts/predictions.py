@@ -1,6 +1,5 @@
 """Rule predictions: the derived formulas evaluated for a polar set over the α* grid."""
 
-
 from rom.pipeline import added_mass_table, lesp_table, load_fit, logged, pitch_table, plunge_table
 
 with logged(snakemake.log[0]):

@@ -5,9 +5,8 @@ from pathlib import Path
 
 import numpy as np
 
-from rom.verify import run_study, write_study
-
 from rom.pipeline import logged
+from rom.verify import run_study, write_study
 
 with logged(snakemake.log[0]):
     t0 = time.perf_counter()
