@@ -1,0 +1,58 @@
+"""The Snakemake workflow refuses bad configurations at parse time, naming the key."""
+
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import yaml
+
+ROOT = Path(__file__).resolve().parents[1]
+SNAKEMAKE = shutil.which("snakemake") or str(Path(sys.executable).with_name("snakemake"))
+
+
+def dry_run(tmp_path, mutate):
+    cfg = yaml.safe_load((ROOT / ".test/config/config.yaml").read_text())
+    cfg["results_dir"] = str(tmp_path / "results")
+    mutate(cfg)
+    path = tmp_path / "config.yaml"
+    path.write_text(yaml.safe_dump(cfg))
+    # --configfile replaces the default file here: the mutated config is the whole config
+    return subprocess.run(
+        [SNAKEMAKE, "-n", "--quiet", "rules", "--configfiles", str(path), "--cores", "1"],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+    )
+
+
+def test_the_test_configuration_parses(tmp_path):
+    proc = dry_run(tmp_path, lambda c: None)
+    assert proc.returncode == 0, proc.stderr
+
+
+@pytest.mark.parametrize(
+    "mutate,needles",
+    [
+        (lambda c: c.update(colour="blue"), ["colour"]),
+        (lambda c: c["kinematics"].update(k="fast"), ["fast", "k"]),
+        (
+            lambda c: next(iter(c["polar_sets"].values())).update(path="nope.csv"),
+            ["path", "nope.csv", "does not exist"],
+        ),
+        (lambda c: c["alpha_grid"].update(stop_deg=29.0), ["alpha_grid", "a_eff_deg", "-5..34"]),
+        (lambda c: c["kinematics"].update(a_eff_deg=29.0), ["a_eff_deg", "29"]),
+        (
+            lambda c: c.update(active_polar_sets=["missing_set"]),
+            ["active_polar_sets", "missing_set"],
+        ),
+    ],
+)
+def test_bad_configurations_fail_at_parse_time(tmp_path, mutate, needles):
+    proc = dry_run(tmp_path, mutate)
+    assert proc.returncode != 0
+    text = proc.stdout + proc.stderr
+    for n in needles:
+        assert n in text, text[-2000:]
+    assert not (tmp_path / "results").exists()  # nothing was produced
