@@ -22,7 +22,9 @@ def save(fig: plt.Figure, stem: Path) -> list[Path]:
     out = []
     for ext in ("png", "pdf"):
         path = stem.with_suffix(f".{ext}")
-        fig.savefig(path, dpi=150, bbox_inches="tight")
+        # no creation date in the PDF: a rerun reproduces the same bytes
+        meta = {"CreationDate": None} if ext == "pdf" else {}
+        fig.savefig(path, dpi=150, bbox_inches="tight", metadata=meta)
         out.append(path)
     plt.close(fig)
     return out

@@ -221,6 +221,14 @@ def read_csv(path: str | Path) -> Polar:
         if not s:
             continue
         if s.startswith("#"):
+            miss = re.match(r"#\s*not converged \(deg\):\s*(.+)", s)
+            if miss:
+                meta["missing_deg"] = tuple(float(x) for x in miss.group(1).split(","))
+                continue
+            note = re.match(r"#\s*note:\s*(.+)", s)
+            if note:
+                meta.setdefault("notes", []).append(note.group(1).strip())
+                continue
             m = re.match(r"#\s*(airfoil|reynolds|re|mach|source)\s*[:=]\s*(.+)", s, re.IGNORECASE)
             if m:
                 key = {"re": "reynolds"}.get(m.group(1).lower(), m.group(1).lower())

@@ -186,7 +186,7 @@ def averaged(fit, kin: Kinematics, settings: ROMSettings | None = None) -> dict[
         "tauhat_v": settings.tau_v_hat or 0.0,
         "G_re": g.real,
         "G_im": g.imag,
-        "k_S": fit.ks(alpha),
+        "k_S": fit.ks(alpha) if settings.k_S_constant is None else settings.k_S_constant,
     }
     for j in range(5):
         vals[f"C_Ls_{j}"] = fit.cl(alpha, j)
