@@ -38,6 +38,7 @@ __all__ = [
     "cache_dir",
     "write_all",
     "formulas_html",
+    "formulas_tex",
 ]
 
 ROUTES = ("voc", "orbit")
@@ -358,3 +359,22 @@ def formulas_html(records: list[dict]) -> str:
         "at the reduced frequency.</p><table><tr><th>case</th><th>correction</th>"
         "<th>LaTeX</th></tr>" + "".join(rows) + "</table></body></html>"
     )
+
+
+def formulas_tex(records: list[dict]) -> str:
+    """The derived corrections as a LaTeX document (one equation per case)."""
+    lines = [
+        r"\documentclass{article}",
+        r"\usepackage{amsmath,geometry}",
+        r"\geometry{margin=1.5cm}",
+        r"\begin{document}",
+        r"\section*{Derived $O(\epsilon^2)$ changes of the cycle means (mean $-$ steady)}",
+    ]
+    for r in records:
+        label = (
+            f"{r['motion']}, {r['output']}, lift dynamics {r['lift_dynamics']}, "
+            f"$\\tau_v$ {r['tau_v']}, $k_S$ {r['suction']}"
+        )
+        lines += [rf"\paragraph{{{label}}}", r"\begin{multline*}", r["latex"], r"\end{multline*}"]
+    lines.append(r"\end{document}")
+    return "\n".join(lines) + "\n"

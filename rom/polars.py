@@ -128,7 +128,12 @@ def _meta_from_name(path: Path) -> dict[str, object]:
 
 
 def _check_angles(path: Path, alpha: np.ndarray, cl: np.ndarray, unit: str) -> None:
-    """Catch radians in a degree column (and the reverse) from the pre-stall lift slope."""
+    """Catch radians in a degree column (and the reverse) from the range and the lift slope."""
+    if unit == "rad" and np.abs(alpha).max() > np.pi + 1e-9:
+        raise PolarError(
+            f"{path}: column alpha_rad looks like degrees (|α| up to {np.abs(alpha).max():g}, "
+            "beyond π); name the column alpha_deg"
+        )
     small = np.abs(alpha) <= (8.0 if unit == "deg" else np.radians(8.0))
     if small.sum() >= 3 and np.ptp(alpha[small]) > 0:
         slope = np.polyfit(alpha[small], cl[small], 1)[0]

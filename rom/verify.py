@@ -174,6 +174,11 @@ def run_study(
             cases.append(Case(curve.alpha_star, e * A0, e * H0, phase, cfg.k, 1.0 / e))
             keys.append((motion, phase, e))
         sim = simulate_periodic(params, cases)
+        print(
+            f"simulated {cname}, k_S {suction}, tau_v {tau_v}, {lift} lift dynamics: "
+            f"{len(cases)} cases",
+            flush=True,
+        )
         for i, (motion, phase, e) in enumerate(keys):
             opts = DeriveOptions(motion, lift, tau_v, suction)
             derived = derive(opts)

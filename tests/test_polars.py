@@ -62,6 +62,7 @@ def test_unsorted_rows_are_sorted_and_announced():
         ("nan_cell.csv", ["cl is nan", "row 7"]),
         ("duplicate_angle.csv", ["7 deg", "twice"]),
         ("radians_as_degrees.csv", ["radians", "alpha_rad"]),
+        ("degrees_as_radians.csv", ["looks like degrees", "alpha_deg"]),
         ("too_few.csv", ["5 angles", "at least 8"]),
         ("empty.csv", ["empty"]),
         ("binary.csv", ["binary"]),

@@ -6,6 +6,7 @@ rule derive:
         ENGINE,
     output:
         json=f"{R}/derived/derived.json",
+        tex=f"{R}/derived/formulas.tex",
         html=report(
             f"{R}/derived/formulas.html",
             caption="../report/formulas.rst",

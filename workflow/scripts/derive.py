@@ -4,7 +4,7 @@ import json
 import time
 from pathlib import Path
 
-from rom.derive import formulas_html, write_all
+from rom.derive import formulas_html, formulas_tex, write_all
 from rom.pipeline import logged
 
 with logged(snakemake.log[0]):
@@ -12,4 +12,5 @@ with logged(snakemake.log[0]):
     path, n = write_all(Path(snakemake.output.json).parent)
     records = json.loads(path.read_text())
     Path(snakemake.output.html).write_text(formulas_html(records))
+    Path(snakemake.output.tex).write_text(formulas_tex(records))
     print(f"{n} corrections in {time.perf_counter() - t0:.1f} s")
