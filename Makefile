@@ -10,11 +10,12 @@ SNAKEMAKE := $(BIN)/snakemake
 # The main job: every figure and table from the shipped polar, then the HTML report.
 all: install
 	$(SNAKEMAKE) --cores 2
-	$(SNAKEMAKE) --report results/report.html
+	@if [ ! -f results/report.html ] || [ -n "$$(find results -newer results/report.html -type f | head -1)" ]; then \
+	  $(SNAKEMAKE) --report results/report.html; else echo "report up to date"; fi
 	@echo "report: results/report.html"
 
 test: system-tools install-dev
-	$(BIN)/ruff check rom tests benchmarks workflow/scripts
+	$(BIN)/ruff check rom cfd_cases tests benchmarks workflow/scripts
 	$(MAKE) workflow-checks
 	$(BIN)/pytest -q
 
@@ -29,15 +30,17 @@ workflow-checks:
 	$(SNAKEMAKE) -n --quiet rules --configfile .test/config/config.yaml
 	@echo "== .test configuration, for real"
 	$(SNAKEMAKE) --cores 2 --quiet rules --configfile .test/config/config.yaml
+	@echo "== .test configuration with a tiny URANS campaign (real OpenFOAM), for real"
+	$(SNAKEMAKE) --cores 2 --quiet rules --configfile .test/config/config.yaml .test/config/cfd.yaml
 
-# External tools the tests run for real (XFOIL under a virtual display).  Installed from
-# Debian when missing and we are root; otherwise their tests skip with a message (and fail
-# under CI=true).
+# External tools the tests run for real: XFOIL (under a virtual display) and OpenFOAM v1912.
+# Installed from Debian when missing and we are root; otherwise their tests skip with a
+# message (and fail under CI=true).
 system-tools:
-	@if ! command -v xfoil >/dev/null || ! command -v xvfb-run >/dev/null; then \
+	@if ! command -v xfoil >/dev/null || ! command -v xvfb-run >/dev/null || ! command -v pimpleFoam >/dev/null; then \
 	  if [ "$$(id -u)" = 0 ]; then \
-	    apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq xfoil xvfb xauth; \
-	  else echo "note: xfoil/xvfb missing and not root: their tests will be skipped"; fi; \
+	    apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq xfoil xvfb xauth openfoam; \
+	  else echo "note: xfoil/xvfb/openfoam missing and not root: their tests will be skipped"; fi; \
 	fi
 
 $(BIN)/python:
@@ -45,11 +48,18 @@ $(BIN)/python:
 
 venv: $(BIN)/python
 
-install: venv
-	$(BIN)/pip install -q -e .
+install: $(VENV)/.installed
 
-install-dev: venv
+install-dev: $(VENV)/.installed-dev
+
+# re-install only when the package's requirements change
+$(VENV)/.installed: pyproject.toml | $(BIN)/python
+	$(BIN)/pip install -q -e .
+	touch $@
+
+$(VENV)/.installed-dev: pyproject.toml | $(BIN)/python
 	$(BIN)/pip install -q -e '.[dev]'
+	touch $@ $(VENV)/.installed
 
 bench: install-dev
 	$(BIN)/python benchmarks/bench_derive.py

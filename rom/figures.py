@@ -266,3 +266,77 @@ def fig12_lesp(table: pd.DataFrame, critical: float) -> plt.Figure:
     ax.legend(fontsize=8)
     ax.grid(alpha=0.3)
     return fig
+
+
+def fig9b_lift_change(table: pd.DataFrame) -> plt.Figure:
+    """Fig. 9(b): mean-lift change of plunging, theory (5.13) on the CFD polar vs URANS."""
+    fig, ax = plt.subplots(figsize=(7, 4.2))
+    x = table["alpha_star_deg"]
+    w = 0.35
+    ax.bar(x - w / 2, table["dCL_cfd"], w, label="URANS plunging − static")
+    ax.bar(x + w / 2, table["dCL_theory"], w, label="theory (5.13) on the URANS polar")
+    ax.axhline(0, color="grey", lw=0.8)
+    ax.set_xlabel(r"$\alpha^*$ (deg)")
+    ax.set_ylabel(r"$\bar C_L - C_{L,s}(\alpha^*)$")
+    ax.set_title("Lift enhancement / deficiency due to plunging")
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    return fig
+
+
+def fig10_cycle(fit, plunges: list[dict], alphas=(15.0, 20.0)) -> plt.Figure:
+    """Fig. 10: C_L over the last cycle against the quasi-steady C_L,s(α_eff)."""
+    chosen = [p for p in plunges if p["alpha_star_deg"] in alphas] or plunges[:2]
+    fig, axes = plt.subplots(1, len(chosen), figsize=(6 * len(chosen), 4), squeeze=False)
+    for ax, p in zip(axes[0], chosen, strict=True):
+        lc = p["last_cycle"]
+        t = np.asarray(lc["t_over_T"])
+        a_eff = np.radians(p["alpha_star_deg"]) - np.arctan(p["H"] * p["k"] * np.sin(2 * np.pi * t))
+        ax.plot(t, lc["Cl"], label="URANS")
+        ax.plot(t, fit.cl(a_eff), "--", label=r"quasi-steady $C_{L,s}(\alpha_{eff})$")
+        ax.set_title(rf"$\alpha^*$ = {p['alpha_star_deg']:g}°")
+        ax.set_xlabel("t / T")
+        ax.set_ylabel(r"$C_L$")
+        ax.legend(fontsize=8)
+        ax.grid(alpha=0.3)
+    return fig
+
+
+def fig14_thrust(table: pd.DataFrame) -> plt.Figure:
+    """Fig. 14: χ_T of plunging, theory (5.14)+(5.18) on the CFD polar vs URANS by (6.2)."""
+    fig, ax = plt.subplots(figsize=(7, 4.2))
+    ax.plot(table["alpha_star_deg"], table["chi_T_theory"], "k-o", label="theory (5.14)+(5.18)")
+    ax.plot(table["alpha_star_deg"], table["chi_T_cfd"], "s", color="tab:red", label="URANS, (6.2)")
+    ax.axhline(0, color="grey", lw=0.8)
+    ax.set_xlabel(r"$\alpha^*$ (deg)")
+    ax.set_ylabel(r"$\chi_T$ (> 0: thrust)")
+    ax.set_title("Thrust control parameter of plunging: theory vs URANS")
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    return fig
+
+
+def fig15_spectrum(plunges: list[dict], statics: list[dict], alpha: float = 20.0) -> plt.Figure:
+    """Fig. 15: lift spectrum of plunging vs the static airfoil at the same angle."""
+    fig, ax = plt.subplots(figsize=(7, 4.2))
+    p = next((x for x in plunges if x["alpha_star_deg"] == alpha), plunges[-1])
+    s = next((x for x in statics if x["alpha_deg"] == p["alpha_star_deg"]), None)
+    f0 = p["k"] / (np.pi)  # forcing frequency ω/2π with ω = kU/b, U = 1, b = 1/2
+    ax.semilogy(
+        np.asarray(p["spectrum"]["frequency"]) / f0,
+        p["spectrum"]["amplitude"],
+        label=rf"plunging, $\alpha^*$ = {p['alpha_star_deg']:g}°",
+    )
+    if s is not None and "spectrum" in s:
+        ax.semilogy(
+            np.asarray(s["spectrum"]["frequency"]) / f0,
+            s["spectrum"]["amplitude"],
+            label="static (URANS)",
+        )
+    ax.set_xlim(0, 6)
+    ax.set_xlabel("frequency / forcing frequency")
+    ax.set_ylabel(r"$|\hat C_L|$")
+    ax.set_title("Lift spectrum: lock-in to the forcing")
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    return fig

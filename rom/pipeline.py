@@ -86,7 +86,7 @@ def _polar_range(spec: Mapping, base: Path, name: str) -> tuple[float, float]:
         except PolarError as err:
             raise ConfigError(f"polar_sets.{name}.path: {err}") from None
         lo, hi = polar.alpha_range_deg
-    else:
+    else:  # a tool, or the URANS campaign: the configured α grid
         start, stop, step = spec["alpha_deg"]
         if step <= 0 or stop <= start:
             raise ConfigError(f"polar_sets.{name}.alpha_deg: need start < stop and step > 0")
@@ -300,3 +300,69 @@ def logged(path: str | Path):
             raise
         finally:
             sys.stdout, sys.stderr = out, err
+
+
+def cfd_polar(summaries: list[dict]) -> tuple[Polar, dict]:
+    """The static URANS polar from per-angle summaries (``cfd_cases.campaign.run_static``)."""
+    rows = sorted(summaries, key=lambda s: s["alpha_deg"])
+    a = np.array([s["alpha_deg"] for s in rows], float)
+    prov = rows[0]["provenance"]
+    notes = tuple(
+        f"{s['alpha_deg']:g} deg: {s['method']}"
+        for s in rows
+        if not s["method"].startswith("steady")
+    )
+    polar = Polar(
+        a,
+        np.array([s["CL"] for s in rows]),
+        np.array([s["CD"] for s in rows]),
+        airfoil=prov.get("airfoil", ""),
+        reynolds=prov.get("reynolds"),
+        source=f"OpenFOAM {prov['solver']}, {prov['turbulence_model']}, "
+        f"{prov['mesh_level']} mesh ({prov['cells']} cells)",
+        notes=notes,
+    )
+    provenance = {
+        **{k: v for k, v in prov.items() if k not in ("wall_time_s",)},
+        "angles_deg": a.tolist(),
+        "wall_time_s": {f"{s['alpha_deg']:g}": s["provenance"]["wall_time_s"] for s in rows},
+        "methods": {f"{s['alpha_deg']:g}": s["method"] for s in rows},
+        "settling_change": {f"{s['alpha_deg']:g}": s["settling_change"] for s in rows},
+    }
+    return polar, provenance
+
+
+def plunge_validation(polar_csv: Path | str, plunges: list[dict], config: Mapping):
+    """Theory on the CFD static polar against the CFD plunging means (§6, Figs 9b and 14).
+
+    χ_T from CFD by (6.2): −(C̄_D − C_D,s(α*))/(H²k²/4) with the sign of χ_T (thrust > 0).
+    """
+    polar = read_polar(polar_csv, mirror=True)
+    fit = fit_polar(polar.window(-30, 30))
+    rows = []
+    for p in sorted(plunges, key=lambda s: s["alpha_star_deg"]):
+        a = p["alpha_star_deg"]
+        kin = Kinematics(a, H=p["H"], k=p["k"])
+        theory = averaged(fit, kin, settings_from_config(config, suction="alpha"))
+        cl_s = float(np.interp(a, polar.alpha_deg, polar.cl))
+        cd_s = float(np.interp(a, polar.alpha_deg, polar.cd))
+        q = p["H"] ** 2 * p["k"] ** 2 / 4
+        rows.append(
+            {
+                "alpha_star_deg": a,
+                "CL_s_cfd": cl_s,
+                "CL_mean_cfd": p["CL_mean"],
+                "dCL_cfd": p["CL_mean"] - cl_s,
+                "dCL_cfd_percent": 100 * (p["CL_mean"] - cl_s) / cl_s
+                if abs(cl_s) > 1e-6
+                else np.nan,
+                "dCL_theory": theory["CL_mean"] - theory["CL_s"],
+                "CD_s_cfd": cd_s,
+                "CD_mean_cfd": p["CD_mean"],
+                "chi_T_cfd": -(p["CD_mean"] - cd_s) / q,
+                "chi_T_theory": theory["chi_T"],
+                "periodicity": p["periodicity"],
+                "cycles": p["cycles_run"],
+            }
+        )
+    return pd.DataFrame(rows), fit

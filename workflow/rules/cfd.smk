@@ -1,12 +1,96 @@
-# URANS with OpenFOAM (issue 6): static and plunging cases and the CFD figures 9b, 10, 14, 15.
-# Until CFD results are configured (cfd.enabled), these targets are left out of `all` and the
-# start-up message says so.
+# URANS with OpenFOAM: the static polar and the plunging sweep (one job per case), and the
+# validation of the averaged theory against them (Figs 9b, 10, 14, 15). The case directories live
+# under {R}/cfd/<level>/cases/ and are not rule outputs, so an interrupted case resumes from its
+# latest written time; only the small JSON summaries are outputs.
 
 
-def cfd_targets():
-    if not config["cfd"]["enabled"]:
-        return []
-    raise ValueError(
-        "config: cfd.enabled is true but the OpenFOAM rules are not available yet; "
-        "set cfd.enabled: false"
-    )
+rule cfd_static:
+    output:
+        f"{CFD_DIR}/static/a{{alpha}}.json",
+    log:
+        f"{CFD_DIR}/logs/static_a{{alpha}}.log",
+    conda:
+        "../envs/rom.yaml"
+    threads: CFD["processes"]
+    resources:
+        runtime=60,
+        mem_mb=3000,
+    params:
+        cfd=CFD,
+        cases=f"{CFD_DIR}/cases",
+    script:
+        "../scripts/cfd_static.py"
+
+
+rule cfd_polar:
+    input:
+        expand(f"{CFD_DIR}/static/a{{alpha}}.json", alpha=CFD["static_alpha_deg"]),
+    output:
+        polar=f"{CFD_DIR}/polar.csv",
+        provenance=f"{CFD_DIR}/polar_provenance.json",
+    log:
+        f"{CFD_DIR}/logs/polar.log",
+    conda:
+        "../envs/rom.yaml"
+    resources:
+        runtime=5,
+        mem_mb=500,
+    script:
+        "../scripts/cfd_polar.py"
+
+
+rule cfd_plunge:
+    input:
+        static=f"{CFD_DIR}/static/a{{alpha}}.json",
+    output:
+        f"{CFD_DIR}/plunge/a{{alpha}}.json",
+    log:
+        f"{CFD_DIR}/logs/plunge_a{{alpha}}.log",
+    conda:
+        "../envs/rom.yaml"
+    threads: CFD["processes"]
+    resources:
+        runtime=120,
+        mem_mb=3000,
+    params:
+        cfd=CFD,
+        cases=f"{CFD_DIR}/cases",
+    script:
+        "../scripts/cfd_plunge.py"
+
+
+rule plunge_validation:
+    input:
+        polar=f"{CFD_DIR}/polar.csv",
+        plunge=expand(
+            f"{CFD_DIR}/plunge/a{{alpha}}.json", alpha=CFD["plunge_alpha_star_deg"]
+        ),
+        static=expand(
+            f"{CFD_DIR}/static/a{{alpha}}.json", alpha=CFD["static_alpha_deg"]
+        ),
+    output:
+        table=report(
+            f"{CFD_DIR}/plunge_validation.csv",
+            caption="../report/plunge_validation.rst",
+            category="URANS validation",
+        ),
+        figs=report(
+            expand(
+                f"{CFD_DIR}/figures/{{fig}}.png",
+                fig=["fig9b", "fig10", "fig14", "fig15"],
+            ),
+            caption="../report/cfd_figures.rst",
+            category="URANS validation",
+        ),
+    log:
+        f"{CFD_DIR}/logs/plunge_validation.log",
+    conda:
+        "../envs/rom.yaml"
+    resources:
+        runtime=5,
+        mem_mb=1000,
+    params:
+        cfd=CFD,
+        config=config,
+    script:
+        "../scripts/plunge_validation.py"

@@ -22,13 +22,29 @@ wildcard_constraints:
     fig="fig[0-9]+[ab]?",
 
 
+CFD = config["cfd"]
+CFD_DIR = f"{R}/cfd/{CFD['level']}"
+
+
+def cfd_targets():
+    if not CFD["enabled"]:
+        return []
+    return [f"{CFD_DIR}/plunge_validation.csv"] + [
+        f"{CFD_DIR}/figures/{fig}.png" for fig in ("fig9b", "fig10", "fig14", "fig15")
+    ]
+
+
 def polar_spec(wildcards):
     return config["polar_sets"][wildcards.ps]
 
 
 def polar_source_input(wildcards):
     spec = polar_spec(wildcards)
-    return [spec["path"]] if spec["source"] == "file" else []
+    if spec["source"] == "file":
+        return [spec["path"]]
+    if spec["source"] == "openfoam":  # the static polar of the URANS campaign (cfd.smk)
+        return [f"{R}/cfd/{config['cfd']['level']}/polar.csv"]
+    return []
 
 
 def all_targets():

@@ -11,7 +11,7 @@ definitions:
     properties:
       source:
         type: string
-        enum: [file, xfoil, neuralfoil]
+        enum: [file, xfoil, neuralfoil, openfoam]
         description: where the static polar comes from
       path:
         type: string
@@ -108,8 +108,22 @@ properties:
     required: [quick]
   cfd:
     type: object
-    additionalProperties: true
+    additionalProperties: false
     properties:
       enabled: {type: boolean}
-    required: [enabled]
+      level: {type: string, enum: [tiny, coarse, medium, fine]}
+      processes: {type: integer, minimum: 1}
+      airfoil: {type: string}
+      reynolds: {type: number, exclusiveMinimum: 0}
+      static_alpha_deg: {type: array, items: {type: number, minimum: -30, maximum: 30}, minItems: 1}
+      iterations: {type: integer, minimum: 10}
+      urans_time: {type: number, exclusiveMinimum: 0}
+      urans_dt: {type: number, exclusiveMinimum: 0}
+      plunge_alpha_star_deg: {type: array, items: {type: number, minimum: -30, maximum: 30}}
+      k: {type: number, exclusiveMinimum: 0}
+      a_eff_deg: {type: number, exclusiveMinimum: 0, maximum: 30}
+      steps_per_cycle: {type: integer, minimum: 20}
+      cycles: {type: integer, minimum: 3}
+    required: [enabled, level, processes, airfoil, reynolds, static_alpha_deg, iterations,
+               urans_time, urans_dt, plunge_alpha_star_deg, k, a_eff_deg, steps_per_cycle, cycles]
 required: [results_dir, polar_sets, active_polar_sets, kinematics, rom, alpha_grid, lesp, verification, cfd]

@@ -7,6 +7,8 @@ from rom.pipeline import logged, make_polar, save_polar
 with logged(snakemake.log[0]):
     spec = snakemake.params.spec
     log_path = Path(snakemake.log[0]).with_name(f"{spec['source']}.log")
+    if spec["source"] == "openfoam":  # built by the CFD rules
+        spec = {**spec, "source": "file", "path": snakemake.input[0]}
     polar = make_polar(spec, Path("."), log=log_path)
     save_polar(polar, Path(snakemake.output[0]))
     print(f"{polar.source}: {polar.alpha_deg.size} angles; notes: {list(polar.notes)}")

@@ -1,0 +1,17 @@
+# A tiny URANS campaign for checking the CFD rules end to end (minutes, not hours):
+#   snakemake --cores 2 --configfile .test/config/config.yaml .test/config/cfd.yaml
+cfd:
+  enabled: true
+  level: tiny
+  processes: 1
+  airfoil: NACA 0012
+  reynolds: 500000
+  static_alpha_deg: [0, 2, 3, 4, 6, 8, 10, 12]
+  iterations: 600
+  urans_time: 12.0
+  urans_dt: 0.02
+  plunge_alpha_star_deg: [4, 6]
+  k: 0.5
+  a_eff_deg: 3.0
+  steps_per_cycle: 40
+  cycles: 5

@@ -1,0 +1,194 @@
+"""The URANS campaign as functions the workflow calls: one static angle, one plunging case, and the
+summaries (small JSON/CSV) that leave the case directories.
+
+Static angles run steady ``simpleFoam`` first; if the coefficients do not settle (past stall),
+transient ``pimpleFoam`` URANS continues from that solution and its settled mean is used.
+Plunging cases start from the converged static solution at α*.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import platform
+import time
+from dataclasses import asdict
+from datetime import date
+from pathlib import Path
+
+import numpy as np
+
+from .case import OPENFOAM_VERSION, Flow, PlungeCase, StaticCase, initialize_from, write_case
+from .mesh import LEVELS, cell_count
+from .read import (
+    NotSettled,
+    lift_spectrum,
+    mesh_displacement,
+    plunge_summary,
+    read_force_coefficients,
+    static_summary,
+)
+from .run import run_case
+
+__all__ = ["run_static", "run_plunge", "provenance"]
+
+
+def provenance(level: str, **extra) -> dict:
+    return {
+        "solver": OPENFOAM_VERSION,
+        "turbulence_model": "k-omega SST",
+        "mesh_level": level,
+        "cells": cell_count(LEVELS[level]),
+        "first_cell": LEVELS[level].first_cell,
+        "machine": platform.machine(),
+        "date": date.today().isoformat(),
+        **extra,
+    }
+
+
+def run_static(
+    alpha_deg: float,
+    root: Path | str,
+    level: str = "coarse",
+    reynolds: float = 5e5,
+    airfoil: str = "NACA 0012",
+    iterations: int = 1500,
+    urans_time: float = 40.0,
+    urans_dt: float = 0.005,
+    processes: int = 1,
+    tol: float = 2e-3,
+) -> dict:
+    """Run (or resume) one static angle; return its summary."""
+    root = Path(root)
+    flow = Flow(airfoil, reynolds, alpha_deg)
+    t0 = time.perf_counter()
+    steady = write_case(
+        StaticCase(flow, level, True, iterations, processes=processes),
+        root / f"steady_a{alpha_deg:g}",
+    )
+    run_case(steady)
+    df = read_force_coefficients(steady)
+    method = "steady simpleFoam"
+    try:
+        s = static_summary(df, tol=tol, case=str(steady))
+        spectrum = None
+    except NotSettled:
+        method = "transient pimpleFoam URANS (steady iterations did not settle)"
+        urans = write_case(
+            StaticCase(
+                flow, level, False, end_time=urans_time, delta_t=urans_dt, processes=processes
+            ),
+            root / f"urans_a{alpha_deg:g}",
+        )
+        if not any(p.name != "0" and p.name.replace(".", "", 1).isdigit() for p in urans.iterdir()):
+            initialize_from(urans, steady)
+        run_case(urans)
+        df = read_force_coefficients(urans)
+        s = static_summary(df, tol=tol, case=str(urans))
+        spectrum = lift_spectrum(df, start=df["Time"].iloc[-1] / 2)
+    out = {
+        "alpha_deg": alpha_deg,
+        "CL": s.CL,
+        "CD": s.CD,
+        "CL_std": s.CL_std,
+        "CD_std": s.CD_std,
+        "method": method,
+        "window": s.window,
+        "samples": s.samples,
+        "settling_change": float(s.settled_change),
+        "provenance": provenance(
+            level, reynolds=reynolds, airfoil=airfoil, wall_time_s=time.perf_counter() - t0
+        ),
+    }
+    if spectrum is not None:
+        peak = spectrum.iloc[1:]["amplitude"].idxmax()
+        out["shedding_frequency"] = float(spectrum["frequency"][peak])
+        out["spectrum"] = spectrum.iloc[:200].to_dict(orient="list")
+    return out
+
+
+def run_plunge(
+    alpha_star_deg: float,
+    static_case: Path | str,
+    root: Path | str,
+    level: str = "coarse",
+    reynolds: float = 5e5,
+    airfoil: str = "NACA 0012",
+    k: float = 0.5,
+    a_eff_deg: float = 5.0,
+    steps_per_cycle: int = 430,
+    cycles: int = 8,
+    processes: int = 1,
+    tol: float = 5e-3,
+) -> dict:
+    """Run (or resume) one plunging case from the static solution; return its summary."""
+    root = Path(root)
+    H = math.tan(math.radians(a_eff_deg)) / k
+    spec = PlungeCase(
+        Flow(airfoil, reynolds, alpha_star_deg),
+        k,
+        H,
+        0.0,
+        level,
+        steps_per_cycle,
+        cycles,
+        processes=processes,
+    )
+    t0 = time.perf_counter()
+    case = root / f"plunge_a{alpha_star_deg:g}_k{k:g}_aeff{a_eff_deg:g}"
+    fresh = not case.exists()
+    write_case(spec, case)
+    if fresh:
+        initialize_from(case, static_case)
+    run_case(case)
+    moved = mesh_displacement(case)
+    if moved < 0.5 * spec.H * 0.5:
+        raise RuntimeError(
+            f"{case}: the mesh moved by {moved:.3g} only (expected {2 * H * 0.5:.3g});"
+            " check constant/dynamicMeshDict"
+        )
+    df = read_force_coefficients(case)
+    s = plunge_summary(df, spec.period, tol=tol, case=str(case))
+    spectrum = lift_spectrum(df, start=df["Time"].iloc[-1] - 4 * spec.period)
+    wall = time.perf_counter() - t0
+    return {
+        "alpha_star_deg": alpha_star_deg,
+        "k": k,
+        "H": H,
+        "a_eff_deg": a_eff_deg,
+        "CL_mean": s.CL_mean,
+        "CD_mean": s.CD_mean,
+        "cycles_run": s.cycles_run,
+        "cycles_averaged": s.cycles_averaged,
+        "periodicity": s.periodicity,
+        "cycle_means": s.cycle_means.to_dict(orient="list"),
+        "last_cycle": s.last_cycle[["t_over_T", "Cl", "Cd"]].to_dict(orient="list"),
+        "spectrum": spectrum.iloc[:200].to_dict(orient="list"),
+        "mesh_displacement": moved,
+        "provenance": provenance(
+            level,
+            reynolds=reynolds,
+            airfoil=airfoil,
+            delta_t=spec.delta_t,
+            steps_per_cycle=steps_per_cycle,
+            wall_time_s=wall,
+            wall_time_per_cycle_s=wall / max(s.cycles_run, 1),
+        ),
+        "spec": json.loads(json.dumps(asdict(spec), default=str)),
+    }
+
+
+def to_jsonable(d: dict) -> dict:
+    """Summaries hold numpy scalars and tuples: make them plain JSON."""
+    return json.loads(
+        json.dumps(
+            d,
+            default=lambda o: (
+                o.tolist()
+                if hasattr(o, "tolist")
+                else float(o)
+                if isinstance(o, np.floating)
+                else str(o)
+            ),
+        )
+    )

@@ -1,0 +1,509 @@
+"""Writing OpenFOAM cases: a static airfoil (steady simpleFoam or transient pimpleFoam URANS) and a
+rigidly plunging airfoil (pimpleFoam on a moving mesh), k-ω SST, with force coefficients.
+
+Units: chord c = 1, free stream U = 1 (so ν = 1/Re), half chord b = 1/2.  The angle of attack is
+set by the direction of the free stream, not by rotating the mesh; lift and drag directions of
+``forceCoeffs`` follow it.  The plunge (3.1) is h(t) = H b cos(ωt + φ) with h positive downward,
+so the mesh moves by y(t) = −(h(t) − h(0)); it starts at rest (for φ ≠ 0 the amplitude ramps up
+over the first cycle) because an impulsive start diverged on this machine.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import shutil
+import tempfile
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from .foam import Raw, write_foam_file
+from .geometry import naca4
+from .mesh import LEVELS, MeshLevel, write_block_mesh
+
+__all__ = ["Flow", "StaticCase", "PlungeCase", "write_case", "CaseError", "MANIFEST"]
+
+MANIFEST = "case.json"
+OPENFOAM_VERSION = "v1912 (Debian openfoam 1912.200626)"
+
+
+class CaseError(ValueError):
+    """A case that cannot be written as asked, with the value at fault and the fix."""
+
+
+@dataclass(frozen=True)
+class Flow:
+    """Free stream and turbulence (k-ω SST) of a case."""
+
+    airfoil: str = "NACA 0012"
+    reynolds: float = 5e5
+    alpha_deg: float = 0.0
+    turbulence_intensity: float = 0.001
+    viscosity_ratio: float = 1.0
+
+    def __post_init__(self) -> None:
+        naca4(self.airfoil, 5)  # refuses what the mesh generator cannot make
+        if not math.isfinite(self.reynolds) or self.reynolds <= 0:
+            raise CaseError(f"Reynolds number {self.reynolds} must be positive")
+        if not -30.0 <= self.alpha_deg <= 30.0:
+            raise CaseError(
+                f"angle of attack {self.alpha_deg} deg: the C-grid serves |α| <= 30 deg "
+                "(the free stream must leave through the outlet side)"
+            )
+
+    @property
+    def nu(self) -> float:
+        return 1.0 / self.reynolds
+
+    @property
+    def k_inf(self) -> float:
+        return 1.5 * self.turbulence_intensity**2
+
+    @property
+    def omega_inf(self) -> float:
+        return self.k_inf / (self.viscosity_ratio * self.nu)
+
+
+@dataclass(frozen=True)
+class StaticCase:
+    """A static angle of attack: ``steady`` (simpleFoam iterations) or transient (pimpleFoam)."""
+
+    flow: Flow
+    mesh: str | MeshLevel = "coarse"
+    steady: bool = True
+    iterations: int = 2000
+    end_time: float = 40.0  # transient: convective units c/U
+    delta_t: float = 0.005
+    write_every: float = 5.0
+    processes: int = 1
+    kind: str = field(default="static", init=False)
+
+
+@dataclass(frozen=True)
+class PlungeCase:
+    """Rigid plunging h(t) = H b cos(ωt + φ) at reduced frequency k = ωb/U (3.1)."""
+
+    flow: Flow
+    k: float = 0.5
+    H: float = 0.1745
+    phase_deg: float = 0.0
+    mesh: str | MeshLevel = "coarse"
+    steps_per_cycle: int = 430
+    cycles: int = 8
+    snapshots_per_cycle: int = 8
+    processes: int = 1
+    kind: str = field(default="plunge", init=False)
+
+    def __post_init__(self) -> None:
+        if not math.isfinite(self.k) or self.k <= 0 or self.k > 10:
+            raise CaseError(f"reduced frequency k = {self.k} must lie in (0, 10]")
+        if not math.isfinite(self.H) or self.H <= 0 or self.H * 0.5 > 2.0:
+            raise CaseError(
+                f"plunge amplitude H = {self.H} (per half chord) must be positive and the "
+                "displacement H b at most 2 chords"
+            )
+        if math.degrees(math.atan(self.H * self.k)) > 30:
+            raise CaseError(
+                f"arctan(Hk) = {math.degrees(math.atan(self.H * self.k)):.1f} deg: the "
+                "effective-angle amplitude must stay below 30 deg"
+            )
+        if self.steps_per_cycle < 20 or self.cycles < 1:
+            raise CaseError("need at least 20 steps per cycle and 1 cycle")
+
+    @property
+    def period(self) -> float:
+        """T = 2π/ω with ω = kU/b, U = 1, b = 1/2."""
+        return 2 * math.pi * 0.5 / self.k
+
+    @property
+    def delta_t(self) -> float:
+        return self.period / self.steps_per_cycle
+
+    def displacement(self, t: np.ndarray) -> np.ndarray:
+        """Mesh displacement y(t) (up positive) for h(t) = H b cos(ωt + φ), h down positive."""
+        w = 2 * math.pi / self.period
+        phi = math.radians(self.phase_deg)
+        hb = self.H * 0.5
+        if abs(math.sin(phi)) < 1e-12:
+            return -hb * (np.cos(w * t + phi) - math.cos(phi))
+        # start at rest: ramp s(t) = (1 − cos(π t/T))/2 over the first cycle
+        s = np.where(t < self.period, 0.5 * (1 - np.cos(np.pi * t / self.period)), 1.0)
+        return -hb * s * (np.cos(w * t + phi) - math.cos(phi))
+
+
+def _level(mesh: str | MeshLevel) -> MeshLevel:
+    if isinstance(mesh, MeshLevel):
+        return mesh
+    try:
+        return LEVELS[mesh]
+    except KeyError:
+        raise CaseError(f"mesh level {mesh!r}: choose one of {sorted(LEVELS)}") from None
+
+
+def _manifest(spec: StaticCase | PlungeCase) -> dict:
+    d = asdict(spec)
+    d["mesh"] = asdict(_level(spec.mesh))
+    d["openfoam"] = OPENFOAM_VERSION
+    return d
+
+
+def _vec(v) -> Raw:
+    return Raw("(" + " ".join(f"{x:.10g}" for x in v) + ")")
+
+
+def _fields(case: Path, flow: Flow, moving: bool) -> None:
+    a = math.radians(flow.alpha_deg)
+    u_inf = (math.cos(a), math.sin(a), 0.0)
+    wall_u = (
+        {"type": "movingWallVelocity", "value": Raw("uniform (0 0 0)")}
+        if moving
+        else {"type": "noSlip"}
+    )
+    empty = {"type": "empty"}
+    specs = {
+        "U": (
+            "volVectorField",
+            "[0 1 -1 0 0 0 0]",
+            Raw(f"uniform {_vec(u_inf)}"),
+            {
+                "airfoil": wall_u,
+                "farfield": {
+                    "type": "freestreamVelocity",
+                    "freestreamValue": Raw(f"uniform {_vec(u_inf)}"),
+                },
+            },
+        ),
+        "p": (
+            "volScalarField",
+            "[0 2 -2 0 0 0 0]",
+            Raw("uniform 0"),
+            {
+                "airfoil": {"type": "zeroGradient"},
+                "farfield": {"type": "freestreamPressure", "freestreamValue": Raw("uniform 0")},
+            },
+        ),
+        "k": (
+            "volScalarField",
+            "[0 2 -2 0 0 0 0]",
+            Raw(f"uniform {flow.k_inf:.6g}"),
+            {
+                "airfoil": {"type": "kqRWallFunction", "value": Raw(f"uniform {flow.k_inf:.6g}")},
+                "farfield": {
+                    "type": "inletOutlet",
+                    "inletValue": Raw(f"uniform {flow.k_inf:.6g}"),
+                    "value": Raw(f"uniform {flow.k_inf:.6g}"),
+                },
+            },
+        ),
+        "omega": (
+            "volScalarField",
+            "[0 0 -1 0 0 0 0]",
+            Raw(f"uniform {flow.omega_inf:.6g}"),
+            {
+                "airfoil": {
+                    "type": "omegaWallFunction",
+                    "value": Raw(f"uniform {flow.omega_inf:.6g}"),
+                },
+                "farfield": {
+                    "type": "inletOutlet",
+                    "inletValue": Raw(f"uniform {flow.omega_inf:.6g}"),
+                    "value": Raw(f"uniform {flow.omega_inf:.6g}"),
+                },
+            },
+        ),
+        "nut": (
+            "volScalarField",
+            "[0 2 -1 0 0 0 0]",
+            Raw("uniform 0"),
+            {
+                "airfoil": {"type": "nutUSpaldingWallFunction", "value": Raw("uniform 0")},
+                "farfield": {"type": "calculated", "value": Raw("uniform 0")},
+            },
+        ),
+    }
+    for name, (cls, dims, internal, bcs) in specs.items():
+        write_foam_file(
+            case / "0" / name,
+            {
+                "dimensions": Raw(dims),
+                "internalField": internal,
+                "boundaryField": {**bcs, "frontAndBack": empty},
+            },
+            cls=cls,
+            location="0",
+        )
+
+
+def _schemes(case: Path, steady: bool) -> None:
+    write_foam_file(
+        case / "system" / "fvSchemes",
+        {
+            "ddtSchemes": {"default": "steadyState" if steady else "backward"},
+            "gradSchemes": {
+                "default": Raw("Gauss linear"),
+                "grad(U)": Raw("cellLimited Gauss linear 1"),
+            },
+            "divSchemes": {
+                "default": "none",
+                "div(phi,U)": Raw(
+                    "bounded Gauss linearUpwind grad(U)" if steady else "Gauss linearUpwind grad(U)"
+                ),
+                "div(phi,k)": Raw("bounded Gauss upwind" if steady else "Gauss upwind"),
+                "div(phi,omega)": Raw("bounded Gauss upwind" if steady else "Gauss upwind"),
+                "div((nuEff*dev2(T(grad(U)))))": Raw("Gauss linear"),
+            },
+            "laplacianSchemes": {"default": Raw("Gauss linear limited corrected 0.5")},
+            "interpolationSchemes": {"default": "linear"},
+            "snGradSchemes": {"default": Raw("limited corrected 0.5")},
+            "wallDist": {"method": "meshWave"},
+        },
+        location="system",
+    )
+
+
+def _solution(case: Path, steady: bool, moving: bool) -> None:
+    smooth = {
+        "solver": "smoothSolver",
+        "smoother": "symGaussSeidel",
+        "tolerance": 1e-8,
+        "relTol": 0.1,
+    }
+    solvers = {
+        "p": {"solver": "GAMG", "smoother": "GaussSeidel", "tolerance": 1e-7, "relTol": 0.05},
+        "pFinal": {"solver": "GAMG", "smoother": "GaussSeidel", "tolerance": 1e-7, "relTol": 0.01},
+        "(U|k|omega)": smooth,
+        "(U|k|omega)Final": {**smooth, "relTol": 0.0},
+    }
+    if moving:
+        solvers["pcorr"] = {**solvers["pFinal"], "tolerance": 1e-5, "relTol": 0}
+        solvers["pcorrFinal"] = solvers["pcorr"]
+        solvers["cellDisplacement"] = {
+            "solver": "PCG",
+            "preconditioner": "DIC",
+            "tolerance": 1e-8,
+            "relTol": 0,
+        }
+    entries: dict = {"solvers": solvers}
+    if steady:
+        entries["SIMPLE"] = {
+            "nNonOrthogonalCorrectors": 0,
+            "consistent": True,
+            "residualControl": {"p": 1e-6, "U": 1e-7, "(k|omega)": 1e-7},
+        }
+        entries["relaxationFactors"] = {"equations": {"U": 0.9, "(k|omega)": 0.7}}
+    else:
+        entries["PIMPLE"] = {
+            "nOuterCorrectors": 2,
+            "nCorrectors": 2,
+            "nNonOrthogonalCorrectors": 1,
+            "momentumPredictor": True,
+            "correctPhi": moving,
+        }
+        entries["relaxationFactors"] = {"equations": {".*": 1}}
+    write_foam_file(case / "system" / "fvSolution", entries, location="system")
+
+
+def _control(
+    case: Path,
+    application: str,
+    delta_t: float,
+    end_time: float,
+    write_interval: float,
+    flow: Flow,
+    span: float,
+    purge: int = 0,
+) -> None:
+    a = math.radians(flow.alpha_deg)
+    write_foam_file(
+        case / "system" / "controlDict",
+        {
+            "application": application,
+            "startFrom": "latestTime",  # an interrupted run resumes where it stopped
+            "startTime": 0,
+            "stopAt": "endTime",
+            "endTime": end_time,
+            "deltaT": delta_t,
+            "writeControl": "runTime" if application != "simpleFoam" else "timeStep",
+            "writeInterval": write_interval,
+            "purgeWrite": purge,
+            "writeFormat": "ascii",
+            "writePrecision": 10,
+            "writeCompression": "off",
+            "timeFormat": "general",
+            "timePrecision": 10,
+            "runTimeModifiable": False,
+            "functions": {
+                "forceCoeffs1": {
+                    "type": "forceCoeffs",
+                    "libs": Raw('("libforces.so")'),
+                    "writeControl": "timeStep",
+                    "writeInterval": 1,
+                    "patches": Raw("(airfoil)"),
+                    "rho": "rhoInf",
+                    "rhoInf": 1,
+                    "liftDir": _vec((-math.sin(a), math.cos(a), 0)),
+                    "dragDir": _vec((math.cos(a), math.sin(a), 0)),
+                    "CofR": _vec((0.25, 0, 0)),
+                    "pitchAxis": _vec((0, 0, 1)),
+                    "magUInf": 1,
+                    "lRef": 1,
+                    "Aref": span,
+                },
+            },
+        },
+        location="system",
+    )
+
+
+def _common(case: Path, flow: Flow, level: MeshLevel, processes: int) -> dict:
+    facts = write_block_mesh(case / "system" / "blockMeshDict", flow.airfoil, level)
+    write_foam_file(
+        case / "constant" / "transportProperties",
+        {"transportModel": "Newtonian", "nu": flow.nu},
+        location="constant",
+    )
+    write_foam_file(
+        case / "constant" / "turbulenceProperties",
+        {
+            "simulationType": "RAS",
+            "RAS": {"RASModel": "kOmegaSST", "turbulence": "on", "printCoeffs": "on"},
+        },
+        location="constant",
+    )
+    write_foam_file(
+        case / "system" / "decomposeParDict",
+        {
+            "numberOfSubdomains": processes,
+            "method": "hierarchical",  # scotch/metis/kahip are stubs in Debian's v1912 build
+            "coeffs": {"n": _vec((processes, 1, 1)), "order": "xyz"},
+        },
+        location="system",
+    )
+    return facts
+
+
+def _write(spec: StaticCase | PlungeCase, case: Path) -> dict:
+    level = _level(spec.mesh)
+    facts = _common(case, spec.flow, level, spec.processes)
+    if isinstance(spec, StaticCase):
+        _fields(case, spec.flow, moving=False)
+        _schemes(case, spec.steady)
+        _solution(case, spec.steady, moving=False)
+        if spec.steady:
+            _control(
+                case,
+                "simpleFoam",
+                1,
+                spec.iterations,
+                max(spec.iterations // 4, 1),
+                spec.flow,
+                level.span,
+            )
+        else:
+            _control(
+                case,
+                "pimpleFoam",
+                spec.delta_t,
+                spec.end_time,
+                spec.write_every,
+                spec.flow,
+                level.span,
+            )
+        return facts
+    _fields(case, spec.flow, moving=True)
+    _schemes(case, steady=False)
+    _solution(case, steady=False, moving=True)
+    T = spec.period
+    _control(
+        case,
+        "pimpleFoam",
+        spec.delta_t,
+        spec.cycles * T,
+        T / spec.snapshots_per_cycle,
+        spec.flow,
+        level.span,
+        purge=spec.snapshots_per_cycle + 1,
+    )
+    write_foam_file(
+        case / "constant" / "dynamicMeshDict",
+        {
+            "dynamicFvMesh": "dynamicMotionSolverFvMesh",
+            "motionSolverLibs": Raw('("libfvMotionSolvers.so")'),
+            "motionSolver": "solidBody",
+            "solidBodyMotionFunction": "tabulated6DoFMotion",
+            "CofG": _vec((0.25, 0, 0)),
+            "timeDataFileName": Raw('"<constant>/6DoF.dat"'),
+        },
+        location="constant",
+    )
+    t = np.linspace(0.0, spec.cycles * T + 2 * spec.delta_t, spec.cycles * spec.steps_per_cycle + 3)
+    y = spec.displacement(t)
+    lines = (
+        [f"{len(t)}", "("]
+        + [f"({ti:.12g} ((0 {yi:.12g} 0) (0 0 0)))" for ti, yi in zip(t, y, strict=True)]
+        + [")"]
+    )
+    (case / "constant" / "6DoF.dat").write_text("\n".join(lines) + "\n")
+    facts.update({"period": T, "delta_t": spec.delta_t})
+    return facts
+
+
+def write_case(spec: StaticCase | PlungeCase, case: Path | str) -> Path:
+    """Write a case directory, atomically; refuse to reuse a directory of another run.
+
+    An existing directory written for the same specification (``case.json``) is kept as is, so
+    the run resumes from its latest time; a directory without a manifest, or with a different
+    one, is refused.
+    """
+    case = Path(case)
+    manifest = _manifest(spec)
+    if case.exists():
+        old = case / MANIFEST
+        if not old.exists():
+            raise CaseError(
+                f"{case} exists but holds no {MANIFEST}: a half-written or foreign case; remove "
+                "it or choose another directory"
+            )
+        previous = json.loads(old.read_text())
+        previous.pop("facts", None)
+        if previous != manifest:
+            raise CaseError(
+                f"{case} holds a case of another run (its {MANIFEST} differs); remove it or "
+                "choose another directory"
+            )
+        return case
+    case.parent.mkdir(parents=True, exist_ok=True)
+    tmp = Path(tempfile.mkdtemp(prefix=f".{case.name}.", dir=case.parent))
+    try:
+        facts = _write(spec, tmp)
+        (tmp / MANIFEST).write_text(json.dumps({**manifest, "facts": facts}, indent=1))
+        tmp.rename(case)
+    except BaseException:
+        shutil.rmtree(tmp, ignore_errors=True)
+        raise
+    return case
+
+
+def initialize_from(case: Path | str, source: Path | str) -> float:
+    """Start ``case`` from the latest solution of ``source`` (same mesh): copy the internal fields
+    of U, p, k, omega, nut into ``case/0`` keeping ``case``'s boundary conditions.  Returns the
+    source time used."""
+    from foamlib import FoamFieldFile
+
+    case, source = Path(case), Path(source)
+    times = []
+    for p in source.iterdir():
+        try:
+            times.append((float(p.name), p))
+        except ValueError:
+            continue
+    t, latest = max(times)
+    if t == 0:
+        raise CaseError(f"{source} has no solution beyond time 0; run it first")
+    for name in ("U", "p", "k", "omega", "nut"):
+        src = FoamFieldFile(latest / name)
+        dst = FoamFieldFile(case / "0" / name)
+        dst.internal_field = src.internal_field
+    return t

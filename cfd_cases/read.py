@@ -1,0 +1,223 @@
+"""Reading results: ``forceCoeffs`` histories, settled static means, periodic plunging cycles.
+
+Columns are found by their header names (their order differs between OpenFOAM versions), and a
+restart's extra time folder is merged (the later run wins where times overlap).  A static run
+must have settled and a plunging run must be periodic; otherwise the result is refused.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from .case import MANIFEST
+
+__all__ = [
+    "ForceError",
+    "NotSettled",
+    "NotPeriodic",
+    "read_force_coefficients",
+    "static_summary",
+    "plunge_summary",
+    "mesh_displacement",
+    "lift_spectrum",
+]
+
+REQUIRED = ("Time", "Cd", "Cl")
+
+
+class ForceError(ValueError):
+    """A forceCoeffs file that cannot be read as expected."""
+
+
+class NotSettled(RuntimeError):
+    """A static case whose coefficients did not settle."""
+
+
+class NotPeriodic(RuntimeError):
+    """A plunging case whose cycle means still drift."""
+
+
+def _read_one(path: Path) -> pd.DataFrame:
+    header = None
+    rows = []
+    for line in path.read_text().splitlines():
+        if line.startswith("#"):
+            names = line[1:].split()
+            if names and names[0] == "Time":
+                header = names
+            continue
+        if line.strip():
+            rows.append(line.split())
+    if header is None:
+        raise ForceError(f"{path}: no '# Time …' header line; is this a forceCoeffs file?")
+    missing = [c for c in REQUIRED if c not in header]
+    if missing:
+        raise ForceError(f"{path}: column(s) {', '.join(missing)} missing (found {header})")
+    if not rows:
+        raise ForceError(f"{path}: no data rows")
+    width = len(header)
+    bad = [i for i, r in enumerate(rows) if len(r) != width]
+    if bad:
+        rows = [r for i, r in enumerate(rows) if i not in set(bad)]
+        if bad[0] != len(rows):  # a cut last line is a run stopped mid-write; anything else is not
+            raise ForceError(f"{path}: data row {bad[0] + 1} has the wrong number of columns")
+    df = pd.DataFrame(rows, columns=header).apply(pd.to_numeric, errors="coerce")
+    if df[list(REQUIRED)].isna().any().any():
+        i = int(df[list(REQUIRED)].isna().any(axis=1).to_numpy().argmax())
+        raise ForceError(f"{path}: data row {i + 1} holds a non-number (NaN?) in Time/Cd/Cl")
+    return df
+
+
+def read_force_coefficients(case: Path | str, name: str = "forceCoeffs1") -> pd.DataFrame:
+    """All ``coefficient.dat`` of a case, merged over restarts, sorted by time."""
+    base = Path(case) / "postProcessing" / name
+    files = sorted(base.glob("*/coefficient.dat"), key=lambda p: float(p.parent.name))
+    if not files:
+        raise ForceError(f"{base}: no coefficient.dat; did the case run with forceCoeffs?")
+    parts = []
+    for f in files:
+        df = _read_one(f)
+        if parts:  # a restart from time t0 replaces everything after t0
+            t0 = float(f.parent.name)
+            parts = [p[p["Time"] <= t0 + 1e-12] for p in parts]
+        parts.append(df)
+    out = pd.concat(parts, ignore_index=True).drop_duplicates("Time", keep="last")
+    return out.sort_values("Time").reset_index(drop=True)
+
+
+@dataclass
+class StaticSummary:
+    CL: float
+    CD: float
+    CL_std: float
+    CD_std: float
+    window: tuple[float, float]
+    samples: int
+    settled_change: float
+
+
+def static_summary(
+    df: pd.DataFrame, window_fraction: float = 0.5, tol: float = 2e-3, case: str = ""
+) -> StaticSummary:
+    """Mean of C_L, C_D over the last ``window_fraction`` of the history; refuse if unsettled.
+
+    Settling test: the means of the two halves of the window differ by less than ``tol``
+    (absolute, in C_L and C_D).
+    """
+    n = len(df)
+    if n < 20:
+        raise NotSettled(f"{case}: only {n} force samples; run longer")
+    w = df.iloc[int(n * (1 - window_fraction)) :]
+    half = len(w) // 2
+    change = max(
+        abs(w["Cl"].iloc[:half].mean() - w["Cl"].iloc[half:].mean()),
+        abs(w["Cd"].iloc[:half].mean() - w["Cd"].iloc[half:].mean()),
+    )
+    if change > tol:
+        raise NotSettled(
+            f"{case}: C_L/C_D means still change by {change:.2e} (> {tol:g}) "
+            "across the averaging window; run longer or use transient URANS"
+        )
+    return StaticSummary(
+        float(w["Cl"].mean()),
+        float(w["Cd"].mean()),
+        float(w["Cl"].std()),
+        float(w["Cd"].std()),
+        (float(w["Time"].iloc[0]), float(w["Time"].iloc[-1])),
+        len(w),
+        change,
+    )
+
+
+@dataclass
+class PlungeSummary:
+    CL_mean: float
+    CD_mean: float
+    cycles_run: int
+    cycles_averaged: int
+    cycle_means: pd.DataFrame
+    periodicity: float
+    last_cycle: pd.DataFrame
+
+
+def plunge_summary(
+    df: pd.DataFrame, period: float, average_cycles: int = 2, tol: float = 5e-3, case: str = ""
+) -> PlungeSummary:
+    """Cycle means over the last complete cycles; refuse a non-periodic history.
+
+    Periodicity test: the change of the C_L and C_D cycle means between the last two complete
+    cycles is below ``tol``.
+    """
+    t = df["Time"].to_numpy()
+    ncyc = int(np.floor(t[-1] / period + 1e-9))
+    if ncyc < average_cycles + 1:
+        raise NotPeriodic(f"{case}: {ncyc} complete cycle(s); need at least {average_cycles + 1}")
+    rows = []
+    for c in range(ncyc):
+        m = (t > c * period + 1e-12) & (t <= (c + 1) * period + 1e-12)
+        rows.append(
+            {
+                "cycle": c + 1,
+                "CL": df["Cl"][m].mean(),
+                "CD": df["Cd"][m].mean(),
+                "samples": int(m.sum()),
+            }
+        )
+    cm = pd.DataFrame(rows)
+    change = float(
+        max(abs(cm["CL"].iloc[-1] - cm["CL"].iloc[-2]), abs(cm["CD"].iloc[-1] - cm["CD"].iloc[-2]))
+    )
+    if change > tol:
+        raise NotPeriodic(
+            f"{case}: cycle-mean C_L/C_D still change by {change:.2e} (> {tol:g}) "
+            f"between cycles {ncyc - 1} and {ncyc}; run more cycles"
+        )
+    last = cm.iloc[-average_cycles:]
+    m = t > (ncyc - 1) * period + 1e-12
+    lc = df[m & (t <= ncyc * period + 1e-12)][["Time", "Cl", "Cd"]].copy()
+    lc["t_over_T"] = (lc["Time"] - (ncyc - 1) * period) / period
+    return PlungeSummary(
+        float(last["CL"].mean()),
+        float(last["CD"].mean()),
+        ncyc,
+        average_cycles,
+        cm,
+        change,
+        lc.reset_index(drop=True),
+    )
+
+
+def lift_spectrum(df: pd.DataFrame, start: float = 0.0) -> pd.DataFrame:
+    """One-sided amplitude spectrum of C_L after ``start`` (uniform time steps assumed)."""
+    d = df[df["Time"] >= start]
+    t = d["Time"].to_numpy()
+    if len(t) < 16:
+        raise ForceError("too few samples for a spectrum")
+    dt = float(np.median(np.diff(t)))
+    cl = d["Cl"].to_numpy() - d["Cl"].mean()
+    amp = 2 * np.abs(np.fft.rfft(cl)) / len(cl)
+    f = np.fft.rfftfreq(len(cl), dt)
+    return pd.DataFrame({"frequency": f, "amplitude": amp})
+
+
+def mesh_displacement(case: Path | str) -> float:
+    """Largest displacement of the mesh points over the written times (0 if never moved)."""
+    from foamlib import FoamFile
+
+    case = Path(case)
+    base = np.asarray(FoamFile(case / "constant" / "polyMesh" / "points")[None])
+    moved = 0.0
+    for p in case.iterdir():
+        pts = p / "polyMesh" / "points"
+        if p.name.replace(".", "", 1).isdigit() and pts.exists():
+            moved = max(moved, float(np.max(np.abs(np.asarray(FoamFile(pts)[None]) - base))))
+    return moved
+
+
+def manifest(case: Path | str) -> dict:
+    return json.loads((Path(case) / MANIFEST).read_text())

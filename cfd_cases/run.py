@@ -1,0 +1,173 @@
+"""Running an OpenFOAM case: blockMesh, checkMesh, the solver (optionally MPI), with logs, and a
+refusal of diverged runs.
+
+Divergence is any of: the solver's exit status, NaN/inf in its output, an initial residual above
+``max_residual`` after the first steps, or a Courant number above ``max_courant``.  A refused
+case raises :class:`CaseDiverged`; its log stays under ``<case>/logs/``.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import re
+import shutil
+import subprocess
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+from .case import MANIFEST
+from .foam import foam_env
+
+__all__ = ["CaseDiverged", "RunResult", "run_case", "check_log", "openfoam_available"]
+
+_NUM = r"[-+]?(?:\d+\.?\d*(?:[eE][-+]?\d+)?|nan|inf)"
+
+
+class CaseDiverged(RuntimeError):
+    """A run that failed or diverged, naming the case, the time and what went wrong."""
+
+
+@dataclass
+class RunResult:
+    case: Path
+    application: str
+    wall_time: float
+    end_time: float | None
+    courant_max: float | None
+    log: Path
+
+
+def openfoam_available() -> bool:
+    return all(shutil.which(x) for x in ("blockMesh", "checkMesh", "simpleFoam", "pimpleFoam"))
+
+
+def _run(
+    cmd: list[str], case: Path, log: Path, timeout: float | None
+) -> subprocess.CompletedProcess:
+    log.parent.mkdir(parents=True, exist_ok=True)
+    with open(log, "a") as f:
+        f.write(f"\n# {' '.join(cmd)}\n")
+        f.flush()
+        try:
+            env = {**foam_env(), "PWD": str(case.resolve())}  # OpenFOAM checks PWD == cwd
+            return subprocess.run(
+                cmd, cwd=case, stdout=f, stderr=subprocess.STDOUT, env=env, timeout=timeout
+            )
+        except subprocess.TimeoutExpired:
+            raise CaseDiverged(f"{case}: {cmd[0]} ran past {timeout:g} s; see {log}") from None
+
+
+def check_log(
+    text: str,
+    case: Path,
+    max_residual: float = 1e3,
+    max_courant: float = 200.0,
+    skip_steps: int = 5,
+) -> dict:
+    """Scan a solver log; raise :class:`CaseDiverged` on NaN/inf, huge residuals or Courant."""
+    times = re.findall(r"^Time = (" + _NUM + r")", text, re.M)
+    last_time = float(times[-1]) if times else None
+    fatal = re.search(r"FOAM FATAL(?: IO)? ERROR:\s*\n(.+)", text)
+    if fatal or re.search(r"sigFpe::sigHandler|Floating point exception \(core", text):
+        where = f" near t = {last_time:g}" if last_time is not None else ""
+        what = f"fatal error: {fatal.group(1).strip()}" if fatal else "floating point exception"
+        raise CaseDiverged(
+            f"{case}: the solver stopped{where} ({what}); a floating point "
+            "exception means divergence: reduce the time step or smooth the mesh"
+        )
+    courants = [
+        float(c)
+        for c in re.findall(r"Courant Number mean: " + _NUM + r" max: (" + _NUM + r")", text)
+    ]
+    residuals = re.findall(r"Solving for (\w+), Initial residual = (" + _NUM + r")", text)
+    for name, val in residuals:
+        if val.lower() in ("nan", "inf", "-inf"):
+            raise CaseDiverged(
+                f"{case}: {name} residual is {val} near t = {last_time}; the run "
+                "diverged (reduce the time step, check the mesh)"
+            )
+    if any(not math.isfinite(c) for c in courants):
+        raise CaseDiverged(f"{case}: Courant number is not finite near t = {last_time}")
+    if courants[skip_steps:] and max(courants[skip_steps:]) > max_courant:
+        raise CaseDiverged(
+            f"{case}: Courant number {max(courants):.3g} above {max_courant:g} "
+            f"near t = {last_time}; the run is diverging (reduce the time step)"
+        )
+    late = [float(v) for _, v in residuals[skip_steps * 4 :]]
+    if late and max(late) > max_residual:
+        raise CaseDiverged(
+            f"{case}: a residual reached {max(late):.3g} (> {max_residual:g}) near "
+            f"t = {last_time}; the run diverged"
+        )
+    return {"end_time": last_time, "courant_max": max(courants) if courants else None}
+
+
+def _latest_time(case: Path) -> float:
+    times = []
+    for p in case.iterdir():
+        try:
+            times.append(float(p.name))
+        except ValueError:
+            continue
+    return max(times, default=0.0)
+
+
+def run_case(
+    case: Path | str,
+    timeout: float | None = None,
+    max_courant: float = 200.0,
+    processes: int | None = None,
+) -> RunResult:
+    """Mesh (once), check and run a case written by :func:`cfd_cases.case.write_case`.
+
+    Resumes from the latest written time if the case ran before (``startFrom latestTime``).
+    """
+    case = Path(case)
+    manifest = json.loads((case / MANIFEST).read_text())
+    logs = case / "logs"
+    if not (case / "constant" / "polyMesh" / "points").exists():
+        p = _run(["blockMesh"], case, logs / "blockMesh.log", timeout)
+        if p.returncode != 0:
+            raise CaseDiverged(
+                f"{case}: blockMesh failed (exit {p.returncode}); see {logs / 'blockMesh.log'}"
+            )
+        p = _run(["checkMesh"], case, logs / "checkMesh.log", timeout)
+        text = (logs / "checkMesh.log").read_text()
+        # boundary-layer cells of a y+ ~ 1 C-grid are long and thin by design: a high aspect
+        # ratio is noted, every other failed check refuses the mesh
+        failed = [f for f in re.findall(r"\*\*\*(.+)", text) if "aspect ratio" not in f]
+        if p.returncode != 0 or failed or "End" not in text:
+            raise CaseDiverged(f"{case}: checkMesh failed: {'; '.join(failed) or 'see log'}")
+    application = (
+        "pimpleFoam"
+        if manifest["kind"] == "plunge" or not manifest.get("steady", True)
+        else "simpleFoam"
+    )
+    nproc = processes or manifest.get("processes", 1)
+    log = logs / f"{application}.log"
+    start = _latest_time(case)
+    t0 = time.perf_counter()
+    if nproc > 1:
+        if not (case / "processor0").exists():
+            p = _run(["decomposePar", "-force"], case, logs / "decomposePar.log", timeout)
+            if p.returncode != 0:
+                raise CaseDiverged(f"{case}: decomposePar failed; see {logs / 'decomposePar.log'}")
+        cmd = ["mpirun", "-np", str(nproc), application, "-parallel"]
+    else:
+        cmd = [application]
+    before = log.read_text() if log.exists() else ""
+    p = _run(cmd, case, log, timeout)
+    text = log.read_text()[len(before) :]
+    facts = check_log(text, case, max_courant=max_courant)
+    if p.returncode != 0:
+        raise CaseDiverged(
+            f"{case}: {application} stopped with exit status {p.returncode} "
+            f"(started at t = {start:g}); see {log}"
+        )
+    if nproc > 1:
+        _run(["reconstructPar", "-latestTime"], case, logs / "reconstructPar.log", timeout)
+    return RunResult(
+        case, application, time.perf_counter() - t0, facts["end_time"], facts["courant_max"], log
+    )

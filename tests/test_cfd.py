@@ -1,0 +1,158 @@
+"""OpenFOAM coupling: case writing and refusal of bad input, forceCoeffs reading, and a smoke test
+of real OpenFOAM runs on a tiny mesh (blockMesh, checkMesh, steady and plunging steps)."""
+
+import json
+import math
+import os
+import shutil
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from cfd_cases.case import CaseError, Flow, PlungeCase, StaticCase, initialize_from, write_case
+from cfd_cases.geometry import GeometryError, naca4
+from cfd_cases.mesh import LEVELS, cell_count
+from cfd_cases.read import (
+    ForceError,
+    NotPeriodic,
+    mesh_displacement,
+    plunge_summary,
+    read_force_coefficients,
+    static_summary,
+)
+from cfd_cases.run import CaseDiverged, openfoam_available, run_case
+
+HAVE_OF = openfoam_available()
+if not HAVE_OF and os.environ.get("CI") == "true":
+    raise RuntimeError("CI needs OpenFOAM: `make test` installs Debian's openfoam as root")
+needs_of = pytest.mark.skipif(
+    not HAVE_OF, reason="OpenFOAM not installed (apt-get install openfoam)"
+)
+
+
+def test_naca_geometry():
+    up, lo = naca4("NACA 0012", 101)
+    # maximum thickness 12 % of the chord near 30 % chord (NACA 4-digit definition)
+    t = up[:, 1] - lo[:, 1]
+    assert t.max() == pytest.approx(0.12, abs=2e-3)
+    assert 0.25 < up[np.argmax(t), 0] < 0.35
+    up, lo = naca4("2412")
+    assert up[:, 1].max() > -lo[:, 1].max()  # camber lifts the upper side
+    with pytest.raises(GeometryError, match="4-digit"):
+        naca4("clark-y")
+
+
+@pytest.mark.parametrize(
+    "make,needle",
+    [
+        (lambda: Flow(airfoil="NACA 23012"), "4-digit"),
+        (lambda: Flow(reynolds=-1.0), "Reynolds"),
+        (lambda: Flow(alpha_deg=40.0), "40"),
+        (lambda: PlungeCase(Flow(), k=0.0), "reduced frequency"),
+        (lambda: PlungeCase(Flow(), H=10.0), "displacement"),
+        (lambda: PlungeCase(Flow(), k=5.0, H=1.0), "arctan"),
+    ],
+)
+def test_bad_case_input_is_refused(make, needle):
+    with pytest.raises((CaseError, GeometryError), match=needle):
+        make()
+
+
+def test_case_directories_are_never_reused_across_runs(tmp_path):
+    flow = Flow(alpha_deg=4.0)
+    c = write_case(StaticCase(flow, mesh="tiny"), tmp_path / "a")
+    assert json.loads((c / "case.json").read_text())["facts"]["cells"] == cell_count(LEVELS["tiny"])
+    assert write_case(StaticCase(flow, mesh="tiny"), tmp_path / "a") == c  # same run: resume
+    with pytest.raises(CaseError, match="another run"):
+        write_case(StaticCase(Flow(alpha_deg=6.0), mesh="tiny"), tmp_path / "a")
+    (tmp_path / "b").mkdir()
+    with pytest.raises(CaseError, match="half-written or foreign"):
+        write_case(StaticCase(flow, mesh="tiny"), tmp_path / "b")
+
+
+def _coeff_file(path, cols, times, values):
+    path.parent.mkdir(parents=True, exist_ok=True)
+    lines = ["# Force coefficients", "#", "# " + "\t".join(cols)]
+    lines += ["\t".join(f"{v:.6g}" for v in row) for row in zip(times, *values, strict=False)]
+    path.write_text("\n".join(lines) + "\n")
+
+
+def test_force_coefficients_by_header_names_and_restarts(tmp_path):
+    base = tmp_path / "postProcessing" / "forceCoeffs1"
+    t = np.arange(1, 11, dtype=float)
+    # columns in an unusual order: the reader must go by name
+    _coeff_file(
+        base / "0" / "coefficient.dat",
+        ["Time", "Cl", "CmPitch", "Cd"],
+        t,
+        [np.full(10, 0.5), np.zeros(10), np.full(10, 0.02)],
+    )
+    t2 = np.arange(6, 16, dtype=float)  # restart from t = 5 rewrites 6..10
+    _coeff_file(
+        base / "5" / "coefficient.dat",
+        ["Time", "Cd", "Cl"],
+        t2,
+        [np.full(10, 0.03), np.full(10, 0.6)],
+    )
+    df = read_force_coefficients(tmp_path)
+    assert list(df["Time"]) == list(np.arange(1, 16, dtype=float))
+    assert (df.loc[df["Time"] <= 5, "Cl"] == 0.5).all() and (
+        df.loc[df["Time"] > 5, "Cl"] == 0.6
+    ).all()
+    _coeff_file(
+        tmp_path / "bad" / "postProcessing" / "forceCoeffs1" / "0" / "coefficient.dat",
+        ["Time", "Cs"],
+        t,
+        [np.zeros(10)],
+    )
+    with pytest.raises(ForceError, match="Cd, Cl missing"):
+        read_force_coefficients(tmp_path / "bad")
+
+
+def test_settling_and_periodicity_tests():
+    t = np.linspace(0, 100, 2001)
+    df = pd.DataFrame({"Time": t, "Cl": 0.5 + 0.1 * np.exp(-t / 5), "Cd": 0.01 + 0 * t})
+    assert static_summary(df).CL == pytest.approx(0.5, abs=1e-6)
+    drifting = df.assign(Cl=0.5 + 0.002 * t)
+    with pytest.raises(Exception, match="still change"):
+        static_summary(drifting)
+    T = 2 * math.pi
+    t = np.linspace(0, 6 * T, 6 * 200 + 1)[1:]
+    per = pd.DataFrame({"Time": t, "Cl": 0.5 + 0.3 * np.sin(t), "Cd": 0.02 + 0.01 * np.cos(t) ** 2})
+    s = plunge_summary(per, T)
+    assert s.CL_mean == pytest.approx(0.5, abs=1e-9) and s.CD_mean == pytest.approx(0.025, abs=1e-9)
+    with pytest.raises(NotPeriodic, match="still change"):
+        plunge_summary(per.assign(Cl=per["Cl"] + 0.01 * per["Time"]), T)
+
+
+@needs_of
+def test_openfoam_smoke_static_and_plunging(tmp_path):
+    flow = Flow(alpha_deg=5.0)
+    static = write_case(StaticCase(flow, mesh="tiny", iterations=60), tmp_path / "static")
+    r = run_case(static)
+    assert r.end_time == 60
+    df = read_force_coefficients(static)
+    assert np.isfinite(df[["Cl", "Cd"]].to_numpy()).all()
+    assert 0.2 < df["Cl"].iloc[-1] < 0.8  # 2π sin 5° = 0.55: attached flow, coarse mesh
+    spec = PlungeCase(
+        flow, k=0.5, H=math.tan(math.radians(5)) / 0.5, mesh="tiny", steps_per_cycle=40, cycles=1
+    )
+    plunge = write_case(spec, tmp_path / "plunge")
+    initialize_from(plunge, static)
+    run_case(plunge)
+    dfp = read_force_coefficients(plunge)
+    assert len(dfp) == 40 and np.isfinite(dfp[["Cl", "Cd"]].to_numpy()).all()
+    assert mesh_displacement(plunge) == pytest.approx(2 * spec.H * 0.5, rel=0.05)  # it moved
+    with pytest.raises(NotPeriodic, match="complete cycle"):
+        plunge_summary(dfp, spec.period)  # one cycle cannot show periodicity: refused
+
+
+@needs_of
+def test_a_broken_case_is_refused(tmp_path):
+    case = write_case(StaticCase(Flow(alpha_deg=5.0), mesh="tiny", iterations=20), tmp_path / "c")
+    u = case / "0" / "U"
+    u.write_text(u.read_text().replace("internalField uniform", "internalField uniform nan"))
+    with pytest.raises(CaseDiverged, match="stopped|diverged|not finite"):
+        run_case(case)
+    shutil.rmtree(case)

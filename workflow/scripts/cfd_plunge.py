@@ -1,0 +1,31 @@
+"""Rule cfd_plunge: one plunging case, started from the static solution at α*."""
+
+import json
+from pathlib import Path
+
+from cfd_cases.campaign import run_plunge, to_jsonable
+from rom.pipeline import logged
+
+with logged(snakemake.log[0]):
+    c = snakemake.params.cfd
+    alpha = float(snakemake.wildcards.alpha)
+    cases = Path(snakemake.params.cases)
+    static = cases / f"urans_a{alpha:g}"
+    if not static.exists():
+        static = cases / f"steady_a{alpha:g}"
+    out = run_plunge(
+        alpha,
+        static,
+        cases,
+        c["level"],
+        c["reynolds"],
+        c["airfoil"],
+        c["k"],
+        c["a_eff_deg"],
+        c["steps_per_cycle"],
+        c["cycles"],
+        snakemake.threads,
+    )
+    with open(snakemake.output[0], "w") as f:
+        json.dump(to_jsonable(out), f, indent=1)
+    print(json.dumps({k: out[k] for k in ("alpha_star_deg", "CL_mean", "CD_mean", "periodicity")}))
