@@ -28,7 +28,7 @@ from .read import (
     read_force_coefficients,
     static_summary,
 )
-from .run import run_case
+from .run import CaseDiverged, run_case
 
 __all__ = ["run_static", "run_plunge", "provenance"]
 
@@ -62,29 +62,25 @@ def run_static(
     root = Path(root)
     flow = Flow(airfoil, reynolds, alpha_deg)
     t0 = time.perf_counter()
-    steady = write_case(
-        StaticCase(flow, level, True, iterations, processes=processes),
-        root / f"steady_a{alpha_deg:g}",
-    )
-    run_case(steady)
-    df = read_force_coefficients(steady)
+    steady = write_case(StaticCase(flow, level, True, iterations, processes=processes),
+                        root / f"steady_a{alpha_deg:g}")
     method = "steady simpleFoam"
+    spectrum = None
     try:
+        run_case(steady)
+        df = read_force_coefficients(steady)
         s = static_summary(df, tol=tol, case=str(steady))
-        spectrum = None
-    except NotSettled:
-        method = "transient pimpleFoam URANS (steady iterations did not settle)"
-        urans = write_case(
-            StaticCase(
-                flow, level, False, end_time=urans_time, delta_t=urans_dt, processes=processes
-            ),
-            root / f"urans_a{alpha_deg:g}",
-        )
-        if not any(p.name != "0" and p.name.replace(".", "", 1).isdigit() for p in urans.iterdir()):
-            initialize_from(urans, steady)
+    except (NotSettled, CaseDiverged) as why:
+        method = f"transient pimpleFoam URANS (steady: {type(why).__name__})"
+        urans = write_case(StaticCase(flow, level, False, end_time=urans_time, delta_t=urans_dt,
+                                      processes=processes), root / f"urans_a{alpha_deg:g}")
+        started = any(p.name != "0" and p.name.replace(".", "", 1).isdigit()
+                      for p in urans.iterdir())
+        if not started and isinstance(why, NotSettled):
+            initialize_from(urans, steady)  # a diverged steady solution is no start
         run_case(urans)
         df = read_force_coefficients(urans)
-        s = static_summary(df, tol=tol, case=str(urans))
+        s = static_summary(df, window_fraction=0.5, tol=tol, case=str(urans))
         spectrum = lift_spectrum(df, start=df["Time"].iloc[-1] / 2)
     out = {
         "alpha_deg": alpha_deg,

@@ -287,12 +287,17 @@ def _solution(case: Path, steady: bool, moving: bool) -> None:
         }
     entries: dict = {"solvers": solvers}
     if steady:
+        # plain SIMPLE with under-relaxation: SIMPLEC (consistent, U 0.9) diverged on the
+        # y+ ~ 1 C-grid within 200 iterations even at 5 deg
         entries["SIMPLE"] = {
-            "nNonOrthogonalCorrectors": 0,
-            "consistent": True,
+            "nNonOrthogonalCorrectors": 1,
+            "consistent": False,
             "residualControl": {"p": 1e-6, "U": 1e-7, "(k|omega)": 1e-7},
         }
-        entries["relaxationFactors"] = {"equations": {"U": 0.9, "(k|omega)": 0.7}}
+        entries["relaxationFactors"] = {
+            "fields": {"p": 0.3},
+            "equations": {"U": 0.7, "(k|omega)": 0.5},
+        }
     else:
         entries["PIMPLE"] = {
             "nOuterCorrectors": 2,

@@ -48,6 +48,7 @@ class MeshLevel:
     le_cell: float = 0.004
     x_split: float = 0.3
     span: float = 0.1
+    wake_cell: float = 0.01
 
     def __post_init__(self) -> None:
         if not 0 < self.first_cell < 0.05:
@@ -163,7 +164,9 @@ def write_block_mesh(path: Path, airfoil: str, level: MeshLevel) -> dict[str, fl
     e_lo = radial(v["Lo"], v["FL"])
     e_te_t = radial(v["TE"], v["FT"])
     e_te_b = radial(v["TE"], v["FB"])
-    e_out = radial(v["OM"], v["OT"])
+    # at the outlet the wake needs no wall resolution: start there at wake_cell, not first_cell
+    # (thin cells a chord long at the outlet made the steady solver diverge)
+    e_out = _expansion(float(R), nr, max(level.first_cell, level.wake_cell))
 
     def grading(e_in, e_outer, e_r0, e_r1):
         # blockMesh edge order: x1 (0-1, 3-2, 7-6, 4-5), x2 (0-3, 1-2, 5-6, 4-7), x3 (4 × 1)

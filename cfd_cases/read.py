@@ -102,7 +102,7 @@ class StaticSummary:
 
 
 def static_summary(
-    df: pd.DataFrame, window_fraction: float = 0.5, tol: float = 2e-3, case: str = ""
+    df: pd.DataFrame, window_fraction: float = 0.25, tol: float = 2e-3, case: str = ""
 ) -> StaticSummary:
     """Mean of C_L, C_D over the last ``window_fraction`` of the history; refuse if unsettled.
 

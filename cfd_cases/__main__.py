@@ -1,0 +1,87 @@
+"""Command line of the OpenFOAM coupling.
+
+    python -m cfd_cases static --alpha-deg 5 --root DIR [--level coarse] [--reynolds 5e5]
+    python -m cfd_cases plunge --alpha-deg 15 --static-case DIR --root DIR [--k 0.5] [--a-eff-deg 5]
+    python -m cfd_cases export-reference --from results/cfd/coarse --to cfd_cases/reference/coarse
+
+Each run resumes an interrupted case and prints its summary as JSON; a diverged or unsettled
+case, or one that is not periodic, stops with exit status 2 and one line saying why.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import shutil
+import sys
+from pathlib import Path
+
+from .campaign import run_plunge, run_static, to_jsonable
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(prog="python -m cfd_cases", description=__doc__,
+                                formatter_class=argparse.RawDescriptionHelpFormatter)
+    sub = p.add_subparsers(dest="cmd", required=True)
+    s = sub.add_parser("static")
+    s.add_argument("--alpha-deg", type=float, required=True)
+    s.add_argument("--root", type=Path, required=True)
+    s.add_argument("--level", default="coarse")
+    s.add_argument("--reynolds", type=float, default=5e5)
+    s.add_argument("--airfoil", default="NACA 0012")
+    s.add_argument("--iterations", type=int, default=1500)
+    s.add_argument("--processes", type=int, default=1)
+    q = sub.add_parser("plunge")
+    q.add_argument("--alpha-deg", type=float, required=True)
+    q.add_argument("--static-case", type=Path, required=True)
+    q.add_argument("--root", type=Path, required=True)
+    q.add_argument("--level", default="coarse")
+    q.add_argument("--reynolds", type=float, default=5e5)
+    q.add_argument("--k", type=float, default=0.5)
+    q.add_argument("--a-eff-deg", type=float, default=5.0)
+    q.add_argument("--steps-per-cycle", type=int, default=430)
+    q.add_argument("--cycles", type=int, default=8)
+    q.add_argument("--processes", type=int, default=1)
+    e = sub.add_parser("export-reference", help="copy a campaign's small summaries")
+    e.add_argument("--from", dest="src", type=Path, required=True)
+    e.add_argument("--to", dest="dst", type=Path, required=True)
+    args = p.parse_args(argv)
+    try:
+        if args.cmd == "static":
+            out = run_static(args.alpha_deg, args.root, args.level, args.reynolds, args.airfoil,
+                             args.iterations, processes=args.processes)
+        elif args.cmd == "plunge":
+            out = run_plunge(args.alpha_deg, args.static_case, args.root, args.level,
+                             args.reynolds, k=args.k, a_eff_deg=args.a_eff_deg,
+                             steps_per_cycle=args.steps_per_cycle, cycles=args.cycles,
+                             processes=args.processes)
+        else:
+            out = export_reference(args.src, args.dst)
+    except (ValueError, RuntimeError) as err:
+        print(f"cfd_cases {args.cmd}: error: {err}", file=sys.stderr)
+        return 2
+    print(json.dumps(to_jsonable(out)))
+    return 0
+
+
+def export_reference(src: Path, dst: Path) -> dict:
+    """Copy the polar, its provenance and the per-case summaries (no fields, no meshes)."""
+    if not (src / "polar.csv").exists():
+        raise ValueError(f"{src}: no polar.csv; run the campaign (cfd_polar) first")
+    dst.mkdir(parents=True, exist_ok=True)
+    copied = []
+    for name in ("polar.csv", "polar_provenance.json", "plunge_validation.csv"):
+        if (src / name).exists():
+            shutil.copy2(src / name, dst / name)
+            copied.append(name)
+    for sub in ("static", "plunge"):
+        if (src / sub).exists():
+            (dst / sub).mkdir(exist_ok=True)
+            for f in sorted((src / sub).glob("*.json")):
+                shutil.copy2(f, dst / sub / f.name)
+                copied.append(f"{sub}/{f.name}")
+    return {"copied": copied, "to": str(dst)}
+
+
+if __name__ == "__main__":
+    sys.exit(main())
