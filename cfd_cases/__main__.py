@@ -20,8 +20,11 @@ from .campaign import run_plunge, run_static, to_jsonable
 
 
 def main(argv: list[str] | None = None) -> int:
-    p = argparse.ArgumentParser(prog="python -m cfd_cases", description=__doc__,
-                                formatter_class=argparse.RawDescriptionHelpFormatter)
+    p = argparse.ArgumentParser(
+        prog="python -m cfd_cases",
+        description=__doc__,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
     sub = p.add_subparsers(dest="cmd", required=True)
     s = sub.add_parser("static")
     s.add_argument("--alpha-deg", type=float, required=True)
@@ -48,13 +51,28 @@ def main(argv: list[str] | None = None) -> int:
     args = p.parse_args(argv)
     try:
         if args.cmd == "static":
-            out = run_static(args.alpha_deg, args.root, args.level, args.reynolds, args.airfoil,
-                             args.iterations, processes=args.processes)
+            out = run_static(
+                args.alpha_deg,
+                args.root,
+                args.level,
+                args.reynolds,
+                args.airfoil,
+                args.iterations,
+                processes=args.processes,
+            )
         elif args.cmd == "plunge":
-            out = run_plunge(args.alpha_deg, args.static_case, args.root, args.level,
-                             args.reynolds, k=args.k, a_eff_deg=args.a_eff_deg,
-                             steps_per_cycle=args.steps_per_cycle, cycles=args.cycles,
-                             processes=args.processes)
+            out = run_plunge(
+                args.alpha_deg,
+                args.static_case,
+                args.root,
+                args.level,
+                args.reynolds,
+                k=args.k,
+                a_eff_deg=args.a_eff_deg,
+                steps_per_cycle=args.steps_per_cycle,
+                cycles=args.cycles,
+                processes=args.processes,
+            )
         else:
             out = export_reference(args.src, args.dst)
     except (ValueError, RuntimeError) as err:
@@ -66,8 +84,8 @@ def main(argv: list[str] | None = None) -> int:
 
 def export_reference(src: Path, dst: Path) -> dict:
     """Copy the polar, its provenance and the per-case summaries (no fields, no meshes)."""
-    if not (src / "polar.csv").exists():
-        raise ValueError(f"{src}: no polar.csv; run the campaign (cfd_polar) first")
+    if not (src / "static").exists():
+        raise ValueError(f"{src}: no static/ summaries; run the campaign first")
     dst.mkdir(parents=True, exist_ok=True)
     copied = []
     for name in ("polar.csv", "polar_provenance.json", "plunge_validation.csv"):

@@ -62,8 +62,10 @@ def run_static(
     root = Path(root)
     flow = Flow(airfoil, reynolds, alpha_deg)
     t0 = time.perf_counter()
-    steady = write_case(StaticCase(flow, level, True, iterations, processes=processes),
-                        root / f"steady_a{alpha_deg:g}")
+    steady = write_case(
+        StaticCase(flow, level, True, iterations, processes=processes),
+        root / f"steady_a{alpha_deg:g}",
+    )
     method = "steady simpleFoam"
     spectrum = None
     try:
@@ -72,10 +74,15 @@ def run_static(
         s = static_summary(df, tol=tol, case=str(steady))
     except (NotSettled, CaseDiverged) as why:
         method = f"transient pimpleFoam URANS (steady: {type(why).__name__})"
-        urans = write_case(StaticCase(flow, level, False, end_time=urans_time, delta_t=urans_dt,
-                                      processes=processes), root / f"urans_a{alpha_deg:g}")
-        started = any(p.name != "0" and p.name.replace(".", "", 1).isdigit()
-                      for p in urans.iterdir())
+        urans = write_case(
+            StaticCase(
+                flow, level, False, end_time=urans_time, delta_t=urans_dt, processes=processes
+            ),
+            root / f"urans_a{alpha_deg:g}",
+        )
+        started = any(
+            p.name != "0" and p.name.replace(".", "", 1).isdigit() for p in urans.iterdir()
+        )
         if not started and isinstance(why, NotSettled):
             initialize_from(urans, steady)  # a diverged steady solution is no start
         run_case(urans)

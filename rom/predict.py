@@ -146,6 +146,21 @@ class ROMSettings:
         return JONES_WAGNER.with_high_frequency_gain(self.k_hf)
 
 
+def _context(kin: Kinematics, settings: ROMSettings) -> dict[str, object]:
+    """The motion and model options a prediction was made for (part of every record)."""
+    return {
+        "motion": kin.motion,
+        "k": kin.k,
+        "H": kin.H,
+        "pitch_amplitude_deg": kin.pitch_amplitude_deg,
+        "phase_deg": kin.phase_deg,
+        "A_eff_deg": float(np.degrees(kin.a_eff)),
+        "lift_dynamics": settings.lift_dynamics,
+        "tau_v": settings.tau_v_scaling,
+        "suction_model": settings.suction,
+    }
+
+
 def averaged(fit, kin: Kinematics, settings: ROMSettings | None = None) -> dict[str, object]:
     """Cycle-mean lift, drag and separation of the paper's analysis for a fitted polar.
 
@@ -209,15 +224,7 @@ def averaged(fit, kin: Kinematics, settings: ROMSettings | None = None) -> dict[
 
     return {
         "alpha_deg": kin.alpha_deg if scalar else np.asarray(kin.alpha_deg, float),
-        "motion": kin.motion,
-        "k": kin.k,
-        "H": kin.H,
-        "pitch_amplitude_deg": kin.pitch_amplitude_deg,
-        "phase_deg": kin.phase_deg,
-        "A_eff_deg": float(np.degrees(kin.a_eff)),
-        "lift_dynamics": settings.lift_dynamics,
-        "tau_v": settings.tau_v_scaling,
-        "suction_model": settings.suction,
+        **_context(kin, settings),
         "CL_s": out(cl_s),
         "CL_mean": out(cl_s + d_lift),
         "CD_s": out(cd_s),
@@ -279,16 +286,8 @@ def simulated(fit, kin: Kinematics, settings: ROMSettings | None = None, eps: fl
         chi = -d_drag / (kin.H**2 * kin.k**2 / 4)  # (6.2) with the sign of χ_T
     return {
         "alpha_deg": kin.alpha_deg,
-        "motion": kin.motion,
-        "k": kin.k,
-        "H": kin.H,
-        "pitch_amplitude_deg": kin.pitch_amplitude_deg,
-        "phase_deg": kin.phase_deg,
-        "A_eff_deg": float(np.degrees(kin.a_eff)),
+        **_context(kin, settings),
         "eps": eps,
-        "lift_dynamics": settings.lift_dynamics,
-        "tau_v": settings.tau_v_scaling,
-        "suction_model": settings.suction,
         "CL_s": float(r.CL_s[0]),
         "CL_mean": float(r.CL_mean[0]),
         "CD_s": cd_s,

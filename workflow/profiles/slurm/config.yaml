@@ -16,3 +16,9 @@ set-resources:
   derive:
     runtime: 15
     mem_mb: 4000
+  cfd_static:
+    runtime: 60
+    mem_mb: 3000
+  cfd_plunge:
+    runtime: 180
+    mem_mb: 3000
