@@ -114,11 +114,30 @@ def _latest_time(case: Path) -> float:
     return max(times, default=0.0)
 
 
+def _check_forces(case: Path, limit: float) -> None:
+    """A run whose force coefficients explode diverged, even if the solver kept going."""
+    from .read import ForceError, read_force_coefficients
+
+    try:
+        df = read_force_coefficients(case)
+    except ForceError:
+        return
+    big = df[(df["Cl"].abs() > limit) | (df["Cd"].abs() > limit)]
+    if len(big):
+        t = float(big["Time"].iloc[0])
+        raise CaseDiverged(
+            f"{case}: force coefficients exceed {limit:g} from t = {t:g} "
+            f"(C_L = {big['Cl'].iloc[0]:.3g}); the run diverged: reduce the time step or "
+            "relaxation, or use a smoother mesh"
+        )
+
+
 def run_case(
     case: Path | str,
     timeout: float | None = None,
     max_courant: float = 200.0,
     processes: int | None = None,
+    max_coefficient: float = 50.0,
 ) -> RunResult:
     """Mesh (once), check and run a case written by :func:`cfd_cases.case.write_case`.
 
@@ -168,6 +187,7 @@ def run_case(
         )
     if nproc > 1:
         _run(["reconstructPar", "-latestTime"], case, logs / "reconstructPar.log", timeout)
+    _check_forces(case, max_coefficient)
     return RunResult(
         case, application, time.perf_counter() - t0, facts["end_time"], facts["courant_max"], log
     )
