@@ -49,6 +49,7 @@ class MeshLevel:
     x_split: float = 0.3
     span: float = 0.1
     wake_cell: float = 0.01
+    wake_length: float = 15.0
 
     def __post_init__(self) -> None:
         if not 0 < self.first_cell < 0.05:
@@ -64,7 +65,7 @@ class MeshLevel:
 
 
 LEVELS = {
-    "tiny": MeshLevel("tiny", 1e-3, 12, 16, 14, 20, radius=8.0, le_cell=0.01),
+    "tiny": MeshLevel("tiny", 1e-3, 12, 16, 14, 20, radius=8.0, le_cell=0.01, wake_length=7.0),
     "coarse": MeshLevel("coarse", 1e-4, 35, 50, 45, 55),
     "medium": MeshLevel("medium", 5e-5, 55, 80, 65, 85, le_cell=0.0025),
     "fine": MeshLevel("fine", 2.5e-5, 80, 115, 90, 120, le_cell=0.0015),
@@ -114,9 +115,12 @@ def write_block_mesh(path: Path, airfoil: str, level: MeshLevel) -> dict[str, fl
     il = int(np.argmin(np.abs(lower[:, 0] - xs)))
     U_pt, L_pt = upper[iu], lower[il]
     nf, na, nw, nr = level.n_front, level.n_aft, level.n_wake, level.n_radial
-    phi_u = np.radians((180.0 * na + 90.0 * nf) / (nf + na))  # arc split ∝ cell counts
-    far_cell = (np.pi * R / 2) / (nf + na)
-    x_out = 1.0 + far_cell * nw  # wake block as long as the far-field spacing needs
+    # the far-field vertex above the split point sits straight above it, so that the radial
+    # block edges leave the airfoil (nearly) normal to it; the far-field spacing is kept
+    # continuous by grading the outer edges instead
+    phi_u = float(np.arccos((xs - 1.0) / R))
+    x_out = 1.0 + level.wake_length
+    far_cell = R * (phi_u - np.pi / 2) / na  # uniform over the short arc above the aft block
     # 2-D vertices (z = 0); the z = span copies follow with index + 12
     v = {
         "LE": (0.0, 0.0),
@@ -168,18 +172,21 @@ def write_block_mesh(path: Path, airfoil: str, level: MeshLevel) -> dict[str, fl
     # (thin cells a chord long at the outlet made the steady solver diverge)
     e_out = _expansion(float(R), nr, max(level.first_cell, level.wake_cell))
 
+    e_far_front = 1.0 / _expansion(R * (np.pi - phi_u), nf, far_cell)  # coarse at F, fine at FU
+    e_far_wake = _expansion(x_out - 1.0, nw, far_cell)  # fine at FT, coarse at the outlet
+
     def grading(e_in, e_outer, e_r0, e_r1):
         # blockMesh edge order: x1 (0-1, 3-2, 7-6, 4-5), x2 (0-3, 1-2, 5-6, 4-7), x3 (4 × 1)
         return [e_in, e_outer, e_outer, e_in, e_r0, e_r1, e_r1, e_r0, 1, 1, 1, 1]
 
     blocks = [
         # (vertices, cells along, grading)
-        (hexv("LE", "U", "FU", "F"), nf, grading(e_front, 1, e_le, e_u)),
+        (hexv("LE", "U", "FU", "F"), nf, grading(e_front, e_far_front, e_le, e_u)),
         (hexv("U", "TE", "FT", "FU"), na, grading(e_aft, 1, e_u, e_te_t)),
-        (hexv("TE", "OM", "OT", "FT"), nw, grading(e_wake, 1, e_te_t, e_out)),
-        (hexv("Lo", "LE", "F", "FL"), nf, grading(1 / e_front_l, 1, e_lo, e_le)),
+        (hexv("TE", "OM", "OT", "FT"), nw, grading(e_wake, e_far_wake, e_te_t, e_out)),
+        (hexv("Lo", "LE", "F", "FL"), nf, grading(1 / e_front_l, 1 / e_far_front, e_lo, e_le)),
         (hexv("TE", "Lo", "FL", "FB"), na, grading(1 / e_aft_l, 1, e_te_b, e_lo)),
-        (hexv("OM", "TE", "FB", "OB"), nw, grading(1 / e_wake, 1, e_out, e_te_b)),
+        (hexv("OM", "TE", "FB", "OB"), nw, grading(1 / e_wake, 1 / e_far_wake, e_out, e_te_b)),
     ]
     block_txt = [
         Raw(
