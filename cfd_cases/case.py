@@ -455,12 +455,30 @@ def _write(spec: StaticCase | PlungeCase, case: Path) -> dict:
     return facts
 
 
+_LENGTH_KEYS = ("iterations", "end_time", "cycles")  # how long a run is, not what it is
+
+
+def _strip_length(manifest: dict) -> dict:
+    return {k: v for k, v in manifest.items() if k not in _LENGTH_KEYS}
+
+
+def _extend(spec: StaticCase | PlungeCase, case: Path, manifest: dict) -> None:
+    """Let an existing case run longer: new end time (and motion table), same everything else."""
+    with tempfile.TemporaryDirectory() as tmp:
+        _write(spec, Path(tmp))
+        shutil.copy2(Path(tmp) / "system" / "controlDict", case / "system" / "controlDict")
+        table = Path(tmp) / "constant" / "6DoF.dat"
+        if table.exists():
+            shutil.copy2(table, case / "constant" / "6DoF.dat")
+    (case / MANIFEST).write_text(json.dumps(manifest, indent=1))
+
+
 def write_case(spec: StaticCase | PlungeCase, case: Path | str) -> Path:
     """Write a case directory, atomically; refuse to reuse a directory of another run.
 
     An existing directory written for the same specification (``case.json``) is kept as is, so
-    the run resumes from its latest time; a directory without a manifest, or with a different
-    one, is refused.
+    the run resumes from its latest time; one that differs only in its length (iterations, end
+    time, cycles) is extended; a directory without a manifest, or of another run, is refused.
     """
     case = Path(case)
     manifest = _manifest(spec)
@@ -472,13 +490,16 @@ def write_case(spec: StaticCase | PlungeCase, case: Path | str) -> Path:
                 "it or choose another directory"
             )
         previous = json.loads(old.read_text())
-        previous.pop("facts", None)
-        if previous != manifest:
-            raise CaseError(
-                f"{case} holds a case of another run (its {MANIFEST} differs); remove it or "
-                "choose another directory"
-            )
-        return case
+        facts = previous.pop("facts", None)
+        if previous == manifest:
+            return case
+        if _strip_length(previous) == _strip_length(manifest):
+            _extend(spec, case, {**manifest, "facts": facts})  # same run, run longer
+            return case
+        raise CaseError(
+            f"{case} holds a case of another run (its {MANIFEST} differs); remove it or "
+            "choose another directory"
+        )
     case.parent.mkdir(parents=True, exist_ok=True)
     tmp = Path(tempfile.mkdtemp(prefix=f".{case.name}.", dir=case.parent))
     try:

@@ -66,7 +66,7 @@ cfd:
   reynolds: 500000
   static_alpha_deg: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25]
   iterations: 2500                # steady simpleFoam iterations before falling back to URANS
-  urans_time: 40.0                # transient static URANS length, chords travelled
+  urans_time: 120.0               # transient static URANS length, chords travelled
   urans_dt: 0.01
   plunge_alpha_star_deg: [0, 12, 14, 15, 16, 17, 18, 20]
   k: 0.5

@@ -66,6 +66,10 @@ def test_case_directories_are_never_reused_across_runs(tmp_path):
     assert write_case(StaticCase(flow, mesh="tiny"), tmp_path / "a") == c  # same run: resume
     with pytest.raises(CaseError, match="another run"):
         write_case(StaticCase(Flow(alpha_deg=6.0), mesh="tiny"), tmp_path / "a")
+    # the same run made longer is extended in place, keeping what it computed
+    write_case(StaticCase(flow, mesh="tiny", iterations=4000), tmp_path / "a")
+    assert "endTime 4000;" in (c / "system" / "controlDict").read_text()
+    assert json.loads((c / "case.json").read_text())["iterations"] == 4000
     (tmp_path / "b").mkdir()
     with pytest.raises(CaseError, match="half-written or foreign"):
         write_case(StaticCase(flow, mesh="tiny"), tmp_path / "b")
