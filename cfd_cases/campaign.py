@@ -87,7 +87,7 @@ def run_static(
             initialize_from(urans, steady)  # a diverged steady solution is no start
         run_case(urans)
         df = read_force_coefficients(urans)
-        s = static_summary(df, window_fraction=0.5, tol=tol, case=str(urans))
+        s = static_summary(df, window_fraction=0.5, tol=tol, case=str(urans), oscillating=True)
         spectrum = lift_spectrum(df, start=df["Time"].iloc[-1] / 2)
     out = {
         "alpha_deg": alpha_deg,

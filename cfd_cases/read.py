@@ -101,18 +101,43 @@ class StaticSummary:
     settled_change: float
 
 
+def _dominant_frequency(d: pd.DataFrame, pad: int = 16) -> float:
+    """Frequency of the largest C_L oscillation, from a zero-padded spectrum (a window may hold
+    only a few periods, too few for the plain FFT's resolution)."""
+    t = d["Time"].to_numpy()
+    cl = d["Cl"].to_numpy() - d["Cl"].mean()
+    dt = float(np.median(np.diff(t)))
+    n = pad * len(cl)
+    amp = np.abs(np.fft.rfft(cl * np.hanning(len(cl)), n))
+    f = np.fft.rfftfreq(n, dt)
+    return float(f[1:][np.argmax(amp[1:])])
+
+
 def static_summary(
-    df: pd.DataFrame, window_fraction: float = 0.25, tol: float = 2e-3, case: str = ""
+    df: pd.DataFrame,
+    window_fraction: float = 0.25,
+    tol: float = 2e-3,
+    case: str = "",
+    oscillating: bool = False,
 ) -> StaticSummary:
     """Mean of C_L, C_D over the last ``window_fraction`` of the history; refuse if unsettled.
 
     Settling test: the means of the two halves of the window differ by less than ``tol``
-    (absolute, in C_L and C_D).
+    (absolute, in C_L and C_D).  With ``oscillating`` (transient URANS past stall, where the
+    lift may oscillate slowly) the halves are whole periods of the dominant C_L oscillation, so
+    a steady oscillation counts as settled and its mean is taken over whole periods.
     """
     n = len(df)
     if n < 20:
         raise NotSettled(f"{case}: only {n} force samples; run longer")
     w = df.iloc[int(n * (1 - window_fraction)) :]
+    if oscillating:
+        f = _dominant_frequency(w)
+        t = w["Time"].to_numpy()
+        periods = int(np.floor((t[-1] - t[0]) * f))
+        if periods >= 2:
+            span = (periods - periods % 2) / f  # an even number of whole periods
+            w = w[w["Time"] >= t[-1] - span]
     half = len(w) // 2
     change = max(
         abs(w["Cl"].iloc[:half].mean() - w["Cl"].iloc[half:].mean()),

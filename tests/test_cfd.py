@@ -121,6 +121,14 @@ def test_settling_and_periodicity_tests():
     drifting = df.assign(Cl=0.5 + 0.002 * t)
     with pytest.raises(Exception, match="still change"):
         static_summary(drifting)
+    # a slow, steady oscillation (post-stall URANS): settled over whole periods only
+    t = np.linspace(0, 120, 12001)
+    osc = pd.DataFrame(
+        {"Time": t, "Cl": 1.07 + 0.06 * np.sin(2 * np.pi * t / 25), "Cd": 0.06 + 0 * t}
+    )
+    with pytest.raises(Exception, match="still change"):
+        static_summary(osc, 0.5)
+    assert static_summary(osc, 0.5, oscillating=True).CL == pytest.approx(1.07, abs=2e-3)
     T = 2 * math.pi
     t = np.linspace(0, 6 * T, 6 * 200 + 1)[1:]
     per = pd.DataFrame({"Time": t, "Cl": 0.5 + 0.3 * np.sin(t), "Cd": 0.02 + 0.01 * np.cos(t) ** 2})
