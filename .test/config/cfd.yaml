@@ -6,11 +6,11 @@ cfd:
   processes: 1
   airfoil: NACA 0012
   reynolds: 500000
-  static_alpha_deg: [0, 2, 3, 4, 6, 8, 10, 12]
+  static_alpha_deg: [0, 1, 2, 3, 4, 5, 6, 8]
   iterations: 600
   urans_time: 12.0
   urans_dt: 0.02
-  plunge_alpha_star_deg: [4, 6]
+  plunge_alpha_star_deg: [2, 4]
   k: 0.5
   a_eff_deg: 3.0
   steps_per_cycle: 40
