@@ -299,14 +299,19 @@ def _solution(case: Path, steady: bool, moving: bool) -> None:
             "equations": {"U": 0.7, "(k|omega)": 0.5},
         }
     else:
+        # several under-relaxed outer iterations per step (the paper used 20 per step): two
+        # unrelaxed ones let a plunging case at T/430 diverge in its second cycle
         entries["PIMPLE"] = {
-            "nOuterCorrectors": 2,
+            "nOuterCorrectors": 4,
             "nCorrectors": 2,
             "nNonOrthogonalCorrectors": 1,
             "momentumPredictor": True,
             "correctPhi": moving,
         }
-        entries["relaxationFactors"] = {"equations": {".*": 1}}
+        entries["relaxationFactors"] = {
+            "fields": {"p": 0.5, "pFinal": 1},
+            "equations": {"U": 0.7, "(k|omega)": 0.7, "(U|k|omega)Final": 1},
+        }
     write_foam_file(case / "system" / "fvSolution", entries, location="system")
 
 

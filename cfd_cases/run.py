@@ -44,19 +44,59 @@ def openfoam_available() -> bool:
 
 
 def _run(
-    cmd: list[str], case: Path, log: Path, timeout: float | None
+    cmd: list[str],
+    case: Path,
+    log: Path,
+    timeout: float | None,
+    max_courant: float | None = None,
+    poll: float = 5.0,
 ) -> subprocess.CompletedProcess:
+    """Run one OpenFOAM tool with its output appended to ``log``.
+
+    With ``max_courant``, the log is watched while the solver runs and the run is stopped as
+    soon as the Courant number exceeds it (a diverging run can otherwise go on for hours).
+    """
     log.parent.mkdir(parents=True, exist_ok=True)
+    env = {**foam_env(), "PWD": str(case.resolve())}  # OpenFOAM checks PWD == cwd
     with open(log, "a") as f:
         f.write(f"\n# {' '.join(cmd)}\n")
         f.flush()
-        try:
-            env = {**foam_env(), "PWD": str(case.resolve())}  # OpenFOAM checks PWD == cwd
-            return subprocess.run(
-                cmd, cwd=case, stdout=f, stderr=subprocess.STDOUT, env=env, timeout=timeout
-            )
-        except subprocess.TimeoutExpired:
-            raise CaseDiverged(f"{case}: {cmd[0]} ran past {timeout:g} s; see {log}") from None
+        start = log.stat().st_size
+        proc = subprocess.Popen(cmd, cwd=case, stdout=f, stderr=subprocess.STDOUT, env=env)
+        t0 = time.perf_counter()
+        seen = start
+        while True:
+            try:
+                rc = proc.wait(timeout=poll)
+                return subprocess.CompletedProcess(cmd, rc)
+            except subprocess.TimeoutExpired:
+                pass
+            if timeout is not None and time.perf_counter() - t0 > timeout:
+                proc.kill()
+                proc.wait()
+                raise CaseDiverged(f"{case}: {cmd[0]} ran past {timeout:g} s; see {log}")
+            if max_courant is not None:
+                with open(log) as g:
+                    g.seek(seen)
+                    new = g.read()
+                seen += len(new.encode())
+                worst = [
+                    float(c)
+                    for c in re.findall(
+                        r"Courant Number mean: " + _NUM + r" max: (" + _NUM + r")", new
+                    )
+                ]
+                bad = [c for c in worst if not math.isfinite(c) or c > max_courant]
+                if bad:
+                    proc.terminate()
+                    proc.wait()
+                    times = re.findall(r"^Time = (" + _NUM + r")", new, re.M)
+                    when = f" near t = {times[-1]}" if times else ""
+                    raise CaseDiverged(
+                        f"{case}: Courant number {bad[0]:.3g} above {max_courant:g}{when}; the "
+                        "run is diverging and was stopped (reduce the time step or add outer "
+                        "correctors); the case resumes from its last written time"
+                    )
 
 
 def check_log(
@@ -177,7 +217,7 @@ def run_case(
     else:
         cmd = [application]
     before = log.read_text() if log.exists() else ""
-    p = _run(cmd, case, log, timeout)
+    p = _run(cmd, case, log, timeout, max_courant=max_courant)
     text = log.read_text()[len(before) :]
     facts = check_log(text, case, max_courant=max_courant)
     if p.returncode != 0:

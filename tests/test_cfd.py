@@ -158,6 +158,11 @@ def test_openfoam_smoke_static_and_plunging(tmp_path):
     assert mesh_displacement(plunge) == pytest.approx(2 * spec.H * 0.5, rel=0.05)  # it moved
     with pytest.raises(NotPeriodic, match="complete cycle"):
         plunge_summary(dfp, spec.period)  # one cycle cannot show periodicity: refused
+    # a Courant bound the run exceeds stops it and refuses it
+    strict = write_case(spec, tmp_path / "plunge_strict")
+    initialize_from(strict, static)
+    with pytest.raises(CaseDiverged, match="Courant number"):
+        run_case(strict, max_courant=1e-3)
 
 
 @needs_of
