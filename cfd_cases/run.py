@@ -63,40 +63,48 @@ def _run(
         f.flush()
         start = log.stat().st_size
         proc = subprocess.Popen(cmd, cwd=case, stdout=f, stderr=subprocess.STDOUT, env=env)
-        t0 = time.perf_counter()
-        seen = start
-        while True:
-            try:
-                rc = proc.wait(timeout=poll)
-                return subprocess.CompletedProcess(cmd, rc)
-            except subprocess.TimeoutExpired:
-                pass
-            if timeout is not None and time.perf_counter() - t0 > timeout:
+        try:
+            return _watch(proc, cmd, case, log, timeout, max_courant, poll, start)
+        finally:  # an interrupted watcher (Ctrl-C, a stopped job) takes the solver with it
+            if proc.poll() is None:
                 proc.kill()
                 proc.wait()
-                raise CaseDiverged(f"{case}: {cmd[0]} ran past {timeout:g} s; see {log}")
-            if max_courant is not None:
-                with open(log) as g:
-                    g.seek(seen)
-                    new = g.read()
-                seen += len(new.encode())
-                worst = [
-                    float(c)
-                    for c in re.findall(
-                        r"Courant Number mean: " + _NUM + r" max: (" + _NUM + r")", new
-                    )
-                ]
-                bad = [c for c in worst if not math.isfinite(c) or c > max_courant]
-                if bad:
-                    proc.terminate()
-                    proc.wait()
-                    times = re.findall(r"^Time = (" + _NUM + r")", new, re.M)
-                    when = f" near t = {times[-1]}" if times else ""
-                    raise CaseDiverged(
-                        f"{case}: Courant number {bad[0]:.3g} above {max_courant:g}{when}; the "
-                        "run is diverging and was stopped (reduce the time step or add outer "
-                        "correctors); the case resumes from its last written time"
-                    )
+
+
+def _watch(proc, cmd, case, log, timeout, max_courant, poll, start):
+    """Wait for the solver, stopping it past the timeout or the Courant bound."""
+    t0 = time.perf_counter()
+    seen = start
+    while True:
+        try:
+            rc = proc.wait(timeout=poll)
+            return subprocess.CompletedProcess(cmd, rc)
+        except subprocess.TimeoutExpired:
+            pass
+        if timeout is not None and time.perf_counter() - t0 > timeout:
+            proc.kill()
+            proc.wait()
+            raise CaseDiverged(f"{case}: {cmd[0]} ran past {timeout:g} s; see {log}")
+        if max_courant is not None:
+            with open(log) as g:
+                g.seek(seen)
+                new = g.read()
+            seen += len(new.encode())
+            worst = [
+                float(c)
+                for c in re.findall(r"Courant Number mean: " + _NUM + r" max: (" + _NUM + r")", new)
+            ]
+            bad = [c for c in worst if not math.isfinite(c) or c > max_courant]
+            if bad:
+                proc.terminate()
+                proc.wait()
+                times = re.findall(r"^Time = (" + _NUM + r")", new, re.M)
+                when = f" near t = {times[-1]}" if times else ""
+                raise CaseDiverged(
+                    f"{case}: Courant number {bad[0]:.3g} above {max_courant:g}{when}; the "
+                    "run is diverging and was stopped (reduce the time step or add outer "
+                    "correctors); the case resumes from its last written time"
+                )
 
 
 def check_log(
