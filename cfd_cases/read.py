@@ -7,14 +7,11 @@ must have settled and a plunging run must be periodic; otherwise the result is r
 
 from __future__ import annotations
 
-import json
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
-
-from .case import MANIFEST
 
 __all__ = [
     "ForceError",
@@ -242,7 +239,3 @@ def mesh_displacement(case: Path | str) -> float:
         if p.name.replace(".", "", 1).isdigit() and pts.exists():
             moved = max(moved, float(np.max(np.abs(np.asarray(FoamFile(pts)[None]) - base))))
     return moved
-
-
-def manifest(case: Path | str) -> dict:
-    return json.loads((Path(case) / MANIFEST).read_text())

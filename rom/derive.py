@@ -277,11 +277,7 @@ def thrust_control_parameter(drag_change: sp.Expr, motion: str) -> sp.Expr:
     raise ValueError("χ_T is defined for pure plunging or pure pitching")
 
 
-_LATEX_NAMES = {
-    "C_Ls": ("C_{L,s}", ""),
-    "x_0": ("x_0", ""),
-    "k_S": ("k_S", ""),
-}
+_LATEX_NAMES = {"C_Ls": "C_{L,s}", "x_0": "x_0", "k_S": "k_S"}
 
 
 def _latex_symbol_names(expr: sp.Expr) -> dict[sp.Symbol, str]:
@@ -290,7 +286,7 @@ def _latex_symbol_names(expr: sp.Expr) -> dict[sp.Symbol, str]:
         base, _, order = sym.name.rpartition("_")
         if base in _LATEX_NAMES and order.isdigit():
             primes = "'" * int(order) if int(order) <= 3 else f"^{{({order})}}"
-            names[sym] = f"{_LATEX_NAMES[base][0]}{primes}"
+            names[sym] = f"{_LATEX_NAMES[base]}{primes}"
     names.update(
         {
             SYM.alpha_star: r"\alpha^*",

@@ -24,7 +24,6 @@ import sympy as sp
 __all__ = [
     "TrigSeries",
     "SeriesEvaluator",
-    "harmonic",
     "constant",
     "cos_wave",
     "sin_wave",
@@ -212,14 +211,6 @@ class TrigSeries:
     def truncate(self, order: int) -> TrigSeries:
         return TrigSeries.make(dict(self.terms), min(order, self.order))
 
-    def conjugate_check(self) -> bool:
-        """True when the series is real (c[p,-n] is the conjugate of c[p,n])."""
-        for (p, n), v in self.terms.items():
-            w = to_sympy(self.terms.get((p, -n), _ZERO))
-            if sp.expand(sp.expand_complex(sp.conjugate(to_sympy(v)) - w)) != 0:
-                return False
-        return True
-
 
 def _taylor_terms(delta: TrigSeries) -> int:
     mo = delta.min_order()
@@ -239,11 +230,6 @@ def _as_series(x: TrigSeries | sp.Expr | int | float, order: int) -> TrigSeries:
 def constant(value: sp.Expr | int | float, order: int, p: int = 0) -> TrigSeries:
     """The series ``value · ε^p``."""
     return TrigSeries.make({(p, 0): sp.sympify(value)}, order)
-
-
-def harmonic(n: int, coeff: sp.Expr, order: int, p: int = 0) -> TrigSeries:
-    """``coeff ε^p e^{i n θ}``."""
-    return TrigSeries.make({(p, n): sp.sympify(coeff)}, order)
 
 
 def cos_wave(amplitude: sp.Expr, order: int, p: int = 0, phase: sp.Expr = 0) -> TrigSeries:

@@ -14,7 +14,7 @@ import numpy as np
 import pandas as pd
 
 from .fits import PolarFit, fit_polar
-from .polars import MIN_POINTS, Polar, PolarError, read_polar, write_csv
+from .polars import MIN_POINTS, Polar, PolarError, read_polar
 from .predict import Kinematics, ROMSettings, averaged
 from .theodorsen import lesp_plunge
 
@@ -152,10 +152,6 @@ def make_polar(spec: Mapping, base: Path | str = ".", log: Path | None = None) -
     return replace(
         polar, airfoil=polar.airfoil or spec["airfoil"], reynolds=polar.reynolds or spec["reynolds"]
     )
-
-
-def save_polar(polar: Polar, path: Path) -> Path:
-    return write_csv(polar, path)
 
 
 def load_fit(polar_csv: Path | str, spec: Mapping) -> PolarFit:

@@ -15,12 +15,8 @@ from functools import lru_cache
 import numpy as np
 import sympy as sp
 
-from .model import SYM
-
 __all__ = [
     "evaluate",
-    "symbol_values",
-    "derivative_values",
     "Kinematics",
     "ROMSettings",
     "averaged",
@@ -48,32 +44,6 @@ def evaluate(expr: sp.Expr, values: Mapping[sp.Symbol | str, object]) -> np.ndar
     fn, order = _compiled(sp.sympify(expr), names)
     out = fn(*(named[n] for n in order))
     return out if np.ndim(out) else float(out)
-
-
-def derivative_values(name: str, derivatives: list[float] | np.ndarray) -> dict[str, object]:
-    """``{"C_Ls_0": d0, "C_Ls_1": d1, …}`` from a list of derivatives at α*."""
-    return {f"{name}_{j}": d for j, d in enumerate(derivatives)}
-
-
-def symbol_values(**kw: object) -> dict[str, object]:
-    """Map friendly keyword names to the engine's symbols (unknown keys pass through)."""
-    table = {
-        "alpha_star": SYM.alpha_star,
-        "A_alpha": SYM.A_alpha,
-        "H": SYM.H,
-        "k": SYM.k,
-        "phase": SYM.phi,
-        "k_hf": SYM.k_hf,
-        "k_alphadot": SYM.k_ad,
-        "hinge_a": SYM.a,
-        "mu_v": SYM.mu_v,
-        "tau2_hat": SYM.tau_2_hat,
-        "tau_v_hat": SYM.tau_v_hat,
-        "G_re": SYM.G_re,
-        "G_im": SYM.G_im,
-        "k_S": SYM.k_S,
-    }
-    return {(table[k].name if k in table else k): v for k, v in kw.items()}
 
 
 @dataclass(frozen=True)

@@ -17,7 +17,7 @@ averaging).  Time constants are given as τ̂ = U τ / b; the paper's finite add
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
 from functools import cached_property
 
 import numpy as np
@@ -477,8 +477,3 @@ def long_integration(
             return float(means[0]), float(means[1]), float(means[2]), period
         prev = means
     raise RuntimeError(f"cycle means did not settle within {max_periods} periods")
-
-
-def with_options(params: ModelParameters, **changes: object) -> ModelParameters:
-    """A copy of ``params`` with some fields changed."""
-    return replace(params, **changes)

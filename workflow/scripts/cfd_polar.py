@@ -4,10 +4,9 @@ import json
 from pathlib import Path
 
 from rom.pipeline import cfd_polar, logged
+from rom.polars import write_csv
 
 with logged(snakemake.log[0]):
     polar, prov = cfd_polar([json.loads(Path(p).read_text()) for p in snakemake.input])
-    from rom.polars import write_csv
-
     write_csv(polar, Path(snakemake.output.polar))
     Path(snakemake.output.provenance).write_text(json.dumps(prov, indent=1))

@@ -2,7 +2,8 @@
 
 from pathlib import Path
 
-from rom.pipeline import logged, make_polar, save_polar
+from rom.pipeline import logged, make_polar
+from rom.polars import write_csv
 
 with logged(snakemake.log[0]):
     spec = snakemake.params.spec
@@ -10,5 +11,5 @@ with logged(snakemake.log[0]):
     if spec["source"] == "openfoam":  # built by the CFD rules
         spec = {**spec, "source": "file", "path": snakemake.input[0]}
     polar = make_polar(spec, Path("."), log=log_path)
-    save_polar(polar, Path(snakemake.output[0]))
+    write_csv(polar, Path(snakemake.output[0]))
     print(f"{polar.source}: {polar.alpha_deg.size} angles; notes: {list(polar.notes)}")
