@@ -3,9 +3,11 @@ rigidly plunging airfoil (pimpleFoam on a moving mesh), k-ω SST, with force coe
 
 Units: chord c = 1, free stream U = 1 (so ν = 1/Re), half chord b = 1/2.  The angle of attack is
 set by the direction of the free stream, not by rotating the mesh; lift and drag directions of
-``forceCoeffs`` follow it.  The plunge (3.1) is h(t) = H b cos(ωt + φ) with h positive downward,
-so the mesh moves by y(t) = −(h(t) − h(0)); it starts at rest (for φ ≠ 0 the amplitude ramps up
-over the first cycle) because an impulsive start diverged on this machine.
+``forceCoeffs`` follow it.  The plunge (3.1) is h(t) = H b cos(ωt + φ) with h positive
+downward, normal to the free stream, so the mesh moves by −(h(t) − h(0)) along
+(−sin α*, cos α*); it starts at rest (for φ ≠ 0 the amplitude ramps up over the first cycle)
+because an impulsive start diverged on this machine.  Transient runs adapt the time step to a
+Courant limit (never above the nominal step), so force histories are not uniformly sampled.
 """
 
 from __future__ import annotations
@@ -66,6 +68,13 @@ class Flow:
         return self.k_inf / (self.viscosity_ratio * self.nu)
 
 
+def _check_transient(outer_correctors: int, courant_limit: float) -> None:
+    if outer_correctors < 1:
+        raise CaseError(f"outer_correctors = {outer_correctors}: need at least 1 PIMPLE iteration")
+    if not math.isfinite(courant_limit) or courant_limit <= 0:
+        raise CaseError(f"courant_limit = {courant_limit} must be a positive number")
+
+
 @dataclass(frozen=True)
 class StaticCase:
     """A static angle of attack: ``steady`` (simpleFoam iterations) or transient (pimpleFoam)."""
@@ -78,7 +87,12 @@ class StaticCase:
     delta_t: float = 0.005
     write_every: float = 5.0
     processes: int = 1
+    outer_correctors: int = 2
+    courant_limit: float = 30.0
     kind: str = field(default="static", init=False)
+
+    def __post_init__(self) -> None:
+        _check_transient(self.outer_correctors, self.courant_limit)
 
 
 @dataclass(frozen=True)
@@ -94,9 +108,12 @@ class PlungeCase:
     cycles: int = 8
     snapshots_per_cycle: int = 8
     processes: int = 1
+    outer_correctors: int = 4
+    courant_limit: float = 30.0
     kind: str = field(default="plunge", init=False)
 
     def __post_init__(self) -> None:
+        _check_transient(self.outer_correctors, self.courant_limit)
         if not math.isfinite(self.k) or self.k <= 0 or self.k > 10:
             raise CaseError(f"reduced frequency k = {self.k} must lie in (0, 10]")
         if not math.isfinite(self.H) or self.H <= 0 or self.H * 0.5 > 2.0:
@@ -122,7 +139,8 @@ class PlungeCase:
         return self.period / self.steps_per_cycle
 
     def displacement(self, t: np.ndarray) -> np.ndarray:
-        """Mesh displacement y(t) (up positive) for h(t) = H b cos(ωt + φ), h down positive."""
+        """Mesh displacement −(h(t) − h(0)) normal to the free stream (up positive) for
+        h(t) = H b cos(ωt + φ), h down positive."""
         w = 2 * math.pi / self.period
         phi = math.radians(self.phase_deg)
         hb = self.H * 0.5
@@ -142,8 +160,14 @@ def _level(mesh: str | MeshLevel) -> MeshLevel:
         raise CaseError(f"mesh level {mesh!r}: choose one of {sorted(LEVELS)}") from None
 
 
+_TRANSIENT_KEYS = ("outer_correctors", "courant_limit")
+
+
 def _manifest(spec: StaticCase | PlungeCase) -> dict:
     d = asdict(spec)
+    if isinstance(spec, StaticCase) and spec.steady:
+        for key in _TRANSIENT_KEYS:  # no meaning for SIMPLE iterations
+            d.pop(key)
     d["mesh"] = asdict(_level(spec.mesh))
     d["openfoam"] = OPENFOAM_VERSION
     return d
@@ -263,22 +287,28 @@ def _schemes(case: Path, steady: bool) -> None:
     )
 
 
-def _solution(case: Path, steady: bool, moving: bool) -> None:
+def _solution(case: Path, steady: bool, moving: bool, outer_correctors: int = 1) -> None:
     smooth = {
         "solver": "smoothSolver",
         "smoother": "symGaussSeidel",
         "tolerance": 1e-8,
         "relTol": 0.1,
     }
+    # pressure: GAMG for SIMPLE iterations; for time steps DIC-preconditioned CG, which on the
+    # ~14k-cell C-grid took a quarter of GAMG's time per step (GAMG needed ~200 sweeps for
+    # relTol 0.01 on the high-aspect-ratio wall cells)
+    p_solver = (
+        {"solver": "GAMG", "smoother": "GaussSeidel"}
+        if steady
+        else {"solver": "PCG", "preconditioner": "DIC"}
+    )
     solvers = {
-        "p": {"solver": "GAMG", "smoother": "GaussSeidel", "tolerance": 1e-7, "relTol": 0.05},
-        "pFinal": {"solver": "GAMG", "smoother": "GaussSeidel", "tolerance": 1e-7, "relTol": 0.01},
+        "p": {**p_solver, "tolerance": 1e-7, "relTol": 0.05},
+        "pFinal": {**p_solver, "tolerance": 1e-7, "relTol": 0.01},
         "(U|k|omega)": smooth,
         "(U|k|omega)Final": {**smooth, "relTol": 0.0},
     }
     if moving:
-        solvers["pcorr"] = {**solvers["pFinal"], "tolerance": 1e-5, "relTol": 0}
-        solvers["pcorrFinal"] = solvers["pcorr"]
         solvers["cellDisplacement"] = {
             "solver": "PCG",
             "preconditioner": "DIC",
@@ -299,19 +329,22 @@ def _solution(case: Path, steady: bool, moving: bool) -> None:
             "equations": {"U": 0.7, "(k|omega)": 0.5},
         }
     else:
-        # several under-relaxed outer iterations per step (the paper used 20 per step): two
-        # unrelaxed ones let a plunging case at T/430 diverge in its second cycle
+        # a plunging case needs several under-relaxed outer iterations per step (the paper used
+        # 20): two unrelaxed ones let it diverge in its second cycle; the final one is unrelaxed
         entries["PIMPLE"] = {
-            "nOuterCorrectors": 4,
+            "nOuterCorrectors": outer_correctors,
             "nCorrectors": 2,
             "nNonOrthogonalCorrectors": 1,
             "momentumPredictor": True,
-            "correctPhi": moving,
+            # a rigid motion keeps the mesh fluxes exact: correcting phi only cost ~1100 GAMG
+            # sweeps of pcorr per step (2/3 of the run time)
+            "correctPhi": False,
         }
-        entries["relaxationFactors"] = {
-            "fields": {"p": 0.5, "pFinal": 1},
-            "equations": {"U": 0.7, "(k|omega)": 0.7, "(U|k|omega)Final": 1},
-        }
+        if outer_correctors > 1:
+            entries["relaxationFactors"] = {
+                "fields": {"p": 0.5, "pFinal": 1},
+                "equations": {"U": 0.7, "(k|omega)": 0.7, "(U|k|omega)Final": 1},
+            }
     write_foam_file(case / "system" / "fvSolution", entries, location="system")
 
 
@@ -324,8 +357,21 @@ def _control(
     flow: Flow,
     span: float,
     purge: int = 0,
+    courant_limit: float | None = None,
 ) -> None:
     a = math.radians(flow.alpha_deg)
+    steps: dict = {"deltaT": delta_t, "writeControl": "timeStep"}
+    if courant_limit is not None:
+        # the wake-cut cells behind the trailing edge are thin (first-cell height) and a
+        # separated wake crosses them: where the Courant number would pass the limit the step
+        # shrinks (never above delta_t), which kept plunging cases at T/430 from diverging
+        steps = {
+            "deltaT": delta_t,
+            "adjustTimeStep": True,
+            "maxCo": courant_limit,
+            "maxDeltaT": delta_t,
+            "writeControl": "adjustableRunTime",
+        }
     write_foam_file(
         case / "system" / "controlDict",
         {
@@ -334,8 +380,7 @@ def _control(
             "startTime": 0,
             "stopAt": "endTime",
             "endTime": end_time,
-            "deltaT": delta_t,
-            "writeControl": "runTime" if application != "simpleFoam" else "timeStep",
+            **steps,
             "writeInterval": write_interval,
             "purgeWrite": purge,
             "writeFormat": "ascii",
@@ -400,7 +445,7 @@ def _write(spec: StaticCase | PlungeCase, case: Path) -> dict:
     if isinstance(spec, StaticCase):
         _fields(case, spec.flow, moving=False)
         _schemes(case, spec.steady)
-        _solution(case, spec.steady, moving=False)
+        _solution(case, spec.steady, moving=False, outer_correctors=spec.outer_correctors)
         if spec.steady:
             _control(
                 case,
@@ -420,11 +465,12 @@ def _write(spec: StaticCase | PlungeCase, case: Path) -> dict:
                 spec.write_every,
                 spec.flow,
                 level.span,
+                courant_limit=spec.courant_limit,
             )
         return facts
     _fields(case, spec.flow, moving=True)
     _schemes(case, steady=False)
-    _solution(case, steady=False, moving=True)
+    _solution(case, steady=False, moving=True, outer_correctors=spec.outer_correctors)
     T = spec.period
     _control(
         case,
@@ -435,6 +481,7 @@ def _write(spec: StaticCase | PlungeCase, case: Path) -> dict:
         spec.flow,
         level.span,
         purge=spec.snapshots_per_cycle + 1,
+        courant_limit=spec.courant_limit,
     )
     write_foam_file(
         case / "constant" / "dynamicMeshDict",
@@ -450,9 +497,16 @@ def _write(spec: StaticCase | PlungeCase, case: Path) -> dict:
     )
     t = np.linspace(0.0, spec.cycles * T + 2 * spec.delta_t, spec.cycles * spec.steps_per_cycle + 3)
     y = spec.displacement(t)
+    # h is normal to the free stream (α_eff = α* + arctan(ḣ/U), §4): the free stream is turned
+    # by α* in this mesh, so the plunge direction is (−sin α*, cos α*), not the chord normal
+    a = math.radians(spec.flow.alpha_deg)
+    nx, ny = -math.sin(a), math.cos(a)
     lines = (
         [f"{len(t)}", "("]
-        + [f"({ti:.12g} ((0 {yi:.12g} 0) (0 0 0)))" for ti, yi in zip(t, y, strict=True)]
+        + [
+            f"({ti:.12g} (({nx * yi:.12g} {ny * yi:.12g} 0) (0 0 0)))"
+            for ti, yi in zip(t, y, strict=True)
+        ]
         + [")"]
     )
     (case / "constant" / "6DoF.dat").write_text("\n".join(lines) + "\n")

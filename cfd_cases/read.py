@@ -98,12 +98,31 @@ class StaticSummary:
     settled_change: float
 
 
+def _steps(t: np.ndarray) -> np.ndarray:
+    """Length of the solver step each sample closes (steps adapt to a Courant limit, so samples
+    are not uniform in time); the first sample gets the length of the next step."""
+    return np.diff(t, prepend=2 * t[0] - t[1]) if len(t) > 1 else np.ones(len(t))
+
+
+def _time_mean(t: np.ndarray, v: np.ndarray) -> float:
+    """Mean over time, each sample weighted by its step."""
+    w = _steps(t)
+    return float(np.sum(w * v) / np.sum(w))
+
+
+def _uniform(d: pd.DataFrame) -> tuple[np.ndarray, float]:
+    """C_L resampled on a uniform grid of the median step (spectra need uniform samples)."""
+    t = d["Time"].to_numpy()
+    dt = float(np.median(np.diff(t)))
+    grid = np.arange(t[0], t[-1] + 0.5 * dt, dt)
+    return np.interp(grid, t, d["Cl"].to_numpy()), dt
+
+
 def _dominant_frequency(d: pd.DataFrame, pad: int = 16) -> float:
     """Frequency of the largest C_L oscillation, from a zero-padded spectrum (a window may hold
     only a few periods, too few for the plain FFT's resolution)."""
-    t = d["Time"].to_numpy()
-    cl = d["Cl"].to_numpy() - d["Cl"].mean()
-    dt = float(np.median(np.diff(t)))
+    cl, dt = _uniform(d)
+    cl = cl - cl.mean()
     n = pad * len(cl)
     amp = np.abs(np.fft.rfft(cl * np.hanning(len(cl)), n))
     f = np.fft.rfftfreq(n, dt)
@@ -135,19 +154,22 @@ def static_summary(
         if periods >= 2:
             span = (periods - periods % 2) / f  # an even number of whole periods
             w = w[w["Time"] >= t[-1] - span]
-    half = len(w) // 2
-    change = max(
-        abs(w["Cl"].iloc[:half].mean() - w["Cl"].iloc[half:].mean()),
-        abs(w["Cd"].iloc[:half].mean() - w["Cd"].iloc[half:].mean()),
-    )
+    tw = w["Time"].to_numpy()
+    first = tw <= 0.5 * (tw[0] + tw[-1])  # halves in time, not in samples
+
+    def change_of(col: str) -> float:
+        v = w[col].to_numpy()
+        return abs(_time_mean(tw[first], v[first]) - _time_mean(tw[~first], v[~first]))
+
+    change = max(change_of("Cl"), change_of("Cd"))
     if change > tol:
         raise NotSettled(
             f"{case}: C_L/C_D means still change by {change:.2e} (> {tol:g}) "
             "across the averaging window; run longer or use transient URANS"
         )
     return StaticSummary(
-        float(w["Cl"].mean()),
-        float(w["Cd"].mean()),
+        _time_mean(tw, w["Cl"].to_numpy()),
+        _time_mean(tw, w["Cd"].to_numpy()),
         float(w["Cl"].std()),
         float(w["Cd"].std()),
         (float(w["Time"].iloc[0]), float(w["Time"].iloc[-1])),
@@ -180,13 +202,15 @@ def plunge_summary(
     if ncyc < average_cycles + 1:
         raise NotPeriodic(f"{case}: {ncyc} complete cycle(s); need at least {average_cycles + 1}")
     rows = []
+    cl, cd = df["Cl"].to_numpy(), df["Cd"].to_numpy()
+    w = _steps(t)
     for c in range(ncyc):
         m = (t > c * period + 1e-12) & (t <= (c + 1) * period + 1e-12)
         rows.append(
             {
                 "cycle": c + 1,
-                "CL": df["Cl"][m].mean(),
-                "CD": df["Cd"][m].mean(),
+                "CL": float(np.sum(w[m] * cl[m]) / np.sum(w[m])),
+                "CD": float(np.sum(w[m] * cd[m]) / np.sum(w[m])),
                 "samples": int(m.sum()),
             }
         )
@@ -215,13 +239,12 @@ def plunge_summary(
 
 
 def lift_spectrum(df: pd.DataFrame, start: float = 0.0) -> pd.DataFrame:
-    """One-sided amplitude spectrum of C_L after ``start`` (uniform time steps assumed)."""
+    """One-sided amplitude spectrum of C_L after ``start`` (resampled on a uniform grid)."""
     d = df[df["Time"] >= start]
-    t = d["Time"].to_numpy()
-    if len(t) < 16:
+    if len(d) < 16:
         raise ForceError("too few samples for a spectrum")
-    dt = float(np.median(np.diff(t)))
-    cl = d["Cl"].to_numpy() - d["Cl"].mean()
+    cl, dt = _uniform(d)
+    cl = cl - cl.mean()
     amp = 2 * np.abs(np.fft.rfft(cl)) / len(cl)
     f = np.fft.rfftfreq(len(cl), dt)
     return pd.DataFrame({"frequency": f, "amplitude": amp})
@@ -237,5 +260,6 @@ def mesh_displacement(case: Path | str) -> float:
     for p in case.iterdir():
         pts = p / "polyMesh" / "points"
         if p.name.replace(".", "", 1).isdigit() and pts.exists():
-            moved = max(moved, float(np.max(np.abs(np.asarray(FoamFile(pts)[None]) - base))))
+            d = np.asarray(FoamFile(pts)[None]) - base
+            moved = max(moved, float(np.max(np.linalg.norm(d, axis=1))))
     return moved

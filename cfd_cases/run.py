@@ -12,7 +12,9 @@ import json
 import math
 import re
 import shutil
+import signal
 import subprocess
+import threading
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -63,12 +65,27 @@ def _run(
         f.flush()
         start = log.stat().st_size
         proc = subprocess.Popen(cmd, cwd=case, stdout=f, stderr=subprocess.STDOUT, env=env)
+        previous = _on_sigterm_interrupt()
         try:
             return _watch(proc, cmd, case, log, timeout, max_courant, poll, start)
         finally:  # an interrupted watcher (Ctrl-C, a stopped job) takes the solver with it
             if proc.poll() is None:
                 proc.kill()
                 proc.wait()
+            if previous is not None:
+                signal.signal(signal.SIGTERM, previous)
+
+
+def _on_sigterm_interrupt():
+    """Make SIGTERM (how Snakemake and schedulers stop a job) interrupt like Ctrl-C, so the
+    solver is stopped too instead of running on as an orphan; returns the old handler."""
+    if threading.current_thread() is not threading.main_thread():
+        return None
+
+    def interrupt(signum, frame):
+        raise KeyboardInterrupt(f"signal {signum}")
+
+    return signal.signal(signal.SIGTERM, interrupt)
 
 
 def _watch(proc, cmd, case, log, timeout, max_courant, poll, start):

@@ -4,6 +4,7 @@ of real OpenFOAM runs on a tiny mesh (blockMesh, checkMesh, steady and plunging 
 import json
 import math
 import os
+import re
 import shutil
 
 import numpy as np
@@ -136,6 +137,39 @@ def test_settling_and_periodicity_tests():
     assert s.CL_mean == pytest.approx(0.5, abs=1e-9) and s.CD_mean == pytest.approx(0.025, abs=1e-9)
     with pytest.raises(NotPeriodic, match="still change"):
         plunge_summary(per.assign(Cl=per["Cl"] + 0.01 * per["Time"]), T)
+
+
+def test_means_weight_samples_by_their_time_step():
+    """Adaptive steps crowd samples where the flow is fast: means must weight by step length.
+
+    With C_L = 1 + sin t sampled finely on the rising half-cycle and coarsely on the other, the
+    plain sample mean is biased by O(1); each sample closing its step (a rectangle rule) is off
+    by at most ½ max(Δt) max|C_L'| = ½ · 0.1 · 1.
+    """
+    T = 2 * math.pi
+    per_cycle = np.concatenate([np.linspace(0, T / 2, 1001)[1:], np.linspace(T / 2, T, 32)[1:]])
+    t = np.concatenate([c * T + per_cycle for c in range(4)])
+    assert np.diff(t).max() <= 0.11
+    df = pd.DataFrame({"Time": t, "Cl": 1 + np.sin(t), "Cd": 0.02 + 0 * t})
+    assert abs(df["Cl"].mean() - 1) > 0.3  # the bias the weighting removes
+    s = plunge_summary(df, T)
+    assert s.CL_mean == pytest.approx(1.0, abs=0.5 * 0.11)
+    # and static windows: halves in time, weighted means
+    st = static_summary(df, window_fraction=0.5, tol=0.06)
+    assert st.CL == pytest.approx(1.0, abs=0.5 * 0.11)
+
+
+def test_plunge_is_normal_to_the_free_stream(tmp_path):
+    """α_eff = α* + arctan(ḣ/U) (§4) needs h normal to U, which this mesh turns by α*."""
+    spec = PlungeCase(Flow(alpha_deg=15.0), k=0.5, H=0.1745, mesh="tiny", cycles=1)
+    case = write_case(spec, tmp_path / "p15")
+    text = (case / "constant" / "6DoF.dat").read_text()
+    rows = re.findall(r"\(([-\d.e+]+) \(\(([-\d.e+]+) ([-\d.e+]+) 0\)", text)
+    t, dx, dy = (np.array([float(r[i]) for r in rows]) for i in range(3))
+    a = math.radians(15.0)
+    assert np.allclose(dx * math.cos(a) + dy * math.sin(a), 0, atol=1e-12)  # ⟂ to U
+    assert np.allclose(np.hypot(dx, dy), np.abs(spec.displacement(t)), atol=1e-11)
+    assert np.hypot(dx, dy).max() == pytest.approx(2 * spec.H * 0.5, rel=1e-3)
 
 
 @needs_of
