@@ -85,7 +85,8 @@ def main(argv: list[str] | None = None) -> int:
 
 
 def export_reference(src: Path, dst: Path) -> dict:
-    """Copy the polar, its provenance and the per-case summaries (no fields, no meshes)."""
+    """Copy the polar, its provenance, the per-case summaries and the vorticity snapshots
+    (gridded, float16; no OpenFOAM fields, no meshes)."""
     if not (src / "static").exists():
         raise ValueError(f"{src}: no static/ summaries; run the campaign first")
     dst.mkdir(parents=True, exist_ok=True)
@@ -97,7 +98,7 @@ def export_reference(src: Path, dst: Path) -> dict:
     for sub in ("static", "plunge"):
         if (src / sub).exists():
             (dst / sub).mkdir(exist_ok=True)
-            for f in sorted((src / sub).glob("*.json")):
+            for f in sorted([*(src / sub).glob("*.json"), *(src / sub).glob("*.npz")]):
                 shutil.copy2(f, dst / sub / f.name)
                 copied.append(f"{sub}/{f.name}")
     return {"copied": copied, "to": str(dst)}

@@ -11,7 +11,6 @@ from __future__ import annotations
 import json
 import math
 import platform
-import time
 from dataclasses import asdict
 from datetime import date
 from pathlib import Path
@@ -19,6 +18,7 @@ from pathlib import Path
 import numpy as np
 
 from .case import OPENFOAM_VERSION, Flow, PlungeCase, StaticCase, initialize_from, write_case
+from .fields import vorticity_snapshots
 from .mesh import LEVELS, cell_count
 from .read import (
     NotSettled,
@@ -26,11 +26,18 @@ from .read import (
     mesh_displacement,
     plunge_summary,
     read_force_coefficients,
+    solver_times,
     static_summary,
 )
 from .run import CaseDiverged, run_case
 
-__all__ = ["run_static", "run_plunge", "provenance"]
+__all__ = ["run_static", "run_plunge", "plunge_case_dir", "plunge_vorticity", "provenance"]
+
+
+def _times(*cases: Path) -> dict:
+    """Solver CPU and wall time of the cases behind one result, summed over restarts."""
+    cpu, wall = (sum(x) for x in zip(*(solver_times(c) for c in cases), strict=True))
+    return {"cpu_time_s": cpu, "wall_time_s": wall}
 
 
 def provenance(level: str, **extra) -> dict:
@@ -61,7 +68,6 @@ def run_static(
     """Run (or resume) one static angle; return its summary."""
     root = Path(root)
     flow = Flow(airfoil, reynolds, alpha_deg)
-    t0 = time.perf_counter()
     steady = write_case(
         StaticCase(flow, level, True, iterations, processes=processes),
         root / f"steady_a{alpha_deg:g}",
@@ -100,7 +106,10 @@ def run_static(
         "samples": s.samples,
         "settling_change": float(s.settled_change),
         "provenance": provenance(
-            level, reynolds=reynolds, airfoil=airfoil, wall_time_s=time.perf_counter() - t0
+            level,
+            reynolds=reynolds,
+            airfoil=airfoil,
+            **_times(steady, *([urans] if method != "steady simpleFoam" else [])),
         ),
     }
     if spectrum is not None:
@@ -108,6 +117,20 @@ def run_static(
         out["shedding_frequency"] = float(spectrum["frequency"][peak])
         out["spectrum"] = spectrum.iloc[:200].to_dict(orient="list")
     return out
+
+
+def plunge_case_dir(root: Path | str, alpha_star_deg: float, k: float, a_eff_deg: float) -> Path:
+    """Where the plunging case at α*, k, A_eff lives under ``root``."""
+    return Path(root) / f"plunge_a{alpha_star_deg:g}_k{k:g}_aeff{a_eff_deg:g}"
+
+
+def plunge_vorticity(
+    root: Path | str, alpha_star_deg: float, k: float, a_eff_deg: float, airfoil: str
+) -> dict:
+    """Vorticity snapshots of the last cycle of a finished plunging case (Figs 11, 13)."""
+    period = 2 * math.pi * 0.5 / k
+    case = plunge_case_dir(root, alpha_star_deg, k, a_eff_deg)
+    return vorticity_snapshots(case, period, alpha_star_deg, airfoil)
 
 
 def run_plunge(
@@ -137,8 +160,7 @@ def run_plunge(
         cycles,
         processes=processes,
     )
-    t0 = time.perf_counter()
-    case = root / f"plunge_a{alpha_star_deg:g}_k{k:g}_aeff{a_eff_deg:g}"
+    case = plunge_case_dir(root, alpha_star_deg, k, a_eff_deg)
     fresh = not case.exists()
     write_case(spec, case)
     if fresh:
@@ -152,8 +174,8 @@ def run_plunge(
         )
     df = read_force_coefficients(case)
     s = plunge_summary(df, spec.period, tol=tol, case=str(case))
+    times = _times(case)
     spectrum = lift_spectrum(df, start=df["Time"].iloc[-1] - 4 * spec.period)
-    wall = time.perf_counter() - t0
     return {
         "alpha_star_deg": alpha_star_deg,
         "k": k,
@@ -174,8 +196,8 @@ def run_plunge(
             airfoil=airfoil,
             delta_t=spec.delta_t,
             steps_per_cycle=steps_per_cycle,
-            wall_time_s=wall,
-            wall_time_per_cycle_s=wall / max(s.cycles_run, 1),
+            **times,
+            wall_time_per_cycle_s=times["wall_time_s"] / max(s.cycles_run, 1),
         ),
         "spec": json.loads(json.dumps(asdict(spec), default=str)),
     }

@@ -22,6 +22,7 @@ __all__ = [
     "plunge_summary",
     "mesh_displacement",
     "lift_spectrum",
+    "solver_times",
 ]
 
 REQUIRED = ("Time", "Cd", "Cl")
@@ -263,3 +264,21 @@ def mesh_displacement(case: Path | str) -> float:
             d = np.asarray(FoamFile(pts)[None]) - base
             moved = max(moved, float(np.max(np.linalg.norm(d, axis=1))))
     return moved
+
+
+def solver_times(case: Path | str) -> tuple[float, float]:
+    """CPU and wall time (s) of every solver run of a case, restarts included, from its logs.
+
+    Each run appends to ``logs/<solver>.log`` after a ``# <command>`` line and reports a running
+    ``ExecutionTime = … s  ClockTime = … s``; the last report of each run is its total.
+    """
+    import re
+
+    cpu = wall = 0.0
+    for log in sorted((Path(case) / "logs").glob("*Foam.log")):
+        for run in re.split(r"^# .*$", log.read_text(), flags=re.M):
+            found = re.findall(r"ExecutionTime = ([\d.eE+-]+) s\s+ClockTime = ([\d.eE+-]+) s", run)
+            if found:
+                cpu += float(found[-1][0])
+                wall += float(found[-1][1])
+    return cpu, wall

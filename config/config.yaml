@@ -60,6 +60,7 @@ verification:
 # URANS with OpenFOAM (Figs 9b, 10, 14, 15): off until CFD results are configured.
 cfd:
   enabled: false
+  reference: cfd_cases/reference/coarse  # committed summaries behind the figures when off; null: none
   level: coarse                   # mesh level: tiny | coarse | medium | fine
   processes: 1                    # threads of each CFD job = OpenFOAM numberOfSubdomains
   airfoil: NACA 0012

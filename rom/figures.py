@@ -340,3 +340,63 @@ def fig15_spectrum(plunges: list[dict], statics: list[dict], alpha: float = 20.0
     ax.legend(fontsize=8)
     ax.grid(alpha=0.3)
     return fig
+
+
+def fig_vorticity(snap: dict, title: str, clip: float = 20.0) -> plt.Figure:
+    """Figs 11 and 13: vorticity ω_z c/U over the last plunging cycle (URANS snapshots)."""
+    omega = np.asarray(snap["omega"], dtype=float)
+    n = len(omega)
+    cols = min(n, 4)
+    rows = int(np.ceil(n / cols))
+    fig, axes = plt.subplots(rows, cols, figsize=(3.6 * cols, 1.9 * rows + 0.6), squeeze=False)
+    levels = np.linspace(-clip, clip, 21)
+    for ax in axes.ravel()[n:]:
+        ax.set_visible(False)
+    for ax, w, t in zip(axes.ravel(), omega, snap["t_over_T"], strict=False):
+        cs = ax.contourf(snap["x"], snap["y"], np.clip(w, -clip, clip), levels, cmap="RdBu_r")
+        ax.fill(*np.asarray(snap["outline"]).T, color="0.3")
+        ax.set_aspect("equal")
+        ax.set_title(f"t/T = {t:.3f}", fontsize=9)
+        ax.tick_params(labelsize=7)
+    fig.colorbar(cs, ax=axes.ravel().tolist(), shrink=0.8, label=r"$\omega_z c/U$")
+    fig.suptitle(title, fontsize=10)
+    return fig
+
+
+def fig12_lesp_cfd(plunges: list[dict], critical: float, alphas=(15.0, 20.0)) -> plt.Figure:
+    """Fig. 12 for the URANS cases: LESP (6.1) of each case's kinematics with the critical value,
+    and the case's C_L over its last cycle (does the lift break where LESP passes critical?)."""
+    from .theodorsen import lesp_plunge
+
+    chosen = [p for p in plunges if p["alpha_star_deg"] in alphas] or plunges[:2]
+    fig, ax = plt.subplots(figsize=(7, 4.2))
+    right = ax.twinx()
+    theta = np.linspace(0, 2 * np.pi, 201)
+    for i, p in enumerate(chosen):
+        color = f"C{i}"
+        lesp = lesp_plunge(theta, np.radians(p["alpha_star_deg"]), p["H"], p["k"])
+        ax.plot(
+            theta / (2 * np.pi),
+            lesp,
+            color=color,
+            label=rf"LESP, $\alpha^*$ = {p['alpha_star_deg']:g}°",
+        )
+        lc = p["last_cycle"]
+        right.plot(
+            lc["t_over_T"],
+            lc["Cl"],
+            "--",
+            color=color,
+            lw=1,
+            label=rf"URANS $C_L$, {p['alpha_star_deg']:g}°",
+        )
+    ax.axhline(critical, color="k", ls=":", lw=1, label=f"critical LESP {critical:g}")
+    ax.set_xlabel("t / T")
+    ax.set_ylabel("LESP (6.1)")
+    right.set_ylabel(r"$C_L$ (URANS, dashed)")
+    h1, l1 = ax.get_legend_handles_labels()
+    h2, l2 = right.get_legend_handles_labels()
+    ax.legend(h1 + h2, l1 + l2, fontsize=7, loc="lower left")
+    ax.set_title("LESP over the plunging cycle and the URANS lift")
+    ax.grid(alpha=0.3)
+    return fig

@@ -13,7 +13,7 @@ import sympy as sp
 
 from .model import SYM
 
-__all__ = ["PrintedFormula", "PRINTED", "printed"]
+__all__ = ["PrintedFormula", "PRINTED", "printed", "URANSClaim", "URANS_CLAIMS"]
 
 s = SYM
 al = s.alpha_star
@@ -160,3 +160,34 @@ def printed_prediction(motion: str, output: str, tau_v: str, suction: str) -> sp
     if suction == "constant":
         expr = expr.subs({K1: 0, K2: 0}).subs(K0, s.k_S)
     return sp.expand(expr)
+
+
+@dataclass(frozen=True)
+class URANSClaim:
+    """A result the paper states for its URANS study (§6, FLUENT, NACA 0012, R = 500 K, plunging
+    with k = 0.5 and A_eff = 5°), to set our own URANS campaign against."""
+
+    key: str
+    statement: str
+    section: str
+
+
+URANS_CLAIMS = (
+    URANSClaim(
+        "lift_20", "mean lift +40.6 % when plunging about α* = 20° (C''_L,s > 0)", "§6, Fig. 9"
+    ),
+    URANSClaim(
+        "lift_15", "mean lift −5 % when plunging about α* = 15° (C''_L,s < 0)", "§6, Fig. 9"
+    ),
+    URANSClaim("lift_0", "almost no change of the mean lift about α* = 0°", "§6, Fig. 9"),
+    URANSClaim(
+        "drag_peak", "largest mean-drag rise over 0 ≤ α* ≤ 20° at α* = 16°, 17°", "§5.2, Fig. 14"
+    ),
+    URANSClaim("thrust_pre_stall", "thrust (χ_T > 0) below stall, up to α* = 14°", "§5.2, Fig. 14"),
+    URANSClaim("thrust_18", "thrust again at α* = 18° (χ_T recovers past stall)", "§5.2, Fig. 14"),
+    URANSClaim(
+        "lev",
+        "a leading-edge vortex forms over the cycle at α* = 20°, not at 15°",
+        "§6, Figs 11-13",
+    ),
+)

@@ -14,6 +14,7 @@ import numpy as np
 import pandas as pd
 
 from .fits import PolarFit, fit_polar
+from .paper import URANS_CLAIMS
 from .polars import MIN_POINTS, Polar, PolarError, read_polar
 from .predict import Kinematics, ROMSettings, averaged
 from .theodorsen import lesp_plunge
@@ -31,6 +32,9 @@ __all__ = [
     "added_mass_table",
     "lesp_table",
     "fit_table",
+    "cfd_polar",
+    "plunge_validation",
+    "paper_comparison",
 ]
 
 
@@ -123,6 +127,16 @@ def check_config(config: Mapping, base: Path | str = ".") -> None:
                     f"lesp.alpha_star_deg: {a:g} deg lies outside polar set {name!r} "
                     f"({lo:g}..{hi:g} deg)"
                 )
+    cfd = config["cfd"]
+    ref = cfd.get("reference")
+    if not cfd["enabled"] and ref is not None:
+        ref_dir = base / ref
+        if not (ref_dir / "polar.csv").exists() and any((ref_dir / "plunge").glob("a*.json")):
+            raise ConfigError(
+                f"cfd.reference: {ref_dir} holds plunging summaries but no polar.csv (the static "
+                "polar the theory needs); export the campaign again with "
+                "`python -m cfd_cases export-reference` or set cfd.reference: null"
+            )
 
 
 def make_polar(spec: Mapping, base: Path | str = ".", log: Path | None = None) -> Polar:
@@ -276,6 +290,65 @@ def lesp_table(config: Mapping, samples: int = 201) -> pd.DataFrame:
             pd.DataFrame({"t_over_T": theta / (2 * np.pi), "alpha_star_deg": a, "lesp": lesp})
         )
     return pd.concat(rows, ignore_index=True)
+
+
+def paper_comparison(table: pd.DataFrame, lev: Mapping[float, bool] | None = None) -> pd.DataFrame:
+    """Our URANS sweep against the paper's stated URANS results (§6), claim by claim.
+
+    ``table`` is :func:`plunge_validation`'s; ``lev`` says, per α*, whether a leading-edge vortex
+    formed in our run (from the vorticity snapshots).  A claim whose cases were not run is
+    reported as such, never as agreeing.
+    """
+    t = table.set_index("alpha_star_deg")
+    lev = dict(lev or {})
+
+    def has(*alphas):
+        return all(a in t.index for a in alphas)
+
+    def pct(a):
+        return f"{t.loc[a, 'dCL_cfd_percent']:+.1f} % (ΔC̄_L {t.loc[a, 'dCL_cfd']:+.3f})"
+
+    rows = []
+    for c in URANS_CLAIMS:
+        ours, verdict = "not run", "not run"
+        if c.key in ("lift_20", "lift_15") and has(float(c.key[-2:])):
+            a = float(c.key[-2:])
+            ours = pct(a)
+            want = 1 if a == 20 else -1
+            verdict = "agrees in sign" if np.sign(t.loc[a, "dCL_cfd"]) == want else "disagrees"
+        elif c.key == "lift_0" and has(0.0):
+            d = abs(t.loc[0.0, "dCL_cfd"])
+            scale = float(t["dCL_cfd"].abs().max())
+            ours = f"ΔC̄_L {t.loc[0.0, 'dCL_cfd']:+.4f} (largest |ΔC̄_L| of the sweep {scale:.3f})"
+            verdict = "agrees" if d <= 0.1 * scale else "disagrees"
+        elif c.key == "drag_peak" and len(t) >= 3:
+            rise = t["CD_mean_cfd"] - t["CD_s_cfd"]
+            a = float(rise.idxmax())
+            ours = f"largest rise ΔC̄_D = {rise.max():+.4f} at α* = {a:g}°"
+            verdict = "agrees" if a in (16.0, 17.0) else "disagrees"
+        elif c.key == "thrust_pre_stall" and (t.index <= 14).any():
+            pre = t[t.index <= 14]["chi_T_cfd"]
+            ours = ", ".join(f"{a:g}°: {v:+.2f}" for a, v in pre.items())
+            verdict = "agrees" if (pre > 0).all() else "disagrees"
+        elif c.key == "thrust_18" and has(18.0):
+            v = t.loc[18.0, "chi_T_cfd"]
+            ours = f"χ_T = {v:+.2f}"
+            verdict = "agrees" if v > 0 else "disagrees"
+        elif c.key == "lev" and 20.0 in lev and 15.0 in lev:
+            ours = (
+                f"20°: {'LEV' if lev[20.0] else 'no LEV'}; 15°: {'LEV' if lev[15.0] else 'no LEV'}"
+            )
+            verdict = "agrees" if lev[20.0] and not lev[15.0] else "disagrees"
+        rows.append(
+            {
+                "claim": c.key,
+                "paper": c.statement,
+                "where": c.section,
+                "ours": ours,
+                "verdict": verdict,
+            }
+        )
+    return pd.DataFrame(rows)
 
 
 @contextlib.contextmanager

@@ -20,6 +20,7 @@ from cfd_cases.read import (
     mesh_displacement,
     plunge_summary,
     read_force_coefficients,
+    solver_times,
     static_summary,
 )
 from cfd_cases.run import CaseDiverged, openfoam_available, run_case
@@ -207,3 +208,16 @@ def test_a_broken_case_is_refused(tmp_path):
     with pytest.raises(CaseDiverged, match="stopped|diverged|not finite"):
         run_case(case)
     shutil.rmtree(case)
+
+
+def test_solver_times_add_up_restarts(tmp_path):
+    logs = tmp_path / "logs"
+    logs.mkdir()
+    (logs / "pimpleFoam.log").write_text(
+        "\n# pimpleFoam\nExecutionTime = 1.5 s  ClockTime = 2 s\n"
+        "ExecutionTime = 10.25 s  ClockTime = 11 s\n"
+        "\n# pimpleFoam\nExecutionTime = 3 s  ClockTime = 4 s\n"
+    )
+    (logs / "simpleFoam.log").write_text("\n# simpleFoam\nExecutionTime = 7 s  ClockTime = 8 s\n")
+    (logs / "checkMesh.log").write_text("ExecutionTime = 100 s  ClockTime = 100 s\n")
+    assert solver_times(tmp_path) == (10.25 + 3 + 7, 11 + 4 + 8)

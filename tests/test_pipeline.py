@@ -47,3 +47,54 @@ def test_lesp_oscillates_about_sin_alpha_star(config):
         H = np.tan(np.radians(config["kinematics"]["a_eff_deg"])) / k
         amp = 0.5 * (lesp.max() - lesp.min())
         assert amp == pytest.approx(H * k * abs(theodorsen(k)), rel=1e-3)
+
+
+def _plunge(alpha, cl_mean, cd_mean, k=0.5, a_eff=5.0):
+    return {
+        "alpha_star_deg": alpha,
+        "H": np.tan(np.radians(a_eff)) / k,
+        "k": k,
+        "CL_mean": cl_mean,
+        "CD_mean": cd_mean,
+        "periodicity": 1e-4,
+        "cycles_run": 8,
+    }
+
+
+def test_urans_validation_signs_and_the_paper_comparison(config):
+    """χ_T by (6.2) is thrust-positive (the printed sign is an erratum), and every claim of the
+    paper's URANS study is judged only on cases that ran."""
+    from rom.pipeline import paper_comparison, plunge_validation
+    from rom.polars import read_polar
+
+    path = ROOT / "resources/polars/naca0012_re700000_sheldahl1981.csv"
+    polar = read_polar(path)
+
+    def static(a):
+        return float(np.interp(a, polar.alpha_deg, polar.cl)), float(
+            np.interp(a, polar.alpha_deg, polar.cd)
+        )
+
+    q = np.tan(np.radians(5.0)) ** 2 / 4  # H²k²/4 with Hk = tan A_eff
+    plunges = []
+    for a, dcl, dcd in [
+        (0, 0.0, -0.2 * q),
+        (15, -0.05, 3 * q),
+        (16, -0.02, 9 * q),
+        (20, 0.3, 2 * q),
+    ]:
+        cl, cd = static(a)
+        plunges.append(_plunge(float(a), cl + dcl, cd + dcd))
+    table, _ = plunge_validation(path, plunges, config)
+    t = table.set_index("alpha_star_deg")
+    assert t.loc[0.0, "chi_T_cfd"] == pytest.approx(0.2, rel=1e-9)  # less drag: thrust, χ_T > 0
+    assert t.loc[16.0, "chi_T_cfd"] == pytest.approx(-9.0, rel=1e-9)
+    assert t.loc[20.0, "dCL_cfd"] == pytest.approx(0.3, abs=1e-12)
+    verdict = paper_comparison(table, {20.0: True, 15.0: False}).set_index("claim")["verdict"]
+    assert verdict["lift_20"] == "agrees in sign" and verdict["lift_15"] == "agrees in sign"
+    assert verdict["lift_0"] == "agrees" and verdict["drag_peak"] == "agrees"
+    assert verdict["thrust_pre_stall"] == "agrees" and verdict["lev"] == "agrees"
+    assert verdict["thrust_18"] == "not run"  # no case at 18°: never counted as agreeing
+    flipped = table.assign(dCL_cfd=-table["dCL_cfd"])
+    verdict = paper_comparison(flipped).set_index("claim")["verdict"]
+    assert verdict["lift_20"] == "disagrees" and verdict["lev"] == "not run"

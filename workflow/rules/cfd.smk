@@ -43,7 +43,8 @@ rule cfd_plunge:
     input:
         static=f"{CFD_DIR}/static/a{{alpha}}.json",
     output:
-        f"{CFD_DIR}/plunge/a{{alpha}}.json",
+        summary=f"{CFD_DIR}/plunge/a{{alpha}}.json",
+        vorticity=f"{CFD_DIR}/plunge/a{{alpha}}_vorticity.npz",
     log:
         f"{CFD_DIR}/logs/plunge_a{{alpha}}.log",
     conda:
@@ -61,29 +62,28 @@ rule cfd_plunge:
 
 rule plunge_validation:
     input:
-        polar=f"{CFD_DIR}/polar.csv",
-        plunge=expand(
-            f"{CFD_DIR}/plunge/a{{alpha}}.json", alpha=CFD["plunge_alpha_star_deg"]
-        ),
-        static=expand(
-            f"{CFD_DIR}/static/a{{alpha}}.json", alpha=CFD["static_alpha_deg"]
-        ),
+        polar=f"{CFD_SOURCE}/polar.csv",
+        plunge=validation_plunges(),
+        static=validation_statics(),
+        vorticity=list(validation_vorticity().values()),
     output:
         table=report(
-            f"{CFD_DIR}/plunge_validation.csv",
+            f"{VALIDATION_DIR}/plunge_validation.csv",
             caption="../report/plunge_validation.rst",
             category="URANS validation",
         ),
+        comparison=report(
+            f"{VALIDATION_DIR}/paper_comparison.csv",
+            caption="../report/paper_comparison.rst",
+            category="URANS validation",
+        ),
         figs=report(
-            expand(
-                f"{CFD_DIR}/figures/{{fig}}.png",
-                fig=["fig9b", "fig10", "fig14", "fig15"],
-            ),
+            expand(f"{VALIDATION_DIR}/figures/{{fig}}.png", fig=validation_figures()),
             caption="../report/cfd_figures.rst",
             category="URANS validation",
         ),
     log:
-        f"{CFD_DIR}/logs/plunge_validation.log",
+        f"{VALIDATION_DIR}/logs/plunge_validation.log",
     conda:
         "../envs/rom.yaml"
     resources:

@@ -24,14 +24,63 @@ wildcard_constraints:
 
 CFD = config["cfd"]
 CFD_DIR = f"{R}/cfd/{CFD['level']}"
+# with the campaign off, the validation figures come from the committed reference summaries
+CFD_REFERENCE = CFD.get("reference")
+CFD_SOURCE = CFD_DIR if CFD["enabled"] else CFD_REFERENCE
+VALIDATION_DIR = CFD_DIR if CFD["enabled"] else f"{R}/cfd_reference/{CFD['level']}"
+VORTICITY_FIGURES = {"fig11": 20, "fig13": 15}  # the paper's α* of Figs 11 and 13
+
+
+def _reference_summaries(kind):
+    base = Path(workflow.basedir)
+    found = (base / (CFD_REFERENCE or "-") / kind).glob("a*.json")
+    return sorted(str(p.relative_to(base)) for p in found)
+
+
+def validation_plunges():
+    if CFD["enabled"]:
+        return expand(f"{CFD_DIR}/plunge/a{{a}}.json", a=CFD["plunge_alpha_star_deg"])
+    return _reference_summaries("plunge")
+
+
+def validation_statics():
+    if CFD["enabled"]:
+        return expand(f"{CFD_DIR}/static/a{{a}}.json", a=CFD["static_alpha_deg"])
+    return _reference_summaries("static")
+
+
+def validation_vorticity():
+    """Snapshots for Figs 11 and 13: the configured (campaign) or committed (reference) ones."""
+    out = {}
+    for fig, a in VORTICITY_FIGURES.items():
+        path = f"{CFD_SOURCE}/plunge/a{a}_vorticity.npz"
+        if CFD["enabled"]:
+            if a in CFD["plunge_alpha_star_deg"]:
+                out[fig] = path
+        elif Path(workflow.basedir, path).exists():
+            out[fig] = path
+    return out
+
+
+def validation_figures():
+    return [
+        "fig9a",
+        "fig9b",
+        "fig10",
+        "fig12",
+        "fig14",
+        "fig15",
+        *validation_vorticity(),
+    ]
 
 
 def cfd_targets():
-    if not CFD["enabled"]:
+    if not CFD["enabled"] and not validation_plunges():
         return []
-    return [f"{CFD_DIR}/plunge_validation.csv"] + [
-        f"{CFD_DIR}/figures/{fig}.png" for fig in ("fig9b", "fig10", "fig14", "fig15")
-    ]
+    return [
+        f"{VALIDATION_DIR}/plunge_validation.csv",
+        f"{VALIDATION_DIR}/paper_comparison.csv",
+    ] + [f"{VALIDATION_DIR}/figures/{fig}.png" for fig in validation_figures()]
 
 
 def polar_spec(wildcards):
@@ -63,5 +112,10 @@ def all_targets():
 
 def startup_message():
     sets = ", ".join(POLAR_SETS)
-    cfd = "on" if config["cfd"]["enabled"] else "off (Figs 9b, 10, 14, 15 are skipped)"
+    if CFD["enabled"]:
+        cfd = "on (the URANS campaign runs)"
+    elif validation_plunges():
+        cfd = f"off; validation figures from the reference data in {CFD_REFERENCE}"
+    else:
+        cfd = "off (no reference data: the URANS validation figures are skipped)"
     return f"polar sets: {sets}; CFD: {cfd}"

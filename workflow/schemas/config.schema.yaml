@@ -111,6 +111,7 @@ properties:
     additionalProperties: false
     properties:
       enabled: {type: boolean}
+      reference: {type: [string, "null"]}
       level: {type: string, enum: [tiny, coarse, medium, fine]}
       processes: {type: integer, minimum: 1}
       airfoil: {type: string}

@@ -1,9 +1,12 @@
-"""Rule cfd_plunge: one plunging case, started from the static solution at α*."""
+"""Rule cfd_plunge: one plunging case, started from the static solution at α*, with the
+vorticity snapshots of its last cycle."""
 
 import json
 from pathlib import Path
 
-from cfd_cases.campaign import run_plunge, to_jsonable
+import numpy as np
+
+from cfd_cases.campaign import plunge_vorticity, run_plunge, to_jsonable
 from rom.pipeline import logged
 
 with logged(snakemake.log[0]):
@@ -26,6 +29,8 @@ with logged(snakemake.log[0]):
         c["cycles"],
         snakemake.threads,
     )
-    with open(snakemake.output[0], "w") as f:
+    snap = plunge_vorticity(cases, alpha, c["k"], c["a_eff_deg"], c["airfoil"])
+    np.savez_compressed(snakemake.output.vorticity, **snap)
+    with open(snakemake.output.summary, "w") as f:
         json.dump(to_jsonable(out), f, indent=1)
     print(json.dumps({k: out[k] for k in ("alpha_star_deg", "CL_mean", "CD_mean", "periodicity")}))
