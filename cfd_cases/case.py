@@ -110,10 +110,16 @@ class PlungeCase:
     processes: int = 1
     outer_correctors: int = 4
     courant_limit: float = 30.0
+    # backward (2nd order) at Courant ~30 in the wake-cut cells grew a step-to-step lift
+    # oscillation and diverged in the 2nd cycle at α* = 15°; Euler at the same step was stable
+    # and within 0.03 in C_L of backward at a Courant limit of 10 (3.3x the cost)
+    time_scheme: str = "Euler"
     kind: str = field(default="plunge", init=False)
 
     def __post_init__(self) -> None:
         _check_transient(self.outer_correctors, self.courant_limit)
+        if self.time_scheme not in ("Euler", "backward"):
+            raise CaseError(f"time_scheme {self.time_scheme!r}: choose Euler or backward")
         if not math.isfinite(self.k) or self.k <= 0 or self.k > 10:
             raise CaseError(f"reduced frequency k = {self.k} must lie in (0, 10]")
         if not math.isfinite(self.H) or self.H <= 0 or self.H * 0.5 > 2.0:
@@ -260,11 +266,11 @@ def _fields(case: Path, flow: Flow, moving: bool) -> None:
         )
 
 
-def _schemes(case: Path, steady: bool) -> None:
+def _schemes(case: Path, steady: bool, time_scheme: str = "backward") -> None:
     write_foam_file(
         case / "system" / "fvSchemes",
         {
-            "ddtSchemes": {"default": "steadyState" if steady else "backward"},
+            "ddtSchemes": {"default": "steadyState" if steady else time_scheme},
             "gradSchemes": {
                 "default": Raw("Gauss linear"),
                 "grad(U)": Raw("cellLimited Gauss linear 1"),
@@ -469,7 +475,7 @@ def _write(spec: StaticCase | PlungeCase, case: Path) -> dict:
             )
         return facts
     _fields(case, spec.flow, moving=True)
-    _schemes(case, steady=False)
+    _schemes(case, steady=False, time_scheme=spec.time_scheme)
     _solution(case, steady=False, moving=True, outer_correctors=spec.outer_correctors)
     T = spec.period
     _control(

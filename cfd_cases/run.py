@@ -2,7 +2,8 @@
 refusal of diverged runs.
 
 Divergence is any of: the solver's exit status, NaN/inf in its output, an initial residual above
-``max_residual`` after the first steps, or a Courant number above ``max_courant``.  A refused
+``max_residual`` after the first steps, a Courant number above ``max_courant``, and (watched live,
+see :class:`Guards`) an adaptive step collapsing or force coefficients out of range.  A refused
 case raises :class:`CaseDiverged`; its log stays under ``<case>/logs/``.
 """
 
@@ -50,13 +51,13 @@ def _run(
     case: Path,
     log: Path,
     timeout: float | None,
-    max_courant: float | None = None,
+    guards: Guards | None = None,
     poll: float = 5.0,
 ) -> subprocess.CompletedProcess:
     """Run one OpenFOAM tool with its output appended to ``log``.
 
-    With ``max_courant``, the log is watched while the solver runs and the run is stopped as
-    soon as the Courant number exceeds it (a diverging run can otherwise go on for hours).
+    With ``guards``, the log is watched while the solver runs and the run is stopped as soon as
+    it diverges (a diverging run can otherwise go on for hours).
     """
     log.parent.mkdir(parents=True, exist_ok=True)
     env = {**foam_env(), "PWD": str(case.resolve())}  # OpenFOAM checks PWD == cwd
@@ -67,7 +68,7 @@ def _run(
         proc = subprocess.Popen(cmd, cwd=case, stdout=f, stderr=subprocess.STDOUT, env=env)
         previous = _on_sigterm_interrupt()
         try:
-            return _watch(proc, cmd, case, log, timeout, max_courant, poll, start)
+            return _watch(proc, cmd, case, log, timeout, guards, poll, start)
         finally:  # an interrupted watcher (Ctrl-C, a stopped job) takes the solver with it
             if proc.poll() is None:
                 proc.kill()
@@ -88,8 +89,41 @@ def _on_sigterm_interrupt():
     return signal.signal(signal.SIGTERM, interrupt)
 
 
-def _watch(proc, cmd, case, log, timeout, max_courant, poll, start):
-    """Wait for the solver, stopping it past the timeout or the Courant bound."""
+@dataclass(frozen=True)
+class Guards:
+    """Live divergence tests of a transient run.
+
+    A fixed step diverges with a growing Courant number; an adaptive step (Courant-limited)
+    hides that by shrinking the step instead, so a step far below the nominal one and force
+    coefficients out of any physical range count as divergence too.
+    """
+
+    max_courant: float = 200.0
+    min_delta_t: float = 0.0
+    max_coefficient: float = 50.0
+
+    def check(self, text: str) -> str | None:
+        """What in this piece of solver output says the run diverged, or None."""
+        co = [
+            float(c)
+            for c in re.findall(r"Courant Number mean: " + _NUM + r" max: (" + _NUM + r")", text)
+        ]
+        bad = [c for c in co if not math.isfinite(c) or c > self.max_courant]
+        if bad:
+            return f"Courant number {bad[0]:.3g} above {self.max_courant:g}"
+        dts = [float(d) for d in re.findall(r"^deltaT = (" + _NUM + r")", text, re.M)]
+        small = [d for d in dts if not d >= self.min_delta_t]
+        if small:
+            return f"time step {small[0]:.3g} below {self.min_delta_t:.3g} (1/100 of nominal)"
+        cl = [float(c) for c in re.findall(r"^\s+C[ld]\s+: (" + _NUM + r")", text, re.M)]
+        big = [c for c in cl if not abs(c) <= self.max_coefficient]
+        if big:
+            return f"force coefficient {big[0]:.3g} beyond ±{self.max_coefficient:g}"
+        return None
+
+
+def _watch(proc, cmd, case, log, timeout, guards, poll, start):
+    """Wait for the solver, stopping it past the timeout or when a guard trips."""
     t0 = time.perf_counter()
     seen = start
     while True:
@@ -102,25 +136,21 @@ def _watch(proc, cmd, case, log, timeout, max_courant, poll, start):
             proc.kill()
             proc.wait()
             raise CaseDiverged(f"{case}: {cmd[0]} ran past {timeout:g} s; see {log}")
-        if max_courant is not None:
+        if guards is not None:
             with open(log) as g:
                 g.seek(seen)
                 new = g.read()
             seen += len(new.encode())
-            worst = [
-                float(c)
-                for c in re.findall(r"Courant Number mean: " + _NUM + r" max: (" + _NUM + r")", new)
-            ]
-            bad = [c for c in worst if not math.isfinite(c) or c > max_courant]
-            if bad:
+            why = guards.check(new)
+            if why:
                 proc.terminate()
                 proc.wait()
                 times = re.findall(r"^Time = (" + _NUM + r")", new, re.M)
                 when = f" near t = {times[-1]}" if times else ""
                 raise CaseDiverged(
-                    f"{case}: Courant number {bad[0]:.3g} above {max_courant:g}{when}; the "
-                    "run is diverging and was stopped (reduce the time step or add outer "
-                    "correctors); the case resumes from its last written time"
+                    f"{case}: {why}{when}; the run is diverging and was stopped (reduce the "
+                    "time step or the Courant limit, or add outer correctors); the case "
+                    "resumes from its last written time"
                 )
 
 
@@ -242,7 +272,11 @@ def run_case(
     else:
         cmd = [application]
     before = log.read_text() if log.exists() else ""
-    p = _run(cmd, case, log, timeout, max_courant=max_courant)
+    nominal = manifest.get("facts", {}).get("delta_t") or manifest.get("delta_t") or 0.0
+    guards = Guards(
+        max_courant, 0.0 if application == "simpleFoam" else nominal / 100, max_coefficient
+    )
+    p = _run(cmd, case, log, timeout, guards=guards)
     text = log.read_text()[len(before) :]
     facts = check_log(text, case, max_courant=max_courant)
     if p.returncode != 0:

@@ -221,3 +221,19 @@ def test_solver_times_add_up_restarts(tmp_path):
     (logs / "simpleFoam.log").write_text("\n# simpleFoam\nExecutionTime = 7 s  ClockTime = 8 s\n")
     (logs / "checkMesh.log").write_text("ExecutionTime = 100 s  ClockTime = 100 s\n")
     assert solver_times(tmp_path) == (10.25 + 3 + 7, 11 + 4 + 8)
+
+
+def test_live_guards_catch_what_an_adaptive_step_hides():
+    """A Courant-limited run keeps its Courant number in bounds while diverging: its step
+    collapses and its coefficients run away instead; each trips a guard."""
+    from cfd_cases.run import Guards
+
+    g = Guards(max_courant=200, min_delta_t=0.0146 / 100, max_coefficient=50)
+    healthy = (
+        "Courant Number mean: 0.07 max: 29.9\ndeltaT = 0.0146\nTime = 1\n        Cl       : 1.2\n"
+    )
+    assert g.check(healthy) is None
+    assert "time step" in g.check(healthy + "Courant Number mean: 0.07 max: 30\ndeltaT = 3e-09\n")
+    assert "force coefficient" in g.check(healthy + "        Cl       : -55.3\n")
+    assert "Courant" in g.check("Courant Number mean: 0.07 max: 1e65\n")
+    assert "Courant" in g.check("Courant Number mean: nan max: nan\n")
