@@ -16,7 +16,10 @@ rule cfd_static:
         runtime=60,
         mem_mb=3000,
     params:
-        cfd=CFD,
+        # only what defines a static case: a changed sweep list must not rerun finished cases
+        cfd=cfd_keys(
+            "level", "airfoil", "reynolds", "iterations", "urans_time", "urans_dt"
+        ),
         cases=f"{CFD_DIR}/cases",
     script:
         "../scripts/cfd_static.py"
@@ -54,7 +57,15 @@ rule cfd_plunge:
         runtime=120,
         mem_mb=3000,
     params:
-        cfd=CFD,
+        cfd=cfd_keys(
+            "level",
+            "airfoil",
+            "reynolds",
+            "k",
+            "a_eff_deg",
+            "steps_per_cycle",
+            "cycles",
+        ),
         cases=f"{CFD_DIR}/cases",
     script:
         "../scripts/cfd_plunge.py"

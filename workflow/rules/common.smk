@@ -31,6 +31,10 @@ VALIDATION_DIR = CFD_DIR if CFD["enabled"] else f"{R}/cfd_reference/{CFD['level'
 VORTICITY_FIGURES = {"fig11": 20, "fig13": 15}  # the paper's α* of Figs 11 and 13
 
 
+def cfd_keys(*keys):
+    return {k: CFD[k] for k in keys}
+
+
 def _reference_summaries(kind):
     base = Path(workflow.basedir)
     found = (base / (CFD_REFERENCE or "-") / kind).glob("a*.json")
