@@ -35,6 +35,7 @@ __all__ = [
     "cfd_polar",
     "plunge_validation",
     "paper_comparison",
+    "cfd_theory_curve",
 ]
 
 
@@ -290,6 +291,28 @@ def lesp_table(config: Mapping, samples: int = 201) -> pd.DataFrame:
             pd.DataFrame({"t_over_T": theta / (2 * np.pi), "alpha_star_deg": a, "lesp": lesp})
         )
     return pd.concat(rows, ignore_index=True)
+
+
+def cfd_theory_curve(fit: PolarFit, config: Mapping) -> pd.DataFrame:
+    """The averaged mean lift of plunging (Fig. 9a) with the URANS cases' kinematics (cfd.k,
+    cfd.a_eff_deg), over the part of ``alpha_grid`` the CFD polar covers with the oscillation."""
+    cfd = config["cfd"]
+    a_eff = cfd["a_eff_deg"]
+    g = config["alpha_grid"]
+    lo = max(g["start_deg"], np.degrees(fit.alpha_min) + a_eff)
+    hi = min(g["stop_deg"], np.degrees(fit.alpha_max) - a_eff)
+    if hi <= lo:
+        raise ConfigError(
+            f"cfd.a_eff_deg = {a_eff:g}: the CFD polar ({np.degrees(fit.alpha_min):.3g}.."
+            f"{np.degrees(fit.alpha_max):.3g} deg) leaves no mean angle for the oscillation; "
+            "extend cfd.static_alpha_deg or reduce the amplitude"
+        )
+    sub = {
+        **config,
+        "alpha_grid": {**g, "start_deg": float(lo), "stop_deg": float(hi)},
+        "kinematics": {**config["kinematics"], "k": cfd["k"], "a_eff_deg": a_eff},
+    }
+    return plunge_table(fit, sub)
 
 
 def paper_comparison(table: pd.DataFrame, lev: Mapping[float, bool] | None = None) -> pd.DataFrame:

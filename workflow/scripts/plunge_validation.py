@@ -8,7 +8,7 @@ import numpy as np
 import pandas as pd
 
 from rom import figures
-from rom.pipeline import logged, paper_comparison, plunge_table, plunge_validation
+from rom.pipeline import cfd_theory_curve, logged, paper_comparison, plunge_validation
 
 with logged(snakemake.log[0]):
     cfg = snakemake.params.config
@@ -26,7 +26,7 @@ with logged(snakemake.log[0]):
     cfd_means = pd.DataFrame(
         {"alpha_deg": table["alpha_star_deg"], "CL_mean": table["CL_mean_cfd"]}
     )
-    figures.save(figures.fig9a_mean_lift(fit, plunge_table(fit, cfg), cfd_means), out["fig9a"])
+    figures.save(figures.fig9a_mean_lift(fit, cfd_theory_curve(fit, cfg), cfd_means), out["fig9a"])
     figures.save(figures.fig9b_lift_change(table), out["fig9b"])
     figures.save(figures.fig10_cycle(fit, plunges), out["fig10"])
     figures.save(figures.fig12_lesp_cfd(plunges, cfg["lesp"]["critical"]), out["fig12"])
