@@ -19,6 +19,19 @@ polar_sets:
     smoothing: null               # smoothing parameter of the C_L,s spline; null: GCV
     cd_friction: null             # skin-friction drag C_D,f; null: the drag at zero lift
 
+  openfoam_reference:     # this project's URANS polar (cfd_cases/reference/README.md)
+    source: file
+    path: cfd_cases/reference/coarse/polar.csv
+    airfoil: NACA 0012
+    reynolds: 500000
+    mach: 0.0
+    n_crit: 9.0
+    alpha_deg: [0.0, 25.0, 1.0]
+    mirror: true
+    fit_range_deg: [-30.0, 30.0]
+    smoothing: null
+    cd_friction: null
+
 active_polar_sets: [naca0012_re7e5_sheldahl]
 
 # Kinematics (3.1) of the predictions and figures.
