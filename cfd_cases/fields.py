@@ -91,10 +91,11 @@ def vorticity_snapshots(
     x = np.linspace(*window[0], shape[1])
     y = np.linspace(*window[1], shape[0])
     X, Y = np.meshgrid(x, y)
+    margin = 1.0  # chords of cells kept around the window, so its corners lie inside the hull
     near = (
-        (pts[:, 0] > window[0][0] - 0.3)
-        & (pts[:, 0] < window[0][1] + 0.3)
-        & (np.abs(pts[:, 1]) < max(map(abs, window[1])) + 0.3)
+        (pts[:, 0] > window[0][0] - margin)
+        & (pts[:, 0] < window[0][1] + margin)
+        & (np.abs(pts[:, 1]) < max(map(abs, window[1])) + margin)
     )
     tri = Delaunay(pts[near])
     upper, lower = naca4(airfoil, 200)

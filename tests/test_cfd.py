@@ -193,6 +193,15 @@ def test_openfoam_smoke_static_and_plunging(tmp_path):
     assert mesh_displacement(plunge) == pytest.approx(2 * spec.H * 0.5, rel=0.05)  # it moved
     with pytest.raises(NotPeriodic, match="complete cycle"):
         plunge_summary(dfp, spec.period)  # one cycle cannot show periodicity: refused
+    # the last cycle's snapshots as gridded vorticity (Figs 11, 13): 8 per cycle, NaN only inside
+    from cfd_cases.fields import vorticity_snapshots
+
+    snap = vorticity_snapshots(plunge, spec.period, 5.0)
+    assert np.allclose(snap["t_over_T"], np.arange(1, 9) / 8)
+    w = snap["omega"].astype(float)
+    inside = np.isnan(w[0])
+    assert 0 < inside.mean() < 0.05 and np.isnan(w).sum() == len(w) * inside.sum()
+    assert w[~np.isnan(w)].min() < 0 < w[~np.isnan(w)].max()
     # a Courant bound the run exceeds stops it and refuses it
     strict = write_case(spec, tmp_path / "plunge_strict")
     initialize_from(strict, static)
