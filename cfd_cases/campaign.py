@@ -74,6 +74,7 @@ def run_static(
     )
     method = "steady simpleFoam"
     spectrum = None
+    ran = [steady]  # the cases behind the result, for its CPU time
     try:
         run_case(steady)
         df = read_force_coefficients(steady)
@@ -86,6 +87,7 @@ def run_static(
             ),
             root / f"urans_a{alpha_deg:g}",
         )
+        ran.append(urans)
         started = any(
             p.name != "0" and p.name.replace(".", "", 1).isdigit() for p in urans.iterdir()
         )
@@ -109,7 +111,7 @@ def run_static(
             level,
             reynolds=reynolds,
             airfoil=airfoil,
-            **_times(steady, *([urans] if method != "steady simpleFoam" else [])),
+            **_times(*ran),
         ),
     }
     if spectrum is not None:
