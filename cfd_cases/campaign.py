@@ -64,8 +64,14 @@ def run_static(
     urans_dt: float = 0.005,
     processes: int = 1,
     tol: float = 2e-3,
+    urans: bool = False,
 ) -> dict:
-    """Run (or resume) one static angle; return its summary."""
+    """Run (or resume) one static angle; return its summary.
+
+    Steady iterations first; transient URANS continues from them where they do not settle or
+    diverge, and always with ``urans`` (past stall: a steady RANS solution that settles there
+    is one separated state, not the mean of the unsteady flow).
+    """
     root = Path(root)
     flow = Flow(airfoil, reynolds, alpha_deg)
     steady = write_case(
@@ -79,8 +85,11 @@ def run_static(
         run_case(steady)
         df = read_force_coefficients(steady)
         s = static_summary(df, tol=tol, case=str(steady))
+        if urans:
+            raise NotSettled("past stall: URANS asked for")
     except (NotSettled, CaseDiverged) as why:
-        method = f"transient pimpleFoam URANS (steady: {type(why).__name__})"
+        reason = "URANS asked for past stall" if urans else type(why).__name__
+        method = f"transient pimpleFoam URANS (steady: {reason})"
         urans = write_case(
             StaticCase(
                 flow, level, False, end_time=urans_time, delta_t=urans_dt, processes=processes

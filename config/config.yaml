@@ -82,6 +82,7 @@ cfd:
   iterations: 2500                # steady simpleFoam iterations before falling back to URANS
   urans_time: 120.0               # transient static URANS length, chords travelled
   urans_dt: 0.01
+  urans_from_deg: 15.0            # static angles from here on always run transient URANS (past stall)
   plunge_alpha_star_deg: [0, 12, 14, 15, 16, 17, 18, 20]
   k: 0.5
   a_eff_deg: 5.0

@@ -20,6 +20,7 @@ rule cfd_static:
         cfd=cfd_keys(
             "level", "airfoil", "reynolds", "iterations", "urans_time", "urans_dt"
         ),
+        urans=lambda w: float(w.alpha) >= CFD["urans_from_deg"],
         cases=f"{CFD_DIR}/cases",
     script:
         "../scripts/cfd_static.py"

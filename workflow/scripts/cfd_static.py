@@ -17,6 +17,7 @@ with logged(snakemake.log[0]):
         c["urans_time"],
         c["urans_dt"],
         snakemake.threads,
+        urans=snakemake.params.urans,
     )
     with open(snakemake.output[0], "w") as f:
         json.dump(to_jsonable(out), f, indent=1)
