@@ -349,16 +349,28 @@ def fig_vorticity(snap: dict, title: str, clip: float = 20.0) -> plt.Figure:
     cols = min(n, 4)
     rows = int(np.ceil(n / cols))
     fig, axes = plt.subplots(rows, cols, figsize=(3.6 * cols, 1.9 * rows + 0.6), squeeze=False)
-    levels = np.linspace(-clip, clip, 21)
+    # log-spaced levels both ways, and |ω| < 1 left white: the weak far field is interpolation
+    # noise of the coarse outer cells, not flow
+    pos = np.geomspace(1.0, clip, 9)
+    levels = np.concatenate([-pos[::-1], pos])
     for ax in axes.ravel()[n:]:
         ax.set_visible(False)
     for ax, w, t in zip(axes.ravel(), omega, snap["t_over_T"], strict=False):
-        cs = ax.contourf(snap["x"], snap["y"], np.clip(w, -clip, clip), levels, cmap="RdBu_r")
+        cs = ax.contourf(
+            snap["x"], snap["y"], np.clip(w, -clip, clip), levels, cmap="RdBu_r", extend="neither"
+        )
         ax.fill(*np.asarray(snap["outline"]).T, color="0.3")
         ax.set_aspect("equal")
         ax.set_title(f"t/T = {t:.3f}", fontsize=9)
         ax.tick_params(labelsize=7)
-    fig.colorbar(cs, ax=axes.ravel().tolist(), shrink=0.8, label=r"$\omega_z c/U$")
+    ticks = [t for t in (1, 2, 5, 10, 20, 50) if t <= clip]
+    fig.colorbar(
+        cs,
+        ax=axes.ravel().tolist(),
+        shrink=0.8,
+        label=r"$\omega_z c/U$",
+        ticks=[-t for t in ticks[::-1]] + ticks,
+    )
     fig.suptitle(title, fontsize=10)
     return fig
 
