@@ -197,6 +197,7 @@ def run_plunge(
         "cycles_run": s.cycles_run,
         "cycles_averaged": s.cycles_averaged,
         "periodicity": s.periodicity,
+        "periodicity_tolerance": tol,
         "cycle_means": s.cycle_means.to_dict(orient="list"),
         "last_cycle": s.last_cycle[["t_over_T", "Cl", "Cd"]].to_dict(orient="list"),
         "spectrum": spectrum.iloc[:200].to_dict(orient="list"),

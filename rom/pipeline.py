@@ -424,6 +424,20 @@ def cfd_polar(summaries: list[dict]) -> tuple[Polar, dict]:
     return polar, provenance
 
 
+PERIODICITY_TOLERANCE = 5e-3  # cfd_cases.campaign.run_plunge's default, for older summaries
+
+
+def cycles_to_periodicity(cycle_means: Mapping, tol: float) -> int | None:
+    """The first cycle from which every cycle's mean C_L and C_D differ from the previous
+    cycle's by less than ``tol`` (None if the history never got there)."""
+    cl, cd = np.asarray(cycle_means["CL"]), np.asarray(cycle_means["CD"])
+    change = np.maximum(np.abs(np.diff(cl)), np.abs(np.diff(cd)))  # change[i]: cycle i+2 vs i+1
+    for i in range(len(change)):
+        if (change[i:] < tol).all():
+            return i + 2
+    return None
+
+
 def plunge_validation(polar_csv: Path | str, plunges: list[dict], config: Mapping):
     """Theory on the CFD static polar against the CFD plunging means (§6, Figs 9b and 14).
 
@@ -455,6 +469,9 @@ def plunge_validation(polar_csv: Path | str, plunges: list[dict], config: Mappin
                 "chi_T_theory": theory["chi_T"],
                 "periodicity": p["periodicity"],
                 "cycles": p["cycles_run"],
+                "cycles_to_periodicity": cycles_to_periodicity(
+                    p["cycle_means"], p.get("periodicity_tolerance", PERIODICITY_TOLERANCE)
+                ),
             }
         )
     return pd.DataFrame(rows), fit

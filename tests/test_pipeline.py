@@ -98,3 +98,12 @@ def test_urans_validation_signs_and_the_paper_comparison(config):
     flipped = table.assign(dCL_cfd=-table["dCL_cfd"])
     verdict = paper_comparison(flipped).set_index("claim")["verdict"]
     assert verdict["lift_20"] == "disagrees" and verdict["lev"] == "not run"
+
+
+def test_cycles_to_periodicity():
+    from rom.pipeline import cycles_to_periodicity
+
+    means = {"CL": [1.0, 0.5, 0.51, 0.511, 0.5111], "CD": [0.02] * 5}
+    assert cycles_to_periodicity(means, 0.02) == 3  # cycle 3 is within 0.01 of 2, and so on
+    assert cycles_to_periodicity(means, 1e-3) == 5
+    assert cycles_to_periodicity({"CL": [0.0, 0.1, 0.0, 0.1], "CD": [0.0] * 4}, 0.05) is None
