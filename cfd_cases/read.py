@@ -188,15 +188,24 @@ class PlungeSummary:
     cycle_means: pd.DataFrame
     periodicity: float
     last_cycle: pd.DataFrame
+    response_period: int = 1  # in cycles: > 1 for a subharmonic (period-m) response
 
 
 def plunge_summary(
-    df: pd.DataFrame, period: float, average_cycles: int = 2, tol: float = 5e-3, case: str = ""
+    df: pd.DataFrame,
+    period: float,
+    average_cycles: int = 2,
+    tol: float = 5e-3,
+    case: str = "",
+    max_subharmonic: int = 3,
 ) -> PlungeSummary:
     """Cycle means over the last complete cycles; refuse a non-periodic history.
 
-    Periodicity test: the change of the C_L and C_D cycle means between the last two complete
-    cycles is below ``tol``.
+    Periodicity test: the C_L and C_D means over the last m cycles and over the m before them
+    differ by less than ``tol``, for the smallest m ≤ ``max_subharmonic``.  m = 1 is a response
+    with the forcing period; m > 1 a subharmonic one (near stall a plunging airfoil can lock in
+    to every m-th cycle), whose mean is over whole superperiods.  The mean is over the last
+    ``average_cycles`` periods of the response (or the last one, if fewer ran).
     """
     t = df["Time"].to_numpy()
     ncyc = int(np.floor(t[-1] / period + 1e-9))
@@ -205,37 +214,46 @@ def plunge_summary(
     rows = []
     cl, cd = df["Cl"].to_numpy(), df["Cd"].to_numpy()
     w = _steps(t)
-    for c in range(ncyc):
-        m = (t > c * period + 1e-12) & (t <= (c + 1) * period + 1e-12)
-        rows.append(
-            {
-                "cycle": c + 1,
-                "CL": float(np.sum(w[m] * cl[m]) / np.sum(w[m])),
-                "CD": float(np.sum(w[m] * cd[m]) / np.sum(w[m])),
-                "samples": int(m.sum()),
-            }
+
+    def mean(first: int, last: int) -> tuple[float, float]:  # cycles first..last, 1-based
+        m = (t > (first - 1) * period + 1e-12) & (t <= last * period + 1e-12)
+        return float(np.sum(w[m] * cl[m]) / np.sum(w[m])), float(
+            np.sum(w[m] * cd[m]) / np.sum(w[m])
         )
+
+    for c in range(1, ncyc + 1):
+        m_cl, m_cd = mean(c, c)
+        n = int(((t > (c - 1) * period + 1e-12) & (t <= c * period + 1e-12)).sum())
+        rows.append({"cycle": c, "CL": m_cl, "CD": m_cd, "samples": n})
     cm = pd.DataFrame(rows)
-    change = float(
-        max(abs(cm["CL"].iloc[-1] - cm["CL"].iloc[-2]), abs(cm["CD"].iloc[-1] - cm["CD"].iloc[-2]))
-    )
+    # the response period m: the smallest m whose cycle means repeat (every one of the last m
+    # cycles against the cycle m before it) within tol, else the best-repeating m
+    mismatch = {
+        m: float(
+            max(
+                np.abs(cm["CL"].iloc[-m:].to_numpy() - cm["CL"].iloc[-2 * m : -m].to_numpy()).max(),
+                np.abs(cm["CD"].iloc[-m:].to_numpy() - cm["CD"].iloc[-2 * m : -m].to_numpy()).max(),
+            )
+        )
+        for m in range(1, max_subharmonic + 1)
+        if 2 * m + 1 <= ncyc  # two periods after the first (start-up) cycle
+    }
+    m = min(mismatch, key=lambda k: (mismatch[k] > tol, mismatch[k] if mismatch[k] > tol else k))
+    a, b = mean(ncyc - 2 * m + 1, ncyc - m), mean(ncyc - m + 1, ncyc)
+    change = max(abs(a[0] - b[0]), abs(a[1] - b[1]))
     if change > tol:
         raise NotPeriodic(
-            f"{case}: cycle-mean C_L/C_D still change by {change:.2e} (> {tol:g}) "
-            f"between cycles {ncyc - 1} and {ncyc}; run more cycles"
+            f"{case}: C_L/C_D means still change by {change:.2e} (> {tol:g}) between the "
+            f"last two periods of the response (period in cycles: {m}); run more cycles"
         )
-    last = cm.iloc[-average_cycles:]
-    m = t > (ncyc - 1) * period + 1e-12
-    lc = df[m & (t <= ncyc * period + 1e-12)][["Time", "Cl", "Cd"]].copy()
-    lc["t_over_T"] = (lc["Time"] - (ncyc - 1) * period) / period
+    blocks = min(average_cycles, (ncyc - 1) // m)
+    CL, CD = mean(ncyc - blocks * m + 1, ncyc)
+    start = (ncyc - m) * period
+    sel = (t > start + 1e-12) & (t <= ncyc * period + 1e-12)
+    lc = df[sel][["Time", "Cl", "Cd"]].copy()
+    lc["t_over_T"] = (lc["Time"] - start) / period
     return PlungeSummary(
-        float(last["CL"].mean()),
-        float(last["CD"].mean()),
-        ncyc,
-        average_cycles,
-        cm,
-        change,
-        lc.reset_index(drop=True),
+        CL, CD, ncyc, blocks * m, cm, change, lc.reset_index(drop=True), response_period=m
     )
 
 

@@ -469,6 +469,7 @@ def plunge_validation(polar_csv: Path | str, plunges: list[dict], config: Mappin
                 "chi_T_theory": theory["chi_T"],
                 "periodicity": p["periodicity"],
                 "cycles": p["cycles_run"],
+                "response_period_cycles": p.get("response_period_cycles", 1),
                 "cycles_to_periodicity": cycles_to_periodicity(
                     p["cycle_means"], p.get("periodicity_tolerance", PERIODICITY_TOLERANCE)
                 ),

@@ -160,6 +160,21 @@ def test_means_weight_samples_by_their_time_step():
     assert st.CL == pytest.approx(1.0, abs=0.5 * 0.11)
 
 
+def test_a_subharmonic_response_is_averaged_over_whole_superperiods():
+    """Every third cycle different (a period-3 lock-in): no two successive cycles agree, but
+    3-cycle blocks do; the mean is over whole superperiods, and a drifting one is refused."""
+    T = 2 * math.pi
+    t = np.linspace(0, 9 * T, 9 * 300 + 1)[1:]
+    burst = np.where(np.floor(t / T + 1e-9) % 3 == 2, -0.3, 0.0)  # every third cycle lower
+    df = pd.DataFrame({"Time": t, "Cl": 1.1 + 0.3 * np.sin(t) + burst, "Cd": 0.1 + 0 * t})
+    s = plunge_summary(df, T)
+    assert s.response_period == 3 and s.cycles_averaged == 6
+    assert s.CL_mean == pytest.approx(1.0, abs=1e-9)  # 1.1 − 0.3/3
+    assert s.last_cycle["t_over_T"].max() == pytest.approx(3.0)
+    with pytest.raises(NotPeriodic, match="period in cycles"):
+        plunge_summary(df.assign(Cl=df["Cl"] + 0.002 * df["Time"]), T)
+
+
 def test_plunge_is_normal_to_the_free_stream(tmp_path):
     """α_eff = α* + arctan(ḣ/U) (§4) needs h normal to U, which this mesh turns by α*."""
     spec = PlungeCase(Flow(alpha_deg=15.0), k=0.5, H=0.1745, mesh="tiny", cycles=1)
