@@ -424,9 +424,6 @@ def cfd_polar(summaries: list[dict]) -> tuple[Polar, dict]:
     return polar, provenance
 
 
-PERIODICITY_TOLERANCE = 5e-3  # cfd_cases.campaign.run_plunge's default, for older summaries
-
-
 def cycles_to_periodicity(cycle_means: Mapping, tol: float) -> int | None:
     """The first cycle from which every cycle's mean C_L and C_D differ from the previous
     cycle's by less than ``tol`` (None if the history never got there)."""
@@ -469,9 +466,9 @@ def plunge_validation(polar_csv: Path | str, plunges: list[dict], config: Mappin
                 "chi_T_theory": theory["chi_T"],
                 "periodicity": p["periodicity"],
                 "cycles": p["cycles_run"],
-                "response_period_cycles": p.get("response_period_cycles", 1),
+                "response_period_cycles": p["response_period_cycles"],
                 "cycles_to_periodicity": cycles_to_periodicity(
-                    p["cycle_means"], p.get("periodicity_tolerance", PERIODICITY_TOLERANCE)
+                    p["cycle_means"], p["periodicity_tolerance"]
                 ),
             }
         )

@@ -59,6 +59,8 @@ def _plunge(alpha, cl_mean, cd_mean, k=0.5, a_eff=5.0):
         "periodicity": 1e-4,
         "cycles_run": 8,
         "cycle_means": {"CL": [cl_mean] * 8, "CD": [cd_mean] * 8},
+        "periodicity_tolerance": 5e-3,
+        "response_period_cycles": 1,
     }
 
 
