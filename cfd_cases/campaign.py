@@ -70,7 +70,9 @@ def run_static(
 
     Steady iterations first; transient URANS continues from them where they do not settle or
     diverge, and always with ``urans`` (past stall: a steady RANS solution that settles there
-    is one separated state, not the mean of the unsteady flow).
+    is one separated state, not the mean of the unsteady flow).  URANS runs ``urans_time``; a
+    mean that has not settled then is run on, by half that length at a time, up to twice
+    ``urans_time`` before the angle is refused.
     """
     root = Path(root)
     flow = Flow(airfoil, reynolds, alpha_deg)
@@ -90,21 +92,29 @@ def run_static(
     except (NotSettled, CaseDiverged) as why:
         reason = "URANS asked for past stall" if urans else type(why).__name__
         method = f"transient pimpleFoam URANS (steady: {reason})"
-        urans = write_case(
-            StaticCase(
-                flow, level, False, end_time=urans_time, delta_t=urans_dt, processes=processes
-            ),
-            root / f"urans_a{alpha_deg:g}",
-        )
+        end = urans_time
+        while True:  # a mean still wandering gets up to two extensions by half the length
+            urans = write_case(
+                StaticCase(flow, level, False, end_time=end, delta_t=urans_dt, processes=processes),
+                root / f"urans_a{alpha_deg:g}",
+            )
+            started = any(
+                p.name != "0" and p.name.replace(".", "", 1).isdigit() for p in urans.iterdir()
+            )
+            if not started and isinstance(why, NotSettled):
+                initialize_from(urans, steady)  # a diverged steady solution is no start
+            run_case(urans)
+            df = read_force_coefficients(urans)
+            try:
+                s = static_summary(
+                    df, window_fraction=0.5, tol=tol, case=str(urans), oscillating=True
+                )
+                break
+            except NotSettled:
+                if end >= 2 * urans_time - 1e-9:
+                    raise
+                end = min(1.5 * end, 2 * urans_time)
         ran.append(urans)
-        started = any(
-            p.name != "0" and p.name.replace(".", "", 1).isdigit() for p in urans.iterdir()
-        )
-        if not started and isinstance(why, NotSettled):
-            initialize_from(urans, steady)  # a diverged steady solution is no start
-        run_case(urans)
-        df = read_force_coefficients(urans)
-        s = static_summary(df, window_fraction=0.5, tol=tol, case=str(urans), oscillating=True)
         spectrum = lift_spectrum(df, start=df["Time"].iloc[-1] / 2)
     out = {
         "alpha_deg": alpha_deg,
