@@ -339,10 +339,10 @@ def paper_comparison(table: pd.DataFrame, lev: Mapping[float, bool] | None = Non
             ours = pct(a)
             want = 1 if a == 20 else -1
             verdict = "agrees in sign" if np.sign(t.loc[a, "dCL_cfd"]) == want else "disagrees"
-        elif c.key == "lift_0" and has(0.0):
+        elif c.key == "lift_0" and has(0.0) and len(t) > 1:
             d = abs(t.loc[0.0, "dCL_cfd"])
-            scale = float(t["dCL_cfd"].abs().max())
-            ours = f"ΔC̄_L {t.loc[0.0, 'dCL_cfd']:+.4f} (largest |ΔC̄_L| of the sweep {scale:.3f})"
+            scale = float(t["dCL_cfd"].drop(0.0).abs().max())  # "no change" next to the others
+            ours = f"ΔC̄_L {t.loc[0.0, 'dCL_cfd']:+.4f} (largest |ΔC̄_L| elsewhere {scale:.3f})"
             verdict = "agrees" if d <= 0.1 * scale else "disagrees"
         elif c.key == "drag_peak" and len(t) >= 3:
             rise = t["CD_mean_cfd"] - t["CD_s_cfd"]
@@ -456,8 +456,9 @@ def plunge_validation(polar_csv: Path | str, plunges: list[dict], config: Mappin
                 "CL_s_cfd": cl_s,
                 "CL_mean_cfd": p["CL_mean"],
                 "dCL_cfd": p["CL_mean"] - cl_s,
+                # a percentage of a lift near zero (α* ≈ 0) means nothing
                 "dCL_cfd_percent": 100 * (p["CL_mean"] - cl_s) / cl_s
-                if abs(cl_s) > 1e-6
+                if abs(cl_s) > 0.05
                 else np.nan,
                 "dCL_theory": theory["CL_mean"] - theory["CL_s"],
                 "CD_s_cfd": cd_s,
