@@ -294,7 +294,9 @@ def fig10_cycle(fit, plunges: list[dict], alphas=(15.0, 20.0)) -> plt.Figure:
         a_eff = np.radians(p["alpha_star_deg"]) - np.arctan(p["H"] * p["k"] * np.sin(2 * np.pi * t))
         ax.plot(t, lc["Cl"], label="URANS")
         ax.plot(t, fit.cl(a_eff), "--", label=r"quasi-steady $C_{L,s}(\alpha_{eff})$")
-        ax.set_title(rf"$\alpha^*$ = {p['alpha_star_deg']:g}°")
+        m = p["response_period_cycles"]
+        period = "" if m == 1 else f" (period-{m} response: its last {m} cycles)"
+        ax.set_title(rf"$\alpha^*$ = {p['alpha_star_deg']:g}°{period}", fontsize=10)
         ax.set_xlabel("t / T")
         ax.set_ylabel(r"$C_L$")
         ax.legend(fontsize=8)
