@@ -91,29 +91,21 @@ def run_static(
             raise NotSettled("past stall: URANS asked for")
     except (NotSettled, CaseDiverged) as why:
         reason = "URANS asked for past stall" if urans else type(why).__name__
-        method = f"transient pimpleFoam URANS (steady: {reason})"
-        end = urans_time
-        while True:  # a mean still wandering gets up to two extensions by half the length
-            urans = write_case(
-                StaticCase(flow, level, False, end_time=end, delta_t=urans_dt, processes=processes),
-                root / f"urans_a{alpha_deg:g}",
-            )
-            started = any(
-                p.name != "0" and p.name.replace(".", "", 1).isdigit() for p in urans.iterdir()
-            )
-            if not started and isinstance(why, NotSettled):
-                initialize_from(urans, steady)  # a diverged steady solution is no start
-            run_case(urans)
-            df = read_force_coefficients(urans)
+        # start from the steady solution, unless it diverged: then from the nearest angle's
+        # finished URANS (an impulsive start from uniform flow diverged at 24 deg)
+        start = steady if isinstance(why, NotSettled) else _nearest_urans(root, alpha_deg)
+        for scheme in ("backward", "Euler"):  # Euler where backward diverges
             try:
-                s = static_summary(
-                    df, window_fraction=0.5, tol=tol, case=str(urans), oscillating=True
+                urans, df, s = _static_urans(
+                    flow, level, root, urans_time, urans_dt, processes, tol, scheme, start
                 )
                 break
-            except NotSettled:
-                if end >= 2 * urans_time - 1e-9:
+            except CaseDiverged:
+                if scheme == "Euler":
                     raise
-                end = min(1.5 * end, 2 * urans_time)
+        method = f"transient pimpleFoam URANS, {scheme} (steady: {reason})"
+        if start is not None and start != steady:
+            method += f"; started from {start.name}"
         ran.append(urans)
         spectrum = lift_spectrum(df, start=df["Time"].iloc[-1] / 2)
     out = {
@@ -138,6 +130,57 @@ def run_static(
         out["shedding_frequency"] = float(spectrum["frequency"][peak])
         out["spectrum"] = spectrum.iloc[:200].to_dict(orient="list")
     return out
+
+
+def _urans_dir(root: Path, alpha_deg: float, scheme: str) -> Path:
+    suffix = "" if scheme == "backward" else f"_{scheme.lower()}"
+    return root / f"urans{suffix}_a{alpha_deg:g}"
+
+
+def _nearest_urans(root: Path, alpha_deg: float) -> Path | None:
+    """The finished static URANS case nearest in angle (a start better than uniform flow)."""
+    found = []
+    for p in root.glob("urans*_a*"):
+        try:
+            a = float(p.name.rsplit("_a", 1)[1])
+        except ValueError:
+            continue
+        if a != alpha_deg and (p / "logs" / "pimpleFoam.log").exists() and _has_solution(p):
+            found.append((abs(a - alpha_deg), p))
+    return min(found)[1] if found else None
+
+
+def _has_solution(case: Path) -> bool:
+    return any(p.name != "0" and p.name.replace(".", "", 1).isdigit() for p in case.iterdir())
+
+
+def _static_urans(flow, level, root, urans_time, urans_dt, processes, tol, scheme, start):
+    """One static URANS case run to a settled mean: up to two extensions by half its length."""
+    end = urans_time
+    while True:
+        case = write_case(
+            StaticCase(
+                flow,
+                level,
+                False,
+                end_time=end,
+                delta_t=urans_dt,
+                processes=processes,
+                time_scheme=scheme,
+            ),
+            _urans_dir(root, flow.alpha_deg, scheme),
+        )
+        if not _has_solution(case) and start is not None:
+            initialize_from(case, start)
+        run_case(case)
+        df = read_force_coefficients(case)
+        try:
+            s = static_summary(df, window_fraction=0.5, tol=tol, case=str(case), oscillating=True)
+            return case, df, s
+        except NotSettled:
+            if end >= 2 * urans_time - 1e-9:
+                raise
+            end = min(1.5 * end, 2 * urans_time)
 
 
 def plunge_case_dir(root: Path | str, alpha_star_deg: float, k: float, a_eff_deg: float) -> Path:

@@ -75,6 +75,11 @@ def _check_transient(outer_correctors: int, courant_limit: float) -> None:
         raise CaseError(f"courant_limit = {courant_limit} must be a positive number")
 
 
+def _check_scheme(time_scheme: str) -> None:
+    if time_scheme not in ("Euler", "backward"):
+        raise CaseError(f"time_scheme {time_scheme!r}: choose Euler or backward")
+
+
 @dataclass(frozen=True)
 class StaticCase:
     """A static angle of attack: ``steady`` (simpleFoam iterations) or transient (pimpleFoam)."""
@@ -89,10 +94,12 @@ class StaticCase:
     processes: int = 1
     outer_correctors: int = 2
     courant_limit: float = 30.0
+    time_scheme: str = "backward"
     kind: str = field(default="static", init=False)
 
     def __post_init__(self) -> None:
         _check_transient(self.outer_correctors, self.courant_limit)
+        _check_scheme(self.time_scheme)
 
 
 @dataclass(frozen=True)
@@ -118,8 +125,7 @@ class PlungeCase:
 
     def __post_init__(self) -> None:
         _check_transient(self.outer_correctors, self.courant_limit)
-        if self.time_scheme not in ("Euler", "backward"):
-            raise CaseError(f"time_scheme {self.time_scheme!r}: choose Euler or backward")
+        _check_scheme(self.time_scheme)
         if not math.isfinite(self.k) or self.k <= 0 or self.k > 10:
             raise CaseError(f"reduced frequency k = {self.k} must lie in (0, 10]")
         if not math.isfinite(self.H) or self.H <= 0 or self.H * 0.5 > 2.0:
@@ -166,14 +172,16 @@ def _level(mesh: str | MeshLevel) -> MeshLevel:
         raise CaseError(f"mesh level {mesh!r}: choose one of {sorted(LEVELS)}") from None
 
 
-_TRANSIENT_KEYS = ("outer_correctors", "courant_limit")
+_TRANSIENT_KEYS = ("outer_correctors", "courant_limit", "time_scheme")
 
 
 def _manifest(spec: StaticCase | PlungeCase) -> dict:
     d = asdict(spec)
     if isinstance(spec, StaticCase) and spec.steady:
         for key in _TRANSIENT_KEYS:  # no meaning for SIMPLE iterations
-            d.pop(key)
+            d.pop(key, None)
+    if isinstance(spec, StaticCase) and spec.time_scheme == "backward":
+        d.pop("time_scheme", None)  # static cases written before the key existed used backward
     d["mesh"] = asdict(_level(spec.mesh))
     d["openfoam"] = OPENFOAM_VERSION
     return d
@@ -450,7 +458,7 @@ def _write(spec: StaticCase | PlungeCase, case: Path) -> dict:
     facts = _common(case, spec.flow, level, spec.processes)
     if isinstance(spec, StaticCase):
         _fields(case, spec.flow, moving=False)
-        _schemes(case, spec.steady)
+        _schemes(case, spec.steady, time_scheme=spec.time_scheme)
         _solution(case, spec.steady, moving=False, outer_correctors=spec.outer_correctors)
         if spec.steady:
             _control(
