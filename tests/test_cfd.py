@@ -261,3 +261,24 @@ def test_live_guards_catch_what_an_adaptive_step_hides():
     assert "force coefficient" in g.check(healthy + "        Cl       : -55.3\n")
     assert "Courant" in g.check("Courant Number mean: 0.07 max: 1e65\n")
     assert "Courant" in g.check("Courant Number mean: nan max: nan\n")
+
+
+def test_a_diverged_steady_angle_starts_from_the_nearest_finished_urans(tmp_path):
+    from cfd_cases.campaign import _nearest_urans
+
+    def case(name, solved):
+        c = tmp_path / name
+        (c / "logs").mkdir(parents=True)
+        (c / "logs" / "pimpleFoam.log").write_text("")
+        (c / "0").mkdir()
+        if solved:
+            (c / "55.5").mkdir()
+        return c
+
+    case("urans_a25", solved=False)  # nearest, but never produced a solution
+    near = case("urans_a23", solved=True)
+    case("urans_euler_a20", solved=True)
+    case("urans_a24", solved=True)  # the angle itself is no start
+    assert _nearest_urans(tmp_path, 24.0) == near
+    assert _nearest_urans(tmp_path, 21.0) == tmp_path / "urans_euler_a20"
+    assert _nearest_urans(tmp_path / "urans_a25", 24.0) is None
