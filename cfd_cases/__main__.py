@@ -91,7 +91,12 @@ def export_reference(src: Path, dst: Path) -> dict:
         raise ValueError(f"{src}: no static/ summaries; run the campaign first")
     dst.mkdir(parents=True, exist_ok=True)
     copied = []
-    for name in ("polar.csv", "polar_provenance.json", "plunge_validation.csv"):
+    for name in (
+        "polar.csv",
+        "polar_provenance.json",
+        "plunge_validation.csv",
+        "observations.json",
+    ):
         if (src / name).exists():
             shutil.copy2(src / name, dst / name)
             copied.append(name)
