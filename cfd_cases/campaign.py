@@ -95,6 +95,7 @@ def run_static(
         # finished URANS (an impulsive start from uniform flow diverged at 24 deg)
         start = steady if isinstance(why, NotSettled) else _nearest_urans(root, alpha_deg)
         for scheme in ("backward", "Euler"):  # Euler where backward diverges
+            ran.append(_urans_dir(root, alpha_deg, scheme))  # a diverged attempt costs too
             try:
                 urans, df, s = _static_urans(
                     flow, level, root, urans_time, urans_dt, processes, tol, scheme, start
@@ -106,7 +107,6 @@ def run_static(
         method = f"transient pimpleFoam URANS, {scheme} (steady: {reason})"
         if start is not None and start != steady:
             method += f"; started from {start.name}"
-        ran.append(urans)
         spectrum = lift_spectrum(df, start=df["Time"].iloc[-1] / 2)
     out = {
         "alpha_deg": alpha_deg,
