@@ -97,7 +97,7 @@ def run_static(
         for scheme in ("backward", "Euler"):  # Euler where backward diverges
             ran.append(_urans_dir(root, alpha_deg, scheme))  # a diverged attempt costs too
             try:
-                urans, df, s = _static_urans(
+                _, df, s = _static_urans(
                     flow, level, root, urans_time, urans_dt, processes, tol, scheme, start
                 )
                 break
