@@ -130,14 +130,11 @@ def check_config(config: Mapping, base: Path | str = ".") -> None:
                 )
     cfd = config["cfd"]
     ref = cfd.get("reference")
-    if not cfd["enabled"] and ref is not None:
-        ref_dir = base / ref
-        if not (ref_dir / "polar.csv").exists() and any((ref_dir / "plunge").glob("a*.json")):
-            raise ConfigError(
-                f"cfd.reference: {ref_dir} holds plunging summaries but no polar.csv (the static "
-                "polar the theory needs); export the campaign again with "
-                "`python -m cfd_cases export-reference` or set cfd.reference: null"
-            )
+    if not cfd["enabled"] and ref is not None and not (base / ref).is_dir():
+        raise ConfigError(
+            f"cfd.reference: {base / ref} is not a directory; point it at exported campaign "
+            "summaries (`python -m cfd_cases export-reference`) or set cfd.reference: null"
+        )
 
 
 def make_polar(spec: Mapping, base: Path | str = ".", log: Path | None = None) -> Polar:

@@ -78,8 +78,14 @@ def validation_figures():
     ]
 
 
+def reference_ready():
+    """Committed summaries to validate against: plunging cases and the static polar."""
+    polar = Path(workflow.basedir, CFD_REFERENCE or "-", "polar.csv")
+    return bool(validation_plunges()) and polar.exists()
+
+
 def cfd_targets():
-    if not CFD["enabled"] and not validation_plunges():
+    if not CFD["enabled"] and not reference_ready():
         return []
     return [
         f"{VALIDATION_DIR}/plunge_validation.csv",
@@ -118,8 +124,13 @@ def startup_message():
     sets = ", ".join(POLAR_SETS)
     if CFD["enabled"]:
         cfd = "on (the URANS campaign runs)"
-    elif validation_plunges():
+    elif reference_ready():
         cfd = f"off; validation figures from the reference data in {CFD_REFERENCE}"
+    elif validation_plunges():
+        cfd = (
+            f"off; {CFD_REFERENCE} has plunging cases but no static polar.csv yet (campaign "
+            "incomplete): the URANS validation figures are skipped"
+        )
     else:
         cfd = "off (no reference data: the URANS validation figures are skipped)"
     return f"polar sets: {sets}; CFD: {cfd}"
