@@ -110,3 +110,12 @@ def test_cycles_to_periodicity():
     assert cycles_to_periodicity(means, 0.02) == 3  # cycle 3 is within 0.01 of 2, and so on
     assert cycles_to_periodicity(means, 1e-3) == 5
     assert cycles_to_periodicity({"CL": [0.0, 0.1, 0.0, 0.1], "CD": [0.0] * 4}, 0.05) is None
+
+
+def test_a_missing_reference_directory_is_a_config_error(config):
+    from rom.pipeline import ConfigError, check_config
+
+    bad = {**config, "cfd": {**config["cfd"], "enabled": False, "reference": "no/such/dir"}}
+    with pytest.raises(ConfigError, match="cfd.reference: .*no/such/dir is not a directory"):
+        check_config(bad, ROOT)
+    check_config({**config, "cfd": {**config["cfd"], "reference": None}}, ROOT)  # none: fine
