@@ -421,14 +421,16 @@ def cfd_polar(summaries: list[dict]) -> tuple[Polar, dict]:
     return polar, provenance
 
 
-def cycles_to_periodicity(cycle_means: Mapping, tol: float) -> int | None:
-    """The first cycle from which every cycle's mean C_L and C_D differ from the previous
-    cycle's by less than ``tol`` (None if the history never got there)."""
+def cycles_to_periodicity(cycle_means: Mapping, tol: float, period: int = 1) -> int | None:
+    """The first cycle from which every cycle's mean C_L and C_D differ from those of the cycle
+    ``period`` cycles earlier (the response period, 1 unless subharmonic) by less than ``tol``
+    (None if the history never got there)."""
     cl, cd = np.asarray(cycle_means["CL"]), np.asarray(cycle_means["CD"])
-    change = np.maximum(np.abs(np.diff(cl)), np.abs(np.diff(cd)))  # change[i]: cycle i+2 vs i+1
+    m = period
+    change = np.maximum(np.abs(cl[m:] - cl[:-m]), np.abs(cd[m:] - cd[:-m]))  # cycle i+m+1
     for i in range(len(change)):
         if (change[i:] < tol).all():
-            return i + 2
+            return i + m + 1
     return None
 
 
@@ -466,7 +468,7 @@ def plunge_validation(polar_csv: Path | str, plunges: list[dict], config: Mappin
                 "cycles": p["cycles_run"],
                 "response_period_cycles": p["response_period_cycles"],
                 "cycles_to_periodicity": cycles_to_periodicity(
-                    p["cycle_means"], p["periodicity_tolerance"]
+                    p["cycle_means"], p["periodicity_tolerance"], p["response_period_cycles"]
                 ),
             }
         )

@@ -109,7 +109,9 @@ def test_cycles_to_periodicity():
     means = {"CL": [1.0, 0.5, 0.51, 0.511, 0.5111], "CD": [0.02] * 5}
     assert cycles_to_periodicity(means, 0.02) == 3  # cycle 3 is within 0.01 of 2, and so on
     assert cycles_to_periodicity(means, 1e-3) == 5
-    assert cycles_to_periodicity({"CL": [0.0, 0.1, 0.0, 0.1], "CD": [0.0] * 4}, 0.05) is None
+    alternating = {"CL": [0.0, 0.1, 0.0, 0.1], "CD": [0.0] * 4}
+    assert cycles_to_periodicity(alternating, 0.05) is None
+    assert cycles_to_periodicity(alternating, 0.05, period=2) == 3  # a period-2 response
 
 
 def test_a_missing_reference_directory_is_a_config_error(config):
