@@ -341,12 +341,12 @@ def paper_comparison(table: pd.DataFrame, lev: Mapping[float, bool] | None = Non
             scale = float(t["dCL_cfd"].drop(0.0).abs().max())  # "no change" next to the others
             ours = f"ΔC̄_L {t.loc[0.0, 'dCL_cfd']:+.4f} (largest |ΔC̄_L| elsewhere {scale:.3f})"
             verdict = "agrees" if d <= 0.1 * scale else "disagrees"
-        elif c.key == "drag_peak" and len(t) >= 3:
+        elif c.key == "drag_peak" and has(15.0, 16.0, 17.0, 18.0):  # the peak needs its region
             rise = t["CD_mean_cfd"] - t["CD_s_cfd"]
             a = float(rise.idxmax())
             ours = f"largest rise ΔC̄_D = {rise.max():+.4f} at α* = {a:g}°"
             verdict = "agrees" if a in (16.0, 17.0) else "disagrees"
-        elif c.key == "thrust_pre_stall" and (t.index <= 14).any():
+        elif c.key == "thrust_pre_stall" and has(14.0):  # "up to 14°" needs the 14° case
             pre = t[t.index <= 14]["chi_T_cfd"]
             ours = ", ".join(f"{a:g}°: {v:+.2f}" for a, v in pre.items())
             verdict = "agrees" if (pre > 0).all() else "disagrees"

@@ -80,12 +80,9 @@ def test_urans_validation_signs_and_the_paper_comparison(config):
 
     q = np.tan(np.radians(5.0)) ** 2 / 4  # H²k²/4 with Hk = tan A_eff
     plunges = []
-    for a, dcl, dcd in [
-        (0, 0.0, -0.2 * q),
-        (15, -0.05, 3 * q),
-        (16, -0.02, 9 * q),
-        (20, 0.3, 2 * q),
-    ]:
+    cases = [(0, 0.0, -0.2 * q), (14, -0.01, -q), (15, -0.05, 3 * q), (16, -0.02, 9 * q)]
+    cases += [(17, 0.0, 5 * q), (18, 0.01, 2 * q), (20, 0.3, 2 * q)]
+    for a, dcl, dcd in cases:
         cl, cd = static(a)
         plunges.append(_plunge(float(a), cl + dcl, cd + dcd))
     table, _ = plunge_validation(path, plunges, config)
@@ -97,7 +94,11 @@ def test_urans_validation_signs_and_the_paper_comparison(config):
     assert verdict["lift_20"] == "agrees in sign" and verdict["lift_15"] == "agrees in sign"
     assert verdict["lift_0"] == "agrees" and verdict["drag_peak"] == "agrees"
     assert verdict["thrust_pre_stall"] == "agrees" and verdict["lev"] == "agrees"
-    assert verdict["thrust_18"] == "not run"  # no case at 18°: never counted as agreeing
+    assert verdict["thrust_18"] == "disagrees"  # χ_T(18°) = −2 here
+    partial = table[table["alpha_star_deg"].isin([0.0, 15.0, 20.0])]
+    verdict = paper_comparison(partial).set_index("claim")["verdict"]
+    # claims whose cases did not run are never judged, let alone counted as agreeing
+    assert (verdict[["drag_peak", "thrust_pre_stall", "thrust_18", "lev"]] == "not run").all()
     flipped = table.assign(dCL_cfd=-table["dCL_cfd"])
     verdict = paper_comparison(flipped).set_index("claim")["verdict"]
     assert verdict["lift_20"] == "disagrees" and verdict["lev"] == "not run"
