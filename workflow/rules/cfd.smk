@@ -78,6 +78,7 @@ rule plunge_validation:
         plunge=validation_plunges(),
         static=validation_statics(),
         vorticity=list(validation_vorticity().values()),
+        engine=ENGINE,  # the theory and the comparison live in rom/: rerun when it changes
     output:
         table=report(
             f"{VALIDATION_DIR}/plunge_validation.csv",
