@@ -19,6 +19,7 @@ import numpy as np
 
 from .case import OPENFOAM_VERSION, Flow, PlungeCase, StaticCase, initialize_from, write_case
 from .fields import vorticity_snapshots
+from .foam import time_directories
 from .mesh import LEVELS, cell_count
 from .read import (
     NotSettled,
@@ -151,7 +152,7 @@ def _nearest_urans(root: Path, alpha_deg: float) -> Path | None:
 
 
 def _has_solution(case: Path) -> bool:
-    return any(p.name != "0" and p.name.replace(".", "", 1).isdigit() for p in case.iterdir())
+    return any(t > 0 for t, _ in time_directories(case))
 
 
 def _static_urans(flow, level, root, urans_time, urans_dt, processes, tol, scheme, start):

@@ -21,7 +21,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .foam import Raw, write_foam_file
+from .foam import Raw, time_directories, write_foam_file
 from .geometry import naca4
 from .mesh import LEVELS, MeshLevel, write_block_mesh
 
@@ -592,13 +592,7 @@ def initialize_from(case: Path | str, source: Path | str) -> float:
     from foamlib import FoamFieldFile
 
     case, source = Path(case), Path(source)
-    times = []
-    for p in source.iterdir():
-        try:
-            times.append((float(p.name), p))
-        except ValueError:
-            continue
-    t, latest = max(times)
+    t, latest = time_directories(source)[-1]
     if t == 0:
         raise CaseError(f"{source} has no solution beyond time 0; run it first")
     for name in ("U", "p", "k", "omega", "nut"):

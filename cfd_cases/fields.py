@@ -16,7 +16,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .foam import foam_env
+from .foam import foam_env, time_directories
 from .geometry import naca4
 
 __all__ = ["vorticity_snapshots", "FieldError"]
@@ -24,16 +24,6 @@ __all__ = ["vorticity_snapshots", "FieldError"]
 
 class FieldError(RuntimeError):
     """Fields that are missing or cannot be post-processed."""
-
-
-def _times(case: Path) -> list[tuple[float, Path]]:
-    out = []
-    for p in case.iterdir():
-        try:
-            out.append((float(p.name), p))
-        except ValueError:
-            continue
-    return sorted(out)
 
 
 def _post(case: Path, args: list[str]) -> None:
@@ -70,7 +60,7 @@ def vorticity_snapshots(
     from scipy.spatial import Delaunay
 
     case = Path(case)
-    times = _times(case)
+    times = time_directories(case)
     t_end = times[-1][0] if times else 0.0
     ncyc = math.floor(t_end / period + 1e-9)
     last = ((ncyc - 1) * period + 1e-9, ncyc * period + 1e-9)

@@ -6,7 +6,7 @@ import os
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 
-__all__ = ["Raw", "format_entries", "write_foam_file", "foam_env"]
+__all__ = ["Raw", "format_entries", "write_foam_file", "foam_env", "time_directories"]
 
 
 class Raw(str):
@@ -74,3 +74,14 @@ def foam_env() -> dict[str, str]:
     env.setdefault("OMPI_ALLOW_RUN_AS_ROOT", "1")
     env.setdefault("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1")
     return env
+
+
+def time_directories(case: Path | str) -> list[tuple[float, Path]]:
+    """The time directories of a case (``0``, ``5.5``, ``1e-05`` …) with their times, sorted."""
+    out = []
+    for p in Path(case).iterdir():
+        try:
+            out.append((float(p.name), p))
+        except ValueError:
+            continue
+    return sorted(out)

@@ -13,6 +13,8 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from .foam import time_directories
+
 __all__ = [
     "ForceError",
     "NotSettled",
@@ -276,9 +278,9 @@ def mesh_displacement(case: Path | str) -> float:
     case = Path(case)
     base = np.asarray(FoamFile(case / "constant" / "polyMesh" / "points")[None])
     moved = 0.0
-    for p in case.iterdir():
+    for _, p in time_directories(case):
         pts = p / "polyMesh" / "points"
-        if p.name.replace(".", "", 1).isdigit() and pts.exists():
+        if pts.exists():
             d = np.asarray(FoamFile(pts)[None]) - base
             moved = max(moved, float(np.max(np.linalg.norm(d, axis=1))))
     return moved

@@ -21,7 +21,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from .case import MANIFEST
-from .foam import foam_env
+from .foam import foam_env, time_directories
 
 __all__ = ["CaseDiverged", "RunResult", "run_case", "check_log", "openfoam_available"]
 
@@ -200,13 +200,8 @@ def check_log(
 
 
 def _latest_time(case: Path) -> float:
-    times = []
-    for p in case.iterdir():
-        try:
-            times.append(float(p.name))
-        except ValueError:
-            continue
-    return max(times, default=0.0)
+    times = time_directories(case)
+    return times[-1][0] if times else 0.0
 
 
 def _check_forces(case: Path, limit: float) -> None:
