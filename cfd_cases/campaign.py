@@ -91,7 +91,11 @@ def run_static(
         if urans:
             raise NotSettled("past stall: URANS asked for")
     except (NotSettled, CaseDiverged) as why:
-        reason = "URANS asked for past stall" if urans else type(why).__name__
+        reason = (
+            "URANS asked for past stall"
+            if urans and isinstance(why, NotSettled)
+            else type(why).__name__
+        )
         # start from the steady solution, unless it diverged: then from the nearest angle's
         # finished URANS (an impulsive start from uniform flow diverged at 24 deg)
         start = steady if isinstance(why, NotSettled) else _nearest_urans(root, alpha_deg)
