@@ -257,8 +257,7 @@ def run_plunge(
         "periodicity": s.periodicity,
         "periodicity_tolerance": tol,
         "response_period_cycles": s.response_period,
-        # extremes over the averaged cycles: flags a burst that the mean hides
-        "CL_range": _range(df, s.cycles_run - s.cycles_averaged, s.cycles_run, spec.period),
+        "CL_range": list(s.CL_range),
         "cycle_means": s.cycle_means.to_dict(orient="list"),
         "last_cycle": s.last_cycle[["t_over_T", "Cl", "Cd"]].to_dict(orient="list"),
         "spectrum": spectrum.iloc[:200].to_dict(orient="list"),
@@ -274,12 +273,6 @@ def run_plunge(
         ),
         "spec": json.loads(json.dumps(asdict(spec), default=str)),
     }
-
-
-def _range(df, first_cycle: int, last_cycle: int, period: float) -> list[float]:
-    t = df["Time"].to_numpy()
-    sel = (t > first_cycle * period + 1e-12) & (t <= last_cycle * period + 1e-12)
-    return [float(df["Cl"][sel].min()), float(df["Cl"][sel].max())]
 
 
 def to_jsonable(d: dict) -> dict:

@@ -191,6 +191,8 @@ class PlungeSummary:
     periodicity: float
     last_cycle: pd.DataFrame
     response_period: int = 1  # in cycles: > 1 for a subharmonic (period-m) response
+    # extremes of C_L over the averaged cycles: flags a burst that the mean hides
+    CL_range: tuple[float, float] = (float("nan"), float("nan"))
 
 
 def plunge_summary(
@@ -217,16 +219,18 @@ def plunge_summary(
     cl, cd = df["Cl"].to_numpy(), df["Cd"].to_numpy()
     w = _steps(t)
 
-    def mean(first: int, last: int) -> tuple[float, float]:  # cycles first..last, 1-based
-        m = (t > (first - 1) * period + 1e-12) & (t <= last * period + 1e-12)
+    def cycles(first: int, last: int) -> np.ndarray:  # samples of cycles first..last, 1-based
+        return (t > (first - 1) * period + 1e-12) & (t <= last * period + 1e-12)
+
+    def mean(first: int, last: int) -> tuple[float, float]:
+        m = cycles(first, last)
         return float(np.sum(w[m] * cl[m]) / np.sum(w[m])), float(
             np.sum(w[m] * cd[m]) / np.sum(w[m])
         )
 
     for c in range(1, ncyc + 1):
         m_cl, m_cd = mean(c, c)
-        n = int(((t > (c - 1) * period + 1e-12) & (t <= c * period + 1e-12)).sum())
-        rows.append({"cycle": c, "CL": m_cl, "CD": m_cd, "samples": n})
+        rows.append({"cycle": c, "CL": m_cl, "CD": m_cd, "samples": int(cycles(c, c).sum())})
     cm = pd.DataFrame(rows)
     # the response period m: the smallest m whose cycle means repeat (every one of the last m
     # cycles against the cycle m before it) within tol, else the best-repeating m
@@ -250,12 +254,20 @@ def plunge_summary(
         )
     blocks = min(average_cycles, (ncyc - 1) // m)
     CL, CD = mean(ncyc - blocks * m + 1, ncyc)
+    averaged = cl[cycles(ncyc - blocks * m + 1, ncyc)]
     start = (ncyc - m) * period
-    sel = (t > start + 1e-12) & (t <= ncyc * period + 1e-12)
-    lc = df[sel][["Time", "Cl", "Cd"]].copy()
+    lc = df[cycles(ncyc - m + 1, ncyc)][["Time", "Cl", "Cd"]].copy()
     lc["t_over_T"] = (lc["Time"] - start) / period
     return PlungeSummary(
-        CL, CD, ncyc, blocks * m, cm, change, lc.reset_index(drop=True), response_period=m
+        CL,
+        CD,
+        ncyc,
+        blocks * m,
+        cm,
+        change,
+        lc.reset_index(drop=True),
+        response_period=m,
+        CL_range=(float(averaged.min()), float(averaged.max())),
     )
 
 
