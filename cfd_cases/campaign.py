@@ -22,6 +22,7 @@ from .fields import vorticity_snapshots
 from .foam import time_directories
 from .mesh import LEVELS, cell_count
 from .read import (
+    NotPeriodic,
     NotSettled,
     lift_spectrum,
     mesh_displacement,
@@ -188,6 +189,15 @@ def _static_urans(flow, level, root, urans_time, urans_dt, processes, tol, schem
             end = min(1.5 * end, 2 * urans_time)
 
 
+def _cycles_written(case: Path, cycles: int) -> int:
+    """The cycles an existing case was last set to run, if more than ``cycles`` (a run-on):
+    resuming must not shorten it, since a run's length may grow but never shrink."""
+    manifest = case / "case.json"
+    if not manifest.exists():
+        return cycles
+    return max(cycles, int(json.loads(manifest.read_text()).get("cycles", cycles)))
+
+
 def plunge_case_dir(root: Path | str, alpha_star_deg: float, k: float, a_eff_deg: float) -> Path:
     """Where the plunging case at α*, k, A_eff lives under ``root``."""
     return Path(root) / f"plunge_a{alpha_star_deg:g}_k{k:g}_aeff{a_eff_deg:g}"
@@ -215,34 +225,52 @@ def run_plunge(
     cycles: int = 8,
     processes: int = 1,
     tol: float = 5e-3,
+    max_cycles: int | None = None,
 ) -> dict:
-    """Run (or resume) one plunging case from the static solution; return its summary."""
+    """Run (or resume) one plunging case from the static solution; return its summary.
+
+    The case runs ``cycles`` cycles; a response that is not periodic then (near stall it can
+    take longer to lock in) is run on, by half that number of cycles at a time, up to
+    ``max_cycles`` (default: ``cycles``, no run-on) before it is refused.
+    """
     root = Path(root)
     H = math.tan(math.radians(a_eff_deg)) / k
-    spec = PlungeCase(
-        Flow(airfoil, reynolds, alpha_star_deg),
-        k,
-        H,
-        0.0,
-        level,
-        steps_per_cycle,
-        cycles,
-        processes=processes,
-    )
+    max_cycles = cycles if max_cycles is None else max_cycles
+    if max_cycles < cycles:
+        raise ValueError(f"max_cycles = {max_cycles} is below cycles = {cycles}")
     case = plunge_case_dir(root, alpha_star_deg, k, a_eff_deg)
     fresh = not case.exists()
-    write_case(spec, case)
-    if fresh:
-        initialize_from(case, static_case)
-    run_case(case)
+    n = _cycles_written(case, cycles)
+    while True:
+        spec = PlungeCase(
+            Flow(airfoil, reynolds, alpha_star_deg),
+            k,
+            H,
+            0.0,
+            level,
+            steps_per_cycle,
+            n,
+            processes=processes,
+        )
+        write_case(spec, case)
+        if fresh:
+            initialize_from(case, static_case)
+            fresh = False
+        run_case(case)
+        df = read_force_coefficients(case)
+        try:
+            s = plunge_summary(df, spec.period, tol=tol, case=str(case))
+            break
+        except NotPeriodic:
+            if n >= max_cycles:
+                raise
+            n = min(n + max(cycles // 2, 1), max_cycles)
     moved = mesh_displacement(case)
     if moved < 0.5 * spec.H * 0.5:
         raise RuntimeError(
             f"{case}: the mesh moved by {moved:.3g} only (expected {2 * H * 0.5:.3g});"
             " check constant/dynamicMeshDict"
         )
-    df = read_force_coefficients(case)
-    s = plunge_summary(df, spec.period, tol=tol, case=str(case))
     times = _times(case)
     spectrum = lift_spectrum(df, start=df["Time"].iloc[-1] - 4 * spec.period)
     return {

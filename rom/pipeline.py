@@ -129,6 +129,11 @@ def check_config(config: Mapping, base: Path | str = ".") -> None:
                     f"({lo:g}..{hi:g} deg)"
                 )
     cfd = config["cfd"]
+    if cfd["max_cycles"] < cfd["cycles"]:
+        raise ConfigError(
+            f"cfd.max_cycles = {cfd['max_cycles']} is below cfd.cycles = {cfd['cycles']}: "
+            "the run-on limit must be at least the cycles every case runs; raise it"
+        )
     ref = cfd.get("reference")
     if not cfd["enabled"] and ref is not None and not (base / ref).is_dir():
         raise ConfigError(

@@ -282,3 +282,46 @@ def test_a_diverged_steady_angle_starts_from_the_nearest_finished_urans(tmp_path
     assert _nearest_urans(tmp_path, 24.0) == near
     assert _nearest_urans(tmp_path, 21.0) == tmp_path / "urans_euler_a20"
     assert _nearest_urans(tmp_path / "urans_a25", 24.0) is None
+
+
+def test_a_plunge_not_yet_periodic_runs_on_up_to_max_cycles(tmp_path, monkeypatch):
+    """The run-on loop of ``run_plunge``, with the solver replaced by a force history whose
+    cycle means converge geometrically: C_L mean of cycle c is 1 + 0.2·0.6^c, so successive
+    cycles differ by 0.08·0.6^(c-1), below the 5e-3 tolerance from cycle 7 on."""
+    from cfd_cases import campaign
+
+    def fake_run(case):
+        end = float(
+            re.search(
+                r"endTime\s+([\d.eE+-]+);", (case / "system" / "controlDict").read_text()
+            ).group(1)
+        )
+        ran.append(round(end / period))
+        (case / "logs").mkdir(exist_ok=True)
+        (case / "1").mkdir(exist_ok=True)  # a solution time: the case counts as started
+
+    def fake_forces(case):
+        n = ran[-1] * 40
+        t = (np.arange(n) + 1) * period / 40
+        c = np.ceil(t / period - 1e-9)
+        cl = 1 + 0.2 * 0.6**c + 0.3 * np.sin(2 * np.pi * t / period)
+        return pd.DataFrame({"Time": t, "Cl": cl, "Cd": 0.05 + 0 * t})
+
+    monkeypatch.setattr(campaign, "run_case", fake_run)
+    monkeypatch.setattr(campaign, "read_force_coefficients", fake_forces)
+    monkeypatch.setattr(campaign, "initialize_from", lambda case, source: 0.0)
+    monkeypatch.setattr(campaign, "mesh_displacement", lambda case: 1.0)
+    period = 2 * math.pi * 0.5 / 0.5
+    kw = dict(level="tiny", steps_per_cycle=40, tol=5e-3)
+    ran = []
+    with pytest.raises(NotPeriodic):  # 4, then 6 cycles: still 6.2e-3 apart, and no more allowed
+        campaign.run_plunge(12.0, tmp_path, tmp_path / "a", cycles=4, max_cycles=6, **kw)
+    assert ran == [4, 6]
+    ran = []
+    out = campaign.run_plunge(12.0, tmp_path, tmp_path / "b", cycles=4, max_cycles=10, **kw)
+    assert ran == [4, 6, 8] and out["cycles_run"] == 8  # periodic from cycle 7
+    ran = []
+    campaign.run_plunge(12.0, tmp_path, tmp_path / "b", cycles=4, max_cycles=10, **kw)
+    assert ran == [8]  # resuming keeps the run-on length: a run never shrinks
+    with pytest.raises(ValueError, match="max_cycles"):
+        campaign.run_plunge(12.0, tmp_path, tmp_path / "c", cycles=8, max_cycles=4, **kw)

@@ -122,3 +122,11 @@ def test_a_missing_reference_directory_is_a_config_error(config):
     with pytest.raises(ConfigError, match="cfd.reference: .*no/such/dir is not a directory"):
         check_config(bad, ROOT)
     check_config({**config, "cfd": {**config["cfd"], "reference": None}}, ROOT)  # none: fine
+
+
+def test_a_run_on_limit_below_the_cycles_is_a_config_error(config):
+    from rom.pipeline import ConfigError, check_config
+
+    bad = {**config, "cfd": {**config["cfd"], "cycles": 8, "max_cycles": 6}}
+    with pytest.raises(ConfigError, match="cfd.max_cycles = 6 is below cfd.cycles = 8"):
+        check_config(bad, ROOT)

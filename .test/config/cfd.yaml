@@ -15,3 +15,4 @@ cfd:
   a_eff_deg: 3.0
   steps_per_cycle: 40
   cycles: 5
+  max_cycles: 5

@@ -55,3 +55,4 @@ cfd:
   a_eff_deg: 5.0
   steps_per_cycle: 430
   cycles: 8
+  max_cycles: 12

@@ -66,6 +66,7 @@ rule cfd_plunge:
             "a_eff_deg",
             "steps_per_cycle",
             "cycles",
+            "max_cycles",
         ),
         cases=f"{CFD_DIR}/cases",
     script:

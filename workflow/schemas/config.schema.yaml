@@ -126,6 +126,8 @@ properties:
       a_eff_deg: {type: number, exclusiveMinimum: 0, maximum: 30}
       steps_per_cycle: {type: integer, minimum: 20}
       cycles: {type: integer, minimum: 3}
+      max_cycles: {type: integer, minimum: 3}
     required: [enabled, level, processes, airfoil, reynolds, static_alpha_deg, iterations,
-               urans_time, urans_dt, urans_from_deg, plunge_alpha_star_deg, k, a_eff_deg, steps_per_cycle, cycles]
+               urans_time, urans_dt, urans_from_deg, plunge_alpha_star_deg, k, a_eff_deg, steps_per_cycle, cycles,
+               max_cycles]
 required: [results_dir, polar_sets, active_polar_sets, kinematics, rom, alpha_grid, lesp, verification, cfd]

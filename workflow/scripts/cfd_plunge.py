@@ -28,6 +28,7 @@ with logged(snakemake.log[0]):
         c["steps_per_cycle"],
         c["cycles"],
         snakemake.threads,
+        max_cycles=c["max_cycles"],
     )
     snap = plunge_vorticity(cases, alpha, c["k"], c["a_eff_deg"], c["airfoil"])
     np.savez_compressed(snakemake.output.vorticity, **snap)
