@@ -1,7 +1,8 @@
 """Command line of the OpenFOAM coupling.
 
-    python -m cfd_cases static --alpha-deg 5 --root DIR [--level coarse] [--reynolds 5e5]
+    python -m cfd_cases static --alpha-deg 5 --root DIR [--level coarse] [--reynolds 5e5] [--urans]
     python -m cfd_cases plunge --alpha-deg 15 --static-case DIR --root DIR [--k 0.5] [--a-eff-deg 5]
+        [--cycles 8] [--max-cycles 16]
     python -m cfd_cases export-reference --from results/cfd/coarse --to cfd_cases/reference/coarse
 
 Each run resumes an interrupted case and prints its summary as JSON; a diverged or unsettled
@@ -36,6 +37,9 @@ def main(argv: list[str] | None = None) -> int:
     s.add_argument("--urans-time", type=float, default=120.0)
     s.add_argument("--urans-dt", type=float, default=0.01)
     s.add_argument("--processes", type=int, default=1)
+    s.add_argument(
+        "--urans", action="store_true", help="always run transient URANS (angles past stall)"
+    )
     q = sub.add_parser("plunge")
     q.add_argument("--alpha-deg", type=float, required=True)
     q.add_argument("--static-case", type=Path, required=True)
@@ -46,6 +50,9 @@ def main(argv: list[str] | None = None) -> int:
     q.add_argument("--a-eff-deg", type=float, default=5.0)
     q.add_argument("--steps-per-cycle", type=int, default=430)
     q.add_argument("--cycles", type=int, default=8)
+    q.add_argument(
+        "--max-cycles", type=int, default=None, help="run on to this many cycles if not periodic"
+    )
     q.add_argument("--processes", type=int, default=1)
     e = sub.add_parser("export-reference", help="copy a campaign's small summaries")
     e.add_argument("--from", dest="src", type=Path, required=True)
@@ -60,7 +67,10 @@ def main(argv: list[str] | None = None) -> int:
                 args.reynolds,
                 args.airfoil,
                 args.iterations,
+                args.urans_time,
+                args.urans_dt,
                 processes=args.processes,
+                urans=args.urans,
             )
         elif args.cmd == "plunge":
             out = run_plunge(
@@ -74,6 +84,7 @@ def main(argv: list[str] | None = None) -> int:
                 steps_per_cycle=args.steps_per_cycle,
                 cycles=args.cycles,
                 processes=args.processes,
+                max_cycles=args.max_cycles,
             )
         else:
             out = export_reference(args.src, args.dst)

@@ -89,3 +89,7 @@ cfd:
   steps_per_cycle: 430
   cycles: 8
   max_cycles: 16                  # a response not yet periodic after `cycles` runs on up to this
+  # the static attached range on a second mesh level: the polar's mesh sensitivity (null: none)
+  mesh_study:
+    level: medium
+    alpha_deg: [0, 2, 4, 6, 8, 10]

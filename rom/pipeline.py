@@ -134,6 +134,19 @@ def check_config(config: Mapping, base: Path | str = ".") -> None:
             f"cfd.max_cycles = {cfd['max_cycles']} is below cfd.cycles = {cfd['cycles']}: "
             "the run-on limit must be at least the cycles every case runs; raise it"
         )
+    study = cfd.get("mesh_study")
+    if study:
+        if study["level"] == cfd["level"]:
+            raise ConfigError(
+                f"cfd.mesh_study.level is cfd.level ({cfd['level']!r}): a mesh study needs a "
+                "second level; choose another or set cfd.mesh_study: null"
+            )
+        extra = sorted(set(study["alpha_deg"]) - set(cfd["static_alpha_deg"]))
+        if extra:
+            raise ConfigError(
+                f"cfd.mesh_study.alpha_deg: {extra} deg not in cfd.static_alpha_deg, so there is "
+                "no base-level result to compare with; add them there or drop them here"
+            )
     ref = cfd.get("reference")
     if not cfd["enabled"] and ref is not None and not (base / ref).is_dir():
         raise ConfigError(
@@ -424,6 +437,45 @@ def cfd_polar(summaries: list[dict]) -> tuple[Polar, dict]:
         "settling_change": {f"{s['alpha_deg']:g}": s["settling_change"] for s in rows},
     }
     return polar, provenance
+
+
+def mesh_sensitivity(base: list[dict], study: list[dict]) -> tuple[pd.DataFrame, dict]:
+    """Static C_L, C_D of the same angles on two mesh levels (``run_static`` summaries) and the
+    change from ``base`` to ``study`` in per cent (C_L: of |C_L| where |C_L| ≥ 0.05, else
+    absolute, since near α = 0 a relative change says nothing); with the provenance of both.
+    """
+    by_angle = {s["alpha_deg"]: s for s in base}
+    missing = [s["alpha_deg"] for s in study if s["alpha_deg"] not in by_angle]
+    if missing:
+        raise ValueError(f"mesh study: no base-level summary at {missing} deg")
+    rows = []
+    for f in sorted(study, key=lambda s: s["alpha_deg"]):
+        b = by_angle[f["alpha_deg"]]
+        rows.append(
+            {
+                "alpha_deg": f["alpha_deg"],
+                "CL_base": b["CL"],
+                "CL_study": f["CL"],
+                "dCL": f["CL"] - b["CL"],
+                "dCL_pct": 100 * (f["CL"] - b["CL"]) / abs(b["CL"])
+                if abs(b["CL"]) >= 0.05
+                else float("nan"),
+                "CD_base": b["CD"],
+                "CD_study": f["CD"],
+                "dCD_pct": 100 * (f["CD"] - b["CD"]) / b["CD"],
+            }
+        )
+    levels = {}
+    for which, group in (("base", base), ("study", study)):
+        prov = group[0]["provenance"]
+        levels[which] = {
+            **{k: prov[k] for k in ("solver", "turbulence_model", "mesh_level", "cells")},
+            "first_cell": prov.get("first_cell"),
+            "methods": {f"{s['alpha_deg']:g}": s["method"] for s in group},
+            "cpu_time_s": {f"{s['alpha_deg']:g}": s["provenance"].get("cpu_time_s") for s in group},
+            "date": prov.get("date"),
+        }
+    return pd.DataFrame(rows), levels
 
 
 def cycles_to_periodicity(cycle_means: Mapping, tol: float, period: int = 1) -> int | None:

@@ -325,3 +325,18 @@ def test_a_plunge_not_yet_periodic_runs_on_up_to_max_cycles(tmp_path, monkeypatc
     assert ran == [8]  # resuming keeps the run-on length: a run never shrinks
     with pytest.raises(ValueError, match="max_cycles"):
         campaign.run_plunge(12.0, tmp_path, tmp_path / "c", cycles=8, max_cycles=4, **kw)
+
+
+def test_the_command_line_passes_every_option_on(monkeypatch, tmp_path):
+    """`--urans-time`, `--urans-dt` were once parsed and dropped: each option must reach the run."""
+    from cfd_cases import __main__ as cli
+
+    seen = {}
+    monkeypatch.setattr(cli, "run_static", lambda *a, **kw: seen.update(a=a, kw=kw) or {})
+    monkeypatch.setattr(cli, "run_plunge", lambda *a, **kw: seen.update(a=a, kw=kw) or {})
+    argv = ["static", "--alpha-deg", "17", "--root", str(tmp_path), "--urans-time", "60"]
+    assert cli.main([*argv, "--urans-dt", "0.02", "--urans"]) == 0
+    assert seen["a"][6:8] == (60.0, 0.02) and seen["kw"]["urans"] is True
+    argv = ["plunge", "--alpha-deg", "16", "--static-case", str(tmp_path), "--root", str(tmp_path)]
+    assert cli.main([*argv, "--cycles", "8", "--max-cycles", "12"]) == 0
+    assert (seen["kw"]["cycles"], seen["kw"]["max_cycles"]) == (8, 12)

@@ -130,3 +130,38 @@ def test_a_run_on_limit_below_the_cycles_is_a_config_error(config):
     bad = {**config, "cfd": {**config["cfd"], "cycles": 8, "max_cycles": 6}}
     with pytest.raises(ConfigError, match="cfd.max_cycles = 6 is below cfd.cycles = 8"):
         check_config(bad, ROOT)
+
+
+@pytest.mark.parametrize(
+    "study,needle",
+    [
+        ({"level": "coarse", "alpha_deg": [2]}, "needs a second level"),
+        ({"level": "medium", "alpha_deg": [2, 2.5]}, r"\[2.5\] deg not in cfd.static_alpha_deg"),
+    ],
+)
+def test_a_mesh_study_without_a_comparison_is_a_config_error(config, study, needle):
+    from rom.pipeline import ConfigError, check_config
+
+    cfd = {**config["cfd"], "level": "coarse", "static_alpha_deg": [0, 2, 4], "mesh_study": study}
+    with pytest.raises(ConfigError, match=needle):
+        check_config({**config, "cfd": cfd}, ROOT)
+
+
+def test_mesh_sensitivity_pairs_angles_and_refuses_a_missing_base():
+    from rom.pipeline import mesh_sensitivity
+
+    def summary(a, cl, cd, level, cells):
+        prov = {"solver": "v", "turbulence_model": "SST", "mesh_level": level, "cells": cells}
+        return {"alpha_deg": a, "CL": cl, "CD": cd, "method": "steady", "provenance": prov}
+
+    base = [summary(a, cl, 0.01, "coarse", 10) for a, cl in ((0, 0.0), (4, 0.4), (8, 0.8))]
+    study = [summary(8, 0.84, 0.011, "medium", 30), summary(0, 0.01, 0.0105, "medium", 30)]
+    table, levels = mesh_sensitivity(base, study)
+    assert table["alpha_deg"].tolist() == [0, 8]
+    assert table["dCL_pct"].iloc[1] == pytest.approx(5.0)  # (0.84 - 0.8)/0.8
+    assert np.isnan(table["dCL_pct"].iloc[0])  # |C_L| < 0.05: no relative change
+    assert table["dCL"].iloc[0] == pytest.approx(0.01)
+    assert table["dCD_pct"].tolist() == pytest.approx([5.0, 10.0])
+    assert (levels["base"]["cells"], levels["study"]["cells"]) == (10, 30)
+    with pytest.raises(ValueError, match=r"no base-level summary at \[6\]"):
+        mesh_sensitivity(base, [summary(6, 0.6, 0.01, "medium", 30)])

@@ -16,3 +16,6 @@ cfd:
   steps_per_cycle: 40
   cycles: 5
   max_cycles: 5
+  mesh_study:  # one angle on a second level: the mesh-study rules end to end
+    level: coarse
+    alpha_deg: [2]

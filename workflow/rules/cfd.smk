@@ -5,10 +5,13 @@
 
 
 rule cfd_static:
+    # any mesh level: the campaign's (cfd.level) and the mesh study's (cfd.mesh_study.level)
     output:
-        f"{CFD_DIR}/static/a{{alpha}}.json",
+        f"{R}/cfd/{{level}}/static/a{{alpha}}.json",
     log:
-        f"{CFD_DIR}/logs/static_a{{alpha}}.log",
+        f"{R}/cfd/{{level}}/logs/static_a{{alpha}}.log",
+    wildcard_constraints:
+        level="tiny|coarse|medium|fine",
     conda:
         "../envs/rom.yaml"
     threads: CFD["processes"]
@@ -17,11 +20,12 @@ rule cfd_static:
         mem_mb=3000,
     params:
         # only what defines a static case: a changed sweep list must not rerun finished cases
-        cfd=cfd_keys(
-            "level", "airfoil", "reynolds", "iterations", "urans_time", "urans_dt"
-        ),
+        cfd=lambda w: {
+            "level": w.level,
+            **cfd_keys("airfoil", "reynolds", "iterations", "urans_time", "urans_dt"),
+        },
         urans=lambda w: float(w.alpha) >= CFD["urans_from_deg"],
-        cases=f"{CFD_DIR}/cases",
+        cases=lambda w: f"{R}/cfd/{w.level}/cases",
     script:
         "../scripts/cfd_static.py"
 
@@ -71,6 +75,45 @@ rule cfd_plunge:
         cases=f"{CFD_DIR}/cases",
     script:
         "../scripts/cfd_plunge.py"
+
+
+rule cfd_mesh_study:
+    input:
+        base=mesh_study_inputs(CFD["level"]),
+        study=mesh_study_inputs(MESH_STUDY["level"] if MESH_STUDY else None),
+    output:
+        table=f"{CFD_DIR}/mesh_study.csv",
+        provenance=f"{CFD_DIR}/mesh_study_provenance.json",
+    log:
+        f"{CFD_DIR}/logs/mesh_study.log",
+    conda:
+        "../envs/rom.yaml"
+    resources:
+        runtime=5,
+        mem_mb=500,
+    script:
+        "../scripts/cfd_mesh_study.py"
+
+
+rule mesh_sensitivity_figure:
+    input:
+        table=f"{CFD_SOURCE}/mesh_study.csv",
+        provenance=f"{CFD_SOURCE}/mesh_study_provenance.json",
+    output:
+        report(
+            f"{VALIDATION_DIR}/figures/mesh_sensitivity.png",
+            caption="../report/mesh_sensitivity.rst",
+            category="URANS validation",
+        ),
+    log:
+        f"{VALIDATION_DIR}/logs/mesh_sensitivity.log",
+    conda:
+        "../envs/rom.yaml"
+    resources:
+        runtime=5,
+        mem_mb=500,
+    script:
+        "../scripts/mesh_sensitivity_figure.py"
 
 
 rule plunge_validation:

@@ -29,6 +29,7 @@ CFD_REFERENCE = CFD.get("reference")
 CFD_SOURCE = CFD_DIR if CFD["enabled"] else CFD_REFERENCE
 VALIDATION_DIR = CFD_DIR if CFD["enabled"] else f"{R}/cfd_reference/{CFD['level']}"
 VORTICITY_FIGURES = {"fig11": 20, "fig13": 15}  # the paper's α* of Figs 11 and 13
+MESH_STUDY = CFD.get("mesh_study")  # the attached range on a second mesh level, or None
 
 
 def cfd_keys(*keys):
@@ -84,13 +85,35 @@ def reference_ready():
     return bool(validation_plunges()) and polar.exists()
 
 
-def cfd_targets():
-    if not CFD["enabled"] and not reference_ready():
+def mesh_study_inputs(level):
+    if level is None:
         return []
-    return [
-        f"{VALIDATION_DIR}/plunge_validation.csv",
-        f"{VALIDATION_DIR}/paper_comparison.csv",
-    ] + [f"{VALIDATION_DIR}/figures/{fig}.png" for fig in validation_figures()]
+    return expand(f"{R}/cfd/{level}/static/a{{a}}.json", a=MESH_STUDY["alpha_deg"])
+
+
+def mesh_study_targets():
+    """The mesh-sensitivity figure: from the campaign's mesh study, or the committed one."""
+    if CFD["enabled"]:
+        present = bool(MESH_STUDY)
+    else:
+        present = Path(
+            workflow.basedir, CFD_REFERENCE or "-", "mesh_study.csv"
+        ).exists()
+    return [f"{VALIDATION_DIR}/figures/mesh_sensitivity.png"] if present else []
+
+
+def cfd_targets():
+    targets = mesh_study_targets()
+    if not CFD["enabled"] and not reference_ready():
+        return targets
+    return (
+        targets
+        + [
+            f"{VALIDATION_DIR}/plunge_validation.csv",
+            f"{VALIDATION_DIR}/paper_comparison.csv",
+        ]
+        + [f"{VALIDATION_DIR}/figures/{fig}.png" for fig in validation_figures()]
+    )
 
 
 def polar_spec(wildcards):

@@ -127,6 +127,13 @@ properties:
       steps_per_cycle: {type: integer, minimum: 20}
       cycles: {type: integer, minimum: 3}
       max_cycles: {type: integer, minimum: 3}
+      mesh_study:
+        type: [object, "null"]
+        additionalProperties: false
+        properties:
+          level: {type: string, enum: [tiny, coarse, medium, fine]}
+          alpha_deg: {type: array, items: {type: number, minimum: -30, maximum: 30}, minItems: 1}
+        required: [level, alpha_deg]
     required: [enabled, level, processes, airfoil, reynolds, static_alpha_deg, iterations,
                urans_time, urans_dt, urans_from_deg, plunge_alpha_star_deg, k, a_eff_deg, steps_per_cycle, cycles,
                max_cycles]
