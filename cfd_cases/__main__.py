@@ -96,8 +96,8 @@ def main(argv: list[str] | None = None) -> int:
 
 
 def export_reference(src: Path, dst: Path) -> dict:
-    """Copy the polar, its provenance, the per-case summaries and the vorticity snapshots
-    (gridded, float16; no OpenFOAM fields, no meshes)."""
+    """Copy the polar, its provenance, the per-case summaries, the vorticity snapshots (gridded,
+    float16; no OpenFOAM fields, no meshes) and the mesh study's table with its provenance."""
     if not (src / "static").exists():
         raise ValueError(f"{src}: no static/ summaries; run the campaign first")
     dst.mkdir(parents=True, exist_ok=True)
@@ -107,6 +107,8 @@ def export_reference(src: Path, dst: Path) -> dict:
         "polar_provenance.json",
         "plunge_validation.csv",
         "observations.json",
+        "mesh_study.csv",
+        "mesh_study_provenance.json",
     ):
         if (src / name).exists():
             shutil.copy2(src / name, dst / name)

@@ -417,28 +417,23 @@ def fig12_lesp_cfd(plunges: list[dict], critical: float, alphas=(15.0, 20.0)) ->
 
 
 def fig_mesh_sensitivity(table: pd.DataFrame, levels: dict) -> plt.Figure:
-    """Static C_L and C_D on two mesh levels over the study's angles, with the change in per
-    cent (``rom.pipeline.mesh_sensitivity``): the mesh sensitivity of the attached range."""
-    fig, axes = plt.subplots(1, 2, figsize=(10, 4.2))
+    """Static C_L and C_D on two mesh levels over the study's angles (top) and the change from
+    the campaign's level in per cent (bottom; ``rom.pipeline.mesh_sensitivity``)."""
+    fig, axes = plt.subplots(2, 2, figsize=(10, 6), sharex=True, height_ratios=(2, 1))
     names = {w: f"{v['mesh_level']} ({v['cells']} cells)" for w, v in levels.items()}
     a = table["alpha_deg"]
-    for ax, c, label in ((axes[0], "CL", r"$C_{L,s}$"), (axes[1], "CD", r"$C_{D,s}$")):
-        ax.plot(a, table[f"{c}_base"], "k-o", label=names["base"])
-        ax.plot(a, table[f"{c}_study"], "s--", color="tab:red", mfc="none", label=names["study"])
-        for x, y, d in zip(a, table[f"{c}_study"], table[f"d{c}_pct"], strict=True):
-            if np.isfinite(d):
-                ax.annotate(
-                    f"{d:+.1f}%",
-                    (x, y),
-                    textcoords="offset points",
-                    xytext=(4, -12),
-                    fontsize=7,
-                    color="tab:red",
-                )
-        ax.set_xlabel(r"$\alpha$ (deg)")
-        ax.set_ylabel(label)
-        ax.grid(alpha=0.3)
-        ax.legend(fontsize=8)
+    for col, c, label in ((0, "CL", r"$C_{L,s}$"), (1, "CD", r"$C_{D,s}$")):
+        top, bottom = axes[0, col], axes[1, col]
+        top.plot(a, table[f"{c}_base"], "k-o", label=names["base"])
+        top.plot(a, table[f"{c}_study"], "s--", color="tab:red", mfc="none", label=names["study"])
+        top.set_ylabel(label)
+        top.legend(fontsize=8)
+        bottom.plot(a, table[f"d{c}_pct"], "s-", color="tab:red")
+        bottom.axhline(0, color="grey", lw=0.8)
+        bottom.set_ylabel(f"change of {label} (%)")
+        bottom.set_xlabel(r"$\alpha$ (deg)")
+        for ax in (top, bottom):
+            ax.grid(alpha=0.3)
     fig.suptitle("Mesh sensitivity of the static URANS polar (attached range)")
     fig.tight_layout()
     return fig

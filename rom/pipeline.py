@@ -478,6 +478,41 @@ def mesh_sensitivity(base: list[dict], study: list[dict]) -> tuple[pd.DataFrame,
     return pd.DataFrame(rows), levels
 
 
+def campaign_cost(statics: list[dict], plunges: list[dict]) -> pd.DataFrame:
+    """Solver CPU and wall time of every case of the URANS campaign (from the summaries'
+    provenance: the solver logs summed over restarts and failed attempts), with totals."""
+    rows = [
+        {
+            "case": "static",
+            "alpha_deg": s["alpha_deg"],
+            "method": s["method"],
+            "cells": s["provenance"]["cells"],
+            "cpu_time_s": s["provenance"].get("cpu_time_s", float("nan")),
+            "wall_time_s": s["provenance"]["wall_time_s"],
+        }
+        for s in sorted(statics, key=lambda s: s["alpha_deg"])
+    ] + [
+        {
+            "case": "plunge",
+            "alpha_deg": p["alpha_star_deg"],
+            "method": f"{p['cycles_run']} cycles, period {p.get('response_period_cycles', 1)}",
+            "cells": p["provenance"]["cells"],
+            "cpu_time_s": p["provenance"].get("cpu_time_s", float("nan")),
+            "wall_time_s": p["provenance"]["wall_time_s"],
+        }
+        for p in sorted(plunges, key=lambda p: p["alpha_star_deg"])
+    ]
+    table = pd.DataFrame(rows)
+    times = ["cpu_time_s", "wall_time_s"]
+    # a case without a recorded time makes its totals unknown (NaN), not smaller
+    totals = [
+        {"case": f"total {kind}", **table[table["case"] == kind][times].sum(skipna=False)}
+        for kind in ("static", "plunge")
+    ]
+    totals.append({"case": "total", **table[times].sum(skipna=False)})
+    return pd.concat([table, pd.DataFrame(totals)], ignore_index=True)
+
+
 def cycles_to_periodicity(cycle_means: Mapping, tol: float, period: int = 1) -> int | None:
     """The first cycle from which every cycle's mean C_L and C_D differ from those of the cycle
     ``period`` cycles earlier (the response period, 1 unless subharmonic) by less than ``tol``

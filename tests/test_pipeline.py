@@ -165,3 +165,22 @@ def test_mesh_sensitivity_pairs_angles_and_refuses_a_missing_base():
     assert (levels["base"]["cells"], levels["study"]["cells"]) == (10, 30)
     with pytest.raises(ValueError, match=r"no base-level summary at \[6\]"):
         mesh_sensitivity(base, [summary(6, 0.6, 0.01, "medium", 30)])
+
+
+def test_campaign_cost_totals_and_an_unknown_time():
+    from rom.pipeline import campaign_cost
+
+    def prov(cpu, wall):
+        return {"cells": 100, "wall_time_s": wall, **({} if cpu is None else {"cpu_time_s": cpu})}
+
+    statics = [
+        {"alpha_deg": 2, "method": "steady", "provenance": prov(60.0, 61.0)},
+        {"alpha_deg": 20, "method": "URANS", "provenance": prov(1000.0, 1100.0)},
+    ]
+    plunges = [{"alpha_star_deg": 15, "cycles_run": 8, "provenance": prov(700.0, 750.0)}]
+    t = campaign_cost(statics, plunges).set_index("case")
+    assert t.loc["total static", "cpu_time_s"] == 1060.0
+    assert t.loc["total", ["cpu_time_s", "wall_time_s"]].tolist() == [1760.0, 1911.0]
+    statics[0]["provenance"] = prov(None, 61.0)  # a summary without its CPU time
+    t = campaign_cost(statics, plunges).set_index("case")
+    assert np.isnan(t.loc["total", "cpu_time_s"]) and t.loc["total", "wall_time_s"] == 1911.0

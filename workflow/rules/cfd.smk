@@ -134,6 +134,11 @@ rule plunge_validation:
             caption="../report/paper_comparison.rst",
             category="URANS validation",
         ),
+        cost=report(
+            f"{VALIDATION_DIR}/campaign_cost.csv",
+            caption="../report/campaign_cost.rst",
+            category="URANS validation",
+        ),
         figs=report(
             expand(f"{VALIDATION_DIR}/figures/{{fig}}.png", fig=validation_figures()),
             caption="../report/cfd_figures.rst",

@@ -8,7 +8,13 @@ import numpy as np
 import pandas as pd
 
 from rom import figures
-from rom.pipeline import cfd_theory_curve, logged, paper_comparison, plunge_validation
+from rom.pipeline import (
+    campaign_cost,
+    cfd_theory_curve,
+    logged,
+    paper_comparison,
+    plunge_validation,
+)
 
 with logged(snakemake.log[0]):
     cfg = snakemake.params.config
@@ -22,6 +28,7 @@ with logged(snakemake.log[0]):
         lev = {float(a): v for a, v in json.loads(observed.read_text())["lev"].items()}
     comparison = paper_comparison(table, lev)
     comparison.to_csv(snakemake.output.comparison, index=False)
+    campaign_cost(statics, plunges).to_csv(snakemake.output.cost, index=False)
     out = {Path(p).stem: Path(p).with_suffix("") for p in snakemake.output.figs}
     cfd_means = pd.DataFrame(
         {"alpha_deg": table["alpha_star_deg"], "CL_mean": table["CL_mean_cfd"]}
