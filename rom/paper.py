@@ -170,14 +170,21 @@ class URANSClaim:
     key: str
     statement: str
     section: str
+    percent: float | None = None  # the stated mean-lift change, where the paper gives one
 
 
 URANS_CLAIMS = (
     URANSClaim(
-        "lift_20", "mean lift +40.6 % when plunging about α* = 20° (C''_L,s > 0)", "§6, Fig. 9"
+        "lift_20",
+        "mean lift +40.6 % when plunging about α* = 20° (C''_L,s > 0)",
+        "§6, Fig. 9",
+        40.6,
     ),
     URANSClaim(
-        "lift_15", "mean lift −5 % when plunging about α* = 15° (C''_L,s < 0)", "§6, Fig. 9"
+        "lift_15",
+        "mean lift −5 % when plunging about α* = 15° (C''_L,s < 0)",
+        "§6, Fig. 9",
+        -5.0,
     ),
     URANSClaim("lift_0", "almost no change of the mean lift about α* = 0°", "§6, Fig. 9"),
     URANSClaim(

@@ -335,7 +335,8 @@ def paper_comparison(table: pd.DataFrame, lev: Mapping[float, bool] | None = Non
 
     ``table`` is :func:`plunge_validation`'s; ``lev`` says, per α*, whether a leading-edge vortex
     formed in our run (from the vorticity snapshots).  A claim whose cases were not run is
-    reported as such, never as agreeing.
+    reported as such, never as agreeing.  Where the paper states a size (the mean-lift changes),
+    ``size_ratio`` is ours over it.
     """
     t = table.set_index("alpha_star_deg")
     lev = dict(lev or {})
@@ -348,10 +349,11 @@ def paper_comparison(table: pd.DataFrame, lev: Mapping[float, bool] | None = Non
 
     rows = []
     for c in URANS_CLAIMS:
-        ours, verdict = "not run", "not run"
+        ours, verdict, size = "not run", "not run", float("nan")
         if c.key in ("lift_20", "lift_15") and has(float(c.key[-2:])):
             a = float(c.key[-2:])
             ours = pct(a)
+            size = float(t.loc[a, "dCL_cfd_percent"]) / c.percent
             want = 1 if a == 20 else -1
             verdict = "agrees in sign" if np.sign(t.loc[a, "dCL_cfd"]) == want else "disagrees"
         elif c.key == "lift_0" and has(0.0) and len(t) > 1:
@@ -384,6 +386,8 @@ def paper_comparison(table: pd.DataFrame, lev: Mapping[float, bool] | None = Non
                 "where": c.section,
                 "ours": ours,
                 "verdict": verdict,
+                # ours over the paper's stated value (the lift claims): 1 is the same size
+                "size_ratio": size,
             }
         )
     return pd.DataFrame(rows)

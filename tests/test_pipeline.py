@@ -95,6 +95,10 @@ def test_urans_validation_signs_and_the_paper_comparison(config):
     assert verdict["lift_0"] == "agrees" and verdict["drag_peak"] == "agrees"
     assert verdict["thrust_pre_stall"] == "agrees" and verdict["lev"] == "agrees"
     assert verdict["thrust_18"] == "disagrees"  # χ_T(18°) = −2 here
+    size = paper_comparison(table).set_index("claim")["size_ratio"]
+    assert size["lift_20"] == pytest.approx(100 * 0.3 / static(20)[0] / 40.6, rel=1e-9)
+    assert size["lift_15"] == pytest.approx(100 * -0.05 / static(15)[0] / -5.0, rel=1e-9)
+    assert size.drop(["lift_20", "lift_15"]).isna().all()  # no size stated: none compared
     partial = table[table["alpha_star_deg"].isin([0.0, 15.0, 20.0])]
     verdict = paper_comparison(partial).set_index("claim")["verdict"]
     # claims whose cases did not run are never judged, let alone counted as agreeing
