@@ -234,7 +234,17 @@ def fig9a_mean_lift(fit, table: pd.DataFrame, cfd: pd.DataFrame | None = None) -
     """Fig. 9(a): the steady lift curve and the mean lift of plunging (theory, and CFD if any)."""
     fig, ax = plt.subplots(figsize=(7, 4.2))
     a = np.radians(table["alpha_deg"].to_numpy())
-    ax.plot(table["alpha_deg"], fit.cl(a), "k-", label=r"steady $C_{L,s}$")
+    ax.plot(table["alpha_deg"], fit.cl(a), "k-", label=r"steady $C_{L,s}$ (smoothing spline)")
+    # the polar's own points in the plotted range: how far the smoothed curve departs from them
+    pa = np.degrees(fit.polar.alpha)
+    shown = (pa >= table["alpha_deg"].min() - 1e-9) & (pa <= table["alpha_deg"].max() + 1e-9)
+    ax.plot(
+        pa[shown],
+        fit.polar.cl[shown],
+        "k.",
+        ms=5,
+        label="static data" + (" (URANS)" if "OpenFOAM" in (fit.polar.source or "") else ""),
+    )
     ax.plot(
         table["alpha_deg"],
         table["CL_mean"],
