@@ -334,15 +334,16 @@ def fig15_spectrum(plunges: list[dict], statics: list[dict], alpha: float = 20.0
     p = next((x for x in plunges if x["alpha_star_deg"] == alpha), plunges[-1])
     s = next((x for x in statics if x["alpha_deg"] == p["alpha_star_deg"]), None)
     f0 = p["k"] / (np.pi)  # forcing frequency ω/2π with ω = kU/b, U = 1, b = 1/2
+    # from the first bin on: the zero-frequency bin holds the removed mean (round-off only)
     ax.semilogy(
-        np.asarray(p["spectrum"]["frequency"]) / f0,
-        p["spectrum"]["amplitude"],
+        np.asarray(p["spectrum"]["frequency"][1:]) / f0,
+        p["spectrum"]["amplitude"][1:],
         label=rf"plunging, $\alpha^*$ = {p['alpha_star_deg']:g}°",
     )
     if s is not None and "spectrum" in s:
         ax.semilogy(
-            np.asarray(s["spectrum"]["frequency"]) / f0,
-            s["spectrum"]["amplitude"],
+            np.asarray(s["spectrum"]["frequency"][1:]) / f0,
+            s["spectrum"]["amplitude"][1:],
             label="static (URANS)",
         )
     ax.set_xlim(0, 6)
