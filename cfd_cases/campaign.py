@@ -124,6 +124,7 @@ def run_static(
         "window": s.window,
         "samples": s.samples,
         "settling_change": float(s.settled_change),
+        "settling_tolerance": float(s.settling_tolerance),
         "provenance": provenance(
             level,
             reynolds=reynolds,

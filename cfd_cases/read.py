@@ -99,6 +99,7 @@ class StaticSummary:
     window: tuple[float, float]
     samples: int
     settled_change: float
+    settling_tolerance: float = float("nan")  # the change allowed (tol, or the noise's)
 
 
 def _steps(t: np.ndarray) -> np.ndarray:
@@ -138,46 +139,90 @@ def static_summary(
     tol: float = 2e-3,
     case: str = "",
     oscillating: bool = False,
+    blocks: int = 8,
 ) -> StaticSummary:
     """Mean of C_L, C_D over the last ``window_fraction`` of the history; refuse if unsettled.
 
     Settling test: the means of the two halves of the window differ by less than ``tol``
-    (absolute, in C_L and C_D).  With ``oscillating`` (transient URANS past stall, where the
-    lift may oscillate slowly) the halves are whole periods of the dominant C_L oscillation, so
-    a steady oscillation counts as settled and its mean is taken over whole periods.
+    (absolute, in C_L and C_D).
+
+    With ``oscillating`` (transient URANS past stall) the flow fluctuates and may change state:
+    * the window is trimmed to whole periods of the dominant C_L oscillation;
+    * where it holds at least ``blocks`` periods, the allowed change is the larger of ``tol``
+      and three standard errors of the difference of the half means, estimated from ``blocks``
+      block means (each of whole periods) by their successive differences (von Neumann), which
+      a drift or a jump between states does not inflate as it inflates the plain spread: noise
+      is allowed for, a trend is not;
+    * where the last ``window_fraction`` of the record fails (the flow changed state in it, as
+      post-stall URANS can after a hundred chords), shorter trailing windows, one block at a
+      time down to half that length, are tried and the longest that passes is averaged.
     """
     n = len(df)
     if n < 20:
         raise NotSettled(f"{case}: only {n} force samples; run longer")
-    w = df.iloc[int(n * (1 - window_fraction)) :]
-    if oscillating:
+    if not oscillating:
+        w = df.iloc[int(n * (1 - window_fraction)) :]
+        change, allowed = _half_change(w, tol)
+        return _static(w, change, allowed, case)
+    t_end = float(df["Time"].iloc[-1])
+    length = window_fraction * t_end
+    failed = None
+    for j in range(blocks // 2 + 1):  # the window shortened by one block at a time
+        w = df[df["Time"] > t_end - length * (1 - j / blocks)]
         f = _dominant_frequency(w)
         t = w["Time"].to_numpy()
         periods = int(np.floor((t[-1] - t[0]) * f))
-        if periods >= 2:
-            span = (periods - periods % 2) / f  # an even number of whole periods
-            w = w[w["Time"] >= t[-1] - span]
+        b = None  # no noise allowance unless blocks can hold whole periods
+        if periods >= blocks:  # fewer blocks would let one jump pass for noise
+            b = blocks
+            w = w[w["Time"] >= t[-1] - b * (periods // b) / f]  # b blocks of whole periods
+        elif periods >= 2:
+            w = w[w["Time"] >= t[-1] - (periods - periods % 2) / f]  # even whole periods
+        change, allowed = _half_change(w, tol, b)
+        if change <= allowed:
+            return _static(w, change, allowed, case)
+        failed = failed or (change, allowed)
+    return _static(None, *failed, case)  # refused with the full window's figures
+
+
+def _half_change(w: pd.DataFrame, tol: float, blocks: int | None = None) -> tuple[float, float]:
+    """Largest change of the C_L, C_D means between the window's halves (in time), and the
+    change allowed: ``tol``, or with ``blocks`` three noise standard errors if larger."""
     tw = w["Time"].to_numpy()
-    first = tw <= 0.5 * (tw[0] + tw[-1])  # halves in time, not in samples
-
-    def change_of(col: str) -> float:
+    first = tw <= 0.5 * (tw[0] + tw[-1])
+    worst = None  # (change, allowed) of the coefficient nearest to, or furthest past, its limit
+    for col in ("Cl", "Cd"):
         v = w[col].to_numpy()
-        return abs(_time_mean(tw[first], v[first]) - _time_mean(tw[~first], v[~first]))
+        d = abs(_time_mean(tw[first], v[first]) - _time_mean(tw[~first], v[~first]))
+        a = tol
+        if blocks:
+            edges = np.linspace(tw[0], tw[-1], blocks + 1)
+            idx = np.clip(np.searchsorted(edges, tw, side="right") - 1, 0, blocks - 1)
+            if np.bincount(idx, minlength=blocks).min() >= 2:  # every block sampled
+                means = np.array([_time_mean(tw[idx == i], v[idx == i]) for i in range(blocks)])
+                sigma = np.sqrt(np.sum(np.diff(means) ** 2) / (2 * (blocks - 1)))
+                a = max(tol, 3 * sigma * np.sqrt(4 / blocks))  # SE of a half-mean difference
+        if worst is None or d / a > worst[0] / worst[1]:
+            worst = (float(d), float(a))
+    return worst
 
-    change = max(change_of("Cl"), change_of("Cd"))
-    if change > tol:
+
+def _static(w, change: float, allowed: float, case: str = "") -> StaticSummary:
+    if w is None or change > allowed:
         raise NotSettled(
-            f"{case}: C_L/C_D means still change by {change:.2e} (> {tol:g}) "
+            f"{case}: C_L/C_D means still change by {change:.2e} (> {allowed:.2g}) "
             "across the averaging window; run longer or use transient URANS"
         )
+    tw = w["Time"].to_numpy()
     return StaticSummary(
         _time_mean(tw, w["Cl"].to_numpy()),
         _time_mean(tw, w["Cd"].to_numpy()),
         float(w["Cl"].std()),
         float(w["Cd"].std()),
-        (float(w["Time"].iloc[0]), float(w["Time"].iloc[-1])),
+        (float(tw[0]), float(tw[-1])),
         len(w),
         change,
+        allowed,
     )
 
 

@@ -17,6 +17,7 @@ from cfd_cases.mesh import LEVELS, cell_count
 from cfd_cases.read import (
     ForceError,
     NotPeriodic,
+    NotSettled,
     mesh_displacement,
     plunge_summary,
     read_force_coefficients,
@@ -340,3 +341,36 @@ def test_the_command_line_passes_every_option_on(monkeypatch, tmp_path):
     argv = ["plunge", "--alpha-deg", "16", "--static-case", str(tmp_path), "--root", str(tmp_path)]
     assert cli.main([*argv, "--cycles", "8", "--max-cycles", "12"]) == 0
     assert (seen["kw"]["cycles"], seen["kw"]["max_cycles"]) == (8, 12)
+
+
+def _shedding_record(t, level, rng, segment=5.0, spread=0.01):
+    """A post-stall URANS-like C_L: shedding at 0.5 c/U⁻¹ on a mean that wanders randomly from
+    one ``segment`` (c/U) to the next with standard deviation ``spread``."""
+    wander = rng.normal(0.0, spread, int(t[-1] / segment) + 1)[(t // segment).astype(int)]
+    return level + wander + 0.06 * np.sin(2 * np.pi * 0.5 * t)
+
+
+@pytest.mark.parametrize("seed", range(5))
+def test_a_fluctuating_post_stall_mean_is_judged_against_its_own_noise(seed):
+    """Halves of 60 c/U hold 12 independent segments each, so their means differ with standard
+    error 0.01·√(2/12) ≈ 4e-3, twice the fixed 2e-3. The noise allowance (three standard errors
+    from the block means) accepts such records with their mean; a drift of 0.15 over the window
+    (half means 0.075 apart, many standard errors) and a jump between states inside every
+    trailing window are refused, and a jump early enough is cut off by a shorter window.
+    (A drift is a statistical call: at 0.15 per window about 1 record in 30 passes.)"""
+    rng = np.random.default_rng(seed)
+    t = np.arange(0.0, 240.0, 0.01) + 0.01
+    frame = lambda cl: pd.DataFrame({"Time": t, "Cl": cl, "Cd": 0.4 + 0 * t})  # noqa: E731
+    s = static_summary(frame(_shedding_record(t, 0.89, rng)), 0.5, oscillating=True)
+    se = 0.01 / np.sqrt((s.window[1] - s.window[0]) / 5)  # of a mean over the window's segments
+    assert s.CL == pytest.approx(0.89, abs=4 * se) and s.settling_tolerance > 2e-3
+    drift = frame(_shedding_record(t, 0.89, rng) + 0.15 * (t - 120) / 120)
+    with pytest.raises(NotSettled):
+        static_summary(drift, 0.5, oscillating=True)
+    jump = frame(_shedding_record(t, 0.89, rng) - 0.26 * (t < 160))  # 0.63 -> 0.89 at 160 c/U
+    s = static_summary(jump, 0.5, oscillating=True)
+    se = 0.01 / np.sqrt((s.window[1] - s.window[0]) / 5)
+    assert s.window[0] >= 160 and s.CL == pytest.approx(0.89, abs=4 * se)
+    late = frame(_shedding_record(t, 0.89, rng) - 0.26 * (t < 200))  # too late to cut off
+    with pytest.raises(NotSettled):
+        static_summary(late, 0.5, oscillating=True)
