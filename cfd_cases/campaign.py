@@ -162,8 +162,10 @@ def _has_solution(case: Path) -> bool:
 
 
 def _static_urans(flow, level, root, urans_time, urans_dt, processes, tol, scheme, start):
-    """One static URANS case run to a settled mean: up to two extensions by half its length."""
-    end = urans_time
+    """One static URANS case run to a settled mean: up to two extensions by half its length.
+    A case already run longer (a run-on, or by hand) keeps its length: runs grow, never shrink."""
+    case_dir = _urans_dir(root, flow.alpha_deg, scheme)
+    end = max(urans_time, _written(case_dir, "end_time", urans_time))
     while True:
         case = write_case(
             StaticCase(
@@ -175,7 +177,7 @@ def _static_urans(flow, level, root, urans_time, urans_dt, processes, tol, schem
                 processes=processes,
                 time_scheme=scheme,
             ),
-            _urans_dir(root, flow.alpha_deg, scheme),
+            case_dir,
         )
         if not _has_solution(case) and start is not None:
             initialize_from(case, start)
@@ -190,13 +192,13 @@ def _static_urans(flow, level, root, urans_time, urans_dt, processes, tol, schem
             end = min(1.5 * end, 2 * urans_time)
 
 
-def _cycles_written(case: Path, cycles: int) -> int:
-    """The cycles an existing case was last set to run, if more than ``cycles`` (a run-on):
-    resuming must not shorten it, since a run's length may grow but never shrink."""
+def _written(case: Path, key: str, default: float) -> float:
+    """A length (``cycles``, ``end_time``) an existing case was last set to run, else
+    ``default``: resuming must not shorten a run-on, since a run may grow but never shrink."""
     manifest = case / "case.json"
     if not manifest.exists():
-        return cycles
-    return max(cycles, int(json.loads(manifest.read_text()).get("cycles", cycles)))
+        return default
+    return json.loads(manifest.read_text()).get(key, default)
 
 
 def plunge_case_dir(root: Path | str, alpha_star_deg: float, k: float, a_eff_deg: float) -> Path:
@@ -241,7 +243,7 @@ def run_plunge(
         raise ValueError(f"max_cycles = {max_cycles} is below cycles = {cycles}")
     case = plunge_case_dir(root, alpha_star_deg, k, a_eff_deg)
     fresh = not case.exists()
-    n = _cycles_written(case, cycles)
+    n = max(cycles, int(_written(case, "cycles", cycles)))
     while True:
         spec = PlungeCase(
             Flow(airfoil, reynolds, alpha_star_deg),

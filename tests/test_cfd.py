@@ -374,3 +374,25 @@ def test_a_fluctuating_post_stall_mean_is_judged_against_its_own_noise(seed):
     late = frame(_shedding_record(t, 0.89, rng) - 0.26 * (t < 200))  # too late to cut off
     with pytest.raises(NotSettled):
         static_summary(late, 0.5, oscillating=True)
+
+
+def test_a_static_urans_run_longer_by_hand_keeps_its_length(tmp_path, monkeypatch):
+    """`python -m cfd_cases static --urans-time 240` on a case the workflow runs for 120 c/U:
+    the workflow must resume it at 240, not cut its end time back (runs grow, never shrink)."""
+    from cfd_cases import campaign
+
+    ends = []
+
+    def fake_run(case):
+        text = (case / "system" / "controlDict").read_text()
+        ends.append(float(re.search(r"endTime\s+([\d.eE+-]+);", text).group(1)))
+        (case / "1").mkdir(exist_ok=True)
+
+    t = np.arange(0.0, 240.0, 0.01) + 0.01
+    steady = pd.DataFrame({"Time": t, "Cl": 0.9 + 0.05 * np.sin(t), "Cd": 0.4 + 0 * t})
+    monkeypatch.setattr(campaign, "run_case", fake_run)
+    monkeypatch.setattr(campaign, "read_force_coefficients", lambda case: steady)
+    args = (Flow(alpha_deg=20.0), "tiny", tmp_path)
+    campaign._static_urans(*args, 240.0, 0.02, 1, 2e-3, "backward", None)
+    campaign._static_urans(*args, 120.0, 0.02, 1, 2e-3, "backward", None)
+    assert ends == [240.0, 240.0]
