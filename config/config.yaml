@@ -31,6 +31,7 @@ polar_sets:
     fit_range_deg: [-30.0, 30.0]
     smoothing: null
     cd_friction: null
+    alpha_grid: {start_deg: 0.0, stop_deg: 20.0}  # the polar ends at 25 deg: α* + A_eff ≤ 25
 
 active_polar_sets: [naca0012_re7e5_sheldahl]
 

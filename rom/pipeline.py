@@ -52,6 +52,15 @@ def alpha_grid(config: Mapping) -> np.ndarray:
     return np.arange(g["start_deg"], g["stop_deg"] + 1e-9, g["step_deg"])
 
 
+def polar_set_config(config: Mapping, name: str) -> dict:
+    """The configuration as polar set ``name`` sees it: its own ``alpha_grid`` range, if it
+    gives one (a polar narrower than the others), in place of the global one."""
+    own = config["polar_sets"][name].get("alpha_grid")
+    if not own:
+        return dict(config)
+    return {**config, "alpha_grid": {**config["alpha_grid"], **own}}
+
+
 def plunge_kinematics(config: Mapping, alpha_deg) -> Kinematics:
     kin = config["kinematics"]
     H = float(np.tan(np.radians(kin["a_eff_deg"])) / kin["k"])
@@ -109,18 +118,19 @@ def check_config(config: Mapping, base: Path | str = ".") -> None:
                 f"active_polar_sets: {name!r} is not defined under polar_sets "
                 f"(defined: {', '.join(sets)})"
             )
-    grid = alpha_grid(config)
     kin = config["kinematics"]
     a_eff = kin["a_eff_deg"]
     for name in config["active_polar_sets"]:
         spec = sets[name]
+        grid = alpha_grid(polar_set_config(config, name))
         lo, hi = _polar_range(spec, base, name)
         need_lo, need_hi = grid[0] - a_eff, grid[-1] + a_eff
         if need_lo < lo - 1e-9 or need_hi > hi + 1e-9:
             raise ConfigError(
                 f"alpha_grid with kinematics.a_eff_deg = {a_eff:g}: the oscillations span "
                 f"{need_lo:g}..{need_hi:g} deg but polar set {name!r} covers {lo:g}..{hi:g} deg; "
-                "narrow alpha_grid, reduce a_eff_deg, widen fit_range_deg or set mirror: true"
+                f"narrow alpha_grid (or give polar_sets.{name}.alpha_grid), reduce a_eff_deg, "
+                "widen fit_range_deg or set mirror: true"
             )
         for a in config["lesp"]["alpha_star_deg"]:
             if not lo <= a <= hi:

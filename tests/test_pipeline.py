@@ -3,6 +3,7 @@
 from pathlib import Path
 
 import numpy as np
+import pandas as pd
 import pytest
 import yaml
 
@@ -188,3 +189,28 @@ def test_campaign_cost_totals_and_an_unknown_time():
     statics[0]["provenance"] = prov(None, 61.0)  # a summary without its CPU time
     t = campaign_cost(statics, plunges).set_index("case")
     assert np.isnan(t.loc["total", "cpu_time_s"]) and t.loc["total", "wall_time_s"] == 1911.0
+
+
+def test_a_narrower_polar_set_brings_its_own_alpha_grid(config, tmp_path):
+    """A polar to 25 deg cannot carry α* up to 25 deg with A_eff = 5 deg: refused with the
+    remedy, and accepted with the set's own range, which only that set's tables use."""
+    from rom.pipeline import ConfigError, alpha_grid, check_config, polar_set_config
+
+    a = np.arange(0.0, 26.0)
+    pd.DataFrame({"alpha_deg": a, "cl": 0.1 * a, "cd": 0.01 + 0.001 * a**2}).to_csv(
+        tmp_path / "p.csv", index=False
+    )
+    spec = {**config["polar_sets"]["naca0012_re7e5_sheldahl"], "path": str(tmp_path / "p.csv")}
+    cfg = {
+        **config,
+        "polar_sets": {**config["polar_sets"], "narrow": spec},
+        "active_polar_sets": ["naca0012_re7e5_sheldahl", "narrow"],
+        "alpha_grid": {**config["alpha_grid"], "start_deg": 0.0, "stop_deg": 25.0},
+        "kinematics": {**config["kinematics"], "a_eff_deg": 5.0},
+    }
+    with pytest.raises(ConfigError, match=r"polar_sets.narrow.alpha_grid"):
+        check_config(cfg, ROOT)
+    cfg["polar_sets"]["narrow"] = {**spec, "alpha_grid": {"start_deg": 0.0, "stop_deg": 20.0}}
+    check_config(cfg, ROOT)
+    assert alpha_grid(polar_set_config(cfg, "narrow"))[-1] == 20.0
+    assert alpha_grid(polar_set_config(cfg, "naca0012_re7e5_sheldahl"))[-1] == 25.0

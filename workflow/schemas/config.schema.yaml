@@ -46,6 +46,14 @@ definitions:
         $ref: "#/definitions/number_or_null"
       cd_friction:
         $ref: "#/definitions/number_or_null"
+      alpha_grid:
+        type: object
+        additionalProperties: false
+        description: this set's own range of mean angles (step from alpha_grid), for a polar narrower than the others
+        properties:
+          start_deg: {type: number}
+          stop_deg: {type: number}
+        required: [start_deg, stop_deg]
     required: [source, airfoil, reynolds, mach, n_crit, alpha_deg, mirror, fit_range_deg,
                smoothing, cd_friction]
 properties:

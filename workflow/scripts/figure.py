@@ -5,10 +5,16 @@ from pathlib import Path
 import pandas as pd
 
 from rom import figures
-from rom.pipeline import load_fit, logged, plunge_kinematics, settings_from_config
+from rom.pipeline import (
+    load_fit,
+    logged,
+    plunge_kinematics,
+    polar_set_config,
+    settings_from_config,
+)
 
 with logged(snakemake.log[0]):
-    cfg = snakemake.config
+    cfg = polar_set_config(snakemake.config, snakemake.wildcards.ps)
     fig_id = snakemake.wildcards.fig
     fit = load_fit(snakemake.input.polar, snakemake.params.spec)
     title = f", {fit.polar.airfoil}"
