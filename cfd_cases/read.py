@@ -150,7 +150,7 @@ def static_summary(
     * the window is trimmed to whole periods of the dominant C_L oscillation;
     * where it holds at least ``blocks`` periods, the allowed change is the larger of ``tol``
       and three standard errors of the difference of the half means, estimated from ``blocks``
-      block means (each of whole periods) by their successive differences (von Neumann), which
+      block means (each of whole periods) from the median of their second differences, which
       a drift or a jump between states does not inflate as it inflates the plain spread: noise
       is allowed for, a trend is not;
     * where the last ``window_fraction`` of the record fails (the flow changed state in it, as
@@ -200,7 +200,10 @@ def _half_change(w: pd.DataFrame, tol: float, blocks: int | None = None) -> tupl
             idx = np.clip(np.searchsorted(edges, tw, side="right") - 1, 0, blocks - 1)
             if np.bincount(idx, minlength=blocks).min() >= 2:  # every block sampled
                 means = np.array([_time_mean(tw[idx == i], v[idx == i]) for i in range(blocks)])
-                sigma = np.sqrt(np.sum(np.diff(means) ** 2) / (2 * (blocks - 1)))
+                # from second differences, which a linear drift does not enter, by their
+                # median, which one jump between states (two large ones) barely moves; for
+                # independent normal block means |b₊ - 2b + b₋| has median 0.6745·√6·σ
+                sigma = np.median(np.abs(np.diff(means, 2))) / (0.6745 * np.sqrt(6))
                 a = max(tol, 3 * sigma * np.sqrt(4 / blocks))  # SE of a half-mean difference
         if worst is None or d / a > worst[0] / worst[1]:
             worst = (float(d), float(a))

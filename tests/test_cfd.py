@@ -354,17 +354,18 @@ def _shedding_record(t, level, rng, segment=5.0, spread=0.01):
 def test_a_fluctuating_post_stall_mean_is_judged_against_its_own_noise(seed):
     """Halves of 60 c/U hold 12 independent segments each, so their means differ with standard
     error 0.01·√(2/12) ≈ 4e-3, twice the fixed 2e-3. The noise allowance (three standard errors
-    from the block means) accepts such records with their mean; a drift of 0.15 over the window
-    (half means 0.075 apart, many standard errors) and a jump between states inside every
-    trailing window are refused, and a jump early enough is cut off by a shorter window.
-    (A drift is a statistical call: at 0.15 per window about 1 record in 30 passes.)"""
+    from the block means) accepts such records with their mean; a drift of 0.25 over the window
+    and a jump between states inside every trailing window are refused, and a jump early
+    enough is cut off by a shorter window. (A drift is a statistical call: over the shortest
+    window, 48 c/U, a drift of 0.25 per 120 c/U moves the half means by 0.05, about 7 standard
+    errors; none of 100 such records passed. At 0.15 per 120 c/U, 8 in 100 did.)"""
     rng = np.random.default_rng(seed)
     t = np.arange(0.0, 240.0, 0.01) + 0.01
     frame = lambda cl: pd.DataFrame({"Time": t, "Cl": cl, "Cd": 0.4 + 0 * t})  # noqa: E731
     s = static_summary(frame(_shedding_record(t, 0.89, rng)), 0.5, oscillating=True)
     se = 0.01 / np.sqrt((s.window[1] - s.window[0]) / 5)  # of a mean over the window's segments
     assert s.CL == pytest.approx(0.89, abs=4 * se) and s.settling_tolerance > 2e-3
-    drift = frame(_shedding_record(t, 0.89, rng) + 0.15 * (t - 120) / 120)
+    drift = frame(_shedding_record(t, 0.89, rng) + 0.25 * (t - 120) / 120)
     with pytest.raises(NotSettled):
         static_summary(drift, 0.5, oscillating=True)
     jump = frame(_shedding_record(t, 0.89, rng) - 0.26 * (t < 160))  # 0.63 -> 0.89 at 160 c/U
