@@ -428,8 +428,11 @@ def cfd_polar(summaries: list[dict]) -> tuple[Polar, dict]:
     rows = sorted(summaries, key=lambda s: s["alpha_deg"])
     a = np.array([s["alpha_deg"] for s in rows], float)
     prov = rows[0]["provenance"]
+    # past stall: where the mean was taken and how much the lift fluctuates there (URANS can
+    # settle on a low-lift separated state or a shedding high-lift one; the window tells which)
     notes = tuple(
-        f"{s['alpha_deg']:g} deg: {s['method']}"
+        f"{s['alpha_deg']:g} deg: {s['method']}; mean over t = {s['window'][0]:.0f}.."
+        f"{s['window'][1]:.0f} c/U, C_L std {s['CL_std']:.3f}"
         for s in rows
         if not s["method"].startswith("steady")
     )
