@@ -33,7 +33,7 @@ polar_sets:
     cd_friction: null
     alpha_grid: {start_deg: 0.0, stop_deg: 20.0}  # the polar ends at 25 deg: α* + A_eff ≤ 25
 
-active_polar_sets: [naca0012_re7e5_sheldahl]
+active_polar_sets: [naca0012_re7e5_sheldahl, openfoam_reference]
 
 # Kinematics (3.1) of the predictions and figures.
 kinematics:
