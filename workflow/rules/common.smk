@@ -38,8 +38,12 @@ def cfd_keys(*keys):
 
 def _reference_summaries(kind):
     base = Path(workflow.basedir)
-    found = (base / (CFD_REFERENCE or "-") / kind).glob("a*.json")  # an absolute path stays
-    return sorted(str(p.relative_to(base)) if p.is_relative_to(base) else str(p) for p in found)
+    found = (base / (CFD_REFERENCE or "-") / kind).glob(
+        "a*.json"
+    )  # an absolute path stays
+    return sorted(
+        str(p.relative_to(base)) if p.is_relative_to(base) else str(p) for p in found
+    )
 
 
 def validation_plunges():
