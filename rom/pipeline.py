@@ -498,25 +498,27 @@ def mesh_sensitivity(base: list[dict], study: list[dict]) -> tuple[pd.DataFrame,
 def campaign_cost(statics: list[dict], plunges: list[dict]) -> pd.DataFrame:
     """Solver CPU and wall time of every case of the URANS campaign (from the summaries'
     provenance: the solver logs summed over restarts and failed attempts), with totals."""
-    rows = [
-        {
-            "case": "static",
-            "alpha_deg": s["alpha_deg"],
-            "method": s["method"],
-            "cells": s["provenance"]["cells"],
-            "cpu_time_s": s["provenance"].get("cpu_time_s", float("nan")),
-            "wall_time_s": s["provenance"]["wall_time_s"],
+
+    def row(case: str, alpha: float, method: str, prov: Mapping) -> dict:
+        return {
+            "case": case,
+            "alpha_deg": alpha,
+            "method": method,
+            "cells": prov["cells"],
+            "cpu_time_s": prov.get("cpu_time_s", float("nan")),
+            "wall_time_s": prov["wall_time_s"],
         }
+
+    rows = [
+        row("static", s["alpha_deg"], s["method"], s["provenance"])
         for s in sorted(statics, key=lambda s: s["alpha_deg"])
     ] + [
-        {
-            "case": "plunge",
-            "alpha_deg": p["alpha_star_deg"],
-            "method": f"{p['cycles_run']} cycles, period {p.get('response_period_cycles', 1)}",
-            "cells": p["provenance"]["cells"],
-            "cpu_time_s": p["provenance"].get("cpu_time_s", float("nan")),
-            "wall_time_s": p["provenance"]["wall_time_s"],
-        }
+        row(
+            "plunge",
+            p["alpha_star_deg"],
+            f"{p['cycles_run']} cycles, period {p.get('response_period_cycles', 1)}",
+            p["provenance"],
+        )
         for p in sorted(plunges, key=lambda p: p["alpha_star_deg"])
     ]
     table = pd.DataFrame(rows)
