@@ -24,6 +24,7 @@ from .mesh import LEVELS, cell_count
 from .read import (
     NotPeriodic,
     NotSettled,
+    UnresolvedLift,
     lift_spectrum,
     mesh_displacement,
     plunge_summary,
@@ -100,17 +101,28 @@ def run_static(
         # start from the steady solution, unless it diverged: then from the nearest angle's
         # finished URANS (an impulsive start from uniform flow diverged at 24 deg)
         start = steady if isinstance(why, NotSettled) else _nearest_urans(root, alpha_deg)
-        for scheme in ("backward", "Euler"):  # Euler where backward diverges
-            ran.append(_urans_dir(root, alpha_deg, scheme))  # a diverged attempt costs too
+        # Euler where backward diverges; the iterations that removed the plunging bursts where
+        # the lift jumps at the step scale (unconverged PIMPLE iterations)
+        scheme, outer, retried = "backward", StaticCase.outer_correctors, []
+        while True:
+            ran.append(_urans_dir(root, alpha_deg, scheme, outer))  # a failed attempt costs too
             try:
                 _, df, s = _static_urans(
-                    flow, level, root, urans_time, urans_dt, processes, tol, scheme, start
+                    flow, level, root, urans_time, urans_dt, processes, tol, scheme, outer, start
                 )
                 break
             except CaseDiverged:
                 if scheme == "Euler":
                     raise
+                scheme = "Euler"
+            except UnresolvedLift:
+                if outer >= PlungeCase.outer_correctors:
+                    raise
+                retried.append(f"{outer} PIMPLE iterations: lift not resolved")
+                outer = PlungeCase.outer_correctors
         method = f"transient pimpleFoam URANS, {scheme} (steady: {reason})"
+        if retried:
+            method += f"; {outer} PIMPLE iterations ({'; '.join(retried)})"
         if start is not None and start != steady:
             method += f"; started from {start.name}"
         spectrum = lift_spectrum(df, start=df["Time"].iloc[-1] / 2)
@@ -139,8 +151,12 @@ def run_static(
     return out
 
 
-def _urans_dir(root: Path, alpha_deg: float, scheme: str) -> Path:
+def _urans_dir(
+    root: Path, alpha_deg: float, scheme: str, outer: int = StaticCase.outer_correctors
+) -> Path:
     suffix = "" if scheme == "backward" else f"_{scheme.lower()}"
+    if outer != StaticCase.outer_correctors:
+        suffix += f"_it{outer}"
     return root / f"urans{suffix}_a{alpha_deg:g}"
 
 
@@ -161,10 +177,10 @@ def _has_solution(case: Path) -> bool:
     return any(t > 0 for t, _ in time_directories(case))
 
 
-def _static_urans(flow, level, root, urans_time, urans_dt, processes, tol, scheme, start):
+def _static_urans(flow, level, root, urans_time, urans_dt, processes, tol, scheme, outer, start):
     """One static URANS case run to a settled mean: up to two extensions by half its length.
     A case already run longer (a run-on, or by hand) keeps its length: runs grow, never shrink."""
-    case_dir = _urans_dir(root, flow.alpha_deg, scheme)
+    case_dir = _urans_dir(root, flow.alpha_deg, scheme, outer)
     end = max(urans_time, _written(case_dir, "end_time", urans_time))
     while True:
         case = write_case(
@@ -175,6 +191,7 @@ def _static_urans(flow, level, root, urans_time, urans_dt, processes, tol, schem
                 end_time=end,
                 delta_t=urans_dt,
                 processes=processes,
+                outer_correctors=outer,
                 time_scheme=scheme,
             ),
             case_dir,

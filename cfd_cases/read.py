@@ -19,6 +19,7 @@ __all__ = [
     "ForceError",
     "NotSettled",
     "NotPeriodic",
+    "UnresolvedLift",
     "read_force_coefficients",
     "static_summary",
     "plunge_summary",
@@ -40,6 +41,11 @@ class NotSettled(RuntimeError):
 
 class NotPeriodic(RuntimeError):
     """A plunging case whose cycle means still drift."""
+
+
+class UnresolvedLift(RuntimeError):
+    """A transient case whose lift jumps from one solver step to the next: the signature of
+    PIMPLE iterations that did not converge (spurious bursts), not of a resolved flow."""
 
 
 def _read_one(path: Path) -> pd.DataFrame:
@@ -133,6 +139,38 @@ def _dominant_frequency(d: pd.DataFrame, pad: int = 16) -> float:
     return float(f[1:][np.argmax(amp[1:])])
 
 
+# A sinusoid of N steps per period changes by at most 2·sin(π/N)·√2 ≈ 2π√2/N standard deviations
+# in one step: more than 2 needs N < π√2 ≈ 4.4 steps per period, which no URANS step is chosen
+# to resolve.  A burst of unconverged PIMPLE iterations (C_L −8 … +3 within ≈ 0.05 c/U) jumps
+# by 4–15 standard deviations; the resolved records of the campaign stay below 0.7.
+STEP_JUMP_LIMIT = 2.0
+
+
+def step_jump(cl: np.ndarray) -> tuple[float, float]:
+    """Largest change of C_L in one solver step in standard deviations of C_L, and that
+    standard deviation."""
+    std = float(np.std(cl))
+    if len(cl) < 3 or std == 0:
+        return 0.0, std
+    return float(np.max(np.abs(np.diff(cl)))) / std, std
+
+
+def check_step_resolution(df: pd.DataFrame, tol: float, case: str = "") -> None:
+    """Refuse a transient record whose lift (where it fluctuates by more than ``tol``) jumps
+    between solver steps by more than :data:`STEP_JUMP_LIMIT` standard deviations."""
+    t, cl = df["Time"].to_numpy(), df["Cl"].to_numpy()
+    jump, std = step_jump(cl)
+    if std > tol and jump > STEP_JUMP_LIMIT:
+        i = int(np.argmax(np.abs(np.diff(cl)) > STEP_JUMP_LIMIT * std))  # the first such
+        raise UnresolvedLift(
+            f"{case}: the lift jumps by up to {jump * std:.3g} ({jump:.1f} standard deviations "
+            f"of {std:.3g}) in one solver step, first at t = {t[i + 1]:.4g} c/U (over t = "
+            f"{t[0]:.4g}..{t[-1]:.4g}; a resolved oscillation: at most {STEP_JUMP_LIMIT:g}); "
+            "the PIMPLE iterations did not converge (a spurious burst). Fix: rerun with more "
+            "outer correctors (10 removed such bursts here)"
+        )
+
+
 def static_summary(
     df: pd.DataFrame,
     window_fraction: float = 0.25,
@@ -155,7 +193,8 @@ def static_summary(
       is allowed for, a trend is not;
     * where the last ``window_fraction`` of the record fails (the flow changed state in it, as
       post-stall URANS can after a hundred chords), shorter trailing windows, one block at a
-      time down to half that length, are tried and the longest that passes is averaged.
+      time down to half that length, are tried and the longest that passes is averaged;
+    * a lift that jumps at the solver-step scale is refused first (:class:`UnresolvedLift`).
     """
     n = len(df)
     if n < 20:
@@ -166,6 +205,7 @@ def static_summary(
         return _static(w, change, allowed, case)
     t_end = float(df["Time"].iloc[-1])
     length = window_fraction * t_end
+    check_step_resolution(df[df["Time"] > t_end - length], tol, case)
     failed = None
     for j in range(blocks // 2 + 1):  # the window shortened by one block at a time
         w = df[df["Time"] > t_end - length * (1 - j / blocks)]
@@ -257,7 +297,8 @@ def plunge_summary(
     differ by less than ``tol``, for the smallest m ≤ ``max_subharmonic``.  m = 1 is a response
     with the forcing period; m > 1 a subharmonic one (near stall a plunging airfoil can lock in
     to every m-th cycle), whose mean is over whole superperiods.  The mean is over the last
-    ``average_cycles`` periods of the response (or the last one, if fewer ran).
+    ``average_cycles`` periods of the response (or the last one, if fewer ran).  A lift that
+    jumps at the solver-step scale in the compared cycles is refused (:class:`UnresolvedLift`).
     """
     t = df["Time"].to_numpy()
     ncyc = int(np.floor(t[-1] / period + 1e-9))
@@ -293,6 +334,7 @@ def plunge_summary(
         if 2 * m + 1 <= ncyc  # two periods after the first (start-up) cycle
     }
     m = min(mismatch, key=lambda k: (mismatch[k] > tol, mismatch[k] if mismatch[k] > tol else k))
+    check_step_resolution(df[cycles(ncyc - 2 * m + 1, ncyc)], tol, case)
     a, b = mean(ncyc - 2 * m + 1, ncyc - m), mean(ncyc - m + 1, ncyc)
     change = max(abs(a[0] - b[0]), abs(a[1] - b[1]))
     if change > tol:

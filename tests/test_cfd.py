@@ -18,6 +18,8 @@ from cfd_cases.read import (
     ForceError,
     NotPeriodic,
     NotSettled,
+    UnresolvedLift,
+    check_step_resolution,
     mesh_displacement,
     plunge_summary,
     read_force_coefficients,
@@ -350,6 +352,12 @@ def _shedding_record(t, level, rng, segment=5.0, spread=0.01):
     return level + wander + 0.06 * np.sin(2 * np.pi * 0.5 * t)
 
 
+def _change(t, end, size=0.26, length=10.0):
+    """A change of state by ``size`` over ``length`` c/U ending at ``end``, as a flow changes
+    (18° took ≈ 40 c/U); one made within a solver step is a burst, refused on its own."""
+    return size * np.clip((end - t) / length, 0.0, 1.0)
+
+
 @pytest.mark.parametrize("seed", range(5))
 def test_a_fluctuating_post_stall_mean_is_judged_against_its_own_noise(seed):
     """Halves of 60 c/U hold 12 independent segments each, so their means differ with standard
@@ -368,11 +376,11 @@ def test_a_fluctuating_post_stall_mean_is_judged_against_its_own_noise(seed):
     drift = frame(_shedding_record(t, 0.89, rng) + 0.25 * (t - 120) / 120)
     with pytest.raises(NotSettled):
         static_summary(drift, 0.5, oscillating=True)
-    jump = frame(_shedding_record(t, 0.89, rng) - 0.26 * (t < 160))  # 0.63 -> 0.89 at 160 c/U
+    jump = frame(_shedding_record(t, 0.89, rng) - _change(t, 160))  # 0.63 -> 0.89 by 160 c/U
     s = static_summary(jump, 0.5, oscillating=True)
     se = 0.01 / np.sqrt((s.window[1] - s.window[0]) / 5)
     assert s.window[0] >= 160 and s.CL == pytest.approx(0.89, abs=4 * se)
-    late = frame(_shedding_record(t, 0.89, rng) - 0.26 * (t < 200))  # too late to cut off
+    late = frame(_shedding_record(t, 0.89, rng) - _change(t, 200))  # too late to cut off
     with pytest.raises(NotSettled):
         static_summary(late, 0.5, oscillating=True)
 
@@ -394,6 +402,72 @@ def test_a_static_urans_run_longer_by_hand_keeps_its_length(tmp_path, monkeypatc
     monkeypatch.setattr(campaign, "run_case", fake_run)
     monkeypatch.setattr(campaign, "read_force_coefficients", lambda case: steady)
     args = (Flow(alpha_deg=20.0), "tiny", tmp_path)
-    campaign._static_urans(*args, 240.0, 0.02, 1, 2e-3, "backward", None)
-    campaign._static_urans(*args, 120.0, 0.02, 1, 2e-3, "backward", None)
+    campaign._static_urans(*args, 240.0, 0.02, 1, 2e-3, "backward", 2, None)
+    campaign._static_urans(*args, 120.0, 0.02, 1, 2e-3, "backward", 2, None)
     assert ends == [240.0, 240.0]
+
+
+def _frame(t, cl):
+    return pd.DataFrame({"Time": t, "Cl": cl, "Cd": 0.3 + 0 * t})
+
+
+def test_a_lift_that_jumps_at_the_solver_step_scale_is_refused():
+    """A sinusoid of N steps per period moves by at most 2√2·sin(π/N) standard deviations in a
+    step: 1.41 at N = 6, within the limit of 2, however coarse. A burst of unconverged PIMPLE
+    iterations (C_L −8 for 0.05 c/U, as at 15° with 4 iterations) and noise at the step scale
+    (|ΔC_L| up to ≈ 2√(2 ln n) ≈ 6 standard deviations) are refused, unless the fluctuation is
+    below the settling tolerance and cannot move the mean."""
+    n = np.arange(6000)
+    coarse = np.sin(2 * np.pi * n / 6 + 0.3)
+    check_step_resolution(_frame(0.01 * n, 1 + 0.3 * coarse), 2e-3)
+    t = 0.01 * (n + 1)
+    cl = 0.9 + 0.06 * np.sin(2 * np.pi * 0.5 * t)
+    burst = cl.copy()
+    burst[4999:5004] = -8.0  # t = 50.00 .. 50.04
+    with pytest.raises(UnresolvedLift, match=r"first at t = 50 c/U.*outer correctors"):
+        check_step_resolution(_frame(t, burst), 2e-3, case="urans_a18")
+    noise = np.random.default_rng(1).normal(0.9, 0.01, len(t))
+    with pytest.raises(UnresolvedLift):
+        check_step_resolution(_frame(t, noise), 2e-3)
+    check_step_resolution(_frame(t, 0.9 + 1e-3 * (noise - 0.9) / 0.01), 2e-3)  # std 1e-3 < tol
+    # both summaries apply it: a static URANS mean and a plunging cycle mean with a burst
+    with pytest.raises(UnresolvedLift):
+        static_summary(_frame(t, burst), 0.5, oscillating=True)
+    T = 2 * math.pi
+    tp = np.linspace(0, 6 * T, 6 * 400 + 1)[1:]
+    clp = 0.5 + 0.3 * np.sin(tp)
+    clp[(tp > 5.5 * T) & (tp < 5.5 * T + 0.05)] = -8.0
+    with pytest.raises(UnresolvedLift):
+        plunge_summary(_frame(tp, clp), T)
+
+
+def test_an_unresolved_static_urans_is_rerun_with_more_pimple_iterations(tmp_path, monkeypatch):
+    """The solver replaced by records that depend on the iterations the case was written with:
+    bursts with 2 PIMPLE iterations, a resolved shedding with 10. The angle is rerun in a case of
+    its own, the method says why, and both attempts count in the CPU time."""
+    from cfd_cases import campaign
+
+    def outer(case):
+        text = (case / "system" / "fvSolution").read_text()
+        m = re.search(r"nOuterCorrectors\s+(\d+);", text)
+        return int(m.group(1)) if m else 1
+
+    t = np.arange(0.0, 120.0, 0.01) + 0.01
+    shedding = 0.9 + 0.06 * np.sin(2 * np.pi * 0.5 * t)
+    bursts = np.where(np.sin(2 * np.pi * 0.5 * t) > 0.9995, -8.0, shedding)
+
+    def fake_run(case):
+        (case / "1").mkdir(exist_ok=True)
+
+    def fake_forces(case):
+        return _frame(t, bursts if outer(case) == 2 else shedding)
+
+    monkeypatch.setattr(campaign, "run_case", fake_run)
+    monkeypatch.setattr(campaign, "read_force_coefficients", fake_forces)
+    monkeypatch.setattr(campaign, "initialize_from", lambda case, source: 0.0)
+    monkeypatch.setattr(campaign, "solver_times", lambda case: (1.0, 1.0))
+    out = campaign.run_static(18.0, tmp_path, "tiny", urans=True, urans_time=120.0, urans_dt=0.01)
+    assert out["CL"] == pytest.approx(0.9, abs=1e-3)
+    assert "10 PIMPLE iterations (2 PIMPLE iterations: lift not resolved)" in out["method"]
+    assert outer(tmp_path / "urans_a18") == 2 and outer(tmp_path / "urans_it10_a18") == 10
+    assert out["provenance"]["cpu_time_s"] == 3.0  # steady + both URANS attempts
