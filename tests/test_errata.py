@@ -81,3 +81,32 @@ def test_no_added_mass_effect_of_pure_plunging():
     res = derive(DeriveOptions("plunge", tau_v="zero"))
     for out in ("lift", "drag"):
         assert s.mu_v not in res[out].correction.free_symbols
+
+
+def _first_upward_crossing(theta, values, level):
+    i = np.flatnonzero((values[:-1] < level) & (values[1:] >= level))[0]
+    return theta[i] + (level - values[i]) / (values[i + 1] - values[i]) * (theta[i + 1] - theta[i])
+
+
+def test_the_lesp_crossing_of_fig_12_has_another_time_origin():
+    """§6.2 reads the LESP (6.1) of α* = 20°, k = 0.5, A_eff = 5° passing 0.35 at t/T ≈ 0.31.
+    Under the motion (3.1) with φ = 0 it passes at another phase; with φ = 90° (h = −Hb sin ωt)
+    at the printed one, to the two digits printed. (6.1) is Hk|C(k)| cos(θ + φ + arg C + π/2)
+    on sin α*: a phase φ moves the crossing by exactly −φ/2π in t/T."""
+    from rom.theodorsen import LESP_CRITICAL_NACA0012_RE5E5 as critical
+    from rom.theodorsen import lesp_plunge
+
+    k = 0.5
+    H = np.tan(np.radians(5.0)) / k
+    theta = np.linspace(0.0, 4 * np.pi, 40001)  # two cycles: a crossing late in the first
+    at = {
+        phi: _first_upward_crossing(
+            theta, lesp_plunge(theta, np.radians(20.0), H, k, np.radians(phi)), critical
+        )
+        / (2 * np.pi)
+        % 1.0
+        for phi in (0.0, 90.0)
+    }
+    assert at[90.0] == pytest.approx(0.31, abs=0.005)
+    assert abs(at[0.0] - 0.31) > 0.2
+    assert (at[0.0] - at[90.0]) % 1.0 == pytest.approx(0.25, abs=1e-4)
