@@ -53,6 +53,9 @@ def main(argv: list[str] | None = None) -> int:
     q.add_argument(
         "--max-cycles", type=int, default=None, help="run on to this many cycles if not periodic"
     )
+    q.add_argument(
+        "--outer-correctors", type=int, default=10, help="PIMPLE iterations per time step"
+    )
     q.add_argument("--processes", type=int, default=1)
     e = sub.add_parser("export-reference", help="copy a campaign's small summaries")
     e.add_argument("--from", dest="src", type=Path, required=True)
@@ -85,6 +88,7 @@ def main(argv: list[str] | None = None) -> int:
                 cycles=args.cycles,
                 processes=args.processes,
                 max_cycles=args.max_cycles,
+                outer_correctors=args.outer_correctors,
             )
         else:
             out = export_reference(args.src, args.dst)

@@ -34,7 +34,14 @@ from .read import (
 )
 from .run import CaseDiverged, run_case
 
-__all__ = ["run_static", "run_plunge", "plunge_case_dir", "plunge_vorticity", "provenance"]
+__all__ = [
+    "run_static",
+    "run_plunge",
+    "static_solution",
+    "plunge_case_dir",
+    "plunge_vorticity",
+    "provenance",
+]
 
 
 def _times(*cases: Path) -> dict:
@@ -86,6 +93,7 @@ def run_static(
     method = "steady simpleFoam"
     spectrum = None
     ran = [steady]  # the cases behind the result, for its CPU time
+    source = steady  # the case whose record gave the mean (a plunge at this angle starts there)
     try:
         run_case(steady)
         df = read_force_coefficients(steady)
@@ -107,7 +115,7 @@ def run_static(
         while True:
             ran.append(_urans_dir(root, alpha_deg, scheme, outer))  # a failed attempt costs too
             try:
-                _, df, s = _static_urans(
+                source, df, s = _static_urans(
                     flow, level, root, urans_time, urans_dt, processes, tol, scheme, outer, start
                 )
                 break
@@ -133,6 +141,7 @@ def run_static(
         "CL_std": s.CL_std,
         "CD_std": s.CD_std,
         "method": method,
+        "case": source.name,
         "window": s.window,
         "samples": s.samples,
         "settling_change": float(s.settled_change),
@@ -149,6 +158,17 @@ def run_static(
         out["shedding_frequency"] = float(spectrum["frequency"][peak])
         out["spectrum"] = spectrum.iloc[:200].to_dict(orient="list")
     return out
+
+
+def static_solution(root: Path | str, summary: dict) -> Path:
+    """The case under ``root`` whose record gave a static angle's ``summary`` (from
+    :func:`run_static`): a plunging case at that angle starts from its solution. Summaries
+    written before they named their case: the backward URANS case, else the steady one."""
+    root = Path(root)
+    if "case" in summary:
+        return root / summary["case"]
+    urans = _urans_dir(root, summary["alpha_deg"], "backward")
+    return urans if urans.exists() else root / f"steady_a{summary['alpha_deg']:g}"
 
 
 def _urans_dir(
@@ -246,12 +266,14 @@ def run_plunge(
     processes: int = 1,
     tol: float = 5e-3,
     max_cycles: int | None = None,
+    outer_correctors: int = PlungeCase.outer_correctors,
 ) -> dict:
     """Run (or resume) one plunging case from the static solution; return its summary.
 
     The case runs ``cycles`` cycles; a response that is not periodic then (near stall it can
     take longer to lock in) is run on, by half that number of cycles at a time, up to
-    ``max_cycles`` (default: ``cycles``, no run-on) before it is refused.
+    ``max_cycles`` (default: ``cycles``, no run-on) before it is refused.  ``outer_correctors``
+    PIMPLE iterations per step (a lift that jumps at the step scale is refused, not run on).
     """
     root = Path(root)
     H = math.tan(math.radians(a_eff_deg)) / k
@@ -271,6 +293,7 @@ def run_plunge(
             steps_per_cycle,
             n,
             processes=processes,
+            outer_correctors=outer_correctors,
         )
         write_case(spec, case)
         if fresh:

@@ -166,8 +166,9 @@ def check_step_resolution(df: pd.DataFrame, tol: float, case: str = "") -> None:
             f"{case}: the lift jumps by up to {jump * std:.3g} ({jump:.1f} standard deviations "
             f"of {std:.3g}) in one solver step, first at t = {t[i + 1]:.4g} c/U (over t = "
             f"{t[0]:.4g}..{t[-1]:.4g}; a resolved oscillation: at most {STEP_JUMP_LIMIT:g}); "
-            "the PIMPLE iterations did not converge (a spurious burst). Fix: rerun with more "
-            "outer correctors (10 removed such bursts here)"
+            "the PIMPLE iterations did not converge (a spurious burst). Fix: more PIMPLE outer "
+            "correctors (10 removed such bursts here; cfd.plunge_outer_correctors for plunging "
+            "cases, static angles rerun with 10 by themselves)"
         )
 
 

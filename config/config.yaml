@@ -90,6 +90,7 @@ cfd:
   steps_per_cycle: 430
   cycles: 8
   max_cycles: 16                  # a response not yet periodic after `cycles` runs on up to this
+  plunge_outer_correctors: 10     # PIMPLE iterations per plunging step (4 let spurious bursts through)
   # the static attached range on a second mesh level: the polar's mesh sensitivity (null: none)
   mesh_study:
     level: medium

@@ -341,8 +341,9 @@ def test_the_command_line_passes_every_option_on(monkeypatch, tmp_path):
     assert cli.main([*argv, "--urans-dt", "0.02", "--urans"]) == 0
     assert seen["a"][6:8] == (60.0, 0.02) and seen["kw"]["urans"] is True
     argv = ["plunge", "--alpha-deg", "16", "--static-case", str(tmp_path), "--root", str(tmp_path)]
-    assert cli.main([*argv, "--cycles", "8", "--max-cycles", "12"]) == 0
+    assert cli.main([*argv, "--cycles", "8", "--max-cycles", "12", "--outer-correctors", "6"]) == 0
     assert (seen["kw"]["cycles"], seen["kw"]["max_cycles"]) == (8, 12)
+    assert seen["kw"]["outer_correctors"] == 6
 
 
 def _shedding_record(t, level, rng, segment=5.0, spread=0.01):
@@ -471,3 +472,8 @@ def test_an_unresolved_static_urans_is_rerun_with_more_pimple_iterations(tmp_pat
     assert "10 PIMPLE iterations (2 PIMPLE iterations: lift not resolved)" in out["method"]
     assert outer(tmp_path / "urans_a18") == 2 and outer(tmp_path / "urans_it10_a18") == 10
     assert out["provenance"]["cpu_time_s"] == 3.0  # steady + both URANS attempts
+    # a plunge at 18° starts from the case the mean came from; older summaries name none
+    assert campaign.static_solution(tmp_path, out) == tmp_path / "urans_it10_a18"
+    legacy = {k: v for k, v in out.items() if k != "case"}
+    assert campaign.static_solution(tmp_path, legacy) == tmp_path / "urans_a18"
+    assert campaign.static_solution(tmp_path, {"alpha_deg": 3.0}) == tmp_path / "steady_a3"

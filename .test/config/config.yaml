@@ -56,3 +56,4 @@ cfd:
   steps_per_cycle: 430
   cycles: 8
   max_cycles: 12
+  plunge_outer_correctors: 10     # PIMPLE iterations per plunging step (4 let spurious bursts through)

@@ -71,6 +71,7 @@ rule cfd_plunge:
             "steps_per_cycle",
             "cycles",
             "max_cycles",
+            "plunge_outer_correctors",
         ),
         cases=f"{CFD_DIR}/cases",
     script:

@@ -135,6 +135,7 @@ properties:
       steps_per_cycle: {type: integer, minimum: 20}
       cycles: {type: integer, minimum: 3}
       max_cycles: {type: integer, minimum: 3}
+      plunge_outer_correctors: {type: integer, minimum: 1}
       mesh_study:
         type: [object, "null"]
         additionalProperties: false
@@ -144,5 +145,5 @@ properties:
         required: [level, alpha_deg]
     required: [enabled, level, processes, airfoil, reynolds, static_alpha_deg, iterations,
                urans_time, urans_dt, urans_from_deg, plunge_alpha_star_deg, k, a_eff_deg, steps_per_cycle, cycles,
-               max_cycles]
+               max_cycles, plunge_outer_correctors]
 required: [results_dir, polar_sets, active_polar_sets, kinematics, rom, alpha_grid, lesp, verification, cfd]

@@ -6,16 +6,15 @@ from pathlib import Path
 
 import numpy as np
 
-from cfd_cases.campaign import plunge_vorticity, run_plunge, to_jsonable
+from cfd_cases.campaign import plunge_vorticity, run_plunge, static_solution, to_jsonable
 from rom.pipeline import logged
 
 with logged(snakemake.log[0]):
     c = snakemake.params.cfd
     alpha = float(snakemake.wildcards.alpha)
     cases = Path(snakemake.params.cases)
-    static = cases / f"urans_a{alpha:g}"
-    if not static.exists():
-        static = cases / f"steady_a{alpha:g}"
+    with open(snakemake.input.static) as f:
+        static = static_solution(cases, json.load(f))
     out = run_plunge(
         alpha,
         static,
@@ -29,6 +28,7 @@ with logged(snakemake.log[0]):
         c["cycles"],
         snakemake.threads,
         max_cycles=c["max_cycles"],
+        outer_correctors=c["plunge_outer_correctors"],
     )
     snap = plunge_vorticity(cases, alpha, c["k"], c["a_eff_deg"], c["airfoil"])
     np.savez_compressed(snakemake.output.vorticity, **snap)
