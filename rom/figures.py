@@ -282,9 +282,18 @@ def fig9b_lift_change(table: pd.DataFrame) -> plt.Figure:
     """Fig. 9(b): mean-lift change of plunging, theory (5.13) on the CFD polar vs URANS."""
     fig, ax = plt.subplots(figsize=(7, 4.2))
     x = table["alpha_star_deg"]
-    w = 0.35
-    ax.bar(x - w / 2, table["dCL_cfd"], w, label="URANS plunging − static")
-    ax.bar(x + w / 2, table["dCL_theory"], w, label="theory (5.13) on the URANS polar")
+    bars = [
+        ("dCL_cfd", "URANS plunging − static"),
+        ("dCL_theory", "theory (5.13) on the URANS polar"),
+    ]
+    bars += [
+        ("dCL_rom", "ROM (4.17) at the URANS amplitude, same polar"),
+        ("dCL_quasi_steady_polar", r"quasi-steady: static data over $\alpha_{eff}(t)$"),
+    ]
+    bars = [(c, lab) for c, lab in bars if c in table]
+    w = 0.8 / len(bars)
+    for i, (col, label) in enumerate(bars):
+        ax.bar(x + (i - (len(bars) - 1) / 2) * w, table[col], w, label=label)
     ax.axhline(0, color="grey", lw=0.8)
     ax.set_xlabel(r"$\alpha^*$ (deg)")
     ax.set_ylabel(r"$\bar C_L - C_{L,s}(\alpha^*)$")
@@ -318,6 +327,14 @@ def fig14_thrust(table: pd.DataFrame) -> plt.Figure:
     """Fig. 14: χ_T of plunging, theory (5.14)+(5.18) on the CFD polar vs URANS by (6.2)."""
     fig, ax = plt.subplots(figsize=(7, 4.2))
     ax.plot(table["alpha_star_deg"], table["chi_T_theory"], "k-o", label="theory (5.14)+(5.18)")
+    if "chi_T_rom" in table:
+        ax.plot(
+            table["alpha_star_deg"],
+            table["chi_T_rom"],
+            "^",
+            color="tab:green",
+            label="ROM (4.17) at the URANS amplitude",
+        )
     ax.plot(table["alpha_star_deg"], table["chi_T_cfd"], "s", color="tab:red", label="URANS, (6.2)")
     ax.axhline(0, color="grey", lw=0.8)
     ax.set_xlabel(r"$\alpha^*$ (deg)")

@@ -16,7 +16,7 @@ import pandas as pd
 from .fits import PolarFit, fit_polar
 from .paper import URANS_CLAIMS
 from .polars import MIN_POINTS, Polar, PolarError, read_polar
-from .predict import Kinematics, ROMSettings, averaged
+from .predict import Kinematics, ROMSettings, averaged, simulated
 from .theodorsen import lesp_plunge
 
 __all__ = [
@@ -545,10 +545,31 @@ def cycles_to_periodicity(cycle_means: Mapping, tol: float, period: int = 1) -> 
     return None
 
 
+def quasi_steady_lift_change(polar: Polar, alpha_star_deg: float, H: float, k: float) -> float:
+    """Cycle mean of the static polar's own points (linearly interpolated) over the effective
+    angle of plunging, α_eff = α* + arctan(ḣ/U) with ḣ/U = −Hk sin ωt (§4, (3.1)), minus its
+    value at α*: the lift change a quasi-steady flow would give at the full amplitude, with
+    neither the O(ε²) truncation nor the smoothing spline of the theory."""
+    theta = np.linspace(0.0, 2 * np.pi, 1440, endpoint=False)  # the rectangle rule is spectral
+    a_eff = alpha_star_deg - np.degrees(np.arctan(H * k * np.sin(theta)))
+    if a_eff.min() < polar.alpha_deg[0] - 1e-9 or a_eff.max() > polar.alpha_deg[-1] + 1e-9:
+        raise PolarError(
+            f"{polar.source}: the effective angle of plunging at {alpha_star_deg:g} deg spans "
+            f"{a_eff.min():.3g}..{a_eff.max():.3g} deg, beyond the polar's "
+            f"{polar.alpha_deg[0]:g}..{polar.alpha_deg[-1]:g} deg; extend the polar"
+        )
+    cl = np.interp(a_eff, polar.alpha_deg, polar.cl)
+    return float(cl.mean() - np.interp(alpha_star_deg, polar.alpha_deg, polar.cl))
+
+
 def plunge_validation(polar_csv: Path | str, plunges: list[dict], config: Mapping):
     """Theory on the CFD static polar against the CFD plunging means (§6, Figs 9b and 14).
 
     χ_T from CFD by (6.2): −(C̄_D − C_D,s(α*))/(H²k²/4) with the sign of χ_T (thrust > 0).
+    Two steps between the O(ε²) theory and the URANS say where a difference comes from: the
+    ROM's periodic orbit at the case's finite amplitude on the same fitted polar (``*_rom``:
+    what the truncation drops), and the quasi-steady mean of the polar's own points
+    (``dCL_quasi_steady_polar``: what the smoothing spline changes).
     """
     polar = read_polar(polar_csv, mirror=True)
     fit = fit_polar(polar.window(-30, 30))
@@ -556,7 +577,9 @@ def plunge_validation(polar_csv: Path | str, plunges: list[dict], config: Mappin
     for p in sorted(plunges, key=lambda s: s["alpha_star_deg"]):
         a = p["alpha_star_deg"]
         kin = Kinematics(a, H=p["H"], k=p["k"])
-        theory = averaged(fit, kin, settings_from_config(config, suction="alpha"))
+        settings = settings_from_config(config, suction="alpha")
+        theory = averaged(fit, kin, settings)
+        rom = simulated(fit, kin, settings)  # the full ROM (4.17) at the URANS amplitude
         cl_s = float(np.interp(a, polar.alpha_deg, polar.cl))
         cd_s = float(np.interp(a, polar.alpha_deg, polar.cd))
         q = p["H"] ** 2 * p["k"] ** 2 / 4
@@ -571,10 +594,13 @@ def plunge_validation(polar_csv: Path | str, plunges: list[dict], config: Mappin
                 if abs(cl_s) > 0.05
                 else np.nan,
                 "dCL_theory": theory["CL_mean"] - theory["CL_s"],
+                "dCL_rom": rom["CL_mean"] - rom["CL_s"],
+                "dCL_quasi_steady_polar": quasi_steady_lift_change(polar, a, p["H"], p["k"]),
                 "CD_s_cfd": cd_s,
                 "CD_mean_cfd": p["CD_mean"],
                 "chi_T_cfd": -(p["CD_mean"] - cd_s) / q,
                 "chi_T_theory": theory["chi_T"],
+                "chi_T_rom": rom["chi_T"],
                 "periodicity": p["periodicity"],
                 "cycles": p["cycles_run"],
                 "response_period_cycles": p["response_period_cycles"],

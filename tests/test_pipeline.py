@@ -109,6 +109,28 @@ def test_urans_validation_signs_and_the_paper_comparison(config):
     assert verdict["lift_20"] == "disagrees" and verdict["lev"] == "not run"
 
 
+def test_the_quasi_steady_lift_change_of_a_polar():
+    """On C_L = 2πα + cα² (α in rad, points every 1°) the quasi-steady mean over
+    α_eff = α* − arctan(Hk sin θ) exceeds C_L(α*) by c⟨arctan²(Hk sin θ)⟩ (the linear part
+    averages out), up to the error of the chords between the points, at most max|C″|h²/8 =
+    |c|h²/4 (h = 1°)."""
+    from scipy.integrate import quad
+
+    from rom.pipeline import quasi_steady_lift_change
+    from rom.polars import Polar, PolarError
+
+    c = -4.0
+    deg = np.arange(0.0, 26.0)
+    a = np.radians(deg)
+    polar = Polar(deg, 2 * np.pi * a + c * a**2, 0.01 + 0 * a, source="quadratic")
+    H, k = np.tan(np.radians(5.0)) / 0.5, 0.5
+    mean_sq = quad(lambda t: np.arctan(H * k * np.sin(t)) ** 2, 0, 2 * np.pi)[0] / (2 * np.pi)
+    got = quasi_steady_lift_change(polar, 12.0, H, k)
+    assert got == pytest.approx(c * mean_sq, abs=abs(c) * np.radians(1.0) ** 2 / 4)
+    with pytest.raises(PolarError, match="beyond the polar"):
+        quasi_steady_lift_change(polar, 22.0, H, k)
+
+
 def test_cycles_to_periodicity():
     from rom.pipeline import cycles_to_periodicity
 
