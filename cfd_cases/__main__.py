@@ -1,6 +1,7 @@
 """Command line of the OpenFOAM coupling.
 
     python -m cfd_cases static --alpha-deg 5 --root DIR [--level coarse] [--reynolds 5e5] [--urans]
+        [--outer-correctors 2]
     python -m cfd_cases plunge --alpha-deg 15 --static-case DIR --root DIR [--k 0.5] [--a-eff-deg 5]
         [--cycles 8] [--max-cycles 16]
     python -m cfd_cases export-reference --from results/cfd/coarse --to cfd_cases/reference/coarse
@@ -18,6 +19,7 @@ import sys
 from pathlib import Path
 
 from .campaign import run_plunge, run_static, to_jsonable
+from .case import StaticCase
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -39,6 +41,12 @@ def main(argv: list[str] | None = None) -> int:
     s.add_argument("--processes", type=int, default=1)
     s.add_argument(
         "--urans", action="store_true", help="always run transient URANS (angles past stall)"
+    )
+    s.add_argument(
+        "--outer-correctors",
+        type=int,
+        default=StaticCase.outer_correctors,
+        help="PIMPLE iterations per URANS time step (an unresolved lift reruns with 10)",
     )
     q = sub.add_parser("plunge")
     q.add_argument("--alpha-deg", type=float, required=True)
@@ -74,6 +82,7 @@ def main(argv: list[str] | None = None) -> int:
                 args.urans_dt,
                 processes=args.processes,
                 urans=args.urans,
+                outer_correctors=args.outer_correctors,
             )
         elif args.cmd == "plunge":
             out = run_plunge(

@@ -75,6 +75,7 @@ def run_static(
     processes: int = 1,
     tol: float = 2e-3,
     urans: bool = False,
+    outer_correctors: int = StaticCase.outer_correctors,
 ) -> dict:
     """Run (or resume) one static angle; return its summary.
 
@@ -82,7 +83,10 @@ def run_static(
     diverge, and always with ``urans`` (past stall: a steady RANS solution that settles there
     is one separated state, not the mean of the unsteady flow).  URANS runs ``urans_time``; a
     mean that has not settled then is run on, by half that length at a time, up to twice
-    ``urans_time`` before the angle is refused.
+    ``urans_time`` before the angle is refused.  The URANS takes ``outer_correctors`` PIMPLE
+    iterations per step (default 2); a record whose lift jumps at the step scale is rerun with
+    the plunging cases' 10.  Asking for 10 at once skips the 2-iteration attempt where it is
+    known to burst; the 10-iteration case is the same either way.
     """
     root = Path(root)
     flow = Flow(airfoil, reynolds, alpha_deg)
@@ -111,7 +115,7 @@ def run_static(
         start = steady if isinstance(why, NotSettled) else _nearest_urans(root, alpha_deg)
         # Euler where backward diverges; the iterations that removed the plunging bursts where
         # the lift jumps at the step scale (unconverged PIMPLE iterations)
-        scheme, outer, retried = "backward", StaticCase.outer_correctors, []
+        scheme, outer, retried = "backward", outer_correctors, []
         while True:
             ran.append(_urans_dir(root, alpha_deg, scheme, outer))  # a failed attempt costs too
             try:
@@ -131,6 +135,8 @@ def run_static(
         method = f"transient pimpleFoam URANS, {scheme} (steady: {reason})"
         if retried:
             method += f"; {outer} PIMPLE iterations ({'; '.join(retried)})"
+        elif outer != StaticCase.outer_correctors:
+            method += f"; {outer} PIMPLE iterations (asked for)"
         if start is not None and start != steady:
             method += f"; started from {start.name}"
         spectrum = lift_spectrum(df, start=df["Time"].iloc[-1] / 2)

@@ -340,6 +340,9 @@ def test_the_command_line_passes_every_option_on(monkeypatch, tmp_path):
     argv = ["static", "--alpha-deg", "17", "--root", str(tmp_path), "--urans-time", "60"]
     assert cli.main([*argv, "--urans-dt", "0.02", "--urans"]) == 0
     assert seen["a"][6:8] == (60.0, 0.02) and seen["kw"]["urans"] is True
+    assert seen["kw"]["outer_correctors"] == 2  # the static default
+    assert cli.main([*argv, "--outer-correctors", "10"]) == 0
+    assert seen["kw"]["outer_correctors"] == 10
     argv = ["plunge", "--alpha-deg", "16", "--static-case", str(tmp_path), "--root", str(tmp_path)]
     assert cli.main([*argv, "--cycles", "8", "--max-cycles", "12", "--outer-correctors", "6"]) == 0
     assert (seen["kw"]["cycles"], seen["kw"]["max_cycles"]) == (8, 12)
@@ -477,3 +480,11 @@ def test_an_unresolved_static_urans_is_rerun_with_more_pimple_iterations(tmp_pat
     legacy = {k: v for k, v in out.items() if k != "case"}
     assert campaign.static_solution(tmp_path, legacy) == tmp_path / "urans_a18"
     assert campaign.static_solution(tmp_path, {"alpha_deg": 3.0}) == tmp_path / "steady_a3"
+    # asked for 10 at once: the same 10-iteration case, without the 2-iteration attempt
+    fresh = tmp_path / "fresh"
+    out = campaign.run_static(
+        18.0, fresh, "tiny", urans=True, urans_time=120.0, urans_dt=0.01, outer_correctors=10
+    )
+    assert out["CL"] == pytest.approx(0.9, abs=1e-3) and out["case"] == "urans_it10_a18"
+    assert "10 PIMPLE iterations (asked for)" in out["method"]
+    assert not (fresh / "urans_a18").exists() and out["provenance"]["cpu_time_s"] == 2.0
