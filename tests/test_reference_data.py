@@ -1,0 +1,63 @@
+"""The committed URANS reference data (cfd_cases/reference/) against the product's own rules.
+
+`make all` builds the validation figures from these files without running CFD, so they must
+pass the checks a fresh campaign applies to its records: a summary that a rerun would refuse
+must not stand in for one. The data predates some checks (the step-scale check came after the
+bursts were found), which is what these tests are for.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from cfd_cases.read import check_step_resolution
+from rom.polars import read_polar
+
+ROOT = Path(__file__).resolve().parents[1]
+REFERENCE = ROOT / "cfd_cases" / "reference" / "coarse"
+PLUNGES = sorted((REFERENCE / "plunge").glob("a*.json"))
+STATICS = sorted((REFERENCE / "static").glob("a*.json"))
+SETTLING_TOL = 2e-3  # run_static's default: the two halves' means
+
+
+def _load(path: Path) -> dict:
+    return json.loads(path.read_text())
+
+
+def test_the_reference_holds_the_issue_7_sweep():
+    alphas = {_load(p)["alpha_star_deg"] for p in PLUNGES}
+    assert alphas == {0.0, 12.0, 14.0, 15.0, 16.0, 17.0, 18.0, 20.0}
+    assert {_load(p)["alpha_deg"] for p in STATICS} == set(map(float, range(26)))
+
+
+@pytest.mark.parametrize("path", PLUNGES, ids=lambda p: p.stem)
+def test_each_plunging_last_cycle_is_periodic_and_resolved_at_the_step_scale(path):
+    d = _load(path)
+    tol = d["periodicity_tolerance"]
+    assert d["periodicity"] <= tol, f"{path}: not periodic"
+    last = d["last_cycle"]
+    period = 2 * np.pi * 0.5 / d["k"]
+    df = pd.DataFrame({"Time": np.asarray(last["t_over_T"]) * period, "Cl": last["Cl"]})
+    check_step_resolution(df, tol, str(path))  # raises UnresolvedLift on a burst
+    # the mean over the averaged cycles lies inside the last cycle's range
+    assert min(last["Cl"]) < d["CL_mean"] < max(last["Cl"])
+
+
+@pytest.mark.parametrize("path", STATICS, ids=lambda p: p.stem)
+def test_each_static_mean_settled(path):
+    d = _load(path)
+    tol = d.get("settling_tolerance") or SETTLING_TOL
+    assert d["settling_change"] <= tol, f"{path}: unsettled mean"
+
+
+def test_the_polar_is_the_static_summaries():
+    polar = read_polar(REFERENCE / "polar.csv")
+    means = {_load(p)["alpha_deg"]: (_load(p)["CL"], _load(p)["CD"]) for p in STATICS}
+    assert len(polar.alpha_deg) == len(means)
+    for a, cl, cd in zip(polar.alpha_deg, polar.cl, polar.cd, strict=True):
+        assert (cl, cd) == pytest.approx(means[round(float(a), 6)], rel=1e-7, abs=1e-9)
