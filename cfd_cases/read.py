@@ -393,15 +393,18 @@ def solver_times(case: Path | str) -> tuple[float, float]:
     """CPU and wall time (s) of every solver run of a case, restarts included, from its logs.
 
     Each run appends to ``logs/<solver>.log`` after a ``# <command>`` line and reports a running
-    ``ExecutionTime = … s  ClockTime = … s``; the last report of each run is its total.
+    ``ExecutionTime = … s  ClockTime = … s``; the last report of each run is its total. A run
+    under ``mpirun -np N`` reports the CPU time of one process: it counts N times.
     """
     import re
 
     cpu = wall = 0.0
     for log in sorted((Path(case) / "logs").glob("*Foam.log")):
-        for run in re.split(r"^# .*$", log.read_text(), flags=re.M):
+        parts = re.split(r"^# (.*)$", log.read_text(), flags=re.M)  # text, command, run, ...
+        for command, run in zip(["", *parts[1::2]], parts[::2], strict=True):
             found = re.findall(r"ExecutionTime = ([\d.eE+-]+) s\s+ClockTime = ([\d.eE+-]+) s", run)
             if found:
-                cpu += float(found[-1][0])
+                np_ = re.search(r"mpirun\s+-np\s+(\d+)", command)
+                cpu += float(found[-1][0]) * (int(np_.group(1)) if np_ else 1)
                 wall += float(found[-1][1])
     return cpu, wall

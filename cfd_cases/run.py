@@ -280,7 +280,8 @@ def run_case(
             f"(started at t = {start:g}); see {log}"
         )
     if nproc > 1:
-        _run(["reconstructPar", "-latestTime"], case, logs / "reconstructPar.log", timeout)
+        # every new time, not only the latest: the moving mesh and the snapshots are read from them
+        _run(["reconstructPar", "-newTimes"], case, logs / "reconstructPar.log", timeout)
     _check_forces(case, max_coefficient)
     return RunResult(
         case, application, time.perf_counter() - t0, facts["end_time"], facts["courant_max"], log

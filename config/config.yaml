@@ -79,7 +79,7 @@ cfd:
   processes: 1                    # threads of each CFD job = OpenFOAM numberOfSubdomains
   airfoil: NACA 0012
   reynolds: 500000
-  static_alpha_deg: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25]
+  static_alpha_deg: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 15.5, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25]  # 15.5: the stall drop
   iterations: 2500                # steady simpleFoam iterations before falling back to URANS
   urans_time: 120.0               # transient static URANS length, chords travelled
   urans_dt: 0.01

@@ -248,6 +248,11 @@ def test_solver_times_add_up_restarts(tmp_path):
     (logs / "simpleFoam.log").write_text("\n# simpleFoam\nExecutionTime = 7 s  ClockTime = 8 s\n")
     (logs / "checkMesh.log").write_text("ExecutionTime = 100 s  ClockTime = 100 s\n")
     assert solver_times(tmp_path) == (10.25 + 3 + 7, 11 + 4 + 8)
+    # a parallel run reports one process's CPU time: both processes count
+    (logs / "pimpleFoam.log").write_text(
+        "\n# mpirun -np 2 pimpleFoam -parallel\nExecutionTime = 5 s  ClockTime = 6 s\n"
+    )
+    assert solver_times(tmp_path) == (2 * 5 + 7, 6 + 8)
 
 
 def test_live_guards_catch_what_an_adaptive_step_hides():

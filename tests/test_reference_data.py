@@ -32,7 +32,8 @@ def _load(path: Path) -> dict:
 def test_the_reference_holds_the_issue_7_sweep():
     alphas = {_load(p)["alpha_star_deg"] for p in PLUNGES}
     assert alphas == {0.0, 12.0, 14.0, 15.0, 16.0, 17.0, 18.0, 20.0}
-    assert {_load(p)["alpha_deg"] for p in STATICS} == set(map(float, range(26)))
+    # 0..25 deg at 1 deg, finer where the curve needs it
+    assert {_load(p)["alpha_deg"] for p in STATICS} >= set(map(float, range(26)))
 
 
 @pytest.mark.parametrize("path", PLUNGES, ids=lambda p: p.stem)
