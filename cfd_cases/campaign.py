@@ -288,6 +288,14 @@ def run_plunge(
         raise ValueError(f"max_cycles = {max_cycles} is below cycles = {cycles}")
     case = plunge_case_dir(root, alpha_star_deg, k, a_eff_deg)
     fresh = not case.exists()
+    static_case = Path(static_case)
+    if fresh and not (static_case.is_dir() and _has_solution(static_case)):
+        raise ValueError(
+            f"{static_case}: no static solution to start the plunging case at α* = "
+            f"{alpha_star_deg:g}° from (a static summary without its case, e.g. one copied from "
+            "reference data); fix: run that static angle first (python -m cfd_cases static, or "
+            "delete its summary so that the workflow reruns it)"
+        )
     n = max(cycles, int(_written(case, "cycles", cycles)))
     while True:
         spec = PlungeCase(

@@ -298,6 +298,8 @@ def test_a_plunge_not_yet_periodic_runs_on_up_to_max_cycles(tmp_path, monkeypatc
     cycles differ by 0.08·0.6^(c-1), below the 5e-3 tolerance from cycle 7 on."""
     from cfd_cases import campaign
 
+    (tmp_path / "1").mkdir()  # tmp_path is the static case: it has a solved time
+
     def fake_run(case):
         end = float(
             re.search(
@@ -493,3 +495,17 @@ def test_an_unresolved_static_urans_is_rerun_with_more_pimple_iterations(tmp_pat
     assert out["CL"] == pytest.approx(0.9, abs=1e-3) and out["case"] == "urans_it10_a18"
     assert "10 PIMPLE iterations (asked for)" in out["method"]
     assert not (fresh / "urans_a18").exists() and out["provenance"]["cpu_time_s"] == 2.0
+
+
+def test_a_plunge_without_its_static_solution_is_refused_before_anything_is_written(tmp_path):
+    """A static summary can outlive its case directory (copied reference data): the plunge must
+    say which static case is missing and how to get it, not fail inside a file copy."""
+    from cfd_cases import campaign
+
+    missing = tmp_path / "steady_a12"
+    with pytest.raises(ValueError, match=r"steady_a12: no static solution .* fix: run that static"):
+        campaign.run_plunge(12.0, missing, tmp_path, "tiny")
+    missing.mkdir()  # a directory with no solved time is no better
+    with pytest.raises(ValueError, match="no static solution"):
+        campaign.run_plunge(12.0, missing, tmp_path, "tiny")
+    assert not campaign.plunge_case_dir(tmp_path, 12.0, 0.5, 5.0).exists()
