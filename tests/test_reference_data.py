@@ -8,6 +8,7 @@ bursts were found), which is what these tests are for.
 
 from __future__ import annotations
 
+import inspect
 import json
 from pathlib import Path
 
@@ -15,6 +16,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
+from cfd_cases.campaign import run_static
 from cfd_cases.read import check_step_resolution
 from rom.polars import read_polar
 
@@ -22,7 +24,7 @@ ROOT = Path(__file__).resolve().parents[1]
 REFERENCE = ROOT / "cfd_cases" / "reference" / "coarse"
 PLUNGES = sorted((REFERENCE / "plunge").glob("a*.json"))
 STATICS = sorted((REFERENCE / "static").glob("a*.json"))
-SETTLING_TOL = 2e-3  # run_static's default: the two halves' means
+SETTLING_TOL = inspect.signature(run_static).parameters["tol"].default  # the campaign's own
 
 
 def _load(path: Path) -> dict:
@@ -58,7 +60,7 @@ def test_each_static_mean_settled(path):
 
 def test_the_polar_is_the_static_summaries():
     polar = read_polar(REFERENCE / "polar.csv")
-    means = {_load(p)["alpha_deg"]: (_load(p)["CL"], _load(p)["CD"]) for p in STATICS}
+    means = {d["alpha_deg"]: (d["CL"], d["CD"]) for d in map(_load, STATICS)}
     assert len(polar.alpha_deg) == len(means)
     for a, cl, cd in zip(polar.alpha_deg, polar.cl, polar.cd, strict=True):
         assert (cl, cd) == pytest.approx(means[round(float(a), 6)], rel=1e-7, abs=1e-9)
