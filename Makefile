@@ -7,11 +7,16 @@ SNAKEMAKE := $(BIN)/snakemake
 
 .PHONY: all test venv install install-dev system-tools workflow-checks bench clean
 
-# The main job: every figure and table from the shipped polar, then the HTML report.
+# Your own configuration on top of config/config.yaml: make all CONFIG=my.yaml
+CONFIG ?=
+CONFIGFILE := $(if $(CONFIG),--configfile $(CONFIG))
+
+# The main job: every figure and table from the shipped polar, then the HTML report. One run at
+# a time; after a crash (kill -9, power loss) it resumes (workflow/run_workflow.sh).
 all: install
-	$(SNAKEMAKE) --cores 2
+	SNAKEMAKE=$(SNAKEMAKE) workflow/run_workflow.sh --cores 2 $(CONFIGFILE)
 	@if [ ! -f results/report.html ] || [ -n "$$(find results -newer results/report.html -type f | head -1)" ]; then \
-	  $(SNAKEMAKE) --report results/report.html; else echo "report up to date"; fi
+	  $(SNAKEMAKE) --report results/report.html $(CONFIGFILE); else echo "report up to date"; fi
 	@echo "report: results/report.html"
 
 test: system-tools install-dev

@@ -1,7 +1,7 @@
 """Command line of the OpenFOAM coupling.
 
     python -m cfd_cases static --alpha-deg 5 --root DIR [--level coarse] [--reynolds 5e5] [--urans]
-        [--outer-correctors 2]
+        [--outer-correctors 2] [--start-from CASE]
     python -m cfd_cases plunge --alpha-deg 15 --static-case DIR --root DIR [--k 0.5] [--a-eff-deg 5]
         [--cycles 8] [--max-cycles 16]
     python -m cfd_cases export-reference --from results/cfd/coarse --to cfd_cases/reference/coarse
@@ -48,6 +48,13 @@ def main(argv: list[str] | None = None) -> int:
         default=StaticCase.outer_correctors,
         help="PIMPLE iterations per URANS time step (an unresolved lift reruns with 10)",
     )
+    s.add_argument(
+        "--start-from",
+        type=Path,
+        default=None,
+        help="a finished case on the same mesh level to start the URANS from where the steady "
+        "iterations diverge (default: the nearest finished URANS angle, else uniform flow)",
+    )
     q = sub.add_parser("plunge")
     q.add_argument("--alpha-deg", type=float, required=True)
     q.add_argument("--static-case", type=Path, required=True)
@@ -83,6 +90,7 @@ def main(argv: list[str] | None = None) -> int:
                 processes=args.processes,
                 urans=args.urans,
                 outer_correctors=args.outer_correctors,
+                start_from=args.start_from,
             )
         elif args.cmd == "plunge":
             out = run_plunge(

@@ -76,6 +76,7 @@ def run_static(
     tol: float = 2e-3,
     urans: bool = False,
     outer_correctors: int = StaticCase.outer_correctors,
+    start_from: Path | str | None = None,
 ) -> dict:
     """Run (or resume) one static angle; return its summary.
 
@@ -87,6 +88,10 @@ def run_static(
     iterations per step (default 2); a record whose lift jumps at the step scale is rerun with
     the plunging cases' 10.  Asking for 10 at once skips the 2-iteration attempt where it is
     known to burst; the 10-iteration case is the same either way.
+
+    Where the steady iterations diverge, the URANS starts from ``start_from`` (a finished case
+    on the same mesh level, e.g. a converged lower angle) if given, else from the nearest
+    finished URANS angle under ``root``, else from uniform flow.
     """
     root = Path(root)
     flow = Flow(airfoil, reynolds, alpha_deg)
@@ -112,7 +117,17 @@ def run_static(
         )
         # start from the steady solution, unless it diverged: then from the nearest angle's
         # finished URANS (an impulsive start from uniform flow diverged at 24 deg)
-        start = steady if isinstance(why, NotSettled) else _nearest_urans(root, alpha_deg)
+        if isinstance(why, NotSettled):
+            start = steady
+        elif start_from is not None:
+            start = Path(start_from)
+            if not (start.is_dir() and _has_solution(start)):
+                raise ValueError(
+                    f"{start}: no solution to start the URANS at {alpha_deg:g} deg from; "
+                    "fix: run that case first or drop --start-from"
+                ) from None
+        else:
+            start = _nearest_urans(root, alpha_deg)
         # Euler where backward diverges; the iterations that removed the plunging bursts where
         # the lift jumps at the step scale (unconverged PIMPLE iterations)
         scheme, outer, retried = "backward", outer_correctors, []

@@ -330,19 +330,10 @@ def _cmd_fit(args: argparse.Namespace) -> int:
 def _cmd_verify(args: argparse.Namespace) -> int:
     import time
 
-    from .verify import run_study, summary, write_study
+    from .verify import QUICK_STUDY, run_study, summary, write_study
 
     t0 = time.perf_counter()
-    if args.quick:
-        table = run_study(
-            curves=("peak", "trough"),
-            motions=(("plunge", 0.0), ("pitch", 0.0), ("combined", 1.5707963267948966)),
-            suctions=("alpha",),
-            tau_vs=("zero", "finite"),
-            lifts=("convective",),
-        )
-    else:
-        table = run_study()
+    table = run_study(**QUICK_STUDY) if args.quick else run_study()
     paths = write_study(args.out, table)
     s = summary(table)
     elapsed = time.perf_counter() - t0

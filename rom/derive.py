@@ -13,9 +13,11 @@ H = 0; k_S', k_S'' = 0).  The test suite checks each specialisation against a di
 
 from __future__ import annotations
 
+import contextlib
 import hashlib
 import json
 import os
+import tempfile
 from collections.abc import Iterator
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import asdict, dataclass, replace
@@ -37,13 +39,16 @@ __all__ = [
     "specialize",
     "cache_dir",
     "write_all",
+    "DerivedFormulas",
+    "read_derived",
+    "ENGINE_FILES",
     "formulas_html",
     "formulas_tex",
 ]
 
 ROUTES = ("voc", "orbit")
 TRUNCATIONS = ("second", "first")
-_ENGINE_FILES = (
+ENGINE_FILES = (  # the modules whose source defines a derived result (cache key, workflow input)
     "harmonics.py",
     "model.py",
     "lie.py",
@@ -123,7 +128,7 @@ def all_options(**fixed: object) -> Iterator[DeriveOptions]:
 def _engine_hash() -> str:
     h = hashlib.sha256()
     here = Path(__file__).parent
-    for name in _ENGINE_FILES:
+    for name in ENGINE_FILES:
         h.update((here / name).read_bytes())
     return h.hexdigest()[:16]
 
@@ -210,9 +215,7 @@ def _store(path: Path, opts: DeriveOptions, results: dict[str, MeanResult]) -> N
             for name, r in results.items()
         },
     }
-    tmp = path.with_suffix(".tmp")
-    tmp.write_text(json.dumps(data, indent=1))
-    tmp.replace(path)  # atomic: a reader never sees a half-written cache entry
+    _write_atomic(path, json.dumps(data, indent=1))
 
 
 def derive(
@@ -308,12 +311,32 @@ def to_latex(expr: sp.Expr) -> str:
     return sp.latex(expr, symbol_names=_latex_symbol_names(expr))
 
 
-def write_all(out_dir: Path | str) -> tuple[Path, int]:
-    """Derive every option set and write ``derived.json`` (a list of records) to ``out_dir``."""
+def _write_atomic(path: Path, text: str) -> None:
+    """Write through a temporary file of this process's own (concurrent jobs may share a
+    cache directory) and rename it into place: a reader never sees a half-written file."""
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "w") as f:
+            f.write(text)
+        os.replace(tmp, path)
+    except BaseException:
+        with contextlib.suppress(OSError):
+            os.unlink(tmp)
+        raise
+
+
+def write_all(out_dir: Path | str, cache: Path | None = None) -> tuple[Path, int]:
+    """Derive every option set and write ``derived.json`` (a list of records) to ``out_dir``.
+
+    Each record holds the steady value and the correction as text, LaTeX and ``srepr`` (the
+    exact expression, assumptions included), so that :func:`read_derived` gives the formulas
+    without the engine or its cache: the workflow's predictions read this file only.
+    ``cache`` is the derivation cache directory (default :func:`cache_dir`).
+    """
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     table = []
-    for opts, res in derive_all(list(all_options())).items():
+    for opts, res in derive_all(list(all_options()), directory=cache).items():
         for name, r in res.items():
             table.append(
                 {
@@ -322,13 +345,52 @@ def write_all(out_dir: Path | str) -> tuple[Path, int]:
                     "steady": str(r.steady),
                     "correction": str(r.correction),
                     "latex": to_latex(r.correction),
+                    "steady_srepr": sp.srepr(r.steady),
+                    "correction_srepr": sp.srepr(r.correction),
                 }
             )
     path = out_dir / "derived.json"
-    tmp = path.with_suffix(".tmp")
-    tmp.write_text(json.dumps(table, indent=1))
-    tmp.replace(path)
+    _write_atomic(path, json.dumps(table, indent=1))
     return path, len(table)
+
+
+class DerivedFormulas:
+    """The formulas of a ``derived.json`` (:func:`write_all`), looked up by option set.
+
+    Expressions are rebuilt on first use only (a prediction needs a few of the 108 records).
+    """
+
+    def __init__(self, records: list[dict], source: str = "derived.json"):
+        self.source = source
+        self._records: dict[tuple[str, str], dict] = {}
+        for r in records:
+            opts = DeriveOptions(**{f: r[f] for f in DeriveOptions.__dataclass_fields__})
+            self._records[(opts.key(), r["output"])] = r
+        self._parsed: dict[str, dict[str, MeanResult]] = {}
+
+    def __call__(self, opts: DeriveOptions) -> dict[str, MeanResult]:
+        key = opts.key()
+        if key not in self._parsed:
+            out = {}
+            for name in OUTPUTS:
+                r = self._records.get((key, name))
+                if r is None:
+                    raise KeyError(
+                        f"{self.source}: no derived {name} for {opts}; it holds the option "
+                        "sets of rom.derive.all_options() (rebuild it with `rom derive` or the "
+                        "workflow's derive rule)"
+                    )
+                out[name] = MeanResult(
+                    name, eval_srepr(r["steady_srepr"]), eval_srepr(r["correction_srepr"])
+                )
+            self._parsed[key] = out
+        return self._parsed[key]
+
+
+def read_derived(path: Path | str) -> DerivedFormulas:
+    """The formulas written by :func:`write_all` to ``path``."""
+    path = Path(path)
+    return DerivedFormulas(json.loads(path.read_text()), source=str(path))
 
 
 def formulas_html(records: list[dict]) -> str:

@@ -142,29 +142,24 @@ def fig5a_static(fit) -> plt.Figure:
     return fig
 
 
-def fig7_separation(fit, kin_factory, settings=None, step_deg: float = 0.25) -> plt.Figure:
-    """Fig. 7: Kirchhoff's x0(α) and the mean separation x̄_s under plunging."""
-    from .predict import averaged
-
-    probe = kin_factory(0.0)
-    margin = np.degrees(probe.a_eff)
-    a = _grid(fit, step_deg, margin)
-    deg = np.degrees(a)
-    res = averaged(fit, kin_factory(deg), settings)
+def fig7_separation(table: pd.DataFrame, fit) -> plt.Figure:
+    """Fig. 7: Kirchhoff's x0(α) and the mean separation x̄_s under plunging
+    (:func:`rom.pipeline.separation_table`)."""
+    deg = table["alpha_deg"].to_numpy()
+    a_eff, k = float(table["a_eff_deg"].iloc[0]), float(table["k"].iloc[0])
     fig, ax = plt.subplots(figsize=(7, 4.2))
-    ax.plot(deg, fit.x0(a, strict=False), "k-", label=r"$x_0(\alpha)$ (5.21)")
+    ax.plot(deg, table["x0"], "k-", label=r"$x_0(\alpha)$ (5.21)")
     ax.plot(
         deg,
-        np.clip(res["xs_mean"], -0.2, 1.2),
+        np.clip(table["xs_mean"], -0.2, 1.2),
         "tab:blue",
-        label=rf"$\bar x_s$, plunging, $A_{{eff}}$ = {np.degrees(probe.a_eff):.3g}°, "
-        rf"$k$ = {probe.k:g}",
+        label=rf"$\bar x_s$, plunging, $A_{{eff}}$ = {a_eff:.3g}°, $k$ = {k:g}",
     )
-    clipped = fit.x0_flags(a)
+    clipped = table["x0_clipped"].to_numpy().astype(bool)
     if clipped.any():
         ax.plot(
             deg[clipped],
-            fit.x0(a[clipped], strict=False),
+            table["x0"][clipped],
             "x",
             color="tab:red",
             ms=3,

@@ -17,14 +17,23 @@
 
 from __future__ import annotations
 
+import json
 from dataclasses import dataclass, field
+from pathlib import Path
 
 import numpy as np
 from scipy.interpolate import BSpline, make_interp_spline, make_smoothing_spline
 
 from .polars import Polar, PolarError
 
-__all__ = ["PolarFit", "fit_polar", "kirchhoff_derivatives", "KIRCHHOFF_RATIO_MAX"]
+__all__ = [
+    "PolarFit",
+    "fit_polar",
+    "save_fit",
+    "read_fit",
+    "kirchhoff_derivatives",
+    "KIRCHHOFF_RATIO_MAX",
+]
 
 KIRCHHOFF_RATIO_MAX = 1.25  # C_L/(2π sin α) above this is not a separated-flow lift: refuse x0
 
@@ -187,6 +196,99 @@ def fit_polar(
     ks_spline, _ = _smooth(a, ks, None)
     return PolarFit(
         polar, cl_spline, cd_spline, ks_spline, float(cd_friction), lam_used, held, source
+    )
+
+
+FIT_FILE_VERSION = 1  # of the arrays save_fit writes; read_fit refuses any other
+
+
+def save_fit(fit: PolarFit, path: Path | str) -> Path:
+    """Write a fit as a self-contained ``.npz`` artefact: the (windowed, mirrored) polar it was
+    fitted to, the B-spline knots, coefficients and degrees of C_L,s, C_D and k_S, and C_D,f.
+    :func:`read_fit` rebuilds the identical :class:`PolarFit` (the same floats), so the jobs
+    downstream of the workflow's fit evaluate exactly the curves the fit job made."""
+    path = Path(path)
+    p = fit.polar
+    arrays: dict[str, np.ndarray] = {
+        "alpha_deg": p.alpha_deg,
+        "cl": p.cl,
+        "cd": p.cd,
+        "ks_held": fit.ks_held,
+        "cd_friction": np.array(fit.cd_friction),
+        "lam_cl": np.array(fit.lam_cl),
+    }
+    for name in ("cm", "confidence"):
+        if getattr(p, name) is not None:
+            arrays[name] = getattr(p, name)
+    for name in ("cl", "cd", "ks"):
+        spl = getattr(fit, f"{name}_spline")
+        arrays[f"{name}_t"], arrays[f"{name}_c"] = spl.t, spl.c
+        arrays[f"{name}_k"] = np.array(spl.k)
+        arrays[f"{name}_extrapolate"] = np.array(spl.extrapolate)
+    meta = {
+        "version": FIT_FILE_VERSION,
+        "airfoil": p.airfoil,
+        "reynolds": p.reynolds,
+        "mach": p.mach,
+        "source": p.source,
+        "notes": list(p.notes),
+        "missing_deg": list(p.missing_deg),
+        "cd_friction_source": fit.cd_friction_source,
+    }
+    arrays["meta"] = np.array(json.dumps(meta))
+    with open(path, "wb") as f:  # a file object: np.savez must not append ".npz"
+        np.savez(f, **arrays)
+    return path
+
+
+def read_fit(path: Path | str) -> PolarFit:
+    """The :class:`PolarFit` that :func:`save_fit` wrote to ``path``."""
+    path = Path(path)
+    try:
+        with np.load(path, allow_pickle=False) as z:
+            data = {k: z[k] for k in z.files}
+        meta = json.loads(str(data["meta"]))
+    except (OSError, ValueError, KeyError) as err:
+        raise PolarError(
+            f"{path}: not a fit written by rom (save_fit): {err}; rebuild it with the workflow's "
+            "fit rule or rom.fits.save_fit"
+        ) from None
+    if meta.get("version") != FIT_FILE_VERSION:
+        raise PolarError(
+            f"{path}: fit file version {meta.get('version')}, this rom reads "
+            f"{FIT_FILE_VERSION}; rebuild the fit"
+        )
+    polar = Polar(
+        data["alpha_deg"],
+        data["cl"],
+        data["cd"],
+        cm=data.get("cm"),
+        airfoil=meta["airfoil"],
+        reynolds=meta["reynolds"],
+        mach=meta["mach"],
+        source=meta["source"],
+        confidence=data.get("confidence"),
+        notes=tuple(meta["notes"]),
+        missing_deg=tuple(meta["missing_deg"]),
+    )
+
+    def spline(name: str) -> BSpline:
+        return BSpline(
+            data[f"{name}_t"],
+            data[f"{name}_c"],
+            int(data[f"{name}_k"]),
+            extrapolate=data[f"{name}_extrapolate"].item(),
+        )
+
+    return PolarFit(
+        polar,
+        spline("cl"),
+        spline("cd"),
+        spline("ks"),
+        float(data["cd_friction"]),
+        float(data["lam_cl"]),
+        data["ks_held"],
+        meta["cd_friction_source"],
     )
 
 

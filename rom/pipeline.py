@@ -31,6 +31,8 @@ __all__ = [
     "pitch_table",
     "added_mass_table",
     "lesp_table",
+    "separation_table",
+    "PREDICTION_TABLES",
     "fit_table",
     "cfd_polar",
     "plunge_validation",
@@ -235,7 +237,7 @@ def fit_table(fit: PolarFit, step_deg: float = 0.25) -> tuple[pd.DataFrame, dict
     return table, meta
 
 
-def plunge_table(fit: PolarFit, config: Mapping) -> pd.DataFrame:
+def plunge_table(fit: PolarFit, config: Mapping, formulas=None) -> pd.DataFrame:
     """Plunging at A_eff over the α* grid: mean lift, drag, separation and χ_T (Figs 5b, 7, 9a).
 
     χ_T variants of Fig. 5(b): total with k_S(α) ((5.14) + (5.18)); (5.14) alone (k_S at α*, no
@@ -243,7 +245,7 @@ def plunge_table(fit: PolarFit, config: Mapping) -> pd.DataFrame:
     """
     grid = alpha_grid(config)
     kin = plunge_kinematics(config, grid)
-    total = averaged(fit, kin, settings_from_config(config, suction="alpha"))
+    total = averaged(fit, kin, settings_from_config(config, suction="alpha"), formulas)
     table = pd.DataFrame(
         {
             "alpha_deg": grid,
@@ -264,13 +266,14 @@ def plunge_table(fit: PolarFit, config: Mapping) -> pd.DataFrame:
         ("chi_T_no_suction", 0.0),
         ("chi_T_full_suction", 2 * np.pi),
     ):
-        res = averaged(fit, kin, settings_from_config(config, suction="constant", k_S_constant=ks))
+        settings = settings_from_config(config, suction="constant", k_S_constant=ks)
+        res = averaged(fit, kin, settings, formulas)
         table[col] = res["chi_T"]
     table.attrs["H"] = kin.H
     return table
 
 
-def pitch_table(fit: PolarFit, config: Mapping) -> pd.DataFrame:
+def pitch_table(fit: PolarFit, config: Mapping, formulas=None) -> pd.DataFrame:
     """χ_T of pitching (the bracket of (5.19)) for each k and pitch axis (Fig. 6)."""
     grid = alpha_grid(config)
     kin_cfg = config["kinematics"]
@@ -279,13 +282,14 @@ def pitch_table(fit: PolarFit, config: Mapping) -> pd.DataFrame:
     for k in kin_cfg["pitch_k"]:
         for a in kin_cfg["pitch_axes_a"]:
             kin = Kinematics(grid, pitch_amplitude_deg=amp, k=k)
-            res = averaged(fit, kin, settings_from_config(config, hinge_a=a, k_alphadot=None))
+            settings = settings_from_config(config, hinge_a=a, k_alphadot=None)
+            res = averaged(fit, kin, settings, formulas)
             chi = -(res["CD_mean"] - res["CD_s"]) / (np.radians(amp) ** 2 / 4)
             rows.append(pd.DataFrame({"alpha_deg": grid, "k": k, "hinge_a": a, "chi_T": chi}))
     return pd.concat(rows, ignore_index=True)
 
 
-def added_mass_table(fit: PolarFit, config: Mapping) -> pd.DataFrame:
+def added_mass_table(fit: PolarFit, config: Mapping, formulas=None) -> pd.DataFrame:
     """Added-mass part of χ_T of pitching at the configured axis, for each k (Fig. 8).
 
     The difference between the algebraic added-mass law (τ_v = 0, (5.23)) and the paper's
@@ -297,11 +301,41 @@ def added_mass_table(fit: PolarFit, config: Mapping) -> pd.DataFrame:
     rows = []
     for k in kin_cfg["added_mass_k"]:
         kin = Kinematics(grid, pitch_amplitude_deg=amp, k=k)
-        zero = averaged(fit, kin, settings_from_config(config, tau_v_hat=0.0))
-        lag = averaged(fit, kin, settings_from_config(config, tau_v_hat=None))
+        zero = averaged(fit, kin, settings_from_config(config, tau_v_hat=0.0), formulas)
+        lag = averaged(fit, kin, settings_from_config(config, tau_v_hat=None), formulas)
         chi = -(zero["CD_mean"] - lag["CD_mean"]) / (np.radians(amp) ** 2 / 4)
         rows.append(pd.DataFrame({"alpha_deg": grid, "k": k, "chi_T_added_mass": chi}))
     return pd.concat(rows, ignore_index=True)
+
+
+def separation_table(
+    fit: PolarFit, config: Mapping, formulas=None, step_deg: float = 0.25
+) -> pd.DataFrame:
+    """Kirchhoff's x0 and the mean separation x̄_s of plunging at the configured k and A_eff
+    (Fig. 7), over the fitted polar's range less the amplitude, every ``step_deg``."""
+    kin = plunge_kinematics(config, 0.0)
+    margin = np.radians(float(np.degrees(kin.a_eff)))
+    a = np.arange(fit.alpha_min + margin, fit.alpha_max - margin + 1e-12, np.radians(step_deg))
+    deg = np.degrees(a)
+    res = averaged(fit, plunge_kinematics(config, deg), settings_from_config(config), formulas)
+    return pd.DataFrame(
+        {
+            "alpha_deg": deg,
+            "x0": fit.x0(a, strict=False),
+            "x0_clipped": fit.x0_flags(a).astype(int),
+            "xs_mean": res["xs_mean"],
+            "k": kin.k,
+            "a_eff_deg": np.degrees(kin.a_eff),
+        }
+    )
+
+
+PREDICTION_TABLES = {  # the workflow's prediction rule: table name -> builder
+    "plunge": plunge_table,
+    "pitch": pitch_table,
+    "added_mass": added_mass_table,
+    "separation": separation_table,
+}
 
 
 def lesp_table(config: Mapping, samples: int = 201) -> pd.DataFrame:
@@ -318,7 +352,7 @@ def lesp_table(config: Mapping, samples: int = 201) -> pd.DataFrame:
     return pd.concat(rows, ignore_index=True)
 
 
-def cfd_theory_curve(fit: PolarFit, config: Mapping) -> pd.DataFrame:
+def cfd_theory_curve(fit: PolarFit, config: Mapping, formulas=None) -> pd.DataFrame:
     """The averaged mean lift of plunging (Fig. 9a) with the URANS cases' kinematics (cfd.k,
     cfd.a_eff_deg), over the part of ``alpha_grid`` the CFD polar covers with the oscillation."""
     cfd = config["cfd"]
@@ -335,9 +369,9 @@ def cfd_theory_curve(fit: PolarFit, config: Mapping) -> pd.DataFrame:
     sub = {
         **config,
         "alpha_grid": {**g, "start_deg": float(lo), "stop_deg": float(hi)},
-        "kinematics": {**config["kinematics"], "k": cfd["k"], "a_eff_deg": a_eff},
+        "kinematics": {**config.get("kinematics", {}), "k": cfd["k"], "a_eff_deg": a_eff},
     }
-    return plunge_table(fit, sub)
+    return plunge_table(fit, sub, formulas)
 
 
 def paper_comparison(table: pd.DataFrame, lev: Mapping[float, bool] | None = None) -> pd.DataFrame:
@@ -562,7 +596,7 @@ def quasi_steady_lift_change(polar: Polar, alpha_star_deg: float, H: float, k: f
     return float(cl.mean() - np.interp(alpha_star_deg, polar.alpha_deg, polar.cl))
 
 
-def plunge_validation(polar_csv: Path | str, plunges: list[dict], config: Mapping):
+def plunge_validation(polar_csv: Path | str, plunges: list[dict], config: Mapping, formulas=None):
     """Theory on the CFD static polar against the CFD plunging means (§6, Figs 9b and 14).
 
     χ_T from CFD by (6.2): −(C̄_D − C_D,s(α*))/(H²k²/4) with the sign of χ_T (thrust > 0).
@@ -578,7 +612,7 @@ def plunge_validation(polar_csv: Path | str, plunges: list[dict], config: Mappin
         a = p["alpha_star_deg"]
         kin = Kinematics(a, H=p["H"], k=p["k"])
         settings = settings_from_config(config, suction="alpha")
-        theory = averaged(fit, kin, settings)
+        theory = averaged(fit, kin, settings, formulas)
         rom = simulated(fit, kin, settings)  # the full ROM (4.17) at the URANS amplitude
         cl_s = float(np.interp(a, polar.alpha_deg, polar.cl))
         cd_s = float(np.interp(a, polar.alpha_deg, polar.cd))

@@ -131,11 +131,15 @@ def _context(kin: Kinematics, settings: ROMSettings) -> dict[str, object]:
     }
 
 
-def averaged(fit, kin: Kinematics, settings: ROMSettings | None = None) -> dict[str, object]:
+def averaged(
+    fit, kin: Kinematics, settings: ROMSettings | None = None, formulas=None
+) -> dict[str, object]:
     """Cycle-mean lift, drag and separation of the paper's analysis for a fitted polar.
 
     Evaluates the engine's derived O(ε²) corrections (``rom.derive``) with the fitted
     C_L,s, k_S and Kirchhoff x0 and their derivatives at α*.  ``kin.alpha_deg`` may be an array.
+    ``formulas`` (a :class:`rom.derive.DerivedFormulas`, e.g. the workflow's ``derived.json``)
+    gives the corrections; by default they are derived (or read from the engine's cache).
 
     Returns
     -------
@@ -154,7 +158,7 @@ def averaged(fit, kin: Kinematics, settings: ROMSettings | None = None) -> dict[
     opts = DeriveOptions(
         kin.motion, settings.lift_dynamics, settings.tau_v_scaling, settings.suction
     )
-    res = derive(opts)
+    res = formulas(opts) if formulas is not None else derive(opts)
     g = complex(settings.lift_transfer().transfer(1j * kin.k))
     x0d = kirchhoff_derivatives(fit, alpha)
     vals: dict[str, object] = {

@@ -11,6 +11,7 @@ leaves p ≈ 2.
 from __future__ import annotations
 
 import itertools
+import os
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
@@ -153,6 +154,15 @@ def _values(
     return vals
 
 
+QUICK_STUDY = {  # a small subset of the study (two curves, three motions): CI, `rom verify --quick`
+    "curves": ("peak", "trough"),
+    "motions": (("plunge", 0.0), ("pitch", 0.0), ("combined", np.pi / 2)),
+    "suctions": ("alpha",),
+    "tau_vs": ("zero", "finite"),
+    "lifts": ("convective",),
+}
+
+
 def run_study(
     curves: Iterable[str] = CURVES,
     motions: Sequence[tuple[str, float]] = MOTION_SET,
@@ -289,19 +299,21 @@ def summary(table: pd.DataFrame) -> pd.DataFrame:
     )
 
 
-def write_study(out_dir, table: pd.DataFrame) -> list:
-    """Write the table, its summary (CSV) and the figure under ``out_dir``."""
+def write_study(out_dir, table: pd.DataFrame, figure: bool = True) -> list:
+    """Write the table and its summary (CSV) under ``out_dir``, and with ``figure`` the figure
+    (the workflow draws it in a job of its own, so that a plot change reruns no simulation)."""
     from pathlib import Path
-
-    from .figures import save, verification_figure
 
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     paths = []
     for name, df in (("verification.csv", table), ("verification_summary.csv", summary(table))):
-        tmp = out_dir / (name + ".tmp")
+        tmp = out_dir / f".{name}.{os.getpid()}.tmp"
         df.to_csv(tmp, index=False)
         tmp.replace(out_dir / name)
         paths.append(out_dir / name)
-    paths += save(verification_figure(table), out_dir / "verification")
+    if figure:
+        from .figures import save, verification_figure
+
+        paths += save(verification_figure(table), out_dir / "verification")
     return paths

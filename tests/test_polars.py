@@ -13,6 +13,7 @@ from rom.fits import fit_polar, kirchhoff_derivatives
 from rom.polars import Polar, PolarError, read_polar
 
 FIX = Path(__file__).parent / "fixtures" / "polars"
+ROOT = Path(__file__).resolve().parents[1]
 SHIPPED = Path(__file__).resolve().parents[1] / "resources" / "polars"
 DEFAULT = SHIPPED / "naca0012_re700000_sheldahl1981.csv"
 
@@ -205,3 +206,32 @@ def test_fit_cli_writes_curves(tmp_path):
 
     df = pd.read_csv(out)
     assert {"alpha_deg", "CL_s", "d2CL_dalpha2", "k_S", "x0", "x0_clipped"} <= set(df.columns)
+
+
+def test_a_saved_fit_reads_back_as_the_same_curves(tmp_path):
+    """fit.npz is the workflow's fit: every later job must evaluate exactly the fitted curves."""
+    from rom.fits import read_fit, save_fit
+
+    polar = read_polar(ROOT / "resources/polars/naca0012_re700000_sheldahl1981.csv", mirror=True)
+    fit = fit_polar(polar.window(-30, 30))
+    back = read_fit(save_fit(fit, tmp_path / "fit.npz"))
+    a = np.radians(np.linspace(-29.5, 29.5, 301))
+    for nu in range(4):
+        assert np.array_equal(back.cl(a, nu), fit.cl(a, nu))
+    for nu in range(3):
+        assert np.array_equal(back.ks(a, nu), fit.ks(a, nu))
+    assert np.array_equal(back.cd(a), fit.cd(a))
+    assert np.array_equal(back.x0(a, strict=False), fit.x0(a, strict=False))
+    assert np.array_equal(kirchhoff_derivatives(back, a), kirchhoff_derivatives(fit, a))
+    assert (back.cd_friction, back.cd_friction_source) == (fit.cd_friction, fit.cd_friction_source)
+    assert back.polar.source == fit.polar.source and back.polar.notes == fit.polar.notes
+    assert back.extrema() == fit.extrema()
+
+
+def test_a_file_that_is_not_a_fit_is_refused_naming_it(tmp_path):
+    from rom.fits import read_fit
+
+    bad = tmp_path / "fit.npz"
+    np.savez(bad, alpha_deg=np.arange(3.0))
+    with pytest.raises(PolarError, match=r"fit\.npz.*not a fit written by rom.*rebuild"):
+        read_fit(bad)

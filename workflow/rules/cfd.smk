@@ -100,6 +100,7 @@ rule mesh_sensitivity_figure:
     input:
         table=f"{CFD_SOURCE}/mesh_study.csv",
         provenance=f"{CFD_SOURCE}/mesh_study_provenance.json",
+        code=CODE["plots"],
     output:
         report(
             f"{VALIDATION_DIR}/figures/mesh_sensitivity.png",
@@ -123,7 +124,9 @@ rule plunge_validation:
         plunge=validation_plunges(),
         static=validation_statics(),
         vorticity=list(validation_vorticity().values()),
-        engine=ENGINE,  # the theory and the comparison live in rom/: rerun when it changes
+        observations=validation_observations(),
+        derived=f"{R}/derived/derived.json",
+        code=CODE["validation"],
     output:
         table=report(
             f"{VALIDATION_DIR}/plunge_validation.csv",
@@ -153,7 +156,14 @@ rule plunge_validation:
         runtime=5,
         mem_mb=1000,
     params:
-        cfd=CFD,
-        config=config,
+        # the theory's ROM constants and grid, the URANS kinematics of the theory curve, LESP
+        config=config_subset(
+            {
+                "rom": ALL,
+                "alpha_grid": ALL,
+                "cfd": ("k", "a_eff_deg"),
+                "lesp": ("critical",),
+            }
+        ),
     script:
         "../scripts/plunge_validation.py"

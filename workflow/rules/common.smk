@@ -3,7 +3,8 @@ from pathlib import Path
 
 from snakemake.utils import validate
 
-from rom.pipeline import ConfigError, check_config
+from rom.derive import ENGINE_FILES
+from rom.pipeline import ConfigError, check_config, polar_set_config
 
 validate(config, schema="../schemas/config.schema.yaml")
 try:
@@ -13,7 +14,6 @@ except ConfigError as err:
 
 R = config["results_dir"]  # every output lives under this directory
 POLAR_SETS = config["active_polar_sets"]
-ENGINE = sorted(str(p) for p in Path(workflow.basedir, "rom").glob("*.py"))
 FIGURES = ["fig4", "fig5a", "fig5b", "fig6", "fig7", "fig8", "fig9a", "fig12"]
 
 
@@ -34,6 +34,142 @@ MESH_STUDY = CFD.get("mesh_study")  # the attached range on a second mesh level,
 
 def cfd_keys(*keys):
     return {k: CFD[k] for k in keys}
+
+
+# --- what each job reads ----------------------------------------------------------------------
+# Config reaches a job only through its params, narrowed to the keys it reads, so that a change
+# reruns exactly the jobs that read the changed value (tests/test_dag.py checks every key).
+ALL = None  # every key of a block
+
+
+def canonical(value):
+    """Mappings with sorted keys, recursively: Snakemake compares params by their text, so the
+    order of keys in a user's YAML must not rerun a job."""
+    if isinstance(value, dict):
+        return {k: canonical(value[k]) for k in sorted(value)}
+    if isinstance(value, list | tuple):
+        return [canonical(v) for v in value]
+    return value
+
+
+def config_subset(blocks, cfg=None):
+    """``{block: {key: value}}`` of the named keys (``ALL``: the whole block) of a config."""
+    cfg = config if cfg is None else cfg
+    return canonical(
+        {
+            b: dict(cfg[b]) if keys is ALL else {k: cfg[b][k] for k in keys}
+            for b, keys in blocks.items()
+        }
+    )
+
+
+def polar_set_keys(*keys):
+    """Params: the named keys of polar set ``{ps}`` (a change of another set reruns nothing)."""
+
+    def get(wildcards):
+        spec = config["polar_sets"][wildcards.ps]
+        return canonical({k: spec[k] for k in keys if k in spec})
+
+    return get
+
+
+# the keys of a polar set that make its polar, by source: a file polar does not depend on the
+# grid or the Mach number a tool would run
+POLAR_SOURCE_KEYS = {
+    "file": ("source", "path", "airfoil", "reynolds"),
+    "openfoam": ("source", "airfoil", "reynolds"),
+    "xfoil": ("source", "airfoil", "reynolds", "mach", "n_crit", "alpha_deg"),
+    "neuralfoil": ("source", "airfoil", "reynolds", "mach", "n_crit", "alpha_deg"),
+}
+
+
+def polar_params(wildcards):
+    spec = config["polar_sets"][wildcards.ps]
+    return polar_set_keys(*POLAR_SOURCE_KEYS[spec["source"]])(wildcards)
+
+
+FIT_KEYS = ("mirror", "fit_range_deg", "smoothing", "cd_friction")
+
+# prediction table -> the config it reads (alpha_grid: the polar set's own range, if it has one)
+PREDICTION_KEYS = {
+    "plunge": {"kinematics": ("k", "a_eff_deg"), "rom": ALL, "alpha_grid": ALL},
+    "pitch": {
+        "kinematics": ("pitch_amplitude_deg", "pitch_k", "pitch_axes_a"),
+        "rom": ALL,
+        "alpha_grid": ALL,
+    },
+    "added_mass": {
+        "kinematics": ("pitch_amplitude_deg", "added_mass_k"),
+        "rom": ALL,
+        "alpha_grid": ALL,
+    },
+    "separation": {"kinematics": ("k", "a_eff_deg"), "rom": ALL},
+}
+PREDICTIONS = list(PREDICTION_KEYS)
+
+
+def prediction_params(wildcards):
+    return config_subset(
+        PREDICTION_KEYS[wildcards.table], polar_set_config(config, wildcards.ps)
+    )
+
+
+# figure -> the files it draws from (fit: the fitted polar; the rest: prediction tables)
+FIGURE_INPUTS = {
+    "fig4": ["fit"],
+    "fig5a": ["fit"],
+    "fig5b": ["fit", "plunge"],
+    "fig6": ["fit", "pitch"],
+    "fig7": ["fit", "separation"],
+    "fig8": ["fit", "added_mass"],
+    "fig9a": ["fit", "plunge"],
+    "fig12": ["lesp"],
+}
+FIGURE_KEYS = {"fig12": {"lesp": ("critical",)}}  # figures that read config
+
+
+def figure_inputs(wildcards):
+    files = {
+        "fit": f"{R}/{wildcards.ps}/fit.npz",
+        "lesp": f"{R}/{wildcards.ps}/lesp.csv",
+        "code": CODE["plots"],
+    }
+    for table in PREDICTIONS:
+        files[table] = f"{R}/{wildcards.ps}/predictions_{table}.csv"
+    return {k: files[k] for k in [*FIGURE_INPUTS[wildcards.fig], "code"]}
+
+
+def figure_params(wildcards):
+    return config_subset(FIGURE_KEYS.get(wildcards.fig, {}))
+
+
+def rom_modules(*names):
+    return [f"rom/{n}.py" for n in names]
+
+
+# The code a job runs, as its input: a change reruns the jobs that compute with it (a figure
+# label reruns figures only; the engine reruns the derivation and what uses its formulas).
+ENGINE = rom_modules(*(Path(f).stem for f in ENGINE_FILES))
+CODE = {
+    "polar": rom_modules("polars", "sources", "pipeline"),
+    "fit": rom_modules("polars", "fits", "pipeline"),
+    "predictions": rom_modules("predict", "fits", "polars", "pipeline", "theodorsen"),
+    "verification": ENGINE + rom_modules("predict", "simulate", "verify", "paper"),
+    # the theory from derived.json, the ROM's orbit (simulate, with model.py's numeric ROM),
+    # the claim-by-claim comparison (paper) and its figures
+    "validation": rom_modules(
+        "predict",
+        "fits",
+        "polars",
+        "pipeline",
+        "simulate",
+        "model",
+        "theodorsen",
+        "paper",
+        "figures",
+    ),
+    "plots": rom_modules("figures"),
+}
 
 
 def _reference_summaries(kind):
@@ -69,6 +205,13 @@ def validation_vorticity():
         elif Path(workflow.basedir, path).exists():
             out[fig] = path
     return out
+
+
+def validation_observations():
+    """The leading-edge-vortex judgement from the snapshots (observations.json), where the
+    polar's directory has one: an input of the comparison with the paper."""
+    path = f"{CFD_SOURCE}/observations.json"
+    return [path] if Path(workflow.basedir, path).exists() else []
 
 
 def validation_figures():
@@ -138,10 +281,13 @@ def all_targets():
         f"{R}/derived/derived.json",
         f"{R}/derived/formulas.html",
         f"{R}/verification/verification_summary.csv",
+        f"{R}/verification/verification.png",
         f"{R}/report/errata.html",
     ]
     for ps in POLAR_SETS:
-        targets += [f"{R}/{ps}/fit.csv", f"{R}/{ps}/predictions_plunge.csv"]
+        targets += [f"{R}/{ps}/fit.csv", f"{R}/{ps}/fit.json"]
+        targets += [f"{R}/{ps}/predictions_{t}.csv" for t in PREDICTIONS]
+        targets += [f"{R}/{ps}/lesp.csv"]
         targets += [f"{R}/{ps}/figures/{fig}.png" for fig in FIGURES]
     targets += cfd_targets()
     return targets

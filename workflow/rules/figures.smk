@@ -1,13 +1,10 @@
-# The figures of the analysis for each polar set (PNG for the report, PDF alongside).
+# The figures of the analysis for each polar set (PNG for the report, PDF alongside); each
+# figure job takes the files its figure draws from (FIGURE_INPUTS).
 
 
 rule figure:
     input:
-        polar=f"{R}/{{ps}}/polar.csv",
-        plunge=f"{R}/{{ps}}/predictions_plunge.csv",
-        pitch=f"{R}/{{ps}}/predictions_pitch.csv",
-        added_mass=f"{R}/{{ps}}/predictions_added_mass.csv",
-        lesp=f"{R}/{{ps}}/lesp.csv",
+        unpack(figure_inputs),
     output:
         png=report(
             f"{R}/{{ps}}/figures/{{fig}}.png",
@@ -24,6 +21,6 @@ rule figure:
         runtime=5,
         mem_mb=1000,
     params:
-        spec=polar_spec,
+        config=figure_params,
     script:
         "../scripts/figure.py"

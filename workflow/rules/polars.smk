@@ -3,7 +3,8 @@
 
 rule polar:
     input:
-        polar_source_input,
+        polar=polar_source_input,
+        code=CODE["polar"],
     output:
         f"{R}/{{ps}}/polar.csv",
     log:
@@ -14,15 +15,18 @@ rule polar:
         runtime=30,
         mem_mb=2000,
     params:
-        spec=polar_spec,
+        spec=polar_params,
     script:
         "../scripts/polar.py"
 
 
 rule fit:
+    # fit.npz is the fit itself (every later job evaluates it); fit.csv/fit.json are its tables
     input:
-        f"{R}/{{ps}}/polar.csv",
+        polar=f"{R}/{{ps}}/polar.csv",
+        code=CODE["fit"],
     output:
+        npz=f"{R}/{{ps}}/fit.npz",
         csv=f"{R}/{{ps}}/fit.csv",
         json=f"{R}/{{ps}}/fit.json",
     log:
@@ -33,6 +37,6 @@ rule fit:
         runtime=5,
         mem_mb=1000,
     params:
-        spec=polar_spec,
+        spec=polar_set_keys(*FIT_KEYS),
     script:
         "../scripts/fit.py"

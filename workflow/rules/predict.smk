@@ -1,23 +1,44 @@
-# Predictions of the derived formulas for each polar set (plunging, pitching, added mass, LESP).
+# Predictions of the derived formulas for each polar set (plunging, pitching, added mass,
+# separation), and the LESP of the plunging cycle.
 
 
 rule predictions:
     input:
-        polar=f"{R}/{{ps}}/polar.csv",
+        fit=f"{R}/{{ps}}/fit.npz",
         derived=f"{R}/derived/derived.json",
+        code=CODE["predictions"],
     output:
-        plunge=f"{R}/{{ps}}/predictions_plunge.csv",
-        pitch=f"{R}/{{ps}}/predictions_pitch.csv",
-        added_mass=f"{R}/{{ps}}/predictions_added_mass.csv",
-        lesp=f"{R}/{{ps}}/lesp.csv",
+        f"{R}/{{ps}}/predictions_{{table}}.csv",
     log:
-        f"{R}/{{ps}}/logs/predictions.log",
+        f"{R}/{{ps}}/logs/predictions_{{table}}.log",
+    wildcard_constraints:
+        table="|".join(PREDICTIONS),
     conda:
         "../envs/rom.yaml"
     resources:
         runtime=10,
         mem_mb=2000,
     params:
-        spec=polar_spec,
+        config=prediction_params,
     script:
         "../scripts/predictions.py"
+
+
+rule lesp:
+    input:
+        code=rom_modules("theodorsen", "pipeline"),
+    output:
+        f"{R}/{{ps}}/lesp.csv",
+    log:
+        f"{R}/{{ps}}/logs/lesp.log",
+    conda:
+        "../envs/rom.yaml"
+    resources:
+        runtime=2,
+        mem_mb=500,
+    params:
+        config=config_subset(
+            {"kinematics": ("k", "a_eff_deg"), "lesp": ("alpha_star_deg",)}
+        ),
+    script:
+        "../scripts/lesp.py"

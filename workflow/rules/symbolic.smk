@@ -2,6 +2,7 @@
 
 
 rule derive:
+    # derived.json is self-contained (the exact expressions): the predictions read it only
     input:
         ENGINE,
     output:
@@ -20,5 +21,8 @@ rule derive:
     resources:
         runtime=10,
         mem_mb=4000,
+    params:
+        # the engine's content-addressed cache (keyed by its source), kept with the results
+        cache=f"{R}/derived/cache",
     script:
         "../scripts/derive.py"

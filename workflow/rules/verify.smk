@@ -3,7 +3,7 @@
 
 rule verification:
     input:
-        ENGINE,
+        CODE["verification"],
     output:
         table=f"{R}/verification/verification.csv",
         summary=report(
@@ -11,12 +11,6 @@ rule verification:
             caption="../report/verification_table.rst",
             category="Verification",
         ),
-        png=report(
-            f"{R}/verification/verification.png",
-            caption="../report/verification.rst",
-            category="Verification",
-        ),
-        pdf=f"{R}/verification/verification.pdf",
     log:
         f"{R}/verification/logs/verification.log",
     conda:
@@ -27,5 +21,29 @@ rule verification:
         mem_mb=4000,
     params:
         quick=config["verification"]["quick"],
+        cache=f"{R}/derived/cache",
     script:
         "../scripts/verification.py"
+
+
+rule verification_figure:
+    # drawn apart from the study: a plot change reruns no simulation
+    input:
+        table=f"{R}/verification/verification.csv",
+        code=CODE["plots"],
+    output:
+        png=report(
+            f"{R}/verification/verification.png",
+            caption="../report/verification.rst",
+            category="Verification",
+        ),
+        pdf=f"{R}/verification/verification.pdf",
+    log:
+        f"{R}/verification/logs/verification_figure.log",
+    conda:
+        "../envs/rom.yaml"
+    resources:
+        runtime=5,
+        mem_mb=1000,
+    script:
+        "../scripts/verification_figure.py"

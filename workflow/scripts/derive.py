@@ -9,7 +9,7 @@ from rom.pipeline import logged
 
 with logged(snakemake.log[0]):
     t0 = time.perf_counter()
-    path, n = write_all(Path(snakemake.output.json).parent)
+    path, n = write_all(Path(snakemake.output.json).parent, cache=Path(snakemake.params.cache))
     records = json.loads(path.read_text())
     Path(snakemake.output.html).write_text(formulas_html(records))
     Path(snakemake.output.tex).write_text(formulas_tex(records))

@@ -1,11 +1,14 @@
-"""Rule fit: smoothing spline of C_L,s, k_S(α), Kirchhoff x0(α) on a grid, with the metadata."""
+"""Rule fit: smoothing spline of C_L,s, k_S(α), Kirchhoff x0(α): the fit itself (fit.npz, read
+by every later job), its curves on a grid and its metadata."""
 
 import json
 
+from rom.fits import save_fit
 from rom.pipeline import fit_table, load_fit, logged
 
 with logged(snakemake.log[0]):
-    fit = load_fit(snakemake.input[0], snakemake.params.spec)
+    fit = load_fit(snakemake.input.polar, snakemake.params.spec)
+    save_fit(fit, snakemake.output.npz)
     table, meta = fit_table(fit)
     table.to_csv(snakemake.output.csv, index=False)
     with open(snakemake.output.json, "w") as f:

@@ -8,6 +8,7 @@ import numpy as np
 import pandas as pd
 
 from rom import figures
+from rom.derive import read_derived
 from rom.pipeline import (
     campaign_cost,
     cfd_theory_curve,
@@ -20,12 +21,12 @@ with logged(snakemake.log[0]):
     cfg = snakemake.params.config
     plunges = [json.loads(Path(p).read_text()) for p in snakemake.input.plunge]
     statics = [json.loads(Path(p).read_text()) for p in snakemake.input.static]
-    table, fit = plunge_validation(snakemake.input.polar, plunges, cfg)
+    formulas = read_derived(snakemake.input.derived)
+    table, fit = plunge_validation(snakemake.input.polar, plunges, cfg, formulas)
     table.to_csv(snakemake.output.table, index=False)
-    observed = Path(snakemake.input.polar).with_name("observations.json")
     lev = None
-    if observed.exists():  # judged from the vorticity snapshots, with the criterion stated there
-        lev = {float(a): v for a, v in json.loads(observed.read_text())["lev"].items()}
+    for observed in snakemake.input.observations:  # the LEV judged from the snapshots
+        lev = {float(a): v for a, v in json.loads(Path(observed).read_text())["lev"].items()}
     comparison = paper_comparison(table, lev)
     comparison.to_csv(snakemake.output.comparison, index=False)
     campaign_cost(statics, plunges).to_csv(snakemake.output.cost, index=False)
@@ -33,7 +34,8 @@ with logged(snakemake.log[0]):
     cfd_means = pd.DataFrame(
         {"alpha_deg": table["alpha_star_deg"], "CL_mean": table["CL_mean_cfd"]}
     )
-    figures.save(figures.fig9a_mean_lift(fit, cfd_theory_curve(fit, cfg), cfd_means), out["fig9a"])
+    theory = cfd_theory_curve(fit, cfg, formulas)
+    figures.save(figures.fig9a_mean_lift(fit, theory, cfd_means), out["fig9a"])
     figures.save(figures.fig9b_lift_change(table), out["fig9b"])
     figures.save(figures.fig10_cycle(fit, plunges), out["fig10"])
     figures.save(figures.fig12_lesp_cfd(plunges, cfg["lesp"]["critical"]), out["fig12"])

@@ -9,7 +9,7 @@ with logged(snakemake.log[0]):
     spec = snakemake.params.spec
     log_path = Path(snakemake.log[0]).with_name(f"{spec['source']}.log")
     if spec["source"] == "openfoam":  # built by the CFD rules
-        spec = {**spec, "source": "file", "path": snakemake.input[0]}
+        spec = {**spec, "source": "file", "path": snakemake.input.polar[0]}
     polar = make_polar(spec, Path("."), log=log_path)
     write_csv(polar, Path(snakemake.output[0]))
     print(f"{polar.source}: {polar.alpha_deg.size} angles; notes: {list(polar.notes)}")

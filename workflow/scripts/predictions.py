@@ -1,20 +1,15 @@
-"""Rule predictions: the derived formulas evaluated for a polar set over the α* grid."""
+"""Rule predictions: one table of the derived formulas (derived.json) evaluated on the fit of a
+polar set over its α* grid."""
 
-from rom.pipeline import (
-    added_mass_table,
-    lesp_table,
-    load_fit,
-    logged,
-    pitch_table,
-    plunge_table,
-    polar_set_config,
-)
+from rom.derive import read_derived
+from rom.fits import read_fit
+from rom.pipeline import PREDICTION_TABLES, logged
 
 with logged(snakemake.log[0]):
-    cfg = polar_set_config(snakemake.config, snakemake.wildcards.ps)
-    fit = load_fit(snakemake.input.polar, snakemake.params.spec)
-    plunge_table(fit, cfg).to_csv(snakemake.output.plunge, index=False)
-    pitch_table(fit, cfg).to_csv(snakemake.output.pitch, index=False)
-    added_mass_table(fit, cfg).to_csv(snakemake.output.added_mass, index=False)
-    lesp_table(cfg).to_csv(snakemake.output.lesp, index=False)
-    print("predictions written")
+    table = PREDICTION_TABLES[snakemake.wildcards.table](
+        read_fit(snakemake.input.fit),
+        snakemake.params.config,
+        read_derived(snakemake.input.derived),
+    )
+    table.to_csv(snakemake.output[0], index=False)
+    print(f"{snakemake.wildcards.table}: {len(table)} rows")

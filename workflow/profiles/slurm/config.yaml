@@ -5,6 +5,7 @@
 executor: slurm
 jobs: 50
 latency-wait: 60
+rerun-incomplete: true  # a job killed by the scheduler is redone, not refused
 default-resources:
   slurm_partition: "compute"
   runtime: 30

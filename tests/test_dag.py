@@ -1,0 +1,248 @@
+"""The workflow's declared data flow is the real one (issue 13).
+
+On a built results directory (the .test configuration with the committed URANS reference and a
+second polar set), changing one config key plans exactly the jobs that read it and the jobs
+downstream of their outputs; a changed polar file reruns its own set only; a run killed with
+SIGKILL resumes and ends with the outputs of an uninterrupted run; a second run at once is
+refused with a message.
+
+The expected job sets below are the specification, written from what each job computes (which
+figure draws which table, which table reads which key), not from the workflow's declarations.
+"""
+
+from __future__ import annotations
+
+import copy
+import fcntl
+import os
+import shutil
+import signal
+import subprocess
+import time
+from pathlib import Path
+
+import pytest
+from dag_probe import (
+    CHANGES,
+    POLAR_SET,
+    ROOT,
+    SECOND_SET,
+    SHIPPED_POLAR,
+    base_config,
+    build,
+    planned,
+    plans,
+    write_config,
+)
+
+PS = POLAR_SET
+RUNNER = ROOT / "workflow/run_workflow.sh"
+
+
+def predictions(*tables, ps=PS):
+    return {f"predictions[ps={ps}, table={t}]" for t in tables}
+
+
+def figures(*figs, ps=PS):
+    return {f"figure[ps={ps}, fig={f}]" for f in figs}
+
+
+TABLES = ("plunge", "pitch", "added_mass", "separation")
+FIT_FIGURES = ("fig4", "fig5a", "fig5b", "fig6", "fig7", "fig8", "fig9a")  # all but LESP's
+# the figures drawn from each prediction table
+DRAWN_FROM = {"plunge": ("fig5b", "fig9a"), "pitch": ("fig6",), "added_mass": ("fig8",)}
+DRAWN_FROM["separation"] = ("fig7",)
+
+
+def downstream_of_tables(*tables, ps=PS):
+    figs = [f for t in tables for f in DRAWN_FROM[t]]
+    return predictions(*tables, ps=ps) | figures(*figs, ps=ps)
+
+
+def downstream_of_fit(ps=PS):
+    return {f"fit[ps={ps}]"} | predictions(*TABLES, ps=ps) | figures(*FIT_FIGURES, ps=ps)
+
+
+ROM = downstream_of_tables(*TABLES) | {"plunge_validation"}
+GRID = downstream_of_tables("plunge", "pitch", "added_mass")  # Fig. 7 spans the polar's range
+LESP_KINEMATICS = {f"lesp[ps={PS}]", f"figure[ps={PS}, fig=fig12]"}
+NOTHING: set[str] = set()
+
+EXPECTED = {
+    # a file polar is read, not computed: the grid and settings of a polar tool are not used
+    f"polar_sets.{PS}.airfoil": {f"polar[ps={PS}]"} | downstream_of_fit(),
+    f"polar_sets.{PS}.reynolds": {f"polar[ps={PS}]"} | downstream_of_fit(),
+    f"polar_sets.{PS}.mach": NOTHING,
+    f"polar_sets.{PS}.n_crit": NOTHING,
+    f"polar_sets.{PS}.alpha_deg": NOTHING,
+    f"polar_sets.{PS}.fit_range_deg": downstream_of_fit(),
+    f"polar_sets.{PS}.smoothing": downstream_of_fit(),
+    f"polar_sets.{PS}.cd_friction": downstream_of_fit(),
+    f"polar_sets.{PS}.alpha_grid": GRID,
+    "kinematics.k": downstream_of_tables("plunge", "separation") | LESP_KINEMATICS,
+    "kinematics.a_eff_deg": downstream_of_tables("plunge", "separation") | LESP_KINEMATICS,
+    "kinematics.pitch_amplitude_deg": downstream_of_tables("pitch", "added_mass"),
+    "kinematics.pitch_k": downstream_of_tables("pitch"),
+    "kinematics.pitch_axes_a": downstream_of_tables("pitch"),
+    "kinematics.added_mass_k": downstream_of_tables("added_mass"),
+    "kinematics.phase_deg": NOTHING,  # combined motions only; no figure of the workflow
+    **{f"rom.{k}": ROM for k in ("k_hf", "lift_dynamics", "hinge_a", "k_alphadot")},
+    **{f"rom.{k}": ROM for k in ("mu_v", "tau_v_hat", "tau1_hat", "tau2_hat")},
+    # the second set has an alpha_grid range of its own, but not a step
+    "alpha_grid.start_deg": GRID | {"plunge_validation"},
+    "alpha_grid.stop_deg": GRID | {"plunge_validation"},
+    "alpha_grid.step_deg": GRID
+    | downstream_of_tables("plunge", "pitch", "added_mass", ps=SECOND_SET)
+    | {"plunge_validation"},
+    "lesp.critical": figures("fig12") | figures("fig12", ps=SECOND_SET) | {"plunge_validation"},
+    "lesp.alpha_star_deg": LESP_KINEMATICS
+    | {f"lesp[ps={SECOND_SET}]", f"figure[ps={SECOND_SET}, fig=fig12]"},
+    "verification.quick": {"verification", "verification_figure"},
+    # the URANS kinematics of the theory curve; the campaign's keys while it is off: nothing
+    "cfd.k": {"plunge_validation"},
+    "cfd.a_eff_deg": {"plunge_validation"},
+    **{
+        f"cfd.{k}": NOTHING
+        for k in (
+            "airfoil",
+            "reynolds",
+            "iterations",
+            "urans_time",
+            "urans_dt",
+            "urans_from_deg",
+            "steps_per_cycle",
+            "cycles",
+            "max_cycles",
+            "plunge_outer_correctors",
+            "processes",
+        )
+    },
+}
+# keys of the whole configuration that every kinematic or ROM change reaches in both sets
+for key in [k for k in EXPECTED if k.startswith(("kinematics.", "rom."))]:
+    EXPECTED[key] = EXPECTED[key] | {
+        j.replace(f"ps={PS}", f"ps={SECOND_SET}") for j in EXPECTED[key] if f"ps={PS}" in j
+    }
+
+
+def test_every_probed_key_has_an_expectation():
+    assert set(EXPECTED) == set(CHANGES)
+
+
+@pytest.fixture(scope="module")
+def built(tmp_path_factory):
+    """A built .test workflow with a second polar set on a copy of a shipped polar file."""
+    tmp = tmp_path_factory.mktemp("dag")
+    polar = tmp / SHIPPED_POLAR.name
+    shutil.copy2(SHIPPED_POLAR, polar)
+    cfg = base_config(tmp / "results", polar)
+    path = write_config(cfg, tmp / "base.yaml")
+    proc = build(path)
+    assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
+    assert planned(path) == set(), "a built workflow plans nothing"
+    return {"tmp": tmp, "config": cfg, "path": path, "polar": polar}
+
+
+@pytest.fixture(scope="module")
+def key_plans(built):
+    return plans(built["config"], built["tmp"], CHANGES)
+
+
+@pytest.mark.parametrize("key", sorted(CHANGES))
+def test_a_config_change_plans_exactly_the_jobs_that_read_it(key_plans, key):
+    got, want = key_plans[key], EXPECTED[key]
+    extra, missing = sorted(got - want), sorted(want - got)
+    assert got == want, f"{key}: planned, not expected {extra}; expected, not planned {missing}"
+
+
+def test_a_new_polar_set_reruns_nothing_of_the_others(built, tmp_path):
+    cfg = copy.deepcopy(built["config"])
+    cfg["polar_sets"]["third"] = dict(cfg["polar_sets"][SECOND_SET])
+    cfg["active_polar_sets"] = [*cfg["active_polar_sets"], "third"]
+    jobs = planned(write_config(cfg, tmp_path / "third.yaml"))
+    assert jobs and all("ps=third" in j for j in jobs), sorted(jobs)
+
+
+def test_a_changed_polar_file_reruns_its_own_set_only(built, tmp_path):
+    polar = built["polar"]
+    stat = polar.stat()
+    try:
+        os.utime(polar, (stat.st_atime, time.time() + 5))  # as if edited
+        jobs = planned(built["path"])
+    finally:
+        os.utime(polar, ns=(stat.st_atime_ns, stat.st_mtime_ns))
+    assert jobs == {f"polar[ps={SECOND_SET}]"} | downstream_of_fit(SECOND_SET)
+
+
+def test_a_plot_change_reruns_figures_only(built):
+    """Code is an input narrowly: the plotting module feeds the figure jobs, no computation
+    (the URANS validation draws its figures in the job that makes its tables)."""
+    figures_py = ROOT / "rom/figures.py"
+    stat = figures_py.stat()
+    try:
+        os.utime(figures_py, (stat.st_atime, time.time() + 5))
+        jobs = planned(built["path"])
+    finally:
+        os.utime(figures_py, ns=(stat.st_atime_ns, stat.st_mtime_ns))
+    every_figure = figures(*FIT_FIGURES, "fig12") | figures(*FIT_FIGURES, "fig12", ps=SECOND_SET)
+    assert jobs == every_figure | {
+        "verification_figure",
+        "mesh_sensitivity_figure",
+        "plunge_validation",
+    }
+
+
+def _outputs(results: Path) -> dict[str, bytes]:
+    """Every table, JSON and PNG under ``results`` (the derivation cache and logs aside), with
+    the results directory's own path taken out (a fit's note names the file it read)."""
+    out = {}
+    for p in sorted(results.rglob("*")):
+        rel = p.relative_to(results)
+        if p.suffix in (".csv", ".json", ".png") and "cache" not in rel.parts:
+            out[str(rel)] = p.read_bytes().replace(str(results).encode(), b"<results>")
+    return out
+
+
+def test_a_killed_run_resumes_to_the_outputs_of_a_clean_run(built, tmp_path):
+    cfg = copy.deepcopy(built["config"])
+    cfg["results_dir"] = str(tmp_path / "results")
+    cfg["polar_sets"][SECOND_SET]["path"] = str(built["polar"])
+    path = write_config(cfg, tmp_path / "crash.yaml")
+    args = [str(RUNNER), "--cores", "2", "--quiet", "rules", "--configfiles", str(path)]
+    run = subprocess.Popen(args, cwd=ROOT, start_new_session=True, stdout=subprocess.DEVNULL)
+    results = tmp_path / "results"
+    first = [
+        results / "derived/derived.json",
+        results / f"{PS}/fit.npz",
+        results / f"{PS}/lesp.csv",
+    ]
+    t0 = time.monotonic()
+    while not any(p.exists() for p in first) and run.poll() is None:
+        assert time.monotonic() - t0 < 600, "no job finished in 10 min"
+        time.sleep(0.1)
+    assert run.poll() is None, "the run ended before it could be killed"
+    # mid-way: a first job has finished, the last ones have not
+    assert not (results / "cfd_reference/coarse/plunge_validation.csv").exists()
+    os.killpg(run.pid, signal.SIGKILL)
+    run.wait()
+    assert any((ROOT / ".snakemake/locks").iterdir()), "the killed run left its lock"
+    proc = subprocess.run(args, cwd=ROOT, capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
+    assert "clearing the lock of an interrupted run" in proc.stdout
+    resumed = _outputs(results)
+    clean = _outputs(Path(built["config"]["results_dir"]))
+    assert resumed.keys() == clean.keys()
+    differ = [name for name in clean if resumed[name] != clean[name]]
+    assert not differ, differ
+
+
+def test_a_second_run_at_once_is_refused_with_a_message(tmp_path):
+    lock = ROOT / ".snakemake/run_workflow.lock"
+    lock.parent.mkdir(exist_ok=True)
+    with open(lock, "w") as held:
+        fcntl.flock(held, fcntl.LOCK_EX)  # as a run going on would
+        proc = subprocess.run(
+            [str(RUNNER), "-n"], cwd=ROOT, capture_output=True, text=True, timeout=60
+        )
+    assert proc.returncode == 75
+    assert "another run of the workflow is going on" in proc.stderr
