@@ -163,33 +163,50 @@ def test_a_new_polar_set_reruns_nothing_of_the_others(built, tmp_path):
     assert jobs and all("ps=third" in j for j in jobs), sorted(jobs)
 
 
-def test_a_changed_polar_file_reruns_its_own_set_only(built, tmp_path):
-    polar = built["polar"]
-    stat = polar.stat()
+def edited(path: Path, planned_after):
+    """What ``planned_after()`` gives with ``path`` edited (a line appended: Snakemake looks at
+    the content, a touched file with its recorded checksum reruns nothing), then restored."""
+    original, stat = path.read_bytes(), path.stat()
     try:
-        os.utime(polar, (stat.st_atime, time.time() + 5))  # as if edited
-        jobs = planned(built["path"])
+        path.write_bytes(original + b"\n# edited by tests/test_dag.py\n")
+        return planned_after()
+    finally:
+        path.write_bytes(original)
+        os.utime(path, ns=(stat.st_atime_ns, stat.st_mtime_ns))
+
+
+def test_a_changed_polar_file_reruns_its_own_set_only(built):
+    jobs = edited(built["polar"], lambda: planned(built["path"]))
+    assert jobs == {f"polar[ps={SECOND_SET}]"} | downstream_of_fit(SECOND_SET)
+
+
+def test_a_touched_polar_file_reruns_nothing(built):
+    polar, stat = built["polar"], built["polar"].stat()
+    try:
+        os.utime(polar, (stat.st_atime, time.time() + 5))
+        assert planned(built["path"]) == set()
     finally:
         os.utime(polar, ns=(stat.st_atime_ns, stat.st_mtime_ns))
-    assert jobs == {f"polar[ps={SECOND_SET}]"} | downstream_of_fit(SECOND_SET)
 
 
 def test_a_plot_change_reruns_figures_only(built):
     """Code is an input narrowly: the plotting module feeds the figure jobs, no computation
     (the URANS validation draws its figures in the job that makes its tables)."""
-    figures_py = ROOT / "rom/figures.py"
-    stat = figures_py.stat()
-    try:
-        os.utime(figures_py, (stat.st_atime, time.time() + 5))
-        jobs = planned(built["path"])
-    finally:
-        os.utime(figures_py, ns=(stat.st_atime_ns, stat.st_mtime_ns))
+    jobs = edited(ROOT / "rom/figures.py", lambda: planned(built["path"]))
     every_figure = figures(*FIT_FIGURES, "fig12") | figures(*FIT_FIGURES, "fig12", ps=SECOND_SET)
     assert jobs == every_figure | {
         "verification_figure",
         "mesh_sensitivity_figure",
         "plunge_validation",
     }
+
+
+def test_an_engine_change_reruns_the_derivation_and_what_uses_its_formulas(built):
+    jobs = edited(ROOT / "rom/lie.py", lambda: planned(built["path"]))
+    uses_formulas = {"derive", "verification", "verification_figure", "plunge_validation"}
+    for ps in (PS, SECOND_SET):
+        uses_formulas |= downstream_of_tables(*TABLES, ps=ps)
+    assert jobs == uses_formulas  # not the polars, fits, LESP or Figs 4, 5(a), 12
 
 
 def _outputs(results: Path) -> dict[str, bytes]:
