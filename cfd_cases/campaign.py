@@ -94,6 +94,11 @@ def run_static(
     finished URANS angle under ``root``, else from uniform flow.
     """
     root = Path(root)
+    if start_from is not None and not (Path(start_from).is_dir() and _has_solution(start_from)):
+        raise ValueError(
+            f"{start_from}: no solution to start the URANS at {alpha_deg:g} deg from; fix: run "
+            "that case first (a finished case on the same mesh level) or drop --start-from"
+        )
     flow = Flow(airfoil, reynolds, alpha_deg)
     steady = write_case(
         StaticCase(flow, level, True, iterations, processes=processes),
@@ -121,11 +126,6 @@ def run_static(
             start = steady
         elif start_from is not None:
             start = Path(start_from)
-            if not (start.is_dir() and _has_solution(start)):
-                raise ValueError(
-                    f"{start}: no solution to start the URANS at {alpha_deg:g} deg from; "
-                    "fix: run that case first or drop --start-from"
-                ) from None
         else:
             start = _nearest_urans(root, alpha_deg)
         # Euler where backward diverges; the iterations that removed the plunging bursts where

@@ -509,3 +509,17 @@ def test_a_plunge_without_its_static_solution_is_refused_before_anything_is_writ
     with pytest.raises(ValueError, match="no static solution"):
         campaign.run_plunge(12.0, missing, tmp_path, "tiny")
     assert not campaign.plunge_case_dir(tmp_path, 12.0, 0.5, 5.0).exists()
+
+
+def test_a_urans_start_without_a_solution_is_refused_before_anything_is_written(tmp_path):
+    """--start-from names the case a diverging steady angle's URANS starts from: one without a
+    solved time is refused up front, naming it and the fix, and no case is written."""
+    from cfd_cases import campaign
+
+    missing = tmp_path / "steady_a10"
+    with pytest.raises(ValueError, match=r"steady_a10: no solution to start the URANS .* fix"):
+        campaign.run_static(20.0, tmp_path, "tiny", start_from=missing)
+    missing.mkdir()
+    with pytest.raises(ValueError, match="no solution to start the URANS"):
+        campaign.run_static(20.0, tmp_path, "tiny", start_from=missing)
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["steady_a10"]
