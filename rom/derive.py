@@ -26,6 +26,7 @@ from pathlib import Path
 import sympy as sp
 
 from .corrections import OUTPUTS, MeanResult
+from .layers import ENGINE_FILES
 from .model import SUCTION_CHOICES, SYM
 from .scaling import LIFT_DYNAMICS, MOTIONS, TAU_V_SCALINGS, Scaling
 
@@ -48,16 +49,6 @@ __all__ = [
 
 ROUTES = ("voc", "orbit")
 TRUNCATIONS = ("second", "first")
-ENGINE_FILES = (  # the modules whose source defines a derived result (cache key, workflow input)
-    "harmonics.py",
-    "model.py",
-    "lie.py",
-    "scaling.py",
-    "averaging.py",
-    "periodic_orbit.py",
-    "corrections.py",
-    "derive.py",
-)
 
 
 @dataclass(frozen=True)
@@ -325,8 +316,13 @@ def _write_atomic(path: Path, text: str) -> None:
         raise
 
 
-def write_all(out_dir: Path | str, cache: Path | None = None) -> tuple[Path, int]:
-    """Derive every option set and write ``derived.json`` (a list of records) to ``out_dir``.
+def write_all(
+    out_dir: Path | str,
+    cache: Path | None = None,
+    options: list[DeriveOptions] | None = None,
+) -> tuple[Path, int]:
+    """Derive every option set (``options``: these only) and write ``derived.json`` (a list of
+    records) to ``out_dir``.
 
     Each record holds the steady value and the correction as text, LaTeX and ``srepr`` (the
     exact expression, assumptions included), so that :func:`read_derived` gives the formulas
@@ -336,7 +332,7 @@ def write_all(out_dir: Path | str, cache: Path | None = None) -> tuple[Path, int
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     table = []
-    for opts, res in derive_all(list(all_options()), directory=cache).items():
+    for opts, res in derive_all(list(options or all_options()), directory=cache).items():
         for name, r in res.items():
             table.append(
                 {

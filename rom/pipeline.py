@@ -13,6 +13,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from .config import ConfigError, alpha_grid, check_config
 from .fits import PolarFit, fit_polar
 from .paper import URANS_CLAIMS
 from .polars import MIN_POINTS, Polar, PolarError, read_polar
@@ -38,29 +39,8 @@ __all__ = [
     "plunge_validation",
     "paper_comparison",
     "cfd_theory_curve",
+    "grid_convergence_index",
 ]
-
-
-class ConfigError(ValueError):
-    """A configuration that cannot run, naming the key and the fix."""
-
-
-def alpha_grid(config: Mapping) -> np.ndarray:
-    g = config["alpha_grid"]
-    if g["stop_deg"] <= g["start_deg"]:
-        raise ConfigError(
-            f"alpha_grid: stop_deg {g['stop_deg']} must exceed start_deg {g['start_deg']}"
-        )
-    return np.arange(g["start_deg"], g["stop_deg"] + 1e-9, g["step_deg"])
-
-
-def polar_set_config(config: Mapping, name: str) -> dict:
-    """The configuration as polar set ``name`` sees it: its own ``alpha_grid`` range, if it
-    gives one (a polar narrower than the others), in place of the global one."""
-    own = config["polar_sets"][name].get("alpha_grid")
-    if not own:
-        return dict(config)
-    return {**config, "alpha_grid": {**config["alpha_grid"], **own}}
 
 
 def plunge_kinematics(config: Mapping, alpha_deg) -> Kinematics:
@@ -83,88 +63,6 @@ def settings_from_config(config: Mapping, **changes) -> ROMSettings:
     }
     base.update(changes)
     return ROMSettings(**base)
-
-
-def _polar_range(spec: Mapping, base: Path, name: str) -> tuple[float, float]:
-    """The α range (degrees) the fitted polar of a set will cover."""
-    lo_fit, hi_fit = spec["fit_range_deg"]
-    if spec["source"] == "file":
-        if "path" not in spec:
-            raise ConfigError(f"polar_sets.{name}.path: a 'file' source needs a path")
-        path = base / spec["path"]
-        if not path.exists():
-            raise ConfigError(
-                f"polar_sets.{name}.path: {spec['path']} does not exist; give an existing "
-                "polar file (CSV, XFOIL .pol, AeroDyn table)"
-            )
-        try:
-            polar = read_polar(path, mirror=spec["mirror"])
-        except PolarError as err:
-            raise ConfigError(f"polar_sets.{name}.path: {err}") from None
-        lo, hi = polar.alpha_range_deg
-    else:  # a tool, or the URANS campaign: the configured α grid
-        start, stop, step = spec["alpha_deg"]
-        if step <= 0 or stop <= start:
-            raise ConfigError(f"polar_sets.{name}.alpha_deg: need start < stop and step > 0")
-        lo, hi = (-stop, stop) if spec["mirror"] else (start, stop)
-    return max(lo, lo_fit), min(hi, hi_fit)
-
-
-def check_config(config: Mapping, base: Path | str = ".") -> None:
-    """Checks beyond the schema: names, files, and that every oscillation stays on the polar."""
-    base = Path(base)
-    sets = config["polar_sets"]
-    for name in config["active_polar_sets"]:
-        if name not in sets:
-            raise ConfigError(
-                f"active_polar_sets: {name!r} is not defined under polar_sets "
-                f"(defined: {', '.join(sets)})"
-            )
-    kin = config["kinematics"]
-    a_eff = kin["a_eff_deg"]
-    for name in config["active_polar_sets"]:
-        spec = sets[name]
-        grid = alpha_grid(polar_set_config(config, name))
-        lo, hi = _polar_range(spec, base, name)
-        need_lo, need_hi = grid[0] - a_eff, grid[-1] + a_eff
-        if need_lo < lo - 1e-9 or need_hi > hi + 1e-9:
-            raise ConfigError(
-                f"alpha_grid with kinematics.a_eff_deg = {a_eff:g}: the oscillations span "
-                f"{need_lo:g}..{need_hi:g} deg but polar set {name!r} covers {lo:g}..{hi:g} deg; "
-                f"narrow alpha_grid (or give polar_sets.{name}.alpha_grid), reduce a_eff_deg, "
-                "widen fit_range_deg or set mirror: true"
-            )
-        for a in config["lesp"]["alpha_star_deg"]:
-            if not lo <= a <= hi:
-                raise ConfigError(
-                    f"lesp.alpha_star_deg: {a:g} deg lies outside polar set {name!r} "
-                    f"({lo:g}..{hi:g} deg)"
-                )
-    cfd = config["cfd"]
-    if cfd["max_cycles"] < cfd["cycles"]:
-        raise ConfigError(
-            f"cfd.max_cycles = {cfd['max_cycles']} is below cfd.cycles = {cfd['cycles']}: "
-            "the run-on limit must be at least the cycles every case runs; raise it"
-        )
-    study = cfd.get("mesh_study")
-    if study:
-        if study["level"] == cfd["level"]:
-            raise ConfigError(
-                f"cfd.mesh_study.level is cfd.level ({cfd['level']!r}): a mesh study needs a "
-                "second level; choose another or set cfd.mesh_study: null"
-            )
-        extra = sorted(set(study["alpha_deg"]) - set(cfd["static_alpha_deg"]))
-        if extra:
-            raise ConfigError(
-                f"cfd.mesh_study.alpha_deg: {extra} deg not in cfd.static_alpha_deg, so there is "
-                "no base-level result to compare with; add them there or drop them here"
-            )
-    ref = cfd.get("reference")
-    if not cfd["enabled"] and ref is not None and not (base / ref).is_dir():
-        raise ConfigError(
-            f"cfd.reference: {base / ref} is not a directory; point it at exported campaign "
-            "summaries (`python -m cfd_cases export-reference`) or set cfd.reference: null"
-        )
 
 
 def make_polar(spec: Mapping, base: Path | str = ".", log: Path | None = None) -> Polar:
@@ -527,6 +425,42 @@ def mesh_sensitivity(base: list[dict], study: list[dict]) -> tuple[pd.DataFrame,
             "date": prov.get("date"),
         }
     return pd.DataFrame(rows), levels
+
+
+def grid_convergence_index(
+    values: list[float], ratio: float, order: float | None = None
+) -> dict[str, float]:
+    """Roache's grid convergence index of the finest of 2 or 3 solutions (coarse → fine) whose
+    mesh size or time step shrinks by the constant factor ``ratio`` > 1 (ASME V&V 20).
+
+    With three solutions and no ``order`` the observed order p = ln(ε₃₂/ε₂₁)/ln r is used
+    with the safety factor 1.25; with two, the formal ``order`` must be given and the factor
+    is 3.  Returns ``order``, ``observed`` (1.0 if p was observed), the Richardson-extrapolated
+    value, the fine solution's estimated error and ``gci`` = factor × |error| / |fine|.
+    """
+    f = [float(v) for v in values]
+    if len(f) not in (2, 3) or ratio <= 1:
+        raise ValueError(f"need 2 or 3 solutions and a refinement ratio > 1, got {f}, {ratio}")
+    observed = len(f) == 3 and order is None
+    if observed:
+        e32, e21 = f[1] - f[0], f[2] - f[1]
+        if e21 == 0 or e32 / e21 <= 0:
+            raise ValueError(
+                f"solutions {f} do not converge monotonically: no observed order; give the "
+                "formal order or refine further"
+            )
+        order = float(np.log(e32 / e21) / np.log(ratio))
+    if order is None:
+        raise ValueError("two solutions: give the formal order of the scheme")
+    error = (f[-1] - f[-2]) / (ratio**order - 1)  # Richardson: fine minus the limit
+    safety = 1.25 if len(f) == 3 else 3.0
+    return {
+        "order": order,
+        "observed": float(observed),
+        "extrapolated": f[-1] + error,
+        "error_fine": error,
+        "gci": safety * abs(error) / abs(f[-1]),
+    }
 
 
 def campaign_cost(statics: list[dict], plunges: list[dict]) -> pd.DataFrame:

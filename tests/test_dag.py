@@ -225,20 +225,21 @@ def test_a_killed_run_resumes_to_the_outputs_of_a_clean_run(built, tmp_path):
     cfg["results_dir"] = str(tmp_path / "results")
     cfg["polar_sets"][SECOND_SET]["path"] = str(built["polar"])
     path = write_config(cfg, tmp_path / "crash.yaml")
+    # the derivation's content-addressed cache, as a warm machine has it: the run is about the
+    # workflow resuming, not about deriving again (the fixture derived from an empty cache)
+    shutil.copytree(
+        Path(built["config"]["results_dir"]) / "derived/cache", tmp_path / "results/derived/cache"
+    )
     args = [str(RUNNER), "--cores", "2", "--quiet", "rules", "--configfiles", str(path)]
     run = subprocess.Popen(args, cwd=ROOT, start_new_session=True, stdout=subprocess.DEVNULL)
     results = tmp_path / "results"
-    first = [
-        results / "derived/derived.json",
-        results / f"{PS}/fit.npz",
-        results / f"{PS}/lesp.csv",
-    ]
+    first = [results / f"{PS}/figures/{f}.png" for f in ("fig4", "fig5a", "fig12")]
     t0 = time.monotonic()
     while not any(p.exists() for p in first) and run.poll() is None:
         assert time.monotonic() - t0 < 600, "no job finished in 10 min"
         time.sleep(0.1)
     assert run.poll() is None, "the run ended before it could be killed"
-    # mid-way: a first job has finished, the last ones have not
+    # mid-way: a first figure is drawn, the last jobs have not run
     assert not (results / "cfd_reference/coarse/plunge_validation.csv").exists()
     os.killpg(run.pid, signal.SIGKILL)
     run.wait()

@@ -6,7 +6,7 @@ import pytest
 import sympy as sp
 
 from rom.averaging import voc_average
-from rom.derive import DeriveOptions, all_options, derive, specialize, thrust_control_parameter
+from rom.derive import DeriveOptions, derive, specialize, thrust_control_parameter
 from rom.model import SYM
 from rom.periodic_orbit import orbit_average
 from rom.scaling import LIFT_DYNAMICS, MOTIONS, TAU_V_SCALINGS, Scaling
@@ -151,10 +151,11 @@ def test_derived_json_holds_the_engine_formulas_exactly(tmp_path):
     """The workflow's predictions read derived.json only: it must give the derive() results."""
     from rom.derive import read_derived, write_all
 
-    path, n = write_all(tmp_path)
+    chosen = [DeriveOptions("plunge", "paper", "finite", "alpha"), DeriveOptions("pitch")]
+    path, n = write_all(tmp_path, options=chosen)  # one general case: the cache has it
     formulas = read_derived(path)
-    assert n == 3 * len(list(all_options()))
-    for opts in (DeriveOptions("plunge", "paper", "finite", "alpha"), DeriveOptions("pitch")):
+    assert n == 3 * len(chosen)
+    for opts in chosen:
         got, want = formulas(opts), derive(opts)
         for name in want:
             assert got[name].steady == want[name].steady

@@ -236,3 +236,23 @@ def test_a_narrower_polar_set_brings_its_own_alpha_grid(config, tmp_path):
     check_config(cfg, ROOT)
     assert alpha_grid(polar_set_config(cfg, "narrow"))[-1] == 20.0
     assert alpha_grid(polar_set_config(cfg, "naca0012_re7e5_sheldahl"))[-1] == 25.0
+
+
+def test_grid_convergence_index_of_solutions_in_the_asymptotic_range():
+    """f(h) = f* + C h^p exactly: Richardson's error of the finest solution is its true error,
+    the observed order is p, and the GCI is the safety factor times that error (Roache)."""
+    from rom.pipeline import grid_convergence_index
+
+    exact, c, p, r = 2.0, 0.3, 2.0, 2.0
+    f = [exact + c * h**p for h in (1.0, 1 / r, 1 / r**2)]
+    three = grid_convergence_index(f, r)
+    assert three["order"] == pytest.approx(p, rel=1e-12) and three["observed"] == 1.0
+    assert three["extrapolated"] == pytest.approx(exact, rel=1e-12)
+    assert three["gci"] == pytest.approx(1.25 * (f[-1] - exact) / f[-1], rel=1e-12)
+    two = grid_convergence_index(f[1:], r, order=p)  # two solutions: the formal order, factor 3
+    assert two["error_fine"] == pytest.approx(exact - f[-1], rel=1e-12)
+    assert two["gci"] == pytest.approx(3 * (f[-1] - exact) / f[-1], rel=1e-12)
+    with pytest.raises(ValueError, match="monotonically"):
+        grid_convergence_index([1.0, 1.2, 1.1], r)
+    with pytest.raises(ValueError, match="formal order"):
+        grid_convergence_index(f[1:], r)

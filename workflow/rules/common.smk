@@ -3,8 +3,8 @@ from pathlib import Path
 
 from snakemake.utils import validate
 
-from rom.derive import ENGINE_FILES
-from rom.pipeline import ConfigError, check_config, polar_set_config
+from rom.config import ConfigError, check_config, polar_set_config
+from rom.layers import ENGINE_FILES
 
 validate(config, schema="../schemas/config.schema.yaml")
 try:
