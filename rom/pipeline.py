@@ -40,6 +40,7 @@ __all__ = [
     "paper_comparison",
     "cfd_theory_curve",
     "grid_convergence_index",
+    "plunge_convergence",
 ]
 
 
@@ -425,6 +426,45 @@ def mesh_sensitivity(base: list[dict], study: list[dict]) -> tuple[pd.DataFrame,
             "date": prov.get("date"),
         }
     return pd.DataFrame(rows), levels
+
+
+def plunge_convergence(cases: Mapping[str, tuple[dict, dict]]) -> pd.DataFrame:
+    """The same plunging case on several meshes or time steps, side by side (issue 16).
+
+    ``cases`` maps a label to (plunging summary, static summary at α* on the same mesh level),
+    both as written by ``cfd_cases.campaign``.  One row each: mesh level, cells, first cell,
+    steps per cycle, time scheme, C̄_L, C̄_D, ΔC̄_L = C̄_L − C_L,s, χ_T by (6.2), the response
+    period, the cycle from which it is periodic, and the solver CPU time.
+    """
+    rows = []
+    for label, (p, s) in cases.items():
+        prov, spec = p["provenance"], p.get("spec", {})
+        q = p["H"] ** 2 * p["k"] ** 2 / 4
+        period = p.get("response_period_cycles", 1)
+        rows.append(
+            {
+                "case": label,
+                "alpha_star_deg": p["alpha_star_deg"],
+                "level": prov["mesh_level"],
+                "cells": prov["cells"],
+                "first_cell": prov.get("first_cell"),
+                "steps_per_cycle": prov["steps_per_cycle"],
+                "time_scheme": spec.get("time_scheme", "Euler"),
+                "CL_mean": p["CL_mean"],
+                "CD_mean": p["CD_mean"],
+                "CL_s": s["CL"],
+                "CD_s": s["CD"],
+                "dCL": p["CL_mean"] - s["CL"],
+                "chi_T": -(p["CD_mean"] - s["CD"]) / q,
+                "response_period_cycles": period,
+                "cycles_run": p["cycles_run"],
+                "periodic_from_cycle": cycles_to_periodicity(
+                    p["cycle_means"], p["periodicity_tolerance"], period
+                ),
+                "cpu_time_s": prov.get("cpu_time_s", float("nan")),
+            }
+        )
+    return pd.DataFrame(rows)
 
 
 def grid_convergence_index(

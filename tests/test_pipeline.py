@@ -256,3 +256,42 @@ def test_grid_convergence_index_of_solutions_in_the_asymptotic_range():
         grid_convergence_index([1.0, 1.2, 1.1], r)
     with pytest.raises(ValueError, match="formal order"):
         grid_convergence_index(f[1:], r)
+
+
+def test_plunge_convergence_rows_follow_the_definitions():
+    """χ_T by (6.2) and ΔC̄_L from the summaries' own numbers, computed here by hand."""
+    from rom.pipeline import plunge_convergence
+
+    def plunge(cl, cd, steps, cpu):
+        return {
+            "alpha_star_deg": 20.0,
+            "k": 0.5,
+            "H": 0.2,
+            "CL_mean": cl,
+            "CD_mean": cd,
+            "cycles_run": 4,
+            "periodicity_tolerance": 5e-3,
+            "response_period_cycles": 1,
+            "cycle_means": {"CL": [1.5, 1.2, 1.1, 1.1], "CD": [0.3, 0.4, 0.4, 0.4]},
+            "provenance": {
+                "mesh_level": "coarse",
+                "cells": 14300,
+                "first_cell": 1e-4,
+                "steps_per_cycle": steps,
+                "cpu_time_s": cpu,
+            },
+            "spec": {"time_scheme": "Euler"},
+        }
+
+    static = {"CL": 0.6, "CD": 0.25}
+    t = plunge_convergence(
+        {
+            "T/430": (plunge(1.1, 0.4, 430, 10.0), static),
+            "T/860": (plunge(1.0, 0.38, 860, 20.0), static),
+        }
+    )
+    q = 0.2**2 * 0.5**2 / 4
+    assert list(t["case"]) == ["T/430", "T/860"]
+    assert t["chi_T"].tolist() == pytest.approx([-(0.4 - 0.25) / q, -(0.38 - 0.25) / q])
+    assert t["dCL"].tolist() == pytest.approx([0.5, 0.4])
+    assert t["periodic_from_cycle"].tolist() == [4, 4]  # cycle 4 first repeats the one before
