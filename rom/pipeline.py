@@ -13,7 +13,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from .config import ConfigError, alpha_grid, check_config
+from .config import ConfigError, alpha_grid, check_config, polar_set_config
 from .fits import PolarFit, fit_polar
 from .paper import URANS_CLAIMS
 from .polars import MIN_POINTS, Polar, PolarError, read_polar
@@ -28,6 +28,7 @@ __all__ = [
     "settings_from_config",
     "plunge_kinematics",
     "alpha_grid",
+    "polar_set_config",
     "plunge_table",
     "pitch_table",
     "added_mass_table",

@@ -216,7 +216,7 @@ def test_campaign_cost_totals_and_an_unknown_time():
 def test_a_narrower_polar_set_brings_its_own_alpha_grid(config, tmp_path):
     """A polar to 25 deg cannot carry α* up to 25 deg with A_eff = 5 deg: refused with the
     remedy, and accepted with the set's own range, which only that set's tables use."""
-    from rom.pipeline import ConfigError, alpha_grid, check_config, polar_set_config
+    from rom.config import ConfigError, alpha_grid, check_config, polar_set_config
 
     a = np.arange(0.0, 26.0)
     pd.DataFrame({"alpha_deg": a, "cl": 0.1 * a, "cd": 0.01 + 0.001 * a**2}).to_csv(
