@@ -306,6 +306,9 @@ def _write_atomic(path: Path, text: str) -> None:
     """Write through a temporary file of this process's own (concurrent jobs may share a
     cache directory) and rename it into place: a reader never sees a half-written file."""
     fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    umask = os.umask(0)
+    os.umask(umask)
+    os.fchmod(fd, 0o666 & ~umask)  # mkstemp's 0600 is for secrets, not for results
     try:
         with os.fdopen(fd, "w") as f:
             f.write(text)

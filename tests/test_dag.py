@@ -15,6 +15,7 @@ from __future__ import annotations
 import copy
 import fcntl
 import os
+import shlex
 import shutil
 import signal
 import subprocess
@@ -28,6 +29,7 @@ from dag_probe import (
     ROOT,
     SECOND_SET,
     SHIPPED_POLAR,
+    SNAKEMAKE,
     base_config,
     build,
     planned,
@@ -244,7 +246,10 @@ def test_a_killed_run_resumes_to_the_outputs_of_a_clean_run(built, tmp_path):
     os.killpg(run.pid, signal.SIGKILL)
     run.wait()
     assert any((ROOT / ".snakemake/locks").iterdir()), "the killed run left its lock"
-    proc = subprocess.run(args, cwd=ROOT, capture_output=True, text=True)
+    # resumed as `make all` runs it: from a shell whose command line names Snakemake (which
+    # must not pass for a Snakemake process running here)
+    shell = f"SNAKEMAKE={shlex.quote(SNAKEMAKE)} {shlex.join(args)}"
+    proc = subprocess.run(["sh", "-c", shell], cwd=ROOT, capture_output=True, text=True)
     assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
     assert "clearing the lock of an interrupted run" in proc.stdout
     resumed = _outputs(results)

@@ -17,15 +17,24 @@ if ! flock -n 9; then
        "(or stop it) and run make all again" >&2
   exit 75
 fi
-if [ -n "$(ls -A .snakemake/locks 2>/dev/null)" ]; then
+# Is a Snakemake process (the program itself, not a shell that names it) running in this
+# directory?
+snakemake_running_here() {
+  local here d args
   here=$(pwd -P)
-  running=no
-  for pid in $(pgrep -f 'bin/snakemake' || true); do
-    if [ "$pid" != "$$" ] && [ "$(readlink "/proc/$pid/cwd" 2>/dev/null)" = "$here" ]; then
-      running=yes
-    fi
+  for d in /proc/[0-9]*; do
+    [ "${d#/proc/}" = "$$" ] && continue
+    [ "$(readlink "$d/cwd" 2>/dev/null)" = "$here" ] || continue
+    mapfile -d '' -t args < "$d/cmdline" 2>/dev/null || continue
+    case " ${args[0]##*/} ${args[1]##*/} ${args[2]:-} " in
+      " snakemake "* | *" python"*" snakemake "* | *" -m snakemake ") return 0 ;;
+    esac
   done
-  if [ "$running" = yes ]; then
+  return 1
+}
+
+if [ -n "$(ls -A .snakemake/locks 2>/dev/null)" ]; then
+  if snakemake_running_here; then
     echo "make all: a Snakemake process (started by hand) is running in $PWD; wait for it" >&2
     exit 75
   fi
