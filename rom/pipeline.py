@@ -214,6 +214,7 @@ def separation_table(
     """Kirchhoff's x0 and the mean separation x̄_s of plunging at the configured k and A_eff
     (Fig. 7), over the fitted polar's range less the amplitude, every ``step_deg``."""
     kin = plunge_kinematics(config, 0.0)
+    # A_eff through degrees and back, as Fig. 7 always took it: the same grid to the last bit
     margin = np.radians(float(np.degrees(kin.a_eff)))
     a = np.arange(fit.alpha_min + margin, fit.alpha_max - margin + 1e-12, np.radians(step_deg))
     deg = np.degrees(a)
