@@ -17,8 +17,9 @@ import tempfile
 import time
 from pathlib import Path
 
-from cfd_cases.case import Flow, PlungeCase, write_case
+from cfd_cases.directories import write_case
 from cfd_cases.run import openfoam_available, run_case
+from cfd_cases.specs import Flow, PlungeCase
 
 EARLIER = {  # the settings this project used before, as text edits of the written case
     "system/fvSolution": [

@@ -10,7 +10,7 @@ import tempfile
 import time
 from pathlib import Path
 
-from rom.derive import all_options, derive_all
+from rom.engine.derive import all_options, derive_all
 
 
 def main() -> None:

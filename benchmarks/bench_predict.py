@@ -11,9 +11,9 @@ from pathlib import Path
 
 import numpy as np
 
-from rom.fits import fit_polar
+from rom.analysis.predict import Kinematics, averaged
 from rom.polars import read_polar
-from rom.predict import Kinematics, averaged
+from rom.polars.fits import fit_polar
 
 POLAR = Path(__file__).resolve().parents[1] / "resources/polars/naca0012_re700000_sheldahl1981.csv"
 

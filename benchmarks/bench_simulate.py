@@ -10,8 +10,8 @@ import time
 
 import numpy as np
 
-from rom.simulate import Case, ModelParameters, long_integration, simulate_periodic
-from rom.verify import run_study
+from rom.analysis.verification import run_study
+from rom.numerics.simulate import Case, ModelParameters, long_integration, simulate_periodic
 
 
 def main() -> None:
@@ -19,6 +19,8 @@ def main() -> None:
         lift_curve=lambda a: 1.25 * np.sin(np.pi * a / 0.52),
         separation_curve=lambda a: 1 / (1 + np.exp((a - 0.28) / 0.04)),
         suction=lambda a: 2 * np.pi * (1 + 0.6 * np.sin(4 * a)),
+        lift_dynamics="convective",  # the poles move with U: the harder case for shooting
+        tau2_hat=0.5,
     )
     case = Case(0.24, A_alpha=0.03, H=0.05, phase=0.7, k=0.5, U=2.0)
     simulate_periodic(params, [case])  # compile

@@ -20,7 +20,7 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from rom.pipeline import plunge_validation
+from rom.analysis.validation import plunge_validation
 
 ROOT = Path(__file__).resolve().parents[1]
 

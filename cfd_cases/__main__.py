@@ -3,7 +3,9 @@
     python -m cfd_cases static --alpha-deg 5 --root DIR [--level coarse] [--reynolds 5e5] [--urans]
         [--outer-correctors 2] [--start-from CASE]
     python -m cfd_cases plunge --alpha-deg 15 --static-case DIR --root DIR [--k 0.5] [--a-eff-deg 5]
-        [--cycles 8] [--max-cycles 16]
+        [--cycles 8] [--max-cycles 16] [--steps-per-cycle 430] [--time-scheme Euler]
+    python -m cfd_cases sweep --alphas-deg 14 15 16 --start CASE --root DIR [--summaries DIR]
+        [--level coarse] [--urans-time 120] [--urans-dt 0.01]
     python -m cfd_cases export-reference --from results/cfd/coarse --to cfd_cases/reference/coarse
 
 Each run resumes an interrupted case and prints its summary as JSON; a diverged or unsettled
@@ -18,8 +20,8 @@ import shutil
 import sys
 from pathlib import Path
 
-from .campaign import run_plunge, run_static, to_jsonable
-from .case import StaticCase
+from .campaign import run_plunge, run_static, run_sweep, to_jsonable
+from .specs import StaticCase
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -32,21 +34,9 @@ def main(argv: list[str] | None = None) -> int:
     s = sub.add_parser("static")
     s.add_argument("--alpha-deg", type=float, required=True)
     s.add_argument("--root", type=Path, required=True)
-    s.add_argument("--level", default="coarse")
-    s.add_argument("--reynolds", type=float, default=5e5)
-    s.add_argument("--airfoil", default="NACA 0012")
-    s.add_argument("--iterations", type=int, default=2500)
-    s.add_argument("--urans-time", type=float, default=120.0)
-    s.add_argument("--urans-dt", type=float, default=0.01)
-    s.add_argument("--processes", type=int, default=1)
+    _static_options(s)
     s.add_argument(
         "--urans", action="store_true", help="always run transient URANS (angles past stall)"
-    )
-    s.add_argument(
-        "--outer-correctors",
-        type=int,
-        default=StaticCase.outer_correctors,
-        help="PIMPLE iterations per URANS time step (an unresolved lift reruns with 10)",
     )
     s.add_argument(
         "--start-from",
@@ -55,6 +45,28 @@ def main(argv: list[str] | None = None) -> int:
         help="a finished case on the same mesh level to start the URANS from where the steady "
         "iterations diverge (default: the nearest finished URANS angle, else uniform flow)",
     )
+    w = sub.add_parser("sweep", help="one branch of the static polar, angle after angle")
+    w.add_argument(
+        "--alphas-deg",
+        type=float,
+        nargs="+",
+        required=True,
+        help="the angles in sweep order (up: 14 15 ... 25; down: 25 24 ... 14)",
+    )
+    w.add_argument("--root", type=Path, required=True, help="one directory per branch")
+    w.add_argument(
+        "--start",
+        type=Path,
+        required=True,
+        help="the finished case the first angle starts from (its branch's state)",
+    )
+    w.add_argument(
+        "--summaries",
+        type=Path,
+        default=None,
+        help="write a{ALPHA}.json here as each angle finishes; a rerun skips those",
+    )
+    _static_options(w)
     q = sub.add_parser("plunge")
     q.add_argument("--alpha-deg", type=float, required=True)
     q.add_argument("--static-case", type=Path, required=True)
@@ -70,6 +82,11 @@ def main(argv: list[str] | None = None) -> int:
     )
     q.add_argument(
         "--outer-correctors", type=int, default=10, help="PIMPLE iterations per time step"
+    )
+    q.add_argument(
+        "--time-scheme",
+        default="Euler",
+        help="Euler (default), backward, or 'CrankNicolson PSI' (off-centred, 0 <= PSI <= 1)",
     )
     q.add_argument("--processes", type=int, default=1)
     e = sub.add_parser("export-reference", help="copy a campaign's small summaries")
@@ -92,6 +109,21 @@ def main(argv: list[str] | None = None) -> int:
                 outer_correctors=args.outer_correctors,
                 start_from=args.start_from,
             )
+        elif args.cmd == "sweep":
+            out = run_sweep(
+                args.alphas_deg,
+                args.root,
+                args.start,
+                args.level,
+                summaries=args.summaries,
+                reynolds=args.reynolds,
+                airfoil=args.airfoil,
+                iterations=args.iterations,
+                urans_time=args.urans_time,
+                urans_dt=args.urans_dt,
+                processes=args.processes,
+                outer_correctors=args.outer_correctors,
+            )
         elif args.cmd == "plunge":
             out = run_plunge(
                 args.alpha_deg,
@@ -106,6 +138,7 @@ def main(argv: list[str] | None = None) -> int:
                 processes=args.processes,
                 max_cycles=args.max_cycles,
                 outer_correctors=args.outer_correctors,
+                time_scheme=args.time_scheme,
             )
         else:
             out = export_reference(args.src, args.dst)
@@ -114,6 +147,23 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     print(json.dumps(to_jsonable(out)))
     return 0
+
+
+def _static_options(p: argparse.ArgumentParser) -> None:
+    """The options of a static angle's run (``static`` and each angle of a ``sweep``)."""
+    p.add_argument("--level", default="coarse")
+    p.add_argument("--reynolds", type=float, default=5e5)
+    p.add_argument("--airfoil", default="NACA 0012")
+    p.add_argument("--iterations", type=int, default=2500)
+    p.add_argument("--urans-time", type=float, default=120.0)
+    p.add_argument("--urans-dt", type=float, default=0.01)
+    p.add_argument("--processes", type=int, default=1)
+    p.add_argument(
+        "--outer-correctors",
+        type=int,
+        default=StaticCase.outer_correctors,
+        help="PIMPLE iterations per URANS time step (an unresolved lift reruns with 10)",
+    )
 
 
 def export_reference(src: Path, dst: Path) -> dict:

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import json
 import math
+import os
 import platform
 from dataclasses import asdict
 from datetime import date
@@ -17,22 +18,15 @@ from pathlib import Path
 
 import numpy as np
 
-from .case import OPENFOAM_VERSION, Flow, PlungeCase, StaticCase, initialize_from, write_case
+from .acceptance import NotPeriodic, NotSettled, UnresolvedLift, plunge_summary, static_summary
+from .directories import initialize_from, write_case
 from .fields import vorticity_snapshots
 from .foam import time_directories
+from .forces import mesh_displacement, read_force_coefficients, solver_times
 from .mesh import LEVELS, cell_count
-from .read import (
-    NotPeriodic,
-    NotSettled,
-    UnresolvedLift,
-    lift_spectrum,
-    mesh_displacement,
-    plunge_summary,
-    read_force_coefficients,
-    solver_times,
-    static_summary,
-)
 from .run import CaseDiverged, run_case
+from .specs import OPENFOAM_VERSION, Flow, PlungeCase, StaticCase
+from .spectra import lift_spectrum
 
 __all__ = [
     "run_static",
@@ -77,6 +71,7 @@ def run_static(
     urans: bool = False,
     outer_correctors: int = StaticCase.outer_correctors,
     start_from: Path | str | None = None,
+    branch_from: Path | str | None = None,
 ) -> dict:
     """Run (or resume) one static angle; return its summary.
 
@@ -92,14 +87,28 @@ def run_static(
     Where the steady iterations diverge, the URANS starts from ``start_from`` (a finished case
     on the same mesh level, e.g. a converged lower angle) if given, else from the nearest
     finished URANS angle under ``root``, else from uniform flow.
+
+    ``branch_from`` (a finished case at a neighbouring angle on the same mesh level) follows one
+    branch of a polar with two flow states past stall: no steady iterations (they pick a state
+    of their own), the URANS starts from that case's final state (:func:`run_sweep`).
     """
     root = Path(root)
-    if start_from is not None and not (Path(start_from).is_dir() and _has_solution(start_from)):
-        raise ValueError(
-            f"{start_from}: no solution to start the URANS at {alpha_deg:g} deg from; fix: run "
-            "that case first (a finished case on the same mesh level) or drop --start-from"
-        )
+    for name, given in (("--start-from", start_from), ("--branch-from", branch_from)):
+        if given is not None and not (Path(given).is_dir() and _has_solution(given)):
+            raise ValueError(
+                f"{given}: no solution to start the URANS at {alpha_deg:g} deg from; fix: run "
+                f"that case first (a finished case on the same mesh level) or drop {name}"
+            )
     flow = Flow(airfoil, reynolds, alpha_deg)
+    urans_args = (flow, level, root, urans_time, urans_dt, processes, tol, outer_correctors)
+    if branch_from is not None:  # one branch: no steady iterations, from the neighbour's state
+        start = Path(branch_from)
+        ran: list[Path] = []
+        source, df, s, scheme, notes = _urans_retrying(*urans_args, start, ran)
+        method = f"transient pimpleFoam URANS, {scheme}" + "".join(f"; {n}" for n in notes)
+        method += f"; branch from {start.parent.name}/{start.name}"
+        spectrum = lift_spectrum(df, start=df["Time"].iloc[-1] / 2)
+        return _static_record(alpha_deg, s, method, source, level, reynolds, airfoil, ran, spectrum)
     steady = write_case(
         StaticCase(flow, level, True, iterations, processes=processes),
         root / f"steady_a{alpha_deg:g}",
@@ -128,33 +137,48 @@ def run_static(
             start = Path(start_from)
         else:
             start = _nearest_urans(root, alpha_deg)
-        # Euler where backward diverges; the iterations that removed the plunging bursts where
-        # the lift jumps at the step scale (unconverged PIMPLE iterations)
-        scheme, outer, retried = "backward", outer_correctors, []
-        while True:
-            ran.append(_urans_dir(root, alpha_deg, scheme, outer))  # a failed attempt costs too
-            try:
-                source, df, s = _static_urans(
-                    flow, level, root, urans_time, urans_dt, processes, tol, scheme, outer, start
-                )
-                break
-            except CaseDiverged:
-                if scheme == "Euler":
-                    raise
-                scheme = "Euler"
-            except UnresolvedLift:
-                if outer >= PlungeCase.outer_correctors:
-                    raise
-                retried.append(f"{outer} PIMPLE iterations: lift not resolved")
-                outer = PlungeCase.outer_correctors
+        source, df, s, scheme, notes = _urans_retrying(*urans_args, start, ran)
         method = f"transient pimpleFoam URANS, {scheme} (steady: {reason})"
-        if retried:
-            method += f"; {outer} PIMPLE iterations ({'; '.join(retried)})"
-        elif outer != StaticCase.outer_correctors:
-            method += f"; {outer} PIMPLE iterations (asked for)"
+        method += "".join(f"; {n}" for n in notes)
         if start is not None and start != steady:
             method += f"; started from {start.name}"
         spectrum = lift_spectrum(df, start=df["Time"].iloc[-1] / 2)
+    return _static_record(alpha_deg, s, method, source, level, reynolds, airfoil, ran, spectrum)
+
+
+def _urans_retrying(flow, level, root, urans_time, urans_dt, processes, tol, outer, start, ran):
+    """The static URANS of an angle, retried as the campaign's policy says: Euler where
+    backward diverges, the plunging cases' PIMPLE iterations where the lift jumps at the step
+    scale (unconverged iterations).  Appends every attempted case to ``ran`` (a failed attempt
+    costs CPU too); returns the case, its record, its settled mean, the time scheme and notes
+    on the PIMPLE iterations."""
+    scheme, asked, retried = "backward", outer, []
+    while True:
+        ran.append(_urans_dir(root, flow.alpha_deg, scheme, outer))
+        try:
+            source, df, s = _static_urans(
+                flow, level, root, urans_time, urans_dt, processes, tol, scheme, outer, start
+            )
+            break
+        except CaseDiverged:
+            if scheme == "Euler":
+                raise
+            scheme = "Euler"
+        except UnresolvedLift:
+            if outer >= PlungeCase.outer_correctors:
+                raise
+            retried.append(f"{outer} PIMPLE iterations: lift not resolved")
+            outer = PlungeCase.outer_correctors
+    notes = []
+    if retried:
+        notes.append(f"{outer} PIMPLE iterations ({'; '.join(retried)})")
+    elif asked != StaticCase.outer_correctors:
+        notes.append(f"{outer} PIMPLE iterations (asked for)")
+    return source, df, s, scheme, notes
+
+
+def _static_record(alpha_deg, s, method, source, level, reynolds, airfoil, ran, spectrum) -> dict:
+    """The summary of a static angle (:func:`run_static`) from its settled mean ``s``."""
     out = {
         "alpha_deg": alpha_deg,
         "CL": s.CL,
@@ -179,6 +203,41 @@ def run_static(
         out["shedding_frequency"] = float(spectrum["frequency"][peak])
         out["spectrum"] = spectrum.iloc[:200].to_dict(orient="list")
     return out
+
+
+def run_sweep(
+    alphas_deg: list[float],
+    root: Path | str,
+    start: Path | str,
+    level: str = "coarse",
+    summaries: Path | str | None = None,
+    **static_kw,
+) -> list[dict]:
+    """One branch of the static polar past stall (issue 16): the angles in the order given
+    (up: 14, 15, … 25; down: 25, 24, … 14), each a URANS started from the final state of the
+    angle before (the first from ``start``), each run to a settled mean as :func:`run_static`.
+
+    With ``summaries`` (a directory) each angle's summary is written there as ``a{α}.json``
+    as it finishes, and an angle whose summary is there is not run again: a sweep stopped
+    mid-way resumes at its first unfinished angle (that one from its last written time).
+    """
+    root, prev = Path(root), Path(start)
+    out_dir = Path(summaries) if summaries is not None else None
+    done = []
+    for a in alphas_deg:
+        path = out_dir / f"a{a:g}.json" if out_dir is not None else None
+        if path is not None and path.exists():
+            summary = json.loads(path.read_text())
+        else:
+            summary = run_static(a, root, level, branch_from=prev, **static_kw)
+            if path is not None:
+                path.parent.mkdir(parents=True, exist_ok=True)
+                tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
+                tmp.write_text(json.dumps(to_jsonable(summary), indent=1))
+                tmp.replace(path)
+        done.append(summary)
+        prev = root / summary["case"]
+    return done
 
 
 def static_solution(root: Path | str, summary: dict) -> Path:
@@ -288,6 +347,7 @@ def run_plunge(
     tol: float = 5e-3,
     max_cycles: int | None = None,
     outer_correctors: int = PlungeCase.outer_correctors,
+    time_scheme: str = PlungeCase.time_scheme,
 ) -> dict:
     """Run (or resume) one plunging case from the static solution; return its summary.
 
@@ -323,6 +383,7 @@ def run_plunge(
             n,
             processes=processes,
             outer_correctors=outer_correctors,
+            time_scheme=time_scheme,
         )
         write_case(spec, case)
         if fresh:
@@ -368,6 +429,10 @@ def run_plunge(
             airfoil=airfoil,
             delta_t=spec.delta_t,
             steps_per_cycle=steps_per_cycle,
+            # the steps taken (one force record each): the Courant limit and the write times
+            # shorten some, so the mean step says what the run resolved
+            time_steps=len(df),
+            mean_delta_t=float(df["Time"].iloc[-1] - df["Time"].iloc[0]) / max(len(df) - 1, 1),
             **times,
             wall_time_per_cycle_s=times["wall_time_s"] / max(s.cycles_run, 1),
         ),

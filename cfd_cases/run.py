@@ -20,7 +20,7 @@ import time
 from dataclasses import dataclass
 from pathlib import Path
 
-from .case import MANIFEST
+from .directories import MANIFEST
 from .foam import foam_env, time_directories
 
 __all__ = ["CaseDiverged", "RunResult", "run_case", "check_log", "openfoam_available"]
@@ -199,6 +199,43 @@ def check_log(
     return {"end_time": last_time, "courant_max": max(courants) if courants else None}
 
 
+# OpenFOAM ends every file it writes with this line: a file without it was cut short
+_FOOTER = b"// ************************************************************************* //"
+# what every written time of the project's cases holds (a moving mesh adds polyMesh/points)
+_WRITTEN = ("U", "p", "phi", "k", "omega", "nut", "uniform/time")
+
+
+def _complete(time_dir: Path) -> bool:
+    """Whether OpenFOAM finished writing ``time_dir``: its fields are all there and every file
+    in it ends with OpenFOAM's closing line."""
+    if not all((time_dir / name).is_file() for name in _WRITTEN):
+        return False
+    for f in (p for p in time_dir.rglob("*") if p.is_file()):
+        with open(f, "rb") as fh:
+            fh.seek(max(f.stat().st_size - 200, 0))
+            if not fh.read().rstrip().endswith(_FOOTER):
+                return False
+    return True
+
+
+def set_aside_incomplete_times(case: Path) -> list[Path]:
+    """Rename the latest written times that a killed run left half-written (``5.5`` →
+    ``5.5.incomplete``), so that the resumed run starts from the last complete one; kept, not
+    deleted. Returns the new names."""
+    moved = []
+    for t, d in reversed(time_directories(case)):
+        if t == 0 or _complete(d):
+            break
+        target = d.with_name(d.name + ".incomplete")
+        n = 1
+        while target.exists():
+            n += 1
+            target = d.with_name(f"{d.name}.incomplete{n}")
+        d.rename(target)
+        moved.append(target)
+    return moved
+
+
 def _latest_time(case: Path) -> float:
     times = time_directories(case)
     return times[-1][0] if times else 0.0
@@ -206,7 +243,7 @@ def _latest_time(case: Path) -> float:
 
 def _check_forces(case: Path, limit: float) -> None:
     """A run whose force coefficients explode diverged, even if the solver kept going."""
-    from .read import ForceError, read_force_coefficients
+    from .forces import ForceError, read_force_coefficients
 
     try:
         df = read_force_coefficients(case)
@@ -229,7 +266,7 @@ def run_case(
     processes: int | None = None,
     max_coefficient: float = 50.0,
 ) -> RunResult:
-    """Mesh (once), check and run a case written by :func:`cfd_cases.case.write_case`.
+    """Mesh (once), check and run a case written by :func:`cfd_cases.directories.write_case`.
 
     Resumes from the latest written time if the case ran before (``startFrom latestTime``).
     """
@@ -256,6 +293,9 @@ def run_case(
     )
     nproc = processes or manifest.get("processes", 1)
     log = logs / f"{application}.log"
+    for aside in set_aside_incomplete_times(case):
+        with open(log, "a") as f:
+            f.write(f"\n# {aside.name}: written only in part by an interrupted run; set aside\n")
     start = _latest_time(case)
     t0 = time.perf_counter()
     if nproc > 1:

@@ -75,6 +75,7 @@ verification:
 cfd:
   enabled: false
   reference: cfd_cases/reference/coarse  # committed summaries behind the figures when off; null: none
+  convergence: cfd_cases/reference/convergence  # mesh/step study of the plunging cases; null: none
   level: coarse                   # mesh level: tiny | coarse | medium | fine
   processes: 1                    # threads of each CFD job = OpenFOAM numberOfSubdomains
   airfoil: NACA 0012

@@ -8,10 +8,12 @@ import math
 import sys
 from pathlib import Path
 
-from .corrections import OUTPUTS
-from .derive import ROUTES, TRUNCATIONS, DeriveOptions, derive, to_latex, write_all
-from .model import SUCTION_CHOICES
-from .scaling import LIFT_DYNAMICS, MOTIONS, TAU_V_SCALINGS
+from .analysis.formulas import to_latex, write_all
+from .engine.corrections import OUTPUTS
+from .engine.derive import ROUTES, TRUNCATIONS, DeriveOptions, derive
+from .engine.model import SUCTION_CHOICES
+from .engine.scaling import LIFT_DYNAMICS, MOTIONS, TAU_V_SCALINGS
+from .parameters import plunge_amplitude
 
 __all__ = ["main", "build_parser"]
 
@@ -95,7 +97,7 @@ def _add_polar_args(p: argparse.ArgumentParser) -> None:
 
 
 def _add_motion_args(p: argparse.ArgumentParser) -> None:
-    from .predict import ROMSettings
+    from .analysis.predict import ROMSettings
 
     d = ROMSettings()
     p.add_argument("--alpha-deg", type=_finite, required=True, help="mean angle of attack α*")
@@ -243,41 +245,36 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def _load_fit(args: argparse.Namespace):
-    from .fits import fit_polar
-    from .polars import read_polar
+    from .polars.fits import load_fit
 
-    polar = read_polar(args.polar, mirror=args.mirror)
-    lo, hi = args.fit_range_deg
-    polar = polar.window(lo, hi)
-    from .polars import MIN_POINTS, PolarError
-
-    if polar.alpha_deg.size < MIN_POINTS:
-        raise PolarError(
-            f"{args.polar}: only {polar.alpha_deg.size} angles in --fit-range-deg "
-            f"{lo:g} {hi:g}; widen the range"
-        )
-    return fit_polar(polar, lam=args.smoothing, cd_friction=args.cd_friction)
+    spec = {
+        "mirror": args.mirror,
+        "fit_range_deg": args.fit_range_deg,
+        "smoothing": args.smoothing,
+        "cd_friction": args.cd_friction,
+    }
+    return load_fit(args.polar, spec, range_name="--fit-range-deg")
 
 
 def _kinematics(args: argparse.Namespace):
-    from .predict import Kinematics, ROMSettings
+    from .analysis.predict import Kinematics, ROMSettings
 
     H = args.plunge_H
     if args.plunge_aeff_deg is not None:
         if H:
             raise ValueError("give --plunge-H or --plunge-aeff-deg, not both")
-        H = math.tan(math.radians(args.plunge_aeff_deg)) / args.k
+        H = plunge_amplitude(args.k, args.plunge_aeff_deg)
     kin = Kinematics(args.alpha_deg, H, args.pitch_amplitude_deg, args.phase_deg, args.k)
     settings = ROMSettings(
-        args.khf,
-        args.k_alphadot,
-        args.hinge_a,
-        args.mu_v,
-        args.tau_v_hat,
-        args.tau1_hat,
-        args.tau2_hat,
-        args.lift_dynamics,
-        args.suction,
+        k_hf=args.khf,
+        lift_dynamics=args.lift_dynamics,
+        hinge_a=args.hinge_a,
+        k_alphadot=args.k_alphadot,
+        mu_v=args.mu_v,
+        tau_v_hat=args.tau_v_hat,
+        tau1_hat=args.tau1_hat,
+        tau2_hat=args.tau2_hat,
+        suction=args.suction,
     )
     return kin, settings
 
@@ -292,7 +289,7 @@ def _print_record(rec: dict, as_json: bool) -> None:
 
 
 def _cmd_averaged(args: argparse.Namespace) -> int:
-    from .predict import averaged
+    from .analysis.predict import averaged
 
     fit = _load_fit(args)
     kin, settings = _kinematics(args)
@@ -301,7 +298,7 @@ def _cmd_averaged(args: argparse.Namespace) -> int:
 
 
 def _cmd_simulate(args: argparse.Namespace) -> int:
-    from .predict import simulated
+    from .analysis.predict import simulated
 
     fit = _load_fit(args)
     kin, settings = _kinematics(args)
@@ -310,7 +307,7 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
 
 
 def _cmd_fit(args: argparse.Namespace) -> int:
-    from .pipeline import fit_table
+    from .polars.fits import fit_table
 
     fit = _load_fit(args)
     table, meta = fit_table(fit, args.step_deg)
@@ -330,11 +327,14 @@ def _cmd_fit(args: argparse.Namespace) -> int:
 def _cmd_verify(args: argparse.Namespace) -> int:
     import time
 
-    from .verify import QUICK_STUDY, run_study, summary, write_study
+    from .analysis.verification import QUICK_STUDY, run_study, summary, write_study
+    from .plots.common import save
+    from .plots.verification import verification_figure
 
     t0 = time.perf_counter()
     table = run_study(**QUICK_STUDY) if args.quick else run_study()
     paths = write_study(args.out, table)
+    paths += save(verification_figure(table), Path(args.out) / "verification")
     s = summary(table)
     elapsed = time.perf_counter() - t0
     print(f"{len(s)} case groups, {len(table)} simulations in {elapsed:.1f} s")

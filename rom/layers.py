@@ -1,18 +1,112 @@
-"""Which modules form which layer of ``rom`` (no imports: the workflow reads this at parse time).
+"""The layers of ``rom``, lowest first (standard library only: the workflow reads this at parse
+time, and the import-graph test checks that no module imports from a higher layer).
 
-``ENGINE_FILES``: the symbolic engine, whose source defines every derived result.  Their hash
-keys the derivation cache (:mod:`rom.derive`) and they are the code input of the workflow's
+====  ===========================  ====================================================
+ 0    ``files``, ``layers``,        writing result files; this map; the ROM's constants
+      ``parameters``                and the motion's vocabulary, with one set of defaults
+ 1    ``engine/``                   the symbolic engine: ROM, Lie brackets, VOC, averaging
+ 1    ``polars/``                   reading, sourcing and fitting steady polars
+ 2    ``numerics/``                 time integration of the ROM, numeric evaluation
+ 2    ``config``                    the workflow configuration's checks
+ 3    ``analysis/``                 predictions, tables, the paper's claims, ε-study, URANS
+ 4    ``plots/``                    figures only: they draw tables, they compute nothing
+ 5    ``cli``, ``__init__``         the command line and the public API
+====  ===========================  ====================================================
+
+``ENGINE_FILES``: the engine's source files (relative to the package).  Their hash keys the
+derivation cache (:mod:`rom.engine.derive`) and they are the code input of the workflow's
 derive job; changing any other module re-derives nothing.
 """
 
-ENGINE_FILES = (
-    "harmonics.py",
-    "model.py",
-    "lie.py",
-    "scaling.py",
-    "averaging.py",
-    "periodic_orbit.py",
-    "corrections.py",
-    "derive.py",
-    "layers.py",
+from pathlib import Path
+
+PACKAGE = Path(__file__).parent
+
+LAYERS = {
+    "files": 0,
+    "layers": 0,
+    "parameters": 0,
+    "engine": 1,
+    "polars": 1,
+    "numerics": 2,
+    "config": 2,
+    "analysis": 3,
+    "plots": 4,
+    "cli": 5,
+    "__init__": 5,
+}
+
+ENGINE_FILES = tuple(
+    sorted(p.relative_to(PACKAGE).as_posix() for p in (PACKAGE / "engine").glob("*.py"))
 )
+
+
+def module_file(module: str) -> Path | None:
+    """The source file of a ``rom`` module (``rom.analysis.tables``), or None if it is not one."""
+    parts = module.split(".")
+    if parts[0] != "rom":
+        return None
+    base = PACKAGE.joinpath(*parts[1:])
+    for candidate in (base.with_suffix(".py"), base / "__init__.py"):
+        if candidate.is_file():
+            return candidate
+    return None
+
+
+def _package_inits(path: Path) -> list[Path]:
+    """The ``__init__.py`` files that run when the module at ``path`` is imported."""
+    out, d = [], path.parent
+    while d == PACKAGE or PACKAGE in d.parents:
+        out.append(d / "__init__.py")
+        d = d.parent
+    return [p for p in out if p.is_file()]
+
+
+def _imports(path: Path) -> list[Path]:
+    """The ``rom`` modules that ``path`` imports at module level (not inside functions: a
+    function-level import is a dependency of that function only, see :func:`code_files`)."""
+    import ast
+
+    tree = ast.parse(path.read_text(), str(path))
+    here = path.relative_to(PACKAGE).parent.parts if PACKAGE in path.parents else None
+    found = []
+    for node in tree.body:
+        names: list[str] = []
+        if isinstance(node, ast.Import):
+            names = [a.name for a in node.names]
+        elif isinstance(node, ast.ImportFrom):
+            if node.level:
+                if here is None:
+                    continue
+                base = ["rom", *here[: len(here) - node.level + 1]]
+                mod = ".".join(base + ([node.module] if node.module else []))
+            else:
+                mod = node.module or ""
+            names = [mod] + [f"{mod}.{a.name}" for a in node.names]  # a name may be a module
+        for name in names:
+            f = module_file(name)
+            if f is not None:
+                found.append(f)
+    return found
+
+
+def code_files(*paths: Path | str) -> list[str]:
+    """Every ``rom`` source file that runs when the given files (workflow scripts or modules)
+    are imported: the transitive closure of their module-level imports, with the packages'
+    ``__init__.py``.  Paths relative to the project root (the workflow's code inputs).
+
+    Imports inside functions are not followed: ``rom`` keeps only optional work there (the
+    engine when no ``derived.json`` is given, XFOIL when a polar set asks for it).
+    """
+    todo = [Path(p).resolve() for p in paths]
+    seen: set[Path] = set()
+    while todo:
+        p = todo.pop()
+        if p in seen:
+            continue
+        seen.add(p)
+        todo += _imports(p)
+        if PACKAGE in p.parents:
+            todo += _package_inits(p)
+    root = PACKAGE.parent
+    return sorted(p.relative_to(root).as_posix() for p in seen if PACKAGE in p.parents)

@@ -6,27 +6,29 @@ import math
 import os
 import re
 import shutil
+import signal
+import threading
+import time
 
 import numpy as np
 import pandas as pd
 import pytest
 
-from cfd_cases.case import CaseError, Flow, PlungeCase, StaticCase, initialize_from, write_case
-from cfd_cases.geometry import GeometryError, naca4
-from cfd_cases.mesh import LEVELS, cell_count
-from cfd_cases.read import (
-    ForceError,
+from cfd_cases.acceptance import (
     NotPeriodic,
     NotSettled,
     UnresolvedLift,
     check_step_resolution,
-    mesh_displacement,
     plunge_summary,
-    read_force_coefficients,
-    solver_times,
     static_summary,
 )
+from cfd_cases.directories import initialize_from, write_case
+from cfd_cases.foam import time_directories
+from cfd_cases.forces import ForceError, mesh_displacement, read_force_coefficients, solver_times
+from cfd_cases.geometry import GeometryError, naca4
+from cfd_cases.mesh import LEVELS, cell_count
 from cfd_cases.run import CaseDiverged, openfoam_available, run_case
+from cfd_cases.specs import CaseError, Flow, PlungeCase, StaticCase
 
 HAVE_OF = openfoam_available()
 if not HAVE_OF and os.environ.get("CI") == "true":
@@ -57,11 +59,19 @@ def test_naca_geometry():
         (lambda: PlungeCase(Flow(), k=0.0), "reduced frequency"),
         (lambda: PlungeCase(Flow(), H=10.0), "displacement"),
         (lambda: PlungeCase(Flow(), k=5.0, H=1.0), "arctan"),
+        (lambda: PlungeCase(Flow(), time_scheme="CrankNicolson 2"), "0 <= ψ <= 1"),
+        (lambda: PlungeCase(Flow(), time_scheme="Euler 0.5"), "choose Euler"),
     ],
 )
 def test_bad_case_input_is_refused(make, needle):
     with pytest.raises((CaseError, GeometryError), match=needle):
         make()
+
+
+def test_an_off_centred_crank_nicolson_step_is_written_as_openfoam_reads_it(tmp_path):
+    spec = PlungeCase(Flow(), mesh="tiny", time_scheme="CrankNicolson 0.9")
+    text = (write_case(spec, tmp_path / "cn") / "system" / "fvSchemes").read_text()
+    assert re.search(r"ddtSchemes\s*\{\s*default\s+CrankNicolson 0\.9;", text), text
 
 
 def test_case_directories_are_never_reused_across_runs(tmp_path):
@@ -227,6 +237,69 @@ def test_openfoam_smoke_static_and_plunging(tmp_path):
         run_case(strict, max_courant=1e-3)
 
 
+def _kill_solver_in(case, after_writes: int, timeout: float = 300.0) -> threading.Thread:
+    """A thread that SIGKILLs the solver running in ``case`` once it has written
+    ``after_writes`` times (as a power cut or an out-of-memory kill would stop it)."""
+
+    def watch():
+        t0 = time.monotonic()
+        while time.monotonic() - t0 < timeout:
+            if len([t for t, _ in time_directories(case) if t > 0]) >= after_writes:
+                for pid in filter(str.isdigit, os.listdir("/proc")):
+                    try:
+                        cwd = os.readlink(f"/proc/{pid}/cwd")
+                        comm = open(f"/proc/{pid}/comm").read().strip()
+                    except OSError:
+                        continue
+                    if comm == "pimpleFoam" and cwd == str(case.resolve()):
+                        os.kill(int(pid), signal.SIGKILL)
+                        return
+            time.sleep(0.02)
+
+    thread = threading.Thread(target=watch, daemon=True)
+    thread.start()
+    return thread
+
+
+@needs_of
+def test_a_killed_case_resumes_from_its_last_complete_time_with_the_same_result(tmp_path):
+    """Issue 16: a plunging case killed mid-way (SIGKILL, and a time directory left half-written)
+    resumes from its last complete written time and ends with the forces of a run that was
+    never stopped."""
+    flow = Flow(alpha_deg=5.0)
+    static = write_case(StaticCase(flow, mesh="tiny", iterations=60), tmp_path / "static")
+    run_case(static)
+    spec = PlungeCase(
+        flow, k=0.5, H=math.tan(math.radians(5)) / 0.5, mesh="tiny", steps_per_cycle=40, cycles=1
+    )
+    whole = write_case(spec, tmp_path / "whole")
+    initialize_from(whole, static)
+    run_case(whole)
+    cut = write_case(spec, tmp_path / "cut")
+    initialize_from(cut, static)
+    killer = _kill_solver_in(cut, after_writes=4)  # written every 5 of the 40 steps
+    with pytest.raises(CaseDiverged, match="exit status -9"):
+        run_case(cut)
+    killer.join()
+    written = [d for t, d in time_directories(cut) if t > 0]
+    assert 4 <= len(written) < 8, "killed mid-way"
+    # killed as the 4th time appeared, the solver was writing it; were it complete, make it a
+    # time cut short as a kill in the middle of a file leaves it
+    u = written[-1] / "U"
+    if u.is_file():
+        u.write_bytes(u.read_bytes()[: u.stat().st_size // 2])
+    run_case(cut)  # resumes
+    assert (cut / f"{written[-1].name}.incomplete").is_dir()  # set aside, not deleted
+    assert "set aside" in (cut / "logs/pimpleFoam.log").read_text()
+    a, b = read_force_coefficients(whole), read_force_coefficients(cut)
+    assert np.allclose(a["Time"], b["Time"], rtol=0, atol=1e-9)
+    # Both runs go through states equal to the 10 digits a time is written with; from there the
+    # linear solvers (p to 1e-7, U, k, ω to 1e-8) leave each within ~1e-6 of the exact discrete
+    # solution in a coefficient. A resume from a wrong time or a lost field is off by > 1e-3.
+    for c in ("Cl", "Cd"):
+        assert np.abs(a[c].to_numpy() - b[c].to_numpy()).max() < 1e-5, c
+
+
 @needs_of
 def test_a_broken_case_is_refused(tmp_path):
     case = write_case(StaticCase(Flow(alpha_deg=5.0), mesh="tiny", iterations=20), tmp_path / "c")
@@ -354,6 +427,13 @@ def test_the_command_line_passes_every_option_on(monkeypatch, tmp_path):
     assert cli.main([*argv, "--cycles", "8", "--max-cycles", "12", "--outer-correctors", "6"]) == 0
     assert (seen["kw"]["cycles"], seen["kw"]["max_cycles"]) == (8, 12)
     assert seen["kw"]["outer_correctors"] == 6
+    assert cli.main([*argv, "--time-scheme", "CrankNicolson 0.9"]) == 0
+    assert seen["kw"]["time_scheme"] == "CrankNicolson 0.9"
+    monkeypatch.setattr(cli, "run_sweep", lambda *a, **kw: seen.update(a=a, kw=kw) or [])
+    argv = ["sweep", "--alphas-deg", "25", "24", "--start", str(tmp_path), "--root", str(tmp_path)]
+    assert cli.main([*argv, "--urans-time", "80", "--summaries", str(tmp_path / "s")]) == 0
+    assert seen["a"][0] == [25.0, 24.0] and seen["kw"]["urans_time"] == 80.0
+    assert seen["kw"]["summaries"] == tmp_path / "s"
 
 
 def _shedding_record(t, level, rng, segment=5.0, spread=0.01):
@@ -523,3 +603,38 @@ def test_a_urans_start_without_a_solution_is_refused_before_anything_is_written(
     with pytest.raises(ValueError, match="no solution to start the URANS"):
         campaign.run_static(20.0, tmp_path, "tiny", start_from=missing)
     assert sorted(p.name for p in tmp_path.iterdir()) == ["steady_a10"]
+
+
+def test_a_sweep_starts_each_angle_from_the_one_before_and_resumes(tmp_path, monkeypatch):
+    """Issue 16: a branch of the static polar: no steady iterations, each angle's URANS from the
+    previous angle's final state (the first from the given case), summaries written as angles
+    finish, and a rerun skipping them."""
+    from cfd_cases import campaign
+
+    ran, started = [], []
+
+    def fake_run(case):
+        ran.append(case.name)
+        (case / "1").mkdir(exist_ok=True)
+
+    t = np.arange(0.0, 120.0, 0.01) + 0.01
+    settled = pd.DataFrame({"Time": t, "Cl": 0.9 + 0.05 * np.sin(t), "Cd": 0.4 + 0 * t})
+    monkeypatch.setattr(campaign, "run_case", fake_run)
+    monkeypatch.setattr(campaign, "read_force_coefficients", lambda case: settled)
+    monkeypatch.setattr(campaign, "initialize_from", lambda case, src: started.append(src.name))
+    monkeypatch.setattr(campaign, "solver_times", lambda case: (1.0, 1.0))
+    first = tmp_path / "start"
+    (first / "5").mkdir(parents=True)
+    root, out = tmp_path / "up", tmp_path / "summaries"
+    summaries = campaign.run_sweep([14.0, 15.0, 16.0], root, first, "tiny", summaries=out)
+    assert ran == ["urans_a14", "urans_a15", "urans_a16"]  # no steady_a* case
+    assert started == ["start", "urans_a14", "urans_a15"]
+    assert [s["alpha_deg"] for s in summaries] == [14.0, 15.0, 16.0]
+    assert "branch from up/urans_a15" in summaries[2]["method"]
+    assert sorted(p.name for p in out.iterdir()) == ["a14.json", "a15.json", "a16.json"]
+    (out / "a16.json").unlink()  # stopped before the last angle finished
+    ran.clear()
+    again = campaign.run_sweep([14.0, 15.0, 16.0], root, first, "tiny", summaries=out)
+    assert ran == ["urans_a16"] and again[2]["alpha_deg"] == 16.0
+    with pytest.raises(ValueError, match="--branch-from"):
+        campaign.run_static(17.0, root, "tiny", branch_from=tmp_path / "missing")

@@ -101,6 +101,7 @@ EXPECTED = {
     | {f"lesp[ps={SECOND_SET}]", f"figure[ps={SECOND_SET}, fig=fig12]"},
     "verification.quick": {"verification", "verification_figure"},
     # the URANS kinematics of the theory curve; the campaign's keys while it is off: nothing
+    "cfd.convergence": {"plunge_convergence"},  # the study's table appears
     "cfd.k": {"plunge_validation"},
     "cfd.a_eff_deg": {"plunge_validation"},
     **{
@@ -135,6 +136,12 @@ def test_every_probed_key_has_an_expectation():
 def built(tmp_path_factory):
     """A built .test workflow with a second polar set on a copy of a shipped polar file."""
     tmp = tmp_path_factory.mktemp("dag")
+    # the derivation cache of the .test run that `make test` does first, if there is one: it is
+    # keyed by the engine's source, so a stale entry is never read; a cold derivation is that
+    # run's (this fixture is about the data flow, not about deriving again)
+    seed = ROOT / ".test/results/derived/cache"
+    if seed.is_dir():
+        shutil.copytree(seed, tmp / "results/derived/cache")
     polar = tmp / SHIPPED_POLAR.name
     shutil.copy2(SHIPPED_POLAR, polar)
     cfg = base_config(tmp / "results", polar)
@@ -194,7 +201,7 @@ def test_a_touched_polar_file_reruns_nothing(built):
 def test_a_plot_change_reruns_figures_only(built):
     """Code is an input narrowly: the plotting module feeds the figure jobs, no computation
     (the URANS validation draws its figures in the job that makes its tables)."""
-    jobs = edited(ROOT / "rom/figures.py", lambda: planned(built["path"]))
+    jobs = edited(ROOT / "rom/plots/common.py", lambda: planned(built["path"]))
     every_figure = figures(*FIT_FIGURES, "fig12") | figures(*FIT_FIGURES, "fig12", ps=SECOND_SET)
     assert jobs == every_figure | {
         "verification_figure",
@@ -204,7 +211,7 @@ def test_a_plot_change_reruns_figures_only(built):
 
 
 def test_an_engine_change_reruns_the_derivation_and_what_uses_its_formulas(built):
-    jobs = edited(ROOT / "rom/lie.py", lambda: planned(built["path"]))
+    jobs = edited(ROOT / "rom/engine/lie.py", lambda: planned(built["path"]))
     uses_formulas = {"derive", "verification", "verification_figure", "plunge_validation"}
     for ps in (PS, SECOND_SET):
         uses_formulas |= downstream_of_tables(*TABLES, ps=ps)
@@ -228,7 +235,7 @@ def test_a_killed_run_resumes_to_the_outputs_of_a_clean_run(built, tmp_path):
     cfg["polar_sets"][SECOND_SET]["path"] = str(built["polar"])
     path = write_config(cfg, tmp_path / "crash.yaml")
     # the derivation's content-addressed cache, as a warm machine has it: the run is about the
-    # workflow resuming, not about deriving again (the fixture derived from an empty cache)
+    # workflow resuming, not about deriving again
     shutil.copytree(
         Path(built["config"]["results_dir"]) / "derived/cache", tmp_path / "results/derived/cache"
     )

@@ -5,11 +5,11 @@ import itertools
 import pytest
 import sympy as sp
 
-from rom.averaging import voc_average
-from rom.derive import DeriveOptions, derive, specialize, thrust_control_parameter
-from rom.model import SYM
-from rom.periodic_orbit import orbit_average
-from rom.scaling import LIFT_DYNAMICS, MOTIONS, TAU_V_SCALINGS, Scaling
+from rom.engine.averaging import voc_average
+from rom.engine.derive import DeriveOptions, derive, specialize, thrust_control_parameter
+from rom.engine.model import SYM
+from rom.engine.periodic_orbit import orbit_average
+from rom.engine.scaling import LIFT_DYNAMICS, MOTIONS, TAU_V_SCALINGS, Scaling
 
 s = SYM
 C0, C1, C2 = (s.derivative("C_Ls", j) for j in range(3))
@@ -100,7 +100,7 @@ def test_mean_lift_of_pure_motions_is_the_curvature_law():
 
 def test_first_order_truncation_reproduces_the_printed_results():
     """The printed (5.13), (5.19), (5.20) are what first-order averaging gives."""
-    from rom.paper import PRINTED
+    from rom.analysis.paper import PRINTED
 
     first = derive(DeriveOptions("combined", truncation="first", suction="constant"))
     lift, sep = first["lift"].correction, first["separation"].correction
@@ -123,7 +123,7 @@ def _mend_519(expr):
 
 
 def test_added_mass_terms_have_cos_phi_under_the_motion_3_1():
-    from rom.paper import PRINTED
+    from rom.analysis.paper import PRINTED
 
     res = derive(DeriveOptions("combined", tau_v="zero"))
     for out, eq in (("lift", "5.22"), ("drag", "5.23")):
@@ -149,7 +149,7 @@ def test_specialize_is_identity_for_the_general_case():
 
 def test_derived_json_holds_the_engine_formulas_exactly(tmp_path):
     """The workflow's predictions read derived.json only: it must give the derive() results."""
-    from rom.derive import read_derived, write_all
+    from rom.analysis.formulas import read_derived, write_all
 
     chosen = [DeriveOptions("plunge", "paper", "finite", "alpha"), DeriveOptions("pitch")]
     path, n = write_all(tmp_path, options=chosen)  # one general case: the cache has it

@@ -8,9 +8,9 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from rom.derive import DeriveOptions, derive
-from rom.model import SYM
-from rom.paper import PRINTED
+from rom.analysis.paper import PRINTED
+from rom.engine.derive import DeriveOptions, derive
+from rom.engine.model import SYM
 
 s = SYM
 ERRATA = Path(__file__).resolve().parents[1] / "docs" / "errata.md"
@@ -93,8 +93,8 @@ def test_the_lesp_crossing_of_fig_12_has_another_time_origin():
     Under the motion (3.1) with φ = 0 it passes at another phase; with φ = 90° (h = −Hb sin ωt)
     at the printed one, to the two digits printed. (6.1) is Hk|C(k)| cos(θ + φ + arg C + π/2)
     on sin α*: a phase φ moves the crossing by exactly −φ/2π in t/T."""
-    from rom.theodorsen import LESP_CRITICAL_NACA0012_RE5E5 as critical
-    from rom.theodorsen import lesp_plunge
+    from rom.analysis.theodorsen import LESP_CRITICAL_NACA0012_RE5E5 as critical
+    from rom.analysis.theodorsen import lesp_plunge
 
     k = 0.5
     H = np.tan(np.radians(5.0)) / k

@@ -2,8 +2,8 @@
 
 import sympy as sp
 
-from rom.lie import accessibility_rank, ad, iterated_bracket, lie_bracket
-from rom.model import SYM, ROMOptions, build_rom
+from rom.engine.lie import accessibility_rank, ad, iterated_bracket, lie_bracket
+from rom.engine.model import SYM, ROMOptions, build_rom
 
 x, y, th = sp.symbols("x y theta", real=True)
 
@@ -68,7 +68,7 @@ def test_rom_input_fields_commute():
 def test_rom_pullback_series_matches_exact_pullback():
     # The input flow of the ROM translates (x_v, α̇, ḣ) at fixed α: x = z + Q_α g_α + Q_h g_h.
     # Its exact pullback (DΦ)⁻¹ f(Φ(z)) must agree with the second-order Lie series (5.8).
-    from rom.averaging import Q_SYMBOLS, voc_pullback
+    from rom.engine.averaging import Q_SYMBOLS, voc_pullback
 
     rom = build_rom(ROMOptions(order=1))
     F, disp = voc_pullback(rom)

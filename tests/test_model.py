@@ -4,7 +4,8 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from rom.model import (
+from rom.analysis.paper import PRINTED_MODEL
+from rom.engine.model import (
     SYM,
     NumericROM,
     ROMOptions,
@@ -12,7 +13,6 @@ from rom.model import (
     companion_realization,
     transfer_function,
 )
-from rom.paper import PRINTED_MODEL
 
 s = SYM
 

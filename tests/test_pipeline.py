@@ -7,8 +7,9 @@ import pandas as pd
 import pytest
 import yaml
 
-from rom.pipeline import lesp_table, load_fit, plunge_table
-from rom.theodorsen import theodorsen
+from rom.analysis.tables import plunge_table
+from rom.analysis.theodorsen import lesp_table, theodorsen
+from rom.polars.fits import load_fit
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -68,7 +69,8 @@ def _plunge(alpha, cl_mean, cd_mean, k=0.5, a_eff=5.0):
 def test_urans_validation_signs_and_the_paper_comparison(config):
     """χ_T by (6.2) is thrust-positive (the printed sign is an erratum), and every claim of the
     paper's URANS study is judged only on cases that ran."""
-    from rom.pipeline import paper_comparison, plunge_validation
+    from rom.analysis.claims import paper_comparison
+    from rom.analysis.validation import plunge_validation
     from rom.polars import read_polar
 
     path = ROOT / "resources/polars/naca0012_re700000_sheldahl1981.csv"
@@ -116,7 +118,7 @@ def test_the_quasi_steady_lift_change_of_a_polar():
     |c|h²/4 (h = 1°)."""
     from scipy.integrate import quad
 
-    from rom.pipeline import quasi_steady_lift_change
+    from rom.analysis.validation import quasi_steady_lift_change
     from rom.polars import Polar, PolarError
 
     c = -4.0
@@ -132,7 +134,7 @@ def test_the_quasi_steady_lift_change_of_a_polar():
 
 
 def test_cycles_to_periodicity():
-    from rom.pipeline import cycles_to_periodicity
+    from rom.analysis.validation import cycles_to_periodicity
 
     means = {"CL": [1.0, 0.5, 0.51, 0.511, 0.5111], "CD": [0.02] * 5}
     assert cycles_to_periodicity(means, 0.02) == 3  # cycle 3 is within 0.01 of 2, and so on
@@ -143,7 +145,7 @@ def test_cycles_to_periodicity():
 
 
 def test_a_missing_reference_directory_is_a_config_error(config):
-    from rom.pipeline import ConfigError, check_config
+    from rom.config import ConfigError, check_config
 
     bad = {**config, "cfd": {**config["cfd"], "enabled": False, "reference": "no/such/dir"}}
     with pytest.raises(ConfigError, match="cfd.reference: .*no/such/dir is not a directory"):
@@ -152,7 +154,7 @@ def test_a_missing_reference_directory_is_a_config_error(config):
 
 
 def test_a_run_on_limit_below_the_cycles_is_a_config_error(config):
-    from rom.pipeline import ConfigError, check_config
+    from rom.config import ConfigError, check_config
 
     bad = {**config, "cfd": {**config["cfd"], "cycles": 8, "max_cycles": 6}}
     with pytest.raises(ConfigError, match="cfd.max_cycles = 6 is below cfd.cycles = 8"):
@@ -167,7 +169,7 @@ def test_a_run_on_limit_below_the_cycles_is_a_config_error(config):
     ],
 )
 def test_a_mesh_study_without_a_comparison_is_a_config_error(config, study, needle):
-    from rom.pipeline import ConfigError, check_config
+    from rom.config import ConfigError, check_config
 
     cfd = {**config["cfd"], "level": "coarse", "static_alpha_deg": [0, 2, 4], "mesh_study": study}
     with pytest.raises(ConfigError, match=needle):
@@ -175,7 +177,7 @@ def test_a_mesh_study_without_a_comparison_is_a_config_error(config, study, need
 
 
 def test_mesh_sensitivity_pairs_angles_and_refuses_a_missing_base():
-    from rom.pipeline import mesh_sensitivity
+    from rom.analysis.validation import mesh_sensitivity
 
     def summary(a, cl, cd, level, cells):
         prov = {"solver": "v", "turbulence_model": "SST", "mesh_level": level, "cells": cells}
@@ -195,7 +197,7 @@ def test_mesh_sensitivity_pairs_angles_and_refuses_a_missing_base():
 
 
 def test_campaign_cost_totals_and_an_unknown_time():
-    from rom.pipeline import campaign_cost
+    from rom.analysis.validation import campaign_cost
 
     def prov(cpu, wall):
         return {"cells": 100, "wall_time_s": wall, **({} if cpu is None else {"cpu_time_s": cpu})}
@@ -241,7 +243,7 @@ def test_a_narrower_polar_set_brings_its_own_alpha_grid(config, tmp_path):
 def test_grid_convergence_index_of_solutions_in_the_asymptotic_range():
     """f(h) = f* + C h^p exactly: Richardson's error of the finest solution is its true error,
     the observed order is p, and the GCI is the safety factor times that error (Roache)."""
-    from rom.pipeline import grid_convergence_index
+    from rom.analysis.convergence import grid_convergence_index
 
     exact, c, p, r = 2.0, 0.3, 2.0, 2.0
     f = [exact + c * h**p for h in (1.0, 1 / r, 1 / r**2)]
@@ -258,31 +260,34 @@ def test_grid_convergence_index_of_solutions_in_the_asymptotic_range():
         grid_convergence_index(f[1:], r)
 
 
+def _plunge_summary(cl, cd, steps, cpu):
+    """A plunging summary as cfd_cases.campaign writes it (the keys the tables read)."""
+    return {
+        "alpha_star_deg": 20.0,
+        "k": 0.5,
+        "H": 0.2,
+        "CL_mean": cl,
+        "CD_mean": cd,
+        "cycles_run": 4,
+        "periodicity_tolerance": 5e-3,
+        "response_period_cycles": 1,
+        "cycle_means": {"CL": [1.5, 1.2, 1.1, 1.1], "CD": [0.3, 0.4, 0.4, 0.4]},
+        "provenance": {
+            "mesh_level": "coarse",
+            "cells": 14300,
+            "first_cell": 1e-4,
+            "steps_per_cycle": steps,
+            "cpu_time_s": cpu,
+        },
+        "spec": {"time_scheme": "Euler"},
+    }
+
+
 def test_plunge_convergence_rows_follow_the_definitions():
     """χ_T by (6.2) and ΔC̄_L from the summaries' own numbers, computed here by hand."""
-    from rom.pipeline import plunge_convergence
+    from rom.analysis.convergence import plunge_convergence
 
-    def plunge(cl, cd, steps, cpu):
-        return {
-            "alpha_star_deg": 20.0,
-            "k": 0.5,
-            "H": 0.2,
-            "CL_mean": cl,
-            "CD_mean": cd,
-            "cycles_run": 4,
-            "periodicity_tolerance": 5e-3,
-            "response_period_cycles": 1,
-            "cycle_means": {"CL": [1.5, 1.2, 1.1, 1.1], "CD": [0.3, 0.4, 0.4, 0.4]},
-            "provenance": {
-                "mesh_level": "coarse",
-                "cells": 14300,
-                "first_cell": 1e-4,
-                "steps_per_cycle": steps,
-                "cpu_time_s": cpu,
-            },
-            "spec": {"time_scheme": "Euler"},
-        }
-
+    plunge = _plunge_summary
     static = {"CL": 0.6, "CD": 0.25}
     t = plunge_convergence(
         {
@@ -295,3 +300,33 @@ def test_plunge_convergence_rows_follow_the_definitions():
     assert t["chi_T"].tolist() == pytest.approx([-(0.4 - 0.25) / q, -(0.38 - 0.25) / q])
     assert t["dCL"].tolist() == pytest.approx([0.5, 0.4])
     assert t["periodic_from_cycle"].tolist() == [4, 4]  # cycle 4 first repeats the one before
+
+
+def test_a_convergence_manifest_gives_its_table_and_gci(tmp_path):
+    """Two steps of a first-order scheme, halved: GCI = 3 |f₂ − f₁| / (2 − 1) / |f₂| (Roache)."""
+    import json
+
+    from rom.analysis.convergence import convergence_study
+
+    (tmp_path / "s").mkdir()
+    for name, d in {
+        "p430": _plunge_summary(1.1, 0.4, 430, 10.0),
+        "p860": _plunge_summary(1.0, 0.38, 860, 20.0),
+        "static": {"CL": 0.6, "CD": 0.25},
+    }.items():
+        (tmp_path / "s" / f"{name}.json").write_text(json.dumps(d))
+    manifest = tmp_path / "cases.json"
+    cases = [
+        {"label": f"T/{n}", "plunge": f"s/p{n}.json", "static": "s/static.json"}
+        for n in (430, 860)
+    ]
+    series = [{"name": "step", "labels": ["T/430", "T/860"], "ratio": 2, "order": 1}]
+    manifest.write_text(json.dumps({"cases": cases, "series": series}))
+    table, gcis = convergence_study(manifest)
+    assert list(table["case"]) == ["T/430", "T/860"]
+    cl = next(g for g in gcis if g["quantity"] == "CL_mean")
+    assert cl["gci"] == pytest.approx(3 * 0.1 / 1.0) and cl["extrapolated"] == pytest.approx(0.9)
+    cases[1]["plunge"] = "s/missing.json"
+    manifest.write_text(json.dumps({"cases": cases, "series": series}))
+    with pytest.raises(FileNotFoundError, match="missing.json.*not there"):
+        convergence_study(manifest)

@@ -9,8 +9,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from rom.fits import fit_polar, kirchhoff_derivatives
 from rom.polars import Polar, PolarError, read_polar
+from rom.polars.fits import fit_polar, kirchhoff_derivatives
 
 FIX = Path(__file__).parent / "fixtures" / "polars"
 ROOT = Path(__file__).resolve().parents[1]
@@ -210,7 +210,7 @@ def test_fit_cli_writes_curves(tmp_path):
 
 def test_a_saved_fit_reads_back_as_the_same_curves(tmp_path):
     """fit.npz is the workflow's fit: every later job must evaluate exactly the fitted curves."""
-    from rom.fits import read_fit, save_fit
+    from rom.polars.fits import read_fit, save_fit
 
     polar = read_polar(ROOT / "resources/polars/naca0012_re700000_sheldahl1981.csv", mirror=True)
     fit = fit_polar(polar.window(-30, 30))
@@ -229,7 +229,7 @@ def test_a_saved_fit_reads_back_as_the_same_curves(tmp_path):
 
 
 def test_a_file_that_is_not_a_fit_is_refused_naming_it(tmp_path):
-    from rom.fits import read_fit
+    from rom.polars.fits import read_fit
 
     bad = tmp_path / "fit.npz"
     np.savez(bad, alpha_deg=np.arange(3.0))

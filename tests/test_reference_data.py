@@ -16,8 +16,8 @@ import numpy as np
 import pandas as pd
 import pytest
 
+from cfd_cases.acceptance import check_step_resolution
 from cfd_cases.campaign import run_static
-from cfd_cases.read import check_step_resolution
 from rom.polars import read_polar
 
 ROOT = Path(__file__).resolve().parents[1]

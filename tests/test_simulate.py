@@ -5,7 +5,7 @@ import dataclasses
 import numpy as np
 import pytest
 
-from rom.simulate import (
+from rom.numerics.simulate import (
     JONES_WAGNER,
     Case,
     LiftDynamics,
@@ -20,6 +20,8 @@ def _params(**kw):
         lift_curve=lambda a: 1.25 * np.sin(np.pi * a / 0.52),
         separation_curve=lambda a: 1 / (1 + np.exp((a - 0.28) / 0.04)),
         suction=lambda a: 2 * np.pi * (1 + 0.6 * np.sin(4 * a)),
+        lift_dynamics="convective",  # the poles move with U: the harder case for shooting
+        tau2_hat=0.5,
     )
     return dataclasses.replace(base, **kw)
 

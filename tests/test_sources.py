@@ -6,8 +6,8 @@ import shutil
 import numpy as np
 import pytest
 
-from rom.fits import fit_polar
-from rom.sources import SourceError, neuralfoil_polar, parse_naca, xfoil_polar
+from rom.polars.fits import fit_polar
+from rom.polars.sources import SourceError, neuralfoil_polar, parse_naca, xfoil_polar
 
 HAVE_XFOIL = shutil.which("xfoil") and shutil.which("xvfb-run")
 if not HAVE_XFOIL and os.environ.get("CI") == "true":

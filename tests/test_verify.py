@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from rom.verify import observed_orders, run_study, summary
+from rom.analysis.verification import observed_orders, run_study, summary
 
 
 @pytest.fixture(scope="module")

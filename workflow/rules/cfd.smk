@@ -32,7 +32,10 @@ rule cfd_static:
 
 rule cfd_polar:
     input:
-        expand(f"{CFD_DIR}/static/a{{alpha}}.json", alpha=CFD["static_alpha_deg"]),
+        summaries=expand(
+            f"{CFD_DIR}/static/a{{alpha}}.json", alpha=CFD["static_alpha_deg"]
+        ),
+        code=CODE["cfd_polar"],
     output:
         polar=f"{CFD_DIR}/polar.csv",
         provenance=f"{CFD_DIR}/polar_provenance.json",
@@ -100,7 +103,7 @@ rule mesh_sensitivity_figure:
     input:
         table=f"{CFD_SOURCE}/mesh_study.csv",
         provenance=f"{CFD_SOURCE}/mesh_study_provenance.json",
-        code=CODE["plots"],
+        code=CODE["mesh_sensitivity_figure"],
     output:
         report(
             f"{VALIDATION_DIR}/figures/mesh_sensitivity.png",
@@ -167,3 +170,26 @@ rule plunge_validation:
         ),
     script:
         "../scripts/plunge_validation.py"
+
+
+rule plunge_convergence:
+    input:
+        manifest=f"{CFD_CONVERGENCE}/cases.json",
+        summaries=convergence_summaries(),
+        code=CODE["convergence"],
+    output:
+        table=report(
+            f"{R}/cfd_reference/convergence/plunge_convergence.csv",
+            caption="../report/plunge_convergence.rst",
+            category="URANS validation",
+        ),
+        gci=f"{R}/cfd_reference/convergence/gci.json",
+    log:
+        f"{R}/cfd_reference/convergence/logs/plunge_convergence.log",
+    conda:
+        "../envs/rom.yaml"
+    resources:
+        runtime=2,
+        mem_mb=500,
+    script:
+        "../scripts/plunge_convergence.py"

@@ -1,10 +1,12 @@
 # Config validation, project checks and the input functions shared by the rules.
+import json
+import os
 from pathlib import Path
 
 from snakemake.utils import validate
 
 from rom.config import ConfigError, check_config, polar_set_config
-from rom.layers import ENGINE_FILES
+from rom.layers import ENGINE_FILES, code_files
 
 validate(config, schema="../schemas/config.schema.yaml")
 try:
@@ -26,6 +28,8 @@ CFD = config["cfd"]
 CFD_DIR = f"{R}/cfd/{CFD['level']}"
 # with the campaign off, the validation figures come from the committed reference summaries
 CFD_REFERENCE = CFD.get("reference")
+# the mesh and time-step convergence study of the plunging cases (issue 16), if committed
+CFD_CONVERGENCE = CFD.get("convergence")
 CFD_SOURCE = CFD_DIR if CFD["enabled"] else CFD_REFERENCE
 VALIDATION_DIR = CFD_DIR if CFD["enabled"] else f"{R}/cfd_reference/{CFD['level']}"
 VORTICITY_FIGURES = {"fig11": 20, "fig13": 15}  # the paper's α* of Figs 11 and 13
@@ -143,32 +147,32 @@ def figure_params(wildcards):
     return config_subset(FIGURE_KEYS.get(wildcards.fig, {}))
 
 
-def rom_modules(*names):
-    return [f"rom/{n}.py" for n in names]
+SCRIPTS = Path(workflow.current_basedir).parent / "scripts"
+
+
+def code(script, *extra):
+    """The ``rom`` files ``script`` runs (its module-level imports, transitively), and ``extra``."""
+    return sorted({*code_files(SCRIPTS / script), *extra})
 
 
 # The code a job runs, as its input: a change reruns the jobs that compute with it (a figure
 # label reruns figures only; the engine reruns the derivation and what uses its formulas).
-ENGINE = rom_modules(*(Path(f).stem for f in ENGINE_FILES))
+# Read from each script's imports, so that a new import is a new input without a list to edit;
+# the derivation and the ε-study call the whole engine (its routes are imported on use).
+ENGINE = [f"rom/{f}" for f in ENGINE_FILES]
 CODE = {
-    "polar": rom_modules("polars", "sources", "pipeline"),
-    "fit": rom_modules("polars", "fits", "pipeline"),
-    "predictions": rom_modules("predict", "fits", "polars", "pipeline", "theodorsen"),
-    "verification": ENGINE + rom_modules("predict", "simulate", "verify", "paper"),
-    # the theory from derived.json, the ROM's orbit (simulate, with model.py's numeric ROM),
-    # the claim-by-claim comparison (paper) and its figures
-    "validation": rom_modules(
-        "predict",
-        "fits",
-        "polars",
-        "pipeline",
-        "simulate",
-        "model",
-        "theodorsen",
-        "paper",
-        "figures",
-    ),
-    "plots": rom_modules("figures"),
+    "polar": code("polar.py"),
+    "fit": code("fit.py"),
+    "predictions": code("predictions.py"),
+    "lesp": code("lesp.py"),
+    "derive": code("derive.py", *ENGINE),
+    "verification": code("verification.py", *ENGINE),
+    "validation": code("plunge_validation.py"),
+    "cfd_polar": code("cfd_polar.py"),
+    "plots": code("figure.py"),
+    "verification_figure": code("verification_figure.py"),
+    "mesh_sensitivity_figure": code("mesh_sensitivity_figure.py"),
+    "convergence": code("plunge_convergence.py"),
 }
 
 
@@ -232,6 +236,24 @@ def reference_ready():
     return bool(validation_plunges()) and polar.exists()
 
 
+def convergence_summaries():
+    """The summaries the convergence manifest names (paths relative to it), as inputs."""
+    manifest = Path(workflow.basedir, CFD_CONVERGENCE or "-", "cases.json")
+    if not manifest.is_file():
+        return []
+    cases = json.loads(manifest.read_text())["cases"]
+    base = Path(CFD_CONVERGENCE)
+    return sorted(
+        {os.path.normpath(base / c[key]) for c in cases for key in ("plunge", "static")}
+    )
+
+
+def convergence_targets():
+    if not Path(workflow.basedir, CFD_CONVERGENCE or "-", "cases.json").is_file():
+        return []
+    return [f"{R}/cfd_reference/convergence/plunge_convergence.csv"]
+
+
 def mesh_study_inputs(level):
     if level is None:
         return []
@@ -289,7 +311,7 @@ def all_targets():
         targets += [f"{R}/{ps}/predictions_{t}.csv" for t in PREDICTIONS]
         targets += [f"{R}/{ps}/lesp.csv"]
         targets += [f"{R}/{ps}/figures/{fig}.png" for fig in FIGURES]
-    targets += cfd_targets()
+    targets += cfd_targets() + convergence_targets()
     return targets
 
 

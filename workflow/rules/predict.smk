@@ -26,7 +26,7 @@ rule predictions:
 
 rule lesp:
     input:
-        code=rom_modules("theodorsen", "pipeline"),
+        code=CODE["lesp"],
     output:
         f"{R}/{{ps}}/lesp.csv",
     log:

@@ -4,7 +4,7 @@
 rule derive:
     # derived.json is self-contained (the exact expressions): the predictions read it only
     input:
-        ENGINE,
+        CODE["derive"],
     output:
         json=f"{R}/derived/derived.json",
         tex=f"{R}/derived/formulas.tex",

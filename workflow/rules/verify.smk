@@ -30,7 +30,7 @@ rule verification_figure:
     # drawn apart from the study: a plot change reruns no simulation
     input:
         table=f"{R}/verification/verification.csv",
-        code=CODE["plots"],
+        code=CODE["verification_figure"],
     output:
         png=report(
             f"{R}/verification/verification.png",

@@ -120,6 +120,7 @@ properties:
     properties:
       enabled: {type: boolean}
       reference: {type: [string, "null"]}
+      convergence: {type: [string, "null"]}  # a committed convergence study (cases.json)
       level: {type: string, enum: [tiny, coarse, medium, fine]}
       processes: {type: integer, minimum: 1}
       airfoil: {type: string}

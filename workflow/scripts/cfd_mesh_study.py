@@ -3,7 +3,9 @@
 import json
 from pathlib import Path
 
-from rom.pipeline import logged, mesh_sensitivity
+from common import logged
+
+from rom.analysis.validation import mesh_sensitivity
 
 with logged(snakemake.log[0]):
     read = lambda paths: [json.loads(Path(p).read_text()) for p in paths]  # noqa: E731

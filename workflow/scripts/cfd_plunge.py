@@ -5,9 +5,9 @@ import json
 from pathlib import Path
 
 import numpy as np
+from common import logged
 
 from cfd_cases.campaign import plunge_vorticity, run_plunge, static_solution, to_jsonable
-from rom.pipeline import logged
 
 with logged(snakemake.log[0]):
     c = snakemake.params.cfd

@@ -3,10 +3,12 @@
 import json
 from pathlib import Path
 
-from rom.pipeline import cfd_polar, logged
+from common import logged
+
 from rom.polars import write_csv
+from rom.polars.sources import cfd_polar
 
 with logged(snakemake.log[0]):
-    polar, prov = cfd_polar([json.loads(Path(p).read_text()) for p in snakemake.input])
+    polar, prov = cfd_polar([json.loads(Path(p).read_text()) for p in snakemake.input.summaries])
     write_csv(polar, Path(snakemake.output.polar))
     Path(snakemake.output.provenance).write_text(json.dumps(prov, indent=1))

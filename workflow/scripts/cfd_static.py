@@ -2,8 +2,9 @@
 
 import json
 
+from common import logged
+
 from cfd_cases.campaign import run_static, to_jsonable
-from rom.pipeline import logged
 
 with logged(snakemake.log[0]):
     c = snakemake.params.cfd

@@ -4,8 +4,9 @@ import json
 import time
 from pathlib import Path
 
-from rom.derive import formulas_html, formulas_tex, write_all
-from rom.pipeline import logged
+from common import logged
+
+from rom.analysis.formulas import formulas_html, formulas_tex, write_all
 
 with logged(snakemake.log[0]):
     t0 = time.perf_counter()

@@ -3,8 +3,7 @@
 from pathlib import Path
 
 import markdown
-
-from rom.pipeline import logged
+from common import logged
 
 with logged(snakemake.log[0]):
     body = markdown.markdown(Path(snakemake.input[0]).read_text(), extensions=["tables"])

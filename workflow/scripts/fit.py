@@ -3,8 +3,9 @@ by every later job), its curves on a grid and its metadata."""
 
 import json
 
-from rom.fits import save_fit
-from rom.pipeline import fit_table, load_fit, logged
+from common import logged
+
+from rom.polars.fits import fit_table, load_fit, save_fit
 
 with logged(snakemake.log[0]):
     fit = load_fit(snakemake.input.polar, snakemake.params.spec)

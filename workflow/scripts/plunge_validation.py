@@ -6,16 +6,15 @@ from pathlib import Path
 
 import numpy as np
 import pandas as pd
+from common import logged
 
-from rom import figures
-from rom.derive import read_derived
-from rom.pipeline import (
-    campaign_cost,
-    cfd_theory_curve,
-    logged,
-    paper_comparison,
-    plunge_validation,
-)
+from rom.analysis.claims import paper_comparison
+from rom.analysis.formulas import read_derived
+from rom.analysis.tables import cfd_theory_curve
+from rom.analysis.validation import campaign_cost, cases_lesp, plunge_validation
+from rom.plots import urans
+from rom.plots.common import save
+from rom.plots.theory import fig9a_mean_lift
 
 with logged(snakemake.log[0]):
     cfg = snakemake.params.config
@@ -35,17 +34,18 @@ with logged(snakemake.log[0]):
         {"alpha_deg": table["alpha_star_deg"], "CL_mean": table["CL_mean_cfd"]}
     )
     theory = cfd_theory_curve(fit, cfg, formulas)
-    figures.save(figures.fig9a_mean_lift(fit, theory, cfd_means), out["fig9a"])
-    figures.save(figures.fig9b_lift_change(table), out["fig9b"])
-    figures.save(figures.fig10_cycle(fit, plunges), out["fig10"])
-    figures.save(figures.fig12_lesp_cfd(plunges, cfg["lesp"]["critical"]), out["fig12"])
-    figures.save(figures.fig14_thrust(table), out["fig14"])
-    figures.save(figures.fig15_spectrum(plunges, statics), out["fig15"])
+    save(fig9a_mean_lift(fit, theory, cfd_means), out["fig9a"])
+    save(urans.fig9b_lift_change(table), out["fig9b"])
+    save(urans.fig10_cycle(fit, plunges), out["fig10"])
+    lesp = cases_lesp(plunges)
+    save(urans.fig12_lesp_cfd(lesp, plunges, cfg["lesp"]["critical"]), out["fig12"])
+    save(urans.fig14_thrust(table), out["fig14"])
+    save(urans.fig15_spectrum(plunges, statics), out["fig15"])
     vorticity_figure = {20.0: "fig11", 15.0: "fig13"}  # the paper's α* of each figure
     for path in snakemake.input.vorticity:
         snap = dict(np.load(path))
         a = float(snap["alpha_star_deg"])
         title = rf"Vorticity over the last plunging cycle, $\alpha^*$ = {a:g}°"
-        figures.save(figures.fig_vorticity(snap, title), out[vorticity_figure[a]])
+        save(urans.fig_vorticity(snap, title), out[vorticity_figure[a]])
     print(table.to_string())
     print(comparison.to_string())

@@ -2,8 +2,10 @@
 
 from pathlib import Path
 
-from rom.pipeline import logged, make_polar
+from common import logged
+
 from rom.polars import write_csv
+from rom.polars.sources import make_polar
 
 with logged(snakemake.log[0]):
     spec = snakemake.params.spec

@@ -1,9 +1,11 @@
 """Rule predictions: one table of the derived formulas (derived.json) evaluated on the fit of a
 polar set over its α* grid."""
 
-from rom.derive import read_derived
-from rom.fits import read_fit
-from rom.pipeline import PREDICTION_TABLES, logged
+from common import logged
+
+from rom.analysis.formulas import read_derived
+from rom.analysis.tables import PREDICTION_TABLES
+from rom.polars.fits import read_fit
 
 with logged(snakemake.log[0]):
     table = PREDICTION_TABLES[snakemake.wildcards.table](

@@ -3,9 +3,10 @@
 from pathlib import Path
 
 import pandas as pd
+from common import logged
 
-from rom.figures import save, verification_figure
-from rom.pipeline import logged
+from rom.plots.common import save
+from rom.plots.verification import verification_figure
 
 with logged(snakemake.log[0]):
     table = pd.read_csv(snakemake.input.table)

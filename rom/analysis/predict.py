@@ -1,49 +1,25 @@
-"""Numbers from the derived formulas: evaluate a cycle-mean correction for given inputs.
-
-The derived corrections are expressions in the kinematics (A_α, H, k, φ), the ROM's constants
-(k_hf, k_α̇, a, μ_v, τ̂'s, G(ik)) and the derivatives at α* of the steady curves (symbols
-``C_Ls_j``, ``x_0_j``, ``k_S_j``).  :func:`evaluate` substitutes numbers (arrays broadcast) via a
-cached ``lambdify``.
+"""Cycle-mean predictions for a fitted polar and a motion: by the derived O(ε²) formulas
+(:func:`averaged`, §5) or by time-marching the full ROM to its periodic orbit (:func:`simulated`).
 """
 
 from __future__ import annotations
 
-from collections.abc import Mapping
 from dataclasses import dataclass
-from functools import lru_cache
 
 import numpy as np
-import sympy as sp
+
+from ..engine.derive import DeriveOptions, derive, thrust_control_parameter
+from ..numerics.evaluate import evaluate
+from ..numerics.simulate import JONES_WAGNER, Case, ModelParameters, simulate_periodic
+from ..parameters import ROMConstants
+from ..polars.fits import kirchhoff_derivatives
 
 __all__ = [
-    "evaluate",
     "Kinematics",
     "ROMSettings",
     "averaged",
     "simulated",
 ]
-
-
-@lru_cache(maxsize=512)
-def _compiled(expr: sp.Expr, names: tuple[str, ...]):
-    syms = sorted(expr.free_symbols, key=lambda x: x.name)
-    missing = [x.name for x in syms if x.name not in names]
-    if missing:
-        raise ValueError(f"no value for {missing} in the derived formula")
-    return sp.lambdify(
-        [sp.Symbol(n) for n in names],
-        expr.xreplace({x: sp.Symbol(x.name) for x in syms}),
-        modules="numpy",
-    ), tuple(names)
-
-
-def evaluate(expr: sp.Expr, values: Mapping[sp.Symbol | str, object]) -> np.ndarray | float:
-    """Value of ``expr`` with ``values`` keyed by symbols or symbol names."""
-    named = {(k.name if isinstance(k, sp.Symbol) else k): v for k, v in values.items()}
-    names = tuple(sorted(named))
-    fn, order = _compiled(sp.sympify(expr), names)
-    out = fn(*(named[n] for n in order))
-    return out if np.ndim(out) else float(out)
 
 
 @dataclass(frozen=True)
@@ -84,35 +60,15 @@ class Kinematics:
 
 
 @dataclass(frozen=True)
-class ROMSettings:
-    """ROM constants of a prediction; defaults follow the paper (k_hf = 1/2, μ_v = 1)."""
+class ROMSettings(ROMConstants):
+    """The ROM's constants of a prediction (:class:`rom.parameters.ROMConstants`, the paper's
+    by default) and how its suction is taken: k_S(α) of the polar (``alpha``) or a constant
+    (``constant``: ``k_S_constant``, or k_S at α* if that is ``None``)."""
 
-    k_hf: float = 0.5
-    k_alphadot: float | None = None  # None: potential flow, π(1 − 2a)
-    hinge_a: float = -0.5
-    mu_v: float = 1.0
-    tau_v_hat: float | None = None  # None: the paper's finite lag; 0: algebraic; > 0: convective
-    tau1_hat: float = 2.0
-    tau2_hat: float = 0.0
-    lift_dynamics: str = "paper"
     suction: str = "alpha"
-    k_S_constant: float | None = None  # with suction="constant": this value (None: k_S(α*))
-
-    @property
-    def k_ad(self) -> float:
-        return np.pi * (1 - 2 * self.hinge_a) if self.k_alphadot is None else self.k_alphadot
-
-    @property
-    def tau_v_scaling(self) -> str:
-        if self.tau_v_hat is None:
-            return "finite"
-        if self.tau_v_hat < 0:
-            raise ValueError(f"tau_v_hat must be >= 0, got {self.tau_v_hat}")
-        return "zero" if self.tau_v_hat == 0 else "convective"
+    k_S_constant: float | None = None
 
     def lift_transfer(self):
-        from .simulate import JONES_WAGNER
-
         return JONES_WAGNER.with_high_frequency_gain(self.k_hf)
 
 
@@ -136,10 +92,11 @@ def averaged(
 ) -> dict[str, object]:
     """Cycle-mean lift, drag and separation of the paper's analysis for a fitted polar.
 
-    Evaluates the engine's derived O(ε²) corrections (``rom.derive``) with the fitted
+    Evaluates the engine's derived O(ε²) corrections (``rom.engine.derive``) with the fitted
     C_L,s, k_S and Kirchhoff x0 and their derivatives at α*.  ``kin.alpha_deg`` may be an array.
-    ``formulas`` (a :class:`rom.derive.DerivedFormulas`, e.g. the workflow's ``derived.json``)
-    gives the corrections; by default they are derived (or read from the engine's cache).
+    ``formulas`` (a :class:`rom.analysis.formulas.DerivedFormulas`, e.g. the workflow's
+    ``derived.json``) gives the corrections; by default they are derived (or read from the
+    engine's cache).
 
     Returns
     -------
@@ -147,8 +104,6 @@ def averaged(
         ``CL_s, CL_mean, CD_s, CD_mean, chi_T`` (plunging only, else ``None``), ``xs_0,
         xs_mean, dCL_dalpha, d2CL_dalpha2`` (per radian), ``k_S`` at α*, and context.
     """
-    from .derive import DeriveOptions, derive, thrust_control_parameter
-    from .fits import kirchhoff_derivatives
 
     settings = settings or ROMSettings()
     scalar = np.ndim(kin.alpha_deg) == 0
@@ -221,7 +176,6 @@ def simulated(fit, kin: Kinematics, settings: ROMSettings | None = None, eps: fl
     the given finite amplitudes, with U = 1/ε and b = 1.  C_D adds the polar's skin friction: the
     ROM's drag is C_D − C_D,f by the definition (5.16)–(5.17) of k_S.
     """
-    from .simulate import Case, ModelParameters, simulate_periodic
 
     settings = settings or ROMSettings()
     if np.ndim(kin.alpha_deg) != 0:
@@ -230,19 +184,12 @@ def simulated(fit, kin: Kinematics, settings: ROMSettings | None = None, eps: fl
     fit.check_range(alpha - kin.a_eff, alpha + kin.a_eff, what="the oscillation α* ± A_eff spans")
     fit.x0(np.linspace(alpha - kin.a_eff, alpha + kin.a_eff, 41))  # refuse an undefined x0 now
     params = ModelParameters(
+        **settings.constants(),
         lift_curve=fit.cl_spline,
         separation_curve=lambda a: fit.x0(a, strict=False),
         suction=fit.ks_spline
         if settings.suction == "alpha"
         else float(fit.ks(alpha) if settings.k_S_constant is None else settings.k_S_constant),
-        lift_dynamics=settings.lift_transfer(),
-        lift_scaling=settings.lift_dynamics,
-        hinge_a=settings.hinge_a,
-        k_alphadot=settings.k_ad,
-        mu_v=settings.mu_v,
-        tau_v_hat=settings.tau_v_hat,
-        tau1_hat=settings.tau1_hat,
-        tau2_hat=settings.tau2_hat,
     )
     case = Case(
         alpha,

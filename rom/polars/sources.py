@@ -1,4 +1,5 @@
-"""Polar sources that run a real tool: XFOIL (Debian ``xfoil``) and NeuralFoil (PyPI).
+"""Where a polar set's static polar comes from: a file, XFOIL (Debian ``xfoil``), NeuralFoil
+(PyPI) or the summaries of a static URANS campaign.
 
 XFOIL is run under a virtual X display (``xvfb-run -a xfoil``: the Debian build needs a display,
 and turning plotting off crashes it) with a subprocess timeout; angles it does not converge at
@@ -17,9 +18,16 @@ from pathlib import Path
 
 import numpy as np
 
-from .polars import MIN_POINTS, Polar, PolarError, read_xfoil
+from .polar import MIN_POINTS, Polar, PolarError, read_polar, read_xfoil
 
-__all__ = ["parse_naca", "xfoil_polar", "neuralfoil_polar", "SourceError"]
+__all__ = [
+    "parse_naca",
+    "xfoil_polar",
+    "neuralfoil_polar",
+    "make_polar",
+    "cfd_polar",
+    "SourceError",
+]
 
 
 class SourceError(PolarError):
@@ -176,3 +184,61 @@ def neuralfoil_polar(
         confidence=conf,
         notes=(f"analysis_confidence min {conf.min():.2f} at {a[np.argmin(conf)]:g} deg",),
     )
+
+
+def make_polar(spec: dict, base: Path | str = ".", log: Path | None = None) -> Polar:
+    """The static polar of a polar set (its config block): read a file, or run XFOIL /
+    NeuralFoil over the set's ``alpha_deg`` grid."""
+    source = spec["source"]
+    if source == "file":
+        polar = read_polar(Path(base) / spec["path"])
+    else:
+        start, stop, step = spec["alpha_deg"]
+        grid = np.arange(start, stop + 1e-9, step)
+        if source == "xfoil":
+            polar = xfoil_polar(
+                spec["airfoil"], spec["reynolds"], grid, spec["mach"], spec["n_crit"], log=log
+            )
+        elif source == "neuralfoil":
+            polar = neuralfoil_polar(
+                spec["airfoil"], spec["reynolds"], grid, spec["mach"], spec["n_crit"]
+            )
+        else:  # pragma: no cover - the schema restricts the sources
+            raise PolarError(f"unknown polar source {source!r}")
+    return replace(
+        polar, airfoil=polar.airfoil or spec["airfoil"], reynolds=polar.reynolds or spec["reynolds"]
+    )
+
+
+def cfd_polar(summaries: list[dict]) -> tuple[Polar, dict]:
+    """The static URANS polar from per-angle summaries (``cfd_cases.campaign.run_static``), with
+    its provenance."""
+    rows = sorted(summaries, key=lambda s: s["alpha_deg"])
+    a = np.array([s["alpha_deg"] for s in rows], float)
+    prov = rows[0]["provenance"]
+    # past stall: where the mean was taken and how much the lift fluctuates there (URANS can
+    # settle on a low-lift separated state or a shedding high-lift one; the window tells which)
+    notes = tuple(
+        f"{s['alpha_deg']:g} deg: {s['method']}; mean over t = {s['window'][0]:.0f}.."
+        f"{s['window'][1]:.0f} c/U, C_L std {s['CL_std']:.3f}"
+        for s in rows
+        if not s["method"].startswith("steady")
+    )
+    polar = Polar(
+        a,
+        np.array([s["CL"] for s in rows]),
+        np.array([s["CD"] for s in rows]),
+        airfoil=prov.get("airfoil", ""),
+        reynolds=prov.get("reynolds"),
+        source=f"OpenFOAM {prov['solver']}, {prov['turbulence_model']}, "
+        f"{prov['mesh_level']} mesh ({prov['cells']} cells)",
+        notes=notes,
+    )
+    provenance = {
+        **{k: v for k, v in prov.items() if k not in ("wall_time_s",)},
+        "angles_deg": a.tolist(),
+        "wall_time_s": {f"{s['alpha_deg']:g}": s["provenance"]["wall_time_s"] for s in rows},
+        "methods": {f"{s['alpha_deg']:g}": s["method"] for s in rows},
+        "settling_change": {f"{s['alpha_deg']:g}": s["settling_change"] for s in rows},
+    }
+    return polar, provenance

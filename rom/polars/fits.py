@@ -22,15 +22,19 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
+import pandas as pd
 from scipy.interpolate import BSpline, make_interp_spline, make_smoothing_spline
 
-from .polars import Polar, PolarError
+from ..files import replacing
+from .polar import MIN_POINTS, Polar, PolarError, read_polar
 
 __all__ = [
     "PolarFit",
     "fit_polar",
     "save_fit",
     "read_fit",
+    "load_fit",
+    "fit_table",
     "kirchhoff_derivatives",
     "KIRCHHOFF_RATIO_MAX",
 ]
@@ -236,7 +240,7 @@ def save_fit(fit: PolarFit, path: Path | str) -> Path:
         "cd_friction_source": fit.cd_friction_source,
     }
     arrays["meta"] = np.array(json.dumps(meta))
-    with open(path, "wb") as f:  # a file object: np.savez must not append ".npz"
+    with replacing(path) as tmp, open(tmp, "wb") as f:  # a file: np.savez must not add ".npz"
         np.savez(f, **arrays)
     return path
 
@@ -251,7 +255,7 @@ def read_fit(path: Path | str) -> PolarFit:
     except (OSError, ValueError, KeyError) as err:
         raise PolarError(
             f"{path}: not a fit written by rom (save_fit): {err}; rebuild it with the workflow's "
-            "fit rule or rom.fits.save_fit"
+            "fit rule or rom.polars.fits.save_fit"
         ) from None
     if meta.get("version") != FIT_FILE_VERSION:
         raise PolarError(
@@ -331,3 +335,54 @@ def kirchhoff_derivatives(fit: PolarFit, alpha: np.ndarray | float) -> np.ndarra
             v = fit.x0(np.array([a[i] - h, a[i], a[i] + h]), strict=False)
             out[:, i] = v[1], (v[2] - v[0]) / (2 * h), (v[2] - 2 * v[1] + v[0]) / h**2
     return out
+
+
+def load_fit(
+    path: Path | str,
+    spec: dict,
+    range_name: str = "fit_range_deg",
+) -> PolarFit:
+    """Read a polar and fit it as a polar set configures it: ``spec`` holds ``mirror``,
+    ``fit_range_deg`` (the window fitted), ``smoothing`` and ``cd_friction`` (the keys of a
+    polar set in ``config/config.yaml``, and of the CLI's polar flags).  ``range_name`` is how
+    the error names the window (the config key or the CLI flag)."""
+    polar = read_polar(path, mirror=spec["mirror"])
+    lo, hi = spec["fit_range_deg"]
+    polar = polar.window(lo, hi)
+    if polar.alpha_deg.size < MIN_POINTS:
+        raise PolarError(
+            f"{path}: only {polar.alpha_deg.size} angles in {range_name} {lo:g} {hi:g} (the fit "
+            f"needs {MIN_POINTS}); widen the range"
+        )
+    return fit_polar(polar, lam=spec["smoothing"], cd_friction=spec["cd_friction"])
+
+
+def fit_table(fit: PolarFit, step_deg: float = 0.25) -> tuple[pd.DataFrame, dict]:
+    """The fitted curves on a grid, and the fit's metadata (extrema, C_D,f, smoothing)."""
+    grid = np.radians(np.arange(fit.polar.alpha_deg[0], fit.polar.alpha_deg[-1] + 1e-9, step_deg))
+    table = pd.DataFrame(
+        {
+            "alpha_deg": np.degrees(grid),
+            "CL_s": fit.cl(grid),
+            "dCL_dalpha": fit.cl(grid, 1),
+            "d2CL_dalpha2": fit.cl(grid, 2),
+            "CD": fit.cd(grid),
+            "CS": fit.suction(grid),
+            "k_S": fit.ks(grid),
+            "x0": fit.x0(grid, strict=False),
+            "x0_clipped": fit.x0_flags(grid).astype(int),
+        }
+    )
+    meta = {
+        "polar": fit.polar.source,
+        "airfoil": fit.polar.airfoil,
+        "reynolds": fit.polar.reynolds,
+        "cd_friction": fit.cd_friction,
+        "cd_friction_source": fit.cd_friction_source,
+        "smoothing": "GCV" if np.isnan(fit.lam_cl) else fit.lam_cl,
+        **fit.extrema(),
+        "curvature_sign_changes_deg": fit.curvature_sign_changes(),
+        "not_converged_deg": list(fit.polar.missing_deg),
+        "notes": list(fit.polar.notes),
+    }
+    return table, meta

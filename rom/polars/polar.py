@@ -16,6 +16,8 @@ from pathlib import Path
 
 import numpy as np
 
+from ..files import write_atomic
+
 __all__ = [
     "Polar",
     "PolarError",
@@ -398,10 +400,7 @@ def write_csv(polar: Polar, path: str | Path) -> Path:
         if polar.confidence is not None:
             row.append(polar.confidence[i])
         lines.append(",".join(f"{v:.8g}" for v in row))
-    tmp = path.with_suffix(path.suffix + ".tmp")
-    tmp.write_text("\n".join(head + lines) + "\n")
-    tmp.replace(path)
-    return path
+    return write_atomic(path, "\n".join(head + lines) + "\n")
 
 
 def read_polar(path: str | Path, mirror: bool = False) -> Polar:

@@ -25,7 +25,8 @@ import sympy as sp
 from scipy.integrate import solve_ivp
 from scipy.linalg import expm
 
-from .model import SYM, NumericROM, ROMOptions, build_rom
+from ..engine.model import SYM, NumericROM, ROMOptions, build_rom
+from ..parameters import ROMConstants
 
 __all__ = [
     "LiftDynamics",
@@ -88,9 +89,10 @@ JONES_WAGNER = LiftDynamics(
 )
 
 
-@dataclass(frozen=True)
-class ModelParameters:
-    """Numbers and curves of one ROM.
+@dataclass(frozen=True, kw_only=True)
+class ModelParameters(ROMConstants):
+    """Numbers and curves of one ROM: its constants (:class:`rom.parameters.ROMConstants`, the
+    paper's by default) with the steady curves, the suction and the lift transfer function.
 
     Parameters
     ----------
@@ -98,52 +100,35 @@ class ModelParameters:
         C_L,s(α) and x0(α), vectorised callables (α in radians).
     suction
         Constant k_S or a callable k_S(α_eff).
-    lift_dynamics, lift_scaling
-        Ĝ(p) and whether its poles scale with U/b (``convective``) or stay fixed (``paper``).
-    hinge_a
-        Pitch axis at a·b behind mid-chord (−1/2: quarter chord).
-    k_alphadot
-        Rotational-circulation coefficient of (4.3); ``None``: the potential-flow value
-        π(1 − 2a) (Theodorsen's 2πb²(1/2 − a) α̇ term).
-    mu_v
-        Added mass over its potential-flow value πρb².
-    tau_v_hat
-        ``None``: the paper's finite lag τ_v = 1 in dimensional time; ``0``: the algebraic law
-        (4.5); ``> 0``: τ_v = τ̂_v b/U.
-    tau1_hat, tau2_hat
-        Goman–Khrabrov lag and delay, τ = τ̂ b/U.
+    lift_transfer
+        Ĝ(p) of (4.9); ``None``: R.T. Jones' Wagner approximation with the high-frequency gain
+        ``k_hf``.  Given, its own gain must be ``k_hf``.
     """
 
     lift_curve: Curve
     separation_curve: Curve
     suction: float | Curve = 2 * np.pi
-    lift_dynamics: LiftDynamics = JONES_WAGNER
-    lift_scaling: str = "convective"
-    hinge_a: float = -0.5
-    k_alphadot: float | None = None
-    mu_v: float = 1.0
-    tau_v_hat: float | None = None
-    tau1_hat: float = 2.0
-    tau2_hat: float = 0.5
+    lift_transfer: LiftDynamics | None = None
 
     def __post_init__(self) -> None:
-        if self.lift_scaling not in ("paper", "convective"):
+        super().__post_init__()
+        if self.lift_transfer is not None and not np.isclose(self.lift_transfer.k_hf, self.k_hf):
             raise ValueError(
-                f"lift scaling must be 'paper' or 'convective', got {self.lift_scaling!r}"
+                f"the lift transfer function's high-frequency gain {self.lift_transfer.k_hf:g} "
+                f"is not k_hf = {self.k_hf:g}; give one of them"
             )
-        if self.tau_v_hat is not None and self.tau_v_hat < 0:
-            raise ValueError(f"tau_v_hat must be >= 0 or None, got {self.tau_v_hat}")
-        if self.tau1_hat <= 0:
-            raise ValueError(f"tau1_hat must be > 0, got {self.tau1_hat}")
 
     @property
-    def k_ad(self) -> float:
-        return np.pi * (1 - 2 * self.hinge_a) if self.k_alphadot is None else self.k_alphadot
+    def transfer(self) -> LiftDynamics:
+        """Ĝ(p): the given one, else Jones' Wagner approximation with ``k_hf``."""
+        if self.lift_transfer is not None:
+            return self.lift_transfer
+        return JONES_WAGNER.with_high_frequency_gain(self.k_hf)
 
     @property
     def options(self) -> ROMOptions:
         return ROMOptions(
-            order=self.lift_dynamics.order,
+            order=self.transfer.order,
             tau_v="zero" if self.tau_v_hat == 0 else "finite",
             suction="alpha" if callable(self.suction) else "constant",
         )
@@ -196,7 +181,7 @@ class _Compiled:
     def __post_init__(self) -> None:
         p = self.params
         self.rom = build_rom(p.options)
-        n = p.lift_dynamics.order
+        n = p.transfer.order
         a_syms = [sp.Symbol(f"a_{i}", real=True) for i in range(n)]
         b_syms = [sp.Symbol(f"b_{i}", real=True) for i in range(1, n)]
         self.free = (SYM.U, SYM.tau_1, SYM.tau_2, SYM.tau_v, *a_syms, *b_syms)
@@ -206,7 +191,7 @@ class _Compiled:
             SYM.k_ad: p.k_ad,
             SYM.a: p.hinge_a,
             SYM.m_v: p.mu_v * np.pi,
-            SYM.k_hf: p.lift_dynamics.k_hf,
+            SYM.k_hf: p.transfer.k_hf,
         }
         funcs = {"C_Ls": p.lift_curve, "x_0": p.separation_curve}
         if callable(p.suction):
@@ -218,16 +203,16 @@ class _Compiled:
 
     def values(self, U: np.ndarray) -> dict[sp.Symbol, np.ndarray]:
         p = self.params
-        n = p.lift_dynamics.order
-        u_ref = U if p.lift_scaling == "convective" else np.ones_like(U)
+        n = p.transfer.order
+        u_ref = U if p.lift_dynamics == "convective" else np.ones_like(U)
         tau_v = (
             np.ones_like(U) if p.tau_v_hat is None else (p.tau_v_hat or 1.0) / U
         )  # unused when tau_v_hat == 0 (no x_v state)
         vals = {SYM.U: U, SYM.tau_1: p.tau1_hat / U, SYM.tau_2: p.tau2_hat / U, SYM.tau_v: tau_v}
         for i in range(n):
-            vals[sp.Symbol(f"a_{i}", real=True)] = p.lift_dynamics.a[i] * u_ref ** (n - i)
+            vals[sp.Symbol(f"a_{i}", real=True)] = p.transfer.a[i] * u_ref ** (n - i)
             if i >= 1:
-                vals[sp.Symbol(f"b_{i}", real=True)] = p.lift_dynamics.b[i] * u_ref ** (n - i)
+                vals[sp.Symbol(f"b_{i}", real=True)] = p.transfer.b[i] * u_ref ** (n - i)
         return vals
 
 

@@ -1,38 +1,14 @@
-"""Reading results: ``forceCoeffs`` histories, settled static means, periodic plunging cycles.
-
-Columns are found by their header names (their order differs between OpenFOAM versions), and a
-restart's extra time folder is merged (the later run wins where times overlap).  A static run
-must have settled and a plunging run must be periodic; otherwise the result is refused.
-"""
+"""Whether a record is a result: a static run must have settled, a plunging run must be
+periodic, and the lift must be resolved at the solver's step; otherwise it is refused."""
 
 from __future__ import annotations
 
 from dataclasses import dataclass
-from pathlib import Path
 
 import numpy as np
 import pandas as pd
 
-from .foam import time_directories
-
-__all__ = [
-    "ForceError",
-    "NotSettled",
-    "NotPeriodic",
-    "UnresolvedLift",
-    "read_force_coefficients",
-    "static_summary",
-    "plunge_summary",
-    "mesh_displacement",
-    "lift_spectrum",
-    "solver_times",
-]
-
-REQUIRED = ("Time", "Cd", "Cl")
-
-
-class ForceError(ValueError):
-    """A forceCoeffs file that cannot be read as expected."""
+from .spectra import dominant_frequency
 
 
 class NotSettled(RuntimeError):
@@ -46,54 +22,6 @@ class NotPeriodic(RuntimeError):
 class UnresolvedLift(RuntimeError):
     """A transient case whose lift jumps from one solver step to the next: the signature of
     PIMPLE iterations that did not converge (spurious bursts), not of a resolved flow."""
-
-
-def _read_one(path: Path) -> pd.DataFrame:
-    header = None
-    rows = []
-    for line in path.read_text().splitlines():
-        if line.startswith("#"):
-            names = line[1:].split()
-            if names and names[0] == "Time":
-                header = names
-            continue
-        if line.strip():
-            rows.append(line.split())
-    if header is None:
-        raise ForceError(f"{path}: no '# Time …' header line; is this a forceCoeffs file?")
-    missing = [c for c in REQUIRED if c not in header]
-    if missing:
-        raise ForceError(f"{path}: column(s) {', '.join(missing)} missing (found {header})")
-    if not rows:
-        raise ForceError(f"{path}: no data rows")
-    width = len(header)
-    bad = [i for i, r in enumerate(rows) if len(r) != width]
-    if bad:
-        rows = [r for i, r in enumerate(rows) if i not in set(bad)]
-        if bad[0] != len(rows):  # a cut last line is a run stopped mid-write; anything else is not
-            raise ForceError(f"{path}: data row {bad[0] + 1} has the wrong number of columns")
-    df = pd.DataFrame(rows, columns=header).apply(pd.to_numeric, errors="coerce")
-    if df[list(REQUIRED)].isna().any().any():
-        i = int(df[list(REQUIRED)].isna().any(axis=1).to_numpy().argmax())
-        raise ForceError(f"{path}: data row {i + 1} holds a non-number (NaN?) in Time/Cd/Cl")
-    return df
-
-
-def read_force_coefficients(case: Path | str, name: str = "forceCoeffs1") -> pd.DataFrame:
-    """All ``coefficient.dat`` of a case, merged over restarts, sorted by time."""
-    base = Path(case) / "postProcessing" / name
-    files = sorted(base.glob("*/coefficient.dat"), key=lambda p: float(p.parent.name))
-    if not files:
-        raise ForceError(f"{base}: no coefficient.dat; did the case run with forceCoeffs?")
-    parts = []
-    for f in files:
-        df = _read_one(f)
-        if parts:  # a restart from time t0 replaces everything after t0
-            t0 = float(f.parent.name)
-            parts = [p[p["Time"] <= t0 + 1e-12] for p in parts]
-        parts.append(df)
-    out = pd.concat(parts, ignore_index=True).drop_duplicates("Time", keep="last")
-    return out.sort_values("Time").reset_index(drop=True)
 
 
 @dataclass
@@ -118,25 +46,6 @@ def _time_mean(t: np.ndarray, v: np.ndarray) -> float:
     """Mean over time, each sample weighted by its step."""
     w = _steps(t)
     return float(np.sum(w * v) / np.sum(w))
-
-
-def _uniform(d: pd.DataFrame) -> tuple[np.ndarray, float]:
-    """C_L resampled on a uniform grid of the median step (spectra need uniform samples)."""
-    t = d["Time"].to_numpy()
-    dt = float(np.median(np.diff(t)))
-    grid = np.arange(t[0], t[-1] + 0.5 * dt, dt)
-    return np.interp(grid, t, d["Cl"].to_numpy()), dt
-
-
-def _dominant_frequency(d: pd.DataFrame, pad: int = 16) -> float:
-    """Frequency of the largest C_L oscillation, from a zero-padded spectrum (a window may hold
-    only a few periods, too few for the plain FFT's resolution)."""
-    cl, dt = _uniform(d)
-    cl = cl - cl.mean()
-    n = pad * len(cl)
-    amp = np.abs(np.fft.rfft(cl * np.hanning(len(cl)), n))
-    f = np.fft.rfftfreq(n, dt)
-    return float(f[1:][np.argmax(amp[1:])])
 
 
 # A sinusoid of N steps per period changes by at most 2·sin(π/N)·√2 ≈ 2π√2/N standard deviations
@@ -210,7 +119,7 @@ def static_summary(
     failed = None
     for j in range(blocks // 2 + 1):  # the window shortened by one block at a time
         w = df[df["Time"] > t_end - length * (1 - j / blocks)]
-        f = _dominant_frequency(w)
+        f = dominant_frequency(w)
         t = w["Time"].to_numpy()
         periods = int(np.floor((t[-1] - t[0]) * f))
         b = None  # no noise allowance unless blocks can hold whole periods
@@ -360,51 +269,3 @@ def plunge_summary(
         response_period=m,
         CL_range=(float(averaged.min()), float(averaged.max())),
     )
-
-
-def lift_spectrum(df: pd.DataFrame, start: float = 0.0) -> pd.DataFrame:
-    """One-sided amplitude spectrum of C_L after ``start`` (resampled on a uniform grid)."""
-    d = df[df["Time"] >= start]
-    if len(d) < 16:
-        raise ForceError("too few samples for a spectrum")
-    cl, dt = _uniform(d)
-    cl = cl - cl.mean()
-    amp = 2 * np.abs(np.fft.rfft(cl)) / len(cl)
-    f = np.fft.rfftfreq(len(cl), dt)
-    return pd.DataFrame({"frequency": f, "amplitude": amp})
-
-
-def mesh_displacement(case: Path | str) -> float:
-    """Largest displacement of the mesh points over the written times (0 if never moved)."""
-    from foamlib import FoamFile
-
-    case = Path(case)
-    base = np.asarray(FoamFile(case / "constant" / "polyMesh" / "points")[None])
-    moved = 0.0
-    for _, p in time_directories(case):
-        pts = p / "polyMesh" / "points"
-        if pts.exists():
-            d = np.asarray(FoamFile(pts)[None]) - base
-            moved = max(moved, float(np.max(np.linalg.norm(d, axis=1))))
-    return moved
-
-
-def solver_times(case: Path | str) -> tuple[float, float]:
-    """CPU and wall time (s) of every solver run of a case, restarts included, from its logs.
-
-    Each run appends to ``logs/<solver>.log`` after a ``# <command>`` line and reports a running
-    ``ExecutionTime = … s  ClockTime = … s``; the last report of each run is its total. A run
-    under ``mpirun -np N`` reports the CPU time of one process: it counts N times.
-    """
-    import re
-
-    cpu = wall = 0.0
-    for log in sorted((Path(case) / "logs").glob("*Foam.log")):
-        parts = re.split(r"^# (.*)$", log.read_text(), flags=re.M)  # text, command, run, ...
-        for command, run in zip(["", *parts[1::2]], parts[::2], strict=True):
-            found = re.findall(r"ExecutionTime = ([\d.eE+-]+) s\s+ClockTime = ([\d.eE+-]+) s", run)
-            if found:
-                np_ = re.search(r"mpirun\s+-np\s+(\d+)", command)
-                cpu += float(found[-1][0]) * (int(np_.group(1)) if np_ else 1)
-                wall += float(found[-1][1])
-    return cpu, wall

@@ -106,7 +106,7 @@ def voc_average(
     motion
         ``"plunge"``, ``"pitch"`` or ``"combined"`` (3.1).
     scaling
-        Lift-dynamics and added-mass scalings (:class:`rom.scaling.Scaling`).
+        Lift-dynamics and added-mass scalings (:class:`rom.engine.scaling.Scaling`).
     suction
         ``"constant"`` k_S or ``"alpha"``: k_S(α_eff) (gives the (5.18) terms).
     order

@@ -1,8 +1,8 @@
 """The paper's printed formulas, kept only as references to compare the derivation against.
 
-Nothing in the product computes with these: predictions come from :mod:`rom.derive`.  Each entry
-is transcribed as printed in the PDF-extracted text (garbled symbols included, with the reading
-stated), tagged with its equation number.  ``docs/errata.md`` gives the verdict on each.
+Nothing in the product computes with these: predictions come from :mod:`rom.engine.derive`.
+Each entry is transcribed as printed in the PDF-extracted text (garbled symbols included, with
+the reading stated), tagged with its equation number.  ``docs/errata.md`` gives the verdict on each.
 """
 
 from __future__ import annotations
@@ -11,7 +11,7 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from .model import SYM
+from ..engine.model import SYM
 
 __all__ = ["PrintedFormula", "PRINTED", "printed", "URANSClaim", "URANS_CLAIMS"]
 

@@ -1,11 +1,17 @@
-"""Theodorsen's function C(k) (4.12) and the leading-edge suction parameter of (6.1)."""
+"""Theodorsen's function C(k) (4.12) and the leading-edge suction parameter of (6.1), with its
+table over a plunging cycle (Fig. 12)."""
 
 from __future__ import annotations
 
+from collections.abc import Mapping
+
 import numpy as np
+import pandas as pd
 from scipy.special import hankel2
 
-__all__ = ["theodorsen", "lesp_plunge", "LESP_CRITICAL_NACA0012_RE5E5"]
+from ..parameters import plunge_amplitude
+
+__all__ = ["theodorsen", "lesp_plunge", "lesp_table", "LESP_CRITICAL_NACA0012_RE5E5"]
 
 # Narsipur et al. (2016): critical LESP of NACA 0012 at k ≈ 0.5 from 0.32 (Re 3e4) to 0.5 (Re 3e6);
 # the paper interpolates 0.35 for Re 5e5 (§6.2).
@@ -33,3 +39,17 @@ def lesp_plunge(
     """
     c = theodorsen(k)
     return np.sin(alpha_star) + np.real(c * 1j * H * k * np.exp(1j * (np.asarray(theta) + phase)))
+
+
+def lesp_table(config: Mapping, samples: int = 201) -> pd.DataFrame:
+    """LESP (6.1) over one plunging cycle at each configured α* (Fig. 12)."""
+    theta = np.linspace(0, 2 * np.pi, samples)
+    kin = config["kinematics"]
+    H = plunge_amplitude(kin["k"], kin["a_eff_deg"])
+    rows = []
+    for a in config["lesp"]["alpha_star_deg"]:
+        lesp = lesp_plunge(theta, np.radians(a), H, kin["k"])
+        rows.append(
+            pd.DataFrame({"t_over_T": theta / (2 * np.pi), "alpha_star_deg": a, "lesp": lesp})
+        )
+    return pd.concat(rows, ignore_index=True)

@@ -11,7 +11,6 @@ leaves p ≈ 2.
 from __future__ import annotations
 
 import itertools
-import os
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
@@ -19,14 +18,17 @@ import numpy as np
 import pandas as pd
 import sympy as sp
 
-from .derive import DeriveOptions, derive
+from ..engine.derive import DeriveOptions, derive
+from ..files import replacing
+from ..numerics.evaluate import evaluate
+from ..numerics.simulate import Case, ModelParameters, simulate_periodic
 from .paper import printed_prediction
-from .predict import evaluate
-from .simulate import JONES_WAGNER, Case, ModelParameters, simulate_periodic
 
 __all__ = ["AnalyticCurve", "CURVES", "StudyConfig", "run_study", "observed_orders", "EPS"]
 
 EPS = (0.2, 0.1, 0.05, 0.025, 0.0125)
+# one case group of the study: the ε-sequence of one curve, motion, model variant and output
+CASE_GROUP = ["curve", "motion", "phase_deg", "suction", "tau_v", "lift_dynamics", "output"]
 ORDER_PAIR = (0.05, 0.025)  # the pair the verdicts use (unless the error changes sign there)
 _x = sp.Symbol("x", real=True)
 
@@ -109,8 +111,7 @@ def _parameters(curve: AnalyticCurve, suction: str, tau_v: str, lift: str, cfg: 
         lift_curve=curve.function("C_Ls"),
         separation_curve=curve.function("x_0"),
         suction=ks,
-        lift_dynamics=JONES_WAGNER,
-        lift_scaling=lift,
+        lift_dynamics=lift,
         hinge_a=cfg.hinge_a,
         mu_v=cfg.mu_v,
         tau_v_hat=tv,
@@ -129,14 +130,14 @@ def _values(
     params: ModelParameters,
 ) -> dict[str, object]:
     A0, H0 = _amplitudes(motion, cfg)
-    g = complex(params.lift_dynamics.transfer(1j * cfg.k))
+    g = complex(params.transfer.transfer(1j * cfg.k))
     vals: dict[str, object] = {
         "alpha_star": curve.alpha_star,
         "A_alpha": eps * A0,
         "H": eps * H0,
         "k": cfg.k,
         "phi": phase,
-        "k_hf": params.lift_dynamics.k_hf,
+        "k_hf": params.k_hf,
         "k_alphadot": params.k_ad,
         "a": cfg.hinge_a,
         "mu_v": cfg.mu_v,
@@ -234,9 +235,9 @@ def observed_orders(df: pd.DataFrame) -> pd.DataFrame:
     smaller pair; ``verdict_pair_*`` names the pair used.  Errors below :data:`NOISE` at both
     ends count as exact (p = inf).
     """
-    df = df.sort_values(_GROUP + ["eps"], ascending=[True] * len(_GROUP) + [False])
+    df = df.sort_values(CASE_GROUP + ["eps"], ascending=[True] * len(CASE_GROUP) + [False])
     df = df.reset_index(drop=True)
-    groups = [df[c] for c in _GROUP]
+    groups = [df[c] for c in CASE_GROUP]
     for col in ("derived", "printed"):
         err = df[f"err_{col}"]
         prev_err = err.groupby(groups).shift(1)
@@ -247,9 +248,9 @@ def observed_orders(df: pd.DataFrame) -> pd.DataFrame:
         df[f"order_{col}"] = p
     verdict_rows = []
     eps_list = sorted(df["eps"].unique(), reverse=True)
-    for key, g in df.groupby(_GROUP, sort=False):
+    for key, g in df.groupby(CASE_GROUP, sort=False):
         g = g.set_index("eps")
-        row = dict(zip(_GROUP, key, strict=True))
+        row = dict(zip(CASE_GROUP, key, strict=True))
         for col in ("derived", "printed"):
             e = g[f"err_{col}"]
             o = g[f"order_{col}"]
@@ -270,15 +271,12 @@ def observed_orders(df: pd.DataFrame) -> pd.DataFrame:
             V = np.array([[x**2, x**3, x**4] for x in small])
             row[f"c2_{col}"] = float(np.linalg.solve(V, e[small].to_numpy())[0])
         verdict_rows.append(row)
-    return df.merge(pd.DataFrame(verdict_rows), on=_GROUP)
-
-
-_GROUP = ["curve", "motion", "phase_deg", "suction", "tau_v", "lift_dynamics", "output"]
+    return df.merge(pd.DataFrame(verdict_rows), on=CASE_GROUP)
 
 
 def summary(table: pd.DataFrame) -> pd.DataFrame:
     """One row per case group: coefficients, observed orders and fitted ε² residuals."""
-    cols = _GROUP + [
+    cols = CASE_GROUP + [
         "derived_over_eps2",
         "printed_over_eps2",
         "verdict_order_derived",
@@ -290,7 +288,7 @@ def summary(table: pd.DataFrame) -> pd.DataFrame:
         "crossing_printed",
         "c2_printed",
     ]
-    out = table.drop_duplicates(_GROUP)[cols].reset_index(drop=True)
+    out = table.drop_duplicates(CASE_GROUP)[cols].reset_index(drop=True)
     return out.rename(
         columns={
             "derived_over_eps2": "derived_coefficient",
@@ -299,21 +297,17 @@ def summary(table: pd.DataFrame) -> pd.DataFrame:
     )
 
 
-def write_study(out_dir, table: pd.DataFrame, figure: bool = True) -> list:
-    """Write the table and its summary (CSV) under ``out_dir``, and with ``figure`` the figure
-    (the workflow draws it in a job of its own, so that a plot change reruns no simulation)."""
+def write_study(out_dir, table: pd.DataFrame) -> list:
+    """Write the table and its summary (CSV) under ``out_dir`` (the figure is
+    :func:`rom.plots.verification.verification_figure`'s, drawn apart, so that a plot change reruns
+    no simulation)."""
     from pathlib import Path
 
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     paths = []
     for name, df in (("verification.csv", table), ("verification_summary.csv", summary(table))):
-        tmp = out_dir / f".{name}.{os.getpid()}.tmp"
-        df.to_csv(tmp, index=False)
-        tmp.replace(out_dir / name)
+        with replacing(out_dir / name) as tmp:
+            df.to_csv(tmp, index=False)
         paths.append(out_dir / name)
-    if figure:
-        from .figures import save, verification_figure
-
-        paths += save(verification_figure(table), out_dir / "verification")
     return paths

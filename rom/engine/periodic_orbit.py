@@ -114,7 +114,7 @@ def orbit_average(
 ) -> dict[str, MeanResult]:
     """Cycle means of lift, drag and separation to O(ε²) from the periodic orbit.
 
-    Same parameters as :func:`rom.averaging.voc_average`.
+    Same parameters as :func:`rom.engine.averaging.voc_average`.
     """
     scaling = scaling or Scaling()
     rom = build_rom(ROMOptions(order=order, tau_v=scaling.model_tau_v, suction=suction))

@@ -1,194 +1,15 @@
-"""Writing OpenFOAM cases: a static airfoil (steady simpleFoam or transient pimpleFoam URANS) and a
-rigidly plunging airfoil (pimpleFoam on a moving mesh), k-ω SST, with force coefficients.
-
-Units: chord c = 1, free stream U = 1 (so ν = 1/Re), half chord b = 1/2.  The angle of attack is
-set by the direction of the free stream, not by rotating the mesh; lift and drag directions of
-``forceCoeffs`` follow it.  The plunge (3.1) is h(t) = H b cos(ωt + φ) with h positive
-downward, normal to the free stream, so the mesh moves by −(h(t) − h(0)) along
-(−sin α*, cos α*); it starts at rest (for φ ≠ 0 the amplitude ramps up over the first cycle)
-because an impulsive start diverged on this machine.  Transient runs adapt the time step to a
-Courant limit (never above the nominal step), so force histories are not uniformly sampled.
-"""
+"""The OpenFOAM dictionaries of a case: fields, schemes, solution, control, mesh and motion."""
 
 from __future__ import annotations
 
-import json
 import math
-import shutil
-import tempfile
-from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
 import numpy as np
 
-from .foam import Raw, time_directories, write_foam_file
-from .geometry import naca4
-from .mesh import LEVELS, MeshLevel, write_block_mesh
-
-__all__ = ["Flow", "StaticCase", "PlungeCase", "write_case", "CaseError", "MANIFEST"]
-
-MANIFEST = "case.json"
-OPENFOAM_VERSION = "v1912 (Debian openfoam 1912.200626)"
-
-
-class CaseError(ValueError):
-    """A case that cannot be written as asked, with the value at fault and the fix."""
-
-
-@dataclass(frozen=True)
-class Flow:
-    """Free stream and turbulence (k-ω SST) of a case."""
-
-    airfoil: str = "NACA 0012"
-    reynolds: float = 5e5
-    alpha_deg: float = 0.0
-    turbulence_intensity: float = 0.001
-    viscosity_ratio: float = 1.0
-
-    def __post_init__(self) -> None:
-        naca4(self.airfoil, 5)  # refuses what the mesh generator cannot make
-        if not math.isfinite(self.reynolds) or self.reynolds <= 0:
-            raise CaseError(f"Reynolds number {self.reynolds} must be positive")
-        if not -30.0 <= self.alpha_deg <= 30.0:
-            raise CaseError(
-                f"angle of attack {self.alpha_deg} deg: the C-grid serves |α| <= 30 deg "
-                "(the free stream must leave through the outlet side)"
-            )
-
-    @property
-    def nu(self) -> float:
-        return 1.0 / self.reynolds
-
-    @property
-    def k_inf(self) -> float:
-        return 1.5 * self.turbulence_intensity**2
-
-    @property
-    def omega_inf(self) -> float:
-        return self.k_inf / (self.viscosity_ratio * self.nu)
-
-
-def _check_transient(outer_correctors: int, courant_limit: float) -> None:
-    if outer_correctors < 1:
-        raise CaseError(f"outer_correctors = {outer_correctors}: need at least 1 PIMPLE iteration")
-    if not math.isfinite(courant_limit) or courant_limit <= 0:
-        raise CaseError(f"courant_limit = {courant_limit} must be a positive number")
-
-
-def _check_scheme(time_scheme: str) -> None:
-    if time_scheme not in ("Euler", "backward"):
-        raise CaseError(f"time_scheme {time_scheme!r}: choose Euler or backward")
-
-
-@dataclass(frozen=True)
-class StaticCase:
-    """A static angle of attack: ``steady`` (simpleFoam iterations) or transient (pimpleFoam)."""
-
-    flow: Flow
-    mesh: str | MeshLevel = "coarse"
-    steady: bool = True
-    iterations: int = 2000
-    end_time: float = 40.0  # transient: convective units c/U
-    delta_t: float = 0.005
-    write_every: float = 5.0
-    processes: int = 1
-    outer_correctors: int = 2
-    courant_limit: float = 30.0
-    time_scheme: str = "backward"
-    kind: str = field(default="static", init=False)
-
-    def __post_init__(self) -> None:
-        _check_transient(self.outer_correctors, self.courant_limit)
-        _check_scheme(self.time_scheme)
-
-
-@dataclass(frozen=True)
-class PlungeCase:
-    """Rigid plunging h(t) = H b cos(ωt + φ) at reduced frequency k = ωb/U (3.1)."""
-
-    flow: Flow
-    k: float = 0.5
-    H: float = 0.1745
-    phase_deg: float = 0.0
-    mesh: str | MeshLevel = "coarse"
-    steps_per_cycle: int = 430
-    cycles: int = 8
-    snapshots_per_cycle: int = 8
-    processes: int = 1
-    # 4 unconverged PIMPLE iterations at Courant ~30 let a spurious suction burst (C_L down to
-    # -8..-16 for ~0.05 c/U) through every 2nd or 3rd cycle past stall (15-17 deg); rerun from
-    # the same state, 10 iterations matched 30 residual-controlled ones (min C_L 0.08 vs 0.10,
-    # no burst) at ~2.3x the cost of 4
-    outer_correctors: int = 10
-    courant_limit: float = 30.0
-    # backward (2nd order) at Courant ~30 in the wake-cut cells grew a step-to-step lift
-    # oscillation and diverged in the 2nd cycle at α* = 15°; Euler at the same step was stable
-    # and within 0.03 in C_L of backward at a Courant limit of 10 (3.3x the cost)
-    time_scheme: str = "Euler"
-    kind: str = field(default="plunge", init=False)
-
-    def __post_init__(self) -> None:
-        _check_transient(self.outer_correctors, self.courant_limit)
-        _check_scheme(self.time_scheme)
-        if not math.isfinite(self.k) or self.k <= 0 or self.k > 10:
-            raise CaseError(f"reduced frequency k = {self.k} must lie in (0, 10]")
-        if not math.isfinite(self.H) or self.H <= 0 or self.H * 0.5 > 2.0:
-            raise CaseError(
-                f"plunge amplitude H = {self.H} (per half chord) must be positive and the "
-                "displacement H b at most 2 chords"
-            )
-        if math.degrees(math.atan(self.H * self.k)) > 30:
-            raise CaseError(
-                f"arctan(Hk) = {math.degrees(math.atan(self.H * self.k)):.1f} deg: the "
-                "effective-angle amplitude must stay below 30 deg"
-            )
-        if self.steps_per_cycle < 20 or self.cycles < 1:
-            raise CaseError("need at least 20 steps per cycle and 1 cycle")
-
-    @property
-    def period(self) -> float:
-        """T = 2π/ω with ω = kU/b, U = 1, b = 1/2."""
-        return 2 * math.pi * 0.5 / self.k
-
-    @property
-    def delta_t(self) -> float:
-        return self.period / self.steps_per_cycle
-
-    def displacement(self, t: np.ndarray) -> np.ndarray:
-        """Mesh displacement −(h(t) − h(0)) normal to the free stream (up positive) for
-        h(t) = H b cos(ωt + φ), h down positive."""
-        w = 2 * math.pi / self.period
-        phi = math.radians(self.phase_deg)
-        hb = self.H * 0.5
-        if abs(math.sin(phi)) < 1e-12:
-            return -hb * (np.cos(w * t + phi) - math.cos(phi))
-        # start at rest: ramp s(t) = (1 − cos(π t/T))/2 over the first cycle
-        s = np.where(t < self.period, 0.5 * (1 - np.cos(np.pi * t / self.period)), 1.0)
-        return -hb * s * (np.cos(w * t + phi) - math.cos(phi))
-
-
-def _level(mesh: str | MeshLevel) -> MeshLevel:
-    if isinstance(mesh, MeshLevel):
-        return mesh
-    try:
-        return LEVELS[mesh]
-    except KeyError:
-        raise CaseError(f"mesh level {mesh!r}: choose one of {sorted(LEVELS)}") from None
-
-
-_TRANSIENT_KEYS = ("outer_correctors", "courant_limit", "time_scheme")
-
-
-def _manifest(spec: StaticCase | PlungeCase) -> dict:
-    d = asdict(spec)
-    if isinstance(spec, StaticCase) and spec.steady:
-        for key in _TRANSIENT_KEYS:  # no meaning for SIMPLE iterations
-            d.pop(key, None)
-    if isinstance(spec, StaticCase) and spec.time_scheme == "backward":
-        d.pop("time_scheme", None)  # static cases written before the key existed used backward
-    d["mesh"] = asdict(_level(spec.mesh))
-    d["openfoam"] = OPENFOAM_VERSION
-    return d
+from .foam import Raw, write_foam_file
+from .mesh import MeshLevel, write_block_mesh
+from .specs import Flow, PlungeCase, StaticCase, mesh_level
 
 
 def _vec(v) -> Raw:
@@ -282,7 +103,7 @@ def _schemes(case: Path, steady: bool, time_scheme: str = "backward") -> None:
     write_foam_file(
         case / "system" / "fvSchemes",
         {
-            "ddtSchemes": {"default": "steadyState" if steady else time_scheme},
+            "ddtSchemes": {"default": "steadyState" if steady else Raw(time_scheme)},
             "gradSchemes": {
                 "default": Raw("Gauss linear"),
                 "grad(U)": Raw("cellLimited Gauss linear 1"),
@@ -457,8 +278,8 @@ def _common(case: Path, flow: Flow, level: MeshLevel, processes: int) -> dict:
     return facts
 
 
-def _write(spec: StaticCase | PlungeCase, case: Path) -> dict:
-    level = _level(spec.mesh)
+def write_dictionaries(spec: StaticCase | PlungeCase, case: Path) -> dict:
+    level = mesh_level(spec.mesh)
     facts = _common(case, spec.flow, level, spec.processes)
     if isinstance(spec, StaticCase):
         _fields(case, spec.flow, moving=False)
@@ -530,77 +351,3 @@ def _write(spec: StaticCase | PlungeCase, case: Path) -> dict:
     (case / "constant" / "6DoF.dat").write_text("\n".join(lines) + "\n")
     facts.update({"period": T, "delta_t": spec.delta_t})
     return facts
-
-
-_LENGTH_KEYS = ("iterations", "end_time", "cycles")  # how long a run is, not what it is
-
-
-def _strip_length(manifest: dict) -> dict:
-    return {k: v for k, v in manifest.items() if k not in _LENGTH_KEYS}
-
-
-def _extend(spec: StaticCase | PlungeCase, case: Path, manifest: dict) -> None:
-    """Let an existing case run longer: new end time (and motion table), same everything else."""
-    with tempfile.TemporaryDirectory() as tmp:
-        _write(spec, Path(tmp))
-        shutil.copy2(Path(tmp) / "system" / "controlDict", case / "system" / "controlDict")
-        table = Path(tmp) / "constant" / "6DoF.dat"
-        if table.exists():
-            shutil.copy2(table, case / "constant" / "6DoF.dat")
-    (case / MANIFEST).write_text(json.dumps(manifest, indent=1))
-
-
-def write_case(spec: StaticCase | PlungeCase, case: Path | str) -> Path:
-    """Write a case directory, atomically; refuse to reuse a directory of another run.
-
-    An existing directory written for the same specification (``case.json``) is kept as is, so
-    the run resumes from its latest time; one that differs only in its length (iterations, end
-    time, cycles) is extended; a directory without a manifest, or of another run, is refused.
-    """
-    case = Path(case)
-    manifest = _manifest(spec)
-    if case.exists():
-        old = case / MANIFEST
-        if not old.exists():
-            raise CaseError(
-                f"{case} exists but holds no {MANIFEST}: a half-written or foreign case; remove "
-                "it or choose another directory"
-            )
-        previous = json.loads(old.read_text())
-        facts = previous.pop("facts", None)
-        if previous == manifest:
-            return case
-        if _strip_length(previous) == _strip_length(manifest):
-            _extend(spec, case, {**manifest, "facts": facts})  # same run, run longer
-            return case
-        raise CaseError(
-            f"{case} holds a case of another run (its {MANIFEST} differs); remove it or "
-            "choose another directory"
-        )
-    case.parent.mkdir(parents=True, exist_ok=True)
-    tmp = Path(tempfile.mkdtemp(prefix=f".{case.name}.", dir=case.parent))
-    try:
-        facts = _write(spec, tmp)
-        (tmp / MANIFEST).write_text(json.dumps({**manifest, "facts": facts}, indent=1))
-        tmp.rename(case)
-    except BaseException:
-        shutil.rmtree(tmp, ignore_errors=True)
-        raise
-    return case
-
-
-def initialize_from(case: Path | str, source: Path | str) -> float:
-    """Start ``case`` from the latest solution of ``source`` (same mesh): copy the internal fields
-    of U, p, k, omega, nut into ``case/0`` keeping ``case``'s boundary conditions.  Returns the
-    source time used."""
-    from foamlib import FoamFieldFile
-
-    case, source = Path(case), Path(source)
-    t, latest = time_directories(source)[-1]
-    if t == 0:
-        raise CaseError(f"{source} has no solution beyond time 0; run it first")
-    for name in ("U", "p", "k", "omega", "nut"):
-        src = FoamFieldFile(latest / name)
-        dst = FoamFieldFile(case / "0" / name)
-        dst.internal_field = src.internal_field
-    return t

@@ -1,0 +1,104 @@
+"""Reading a case's records: ``forceCoeffs`` histories, the mesh motion and the solver times.
+
+Columns are found by their header names (their order differs between OpenFOAM versions), and a
+restart's extra time folder is merged (the later run wins where times overlap).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from .foam import time_directories
+
+REQUIRED = ("Time", "Cd", "Cl")
+
+
+class ForceError(ValueError):
+    """A forceCoeffs file that cannot be read as expected."""
+
+
+def _read_one(path: Path) -> pd.DataFrame:
+    header = None
+    rows = []
+    for line in path.read_text().splitlines():
+        if line.startswith("#"):
+            names = line[1:].split()
+            if names and names[0] == "Time":
+                header = names
+            continue
+        if line.strip():
+            rows.append(line.split())
+    if header is None:
+        raise ForceError(f"{path}: no '# Time …' header line; is this a forceCoeffs file?")
+    missing = [c for c in REQUIRED if c not in header]
+    if missing:
+        raise ForceError(f"{path}: column(s) {', '.join(missing)} missing (found {header})")
+    if not rows:
+        raise ForceError(f"{path}: no data rows")
+    width = len(header)
+    bad = [i for i, r in enumerate(rows) if len(r) != width]
+    if bad:
+        rows = [r for i, r in enumerate(rows) if i not in set(bad)]
+        if bad[0] != len(rows):  # a cut last line is a run stopped mid-write; anything else is not
+            raise ForceError(f"{path}: data row {bad[0] + 1} has the wrong number of columns")
+    df = pd.DataFrame(rows, columns=header).apply(pd.to_numeric, errors="coerce")
+    if df[list(REQUIRED)].isna().any().any():
+        i = int(df[list(REQUIRED)].isna().any(axis=1).to_numpy().argmax())
+        raise ForceError(f"{path}: data row {i + 1} holds a non-number (NaN?) in Time/Cd/Cl")
+    return df
+
+
+def read_force_coefficients(case: Path | str, name: str = "forceCoeffs1") -> pd.DataFrame:
+    """All ``coefficient.dat`` of a case, merged over restarts, sorted by time."""
+    base = Path(case) / "postProcessing" / name
+    files = sorted(base.glob("*/coefficient.dat"), key=lambda p: float(p.parent.name))
+    if not files:
+        raise ForceError(f"{base}: no coefficient.dat; did the case run with forceCoeffs?")
+    parts = []
+    for f in files:
+        df = _read_one(f)
+        if parts:  # a restart from time t0 replaces everything after t0
+            t0 = float(f.parent.name)
+            parts = [p[p["Time"] <= t0 + 1e-12] for p in parts]
+        parts.append(df)
+    out = pd.concat(parts, ignore_index=True).drop_duplicates("Time", keep="last")
+    return out.sort_values("Time").reset_index(drop=True)
+
+
+def mesh_displacement(case: Path | str) -> float:
+    """Largest displacement of the mesh points over the written times (0 if never moved)."""
+    from foamlib import FoamFile
+
+    case = Path(case)
+    base = np.asarray(FoamFile(case / "constant" / "polyMesh" / "points")[None])
+    moved = 0.0
+    for _, p in time_directories(case):
+        pts = p / "polyMesh" / "points"
+        if pts.exists():
+            d = np.asarray(FoamFile(pts)[None]) - base
+            moved = max(moved, float(np.max(np.linalg.norm(d, axis=1))))
+    return moved
+
+
+def solver_times(case: Path | str) -> tuple[float, float]:
+    """CPU and wall time (s) of every solver run of a case, restarts included, from its logs.
+
+    Each run appends to ``logs/<solver>.log`` after a ``# <command>`` line and reports a running
+    ``ExecutionTime = … s  ClockTime = … s``; the last report of each run is its total. A run
+    under ``mpirun -np N`` reports the CPU time of one process: it counts N times.
+    """
+    import re
+
+    cpu = wall = 0.0
+    for log in sorted((Path(case) / "logs").glob("*Foam.log")):
+        parts = re.split(r"^# (.*)$", log.read_text(), flags=re.M)  # text, command, run, ...
+        for command, run in zip(["", *parts[1::2]], parts[::2], strict=True):
+            found = re.findall(r"ExecutionTime = ([\d.eE+-]+) s\s+ClockTime = ([\d.eE+-]+) s", run)
+            if found:
+                np_ = re.search(r"mpirun\s+-np\s+(\d+)", command)
+                cpu += float(found[-1][0]) * (int(np_.group(1)) if np_ else 1)
+                wall += float(found[-1][1])
+    return cpu, wall

@@ -1,0 +1,133 @@
+"""One plunging URANS case on several meshes or time steps: the convergence table and Roache's
+grid convergence index (ASME V&V 20; issue 16)."""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Mapping
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from .validation import cycles_to_periodicity
+
+__all__ = ["plunge_convergence", "grid_convergence_index", "convergence_study"]
+
+
+def plunge_convergence(cases: Mapping[str, tuple[dict, dict]]) -> pd.DataFrame:
+    """The same plunging case on several meshes or time steps, side by side (issue 16).
+
+    ``cases`` maps a label to (plunging summary, static summary at α* on the same mesh level),
+    both as written by ``cfd_cases.campaign``.  One row each: mesh level, cells, first cell,
+    steps per cycle, the mean step taken, time scheme, C̄_L, C̄_D, ΔC̄_L = C̄_L − C_L,s, χ_T by
+    (6.2), the response period, the cycle from which it is periodic, and the solver CPU time.
+    """
+    rows = []
+    for label, (p, s) in cases.items():
+        prov, spec = p["provenance"], p.get("spec", {})
+        q = p["H"] ** 2 * p["k"] ** 2 / 4
+        period = p.get("response_period_cycles", 1)
+        rows.append(
+            {
+                "case": label,
+                "alpha_star_deg": p["alpha_star_deg"],
+                "level": prov["mesh_level"],
+                "cells": prov["cells"],
+                "first_cell": prov.get("first_cell"),
+                "steps_per_cycle": prov["steps_per_cycle"],
+                # the step taken on average (a Courant limit shortens some): NaN where the
+                # summary predates the record
+                "mean_delta_t": prov.get("mean_delta_t", float("nan")),
+                "time_scheme": spec.get("time_scheme", "Euler"),
+                "CL_mean": p["CL_mean"],
+                "CD_mean": p["CD_mean"],
+                "CL_s": s["CL"],
+                "CD_s": s["CD"],
+                "dCL": p["CL_mean"] - s["CL"],
+                "chi_T": -(p["CD_mean"] - s["CD"]) / q,
+                "response_period_cycles": period,
+                "cycles_run": p["cycles_run"],
+                "periodic_from_cycle": cycles_to_periodicity(
+                    p["cycle_means"], p["periodicity_tolerance"], period
+                ),
+                "cpu_time_s": prov.get("cpu_time_s", float("nan")),
+            }
+        )
+    return pd.DataFrame(rows)
+
+
+def grid_convergence_index(
+    values: list[float], ratio: float, order: float | None = None
+) -> dict[str, float]:
+    """Roache's grid convergence index of the finest of 2 or 3 solutions (coarse → fine) whose
+    mesh size or time step shrinks by the constant factor ``ratio`` > 1 (ASME V&V 20).
+
+    With three solutions and no ``order`` the observed order p = ln(ε₃₂/ε₂₁)/ln r is used
+    with the safety factor 1.25; with two, the formal ``order`` must be given and the factor
+    is 3.  Returns ``order``, ``observed`` (1.0 if p was observed), the Richardson-extrapolated
+    value, the fine solution's estimated error and ``gci`` = factor × |error| / |fine|.
+    """
+    f = [float(v) for v in values]
+    if len(f) not in (2, 3) or ratio <= 1:
+        raise ValueError(f"need 2 or 3 solutions and a refinement ratio > 1, got {f}, {ratio}")
+    observed = len(f) == 3 and order is None
+    if observed:
+        e32, e21 = f[1] - f[0], f[2] - f[1]
+        if e21 == 0 or e32 / e21 <= 0:
+            raise ValueError(
+                f"solutions {f} do not converge monotonically: no observed order; give the "
+                "formal order or refine further"
+            )
+        order = float(np.log(e32 / e21) / np.log(ratio))
+    if order is None:
+        raise ValueError("two solutions: give the formal order of the scheme")
+    error = (f[-1] - f[-2]) / (ratio**order - 1)  # Richardson: fine minus the limit
+    safety = 1.25 if len(f) == 3 else 3.0
+    return {
+        "order": order,
+        "observed": float(observed),
+        "extrapolated": f[-1] + error,
+        "error_fine": error,
+        "gci": safety * abs(error) / abs(f[-1]),
+    }
+
+
+def convergence_study(manifest: Path | str) -> tuple[pd.DataFrame, list[dict]]:
+    """The convergence table and GCIs that a manifest (``cases.json``) describes.
+
+    The manifest lists ``cases`` (``label``, ``plunge`` and ``static`` summaries, paths relative
+    to the manifest) and ``series`` (``labels`` coarse → fine, refinement ``ratio`` of mesh size
+    or time step, the scheme's formal ``order`` where only two solutions exist).  Each series
+    gives Roache's GCI of C̄_L, C̄_D and ΔC̄_L of its finest solution.
+    """
+    manifest = Path(manifest)
+    spec = json.loads(manifest.read_text())
+    base = manifest.parent
+    cases = {}
+    for c in spec["cases"]:
+        summaries = []
+        for key in ("plunge", "static"):
+            path = base / c[key]
+            if not path.is_file():
+                raise FileNotFoundError(
+                    f"{manifest}: case {c['label']!r} names {c[key]}, which is not there; fix the "
+                    "path or commit the summary"
+                )
+            summaries.append(json.loads(path.read_text()))
+        cases[c["label"]] = tuple(summaries)
+    table = plunge_convergence(cases)
+    by_label = table.set_index("case")
+    gcis = []
+    for s in spec.get("series", []):
+        unknown = [label for label in s["labels"] if label not in by_label.index]
+        if unknown:
+            raise ValueError(f"{manifest}: series {s['name']!r} names unknown cases {unknown}")
+        for quantity in ("CL_mean", "CD_mean", "dCL"):
+            values = [float(by_label.loc[label, quantity]) for label in s["labels"]]
+            try:
+                g = grid_convergence_index(values, s["ratio"], s.get("order"))
+            except ValueError as why:  # non-monotone three-level series: said, not hidden
+                g = {"error": str(why)}
+            gcis.append({"series": s["name"], "quantity": quantity, "values": values, **g})
+    return table, gcis

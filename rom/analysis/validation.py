@@ -1,0 +1,200 @@
+"""The URANS validation (§6): the theory and the full ROM on the static URANS polar against the
+plunging means (Figs 9b, 14), the quasi-steady reference, LESP of the cases (Fig. 12), the mesh
+sensitivity of the static polar and the campaign's cost."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from ..polars import Polar, PolarError, read_polar
+from ..polars.fits import fit_polar
+from .predict import Kinematics, averaged, simulated
+from .tables import settings_from_config
+from .theodorsen import lesp_plunge
+
+__all__ = [
+    "plunge_validation",
+    "quasi_steady_lift_change",
+    "cycles_to_periodicity",
+    "mesh_sensitivity",
+    "campaign_cost",
+    "cases_lesp",
+]
+
+
+def plunge_validation(polar_csv: Path | str, plunges: list[dict], config: Mapping, formulas=None):
+    """Theory on the CFD static polar against the CFD plunging means (§6, Figs 9b and 14).
+
+    χ_T from CFD by (6.2): −(C̄_D − C_D,s(α*))/(H²k²/4) with the sign of χ_T (thrust > 0).
+    Two steps between the O(ε²) theory and the URANS say where a difference comes from: the
+    ROM's periodic orbit at the case's finite amplitude on the same fitted polar (``*_rom``:
+    what the truncation drops), and the quasi-steady mean of the polar's own points
+    (``dCL_quasi_steady_polar``: what the smoothing spline changes).
+    """
+    polar = read_polar(polar_csv, mirror=True)
+    fit = fit_polar(polar.window(-30, 30))
+    rows = []
+    for p in sorted(plunges, key=lambda s: s["alpha_star_deg"]):
+        a = p["alpha_star_deg"]
+        kin = Kinematics(a, H=p["H"], k=p["k"])
+        settings = settings_from_config(config, suction="alpha")
+        theory = averaged(fit, kin, settings, formulas)
+        rom = simulated(fit, kin, settings)  # the full ROM (4.17) at the URANS amplitude
+        cl_s = float(np.interp(a, polar.alpha_deg, polar.cl))
+        cd_s = float(np.interp(a, polar.alpha_deg, polar.cd))
+        q = p["H"] ** 2 * p["k"] ** 2 / 4
+        rows.append(
+            {
+                "alpha_star_deg": a,
+                "CL_s_cfd": cl_s,
+                "CL_mean_cfd": p["CL_mean"],
+                "dCL_cfd": p["CL_mean"] - cl_s,
+                # a percentage of a lift near zero (α* ≈ 0) means nothing
+                "dCL_cfd_percent": 100 * (p["CL_mean"] - cl_s) / cl_s
+                if abs(cl_s) > 0.05
+                else np.nan,
+                "dCL_theory": theory["CL_mean"] - theory["CL_s"],
+                "dCL_rom": rom["CL_mean"] - rom["CL_s"],
+                "dCL_quasi_steady_polar": quasi_steady_lift_change(polar, a, p["H"], p["k"]),
+                "CD_s_cfd": cd_s,
+                "CD_mean_cfd": p["CD_mean"],
+                "chi_T_cfd": -(p["CD_mean"] - cd_s) / q,
+                "chi_T_theory": theory["chi_T"],
+                "chi_T_rom": rom["chi_T"],
+                "periodicity": p["periodicity"],
+                "cycles": p["cycles_run"],
+                "response_period_cycles": p["response_period_cycles"],
+                "cycles_to_periodicity": cycles_to_periodicity(
+                    p["cycle_means"], p["periodicity_tolerance"], p["response_period_cycles"]
+                ),
+            }
+        )
+    return pd.DataFrame(rows), fit
+
+
+def quasi_steady_lift_change(polar: Polar, alpha_star_deg: float, H: float, k: float) -> float:
+    """Cycle mean of the static polar's own points (linearly interpolated) over the effective
+    angle of plunging, α_eff = α* + arctan(ḣ/U) with ḣ/U = −Hk sin ωt (§4, (3.1)), minus its
+    value at α*: the lift change a quasi-steady flow would give at the full amplitude, with
+    neither the O(ε²) truncation nor the smoothing spline of the theory."""
+    theta = np.linspace(0.0, 2 * np.pi, 1440, endpoint=False)  # the rectangle rule is spectral
+    a_eff = alpha_star_deg - np.degrees(np.arctan(H * k * np.sin(theta)))
+    if a_eff.min() < polar.alpha_deg[0] - 1e-9 or a_eff.max() > polar.alpha_deg[-1] + 1e-9:
+        raise PolarError(
+            f"{polar.source}: the effective angle of plunging at {alpha_star_deg:g} deg spans "
+            f"{a_eff.min():.3g}..{a_eff.max():.3g} deg, beyond the polar's "
+            f"{polar.alpha_deg[0]:g}..{polar.alpha_deg[-1]:g} deg; extend the polar"
+        )
+    cl = np.interp(a_eff, polar.alpha_deg, polar.cl)
+    return float(cl.mean() - np.interp(alpha_star_deg, polar.alpha_deg, polar.cl))
+
+
+def cycles_to_periodicity(cycle_means: Mapping, tol: float, period: int = 1) -> int | None:
+    """The first cycle from which every cycle's mean C_L and C_D differ from those of the cycle
+    ``period`` cycles earlier (the response period, 1 unless subharmonic) by less than ``tol``
+    (None if the history never got there)."""
+    cl, cd = np.asarray(cycle_means["CL"]), np.asarray(cycle_means["CD"])
+    m = period
+    change = np.maximum(np.abs(cl[m:] - cl[:-m]), np.abs(cd[m:] - cd[:-m]))  # cycle i+m+1
+    for i in range(len(change)):
+        if (change[i:] < tol).all():
+            return i + m + 1
+    return None
+
+
+def mesh_sensitivity(base: list[dict], study: list[dict]) -> tuple[pd.DataFrame, dict]:
+    """Static C_L, C_D of the same angles on two mesh levels (``run_static`` summaries) and the
+    change from ``base`` to ``study`` in per cent (C_L: of |C_L| where |C_L| ≥ 0.05, else
+    absolute, since near α = 0 a relative change says nothing); with the provenance of both.
+    """
+    by_angle = {s["alpha_deg"]: s for s in base}
+    missing = [s["alpha_deg"] for s in study if s["alpha_deg"] not in by_angle]
+    if missing:
+        raise ValueError(f"mesh study: no base-level summary at {missing} deg")
+    rows = []
+    for f in sorted(study, key=lambda s: s["alpha_deg"]):
+        b = by_angle[f["alpha_deg"]]
+        rows.append(
+            {
+                "alpha_deg": f["alpha_deg"],
+                "CL_base": b["CL"],
+                "CL_study": f["CL"],
+                "dCL": f["CL"] - b["CL"],
+                "dCL_pct": 100 * (f["CL"] - b["CL"]) / abs(b["CL"])
+                if abs(b["CL"]) >= 0.05
+                else float("nan"),
+                "CD_base": b["CD"],
+                "CD_study": f["CD"],
+                "dCD_pct": 100 * (f["CD"] - b["CD"]) / b["CD"],
+            }
+        )
+    levels = {}
+    for which, group in (("base", base), ("study", study)):
+        prov = group[0]["provenance"]
+        levels[which] = {
+            **{k: prov[k] for k in ("solver", "turbulence_model", "mesh_level", "cells")},
+            "first_cell": prov.get("first_cell"),
+            "methods": {f"{s['alpha_deg']:g}": s["method"] for s in group},
+            "cpu_time_s": {f"{s['alpha_deg']:g}": s["provenance"].get("cpu_time_s") for s in group},
+            "date": prov.get("date"),
+        }
+    return pd.DataFrame(rows), levels
+
+
+def campaign_cost(statics: list[dict], plunges: list[dict]) -> pd.DataFrame:
+    """Solver CPU and wall time of every case of the URANS campaign (from the summaries'
+    provenance: the solver logs summed over restarts and failed attempts), with totals."""
+
+    def row(case: str, alpha: float, method: str, prov: Mapping) -> dict:
+        return {
+            "case": case,
+            "alpha_deg": alpha,
+            "method": method,
+            "cells": prov["cells"],
+            "cpu_time_s": prov.get("cpu_time_s", float("nan")),
+            "wall_time_s": prov["wall_time_s"],
+        }
+
+    rows = [
+        row("static", s["alpha_deg"], s["method"], s["provenance"])
+        for s in sorted(statics, key=lambda s: s["alpha_deg"])
+    ] + [
+        row(
+            "plunge",
+            p["alpha_star_deg"],
+            f"{p['cycles_run']} cycles, period {p.get('response_period_cycles', 1)}",
+            p["provenance"],
+        )
+        for p in sorted(plunges, key=lambda p: p["alpha_star_deg"])
+    ]
+    table = pd.DataFrame(rows)
+    times = ["cpu_time_s", "wall_time_s"]
+    # a case without a recorded time makes its totals unknown (NaN), not smaller
+    totals = [
+        {"case": f"total {kind}", **table[table["case"] == kind][times].sum(skipna=False)}
+        for kind in ("static", "plunge")
+    ]
+    totals.append({"case": "total", **table[times].sum(skipna=False)})
+    return pd.concat([table, pd.DataFrame(totals)], ignore_index=True)
+
+
+def cases_lesp(plunges: list[dict], alphas=(15.0, 20.0), samples: int = 201) -> pd.DataFrame:
+    """LESP (6.1) over one cycle of the kinematics of the plunging cases at ``alphas`` (the first
+    two cases if none is there): Fig. 12 for the URANS cases."""
+    chosen = [p for p in plunges if p["alpha_star_deg"] in alphas] or plunges[:2]
+    theta = np.linspace(0, 2 * np.pi, samples)
+    rows = [
+        pd.DataFrame(
+            {
+                "t_over_T": theta / (2 * np.pi),
+                "alpha_star_deg": p["alpha_star_deg"],
+                "lesp": lesp_plunge(theta, np.radians(p["alpha_star_deg"]), p["H"], p["k"]),
+            }
+        )
+        for p in chosen
+    ]
+    return pd.concat(rows, ignore_index=True)

@@ -1,0 +1,204 @@
+"""The figures of the URANS validation (§6): Figs 9(b), 10, 11, 13, 14, 15, LESP of the cases
+(Fig. 12) and the mesh sensitivity of the static polar."""
+
+from __future__ import annotations
+
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
+
+__all__ = [
+    "fig9b_lift_change",
+    "fig10_cycle",
+    "fig14_thrust",
+    "fig15_spectrum",
+    "fig_vorticity",
+    "fig12_lesp_cfd",
+    "fig_mesh_sensitivity",
+]
+
+
+def fig9b_lift_change(table: pd.DataFrame) -> plt.Figure:
+    """Fig. 9(b): mean-lift change of plunging, theory (5.13) on the CFD polar vs URANS."""
+    fig, ax = plt.subplots(figsize=(7, 4.2))
+    x = table["alpha_star_deg"]
+    bars = [
+        ("dCL_cfd", "URANS plunging − static"),
+        ("dCL_theory", "theory (5.13) on the URANS polar"),
+    ]
+    bars += [
+        ("dCL_rom", "ROM (4.17) at the URANS amplitude, same polar"),
+        ("dCL_quasi_steady_polar", r"quasi-steady: static data over $\alpha_{eff}(t)$"),
+    ]
+    bars = [(c, lab) for c, lab in bars if c in table]
+    w = 0.8 / len(bars)
+    for i, (col, label) in enumerate(bars):
+        ax.bar(x + (i - (len(bars) - 1) / 2) * w, table[col], w, label=label)
+    ax.axhline(0, color="grey", lw=0.8)
+    ax.set_xlabel(r"$\alpha^*$ (deg)")
+    ax.set_ylabel(r"$\bar C_L - C_{L,s}(\alpha^*)$")
+    ax.set_title("Lift enhancement / deficiency due to plunging")
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    return fig
+
+
+def fig10_cycle(fit, plunges: list[dict], alphas=(15.0, 20.0)) -> plt.Figure:
+    """Fig. 10: C_L over the last cycle against the quasi-steady C_L,s(α_eff)."""
+    chosen = [p for p in plunges if p["alpha_star_deg"] in alphas] or plunges[:2]
+    fig, axes = plt.subplots(1, len(chosen), figsize=(6 * len(chosen), 4), squeeze=False)
+    for ax, p in zip(axes[0], chosen, strict=True):
+        lc = p["last_cycle"]
+        t = np.asarray(lc["t_over_T"])
+        a_eff = np.radians(p["alpha_star_deg"]) - np.arctan(p["H"] * p["k"] * np.sin(2 * np.pi * t))
+        ax.plot(t, lc["Cl"], label="URANS")
+        ax.plot(t, fit.cl(a_eff), "--", label=r"quasi-steady $C_{L,s}(\alpha_{eff})$")
+        m = p["response_period_cycles"]
+        period = "" if m == 1 else f" (period-{m} response: its last {m} cycles)"
+        ax.set_title(rf"$\alpha^*$ = {p['alpha_star_deg']:g}°{period}", fontsize=10)
+        ax.set_xlabel("t / T")
+        ax.set_ylabel(r"$C_L$")
+        ax.legend(fontsize=8)
+        ax.grid(alpha=0.3)
+    return fig
+
+
+def fig14_thrust(table: pd.DataFrame) -> plt.Figure:
+    """Fig. 14: χ_T of plunging, theory (5.14)+(5.18) on the CFD polar vs URANS by (6.2)."""
+    fig, ax = plt.subplots(figsize=(7, 4.2))
+    ax.plot(table["alpha_star_deg"], table["chi_T_theory"], "k-o", label="theory (5.14)+(5.18)")
+    if "chi_T_rom" in table:
+        ax.plot(
+            table["alpha_star_deg"],
+            table["chi_T_rom"],
+            "^",
+            color="tab:green",
+            label="ROM (4.17) at the URANS amplitude",
+        )
+    ax.plot(table["alpha_star_deg"], table["chi_T_cfd"], "s", color="tab:red", label="URANS, (6.2)")
+    ax.axhline(0, color="grey", lw=0.8)
+    ax.set_xlabel(r"$\alpha^*$ (deg)")
+    ax.set_ylabel(r"$\chi_T$ (> 0: thrust)")
+    ax.set_title("Thrust control parameter of plunging: theory vs URANS")
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    return fig
+
+
+def fig15_spectrum(plunges: list[dict], statics: list[dict], alpha: float = 20.0) -> plt.Figure:
+    """Fig. 15: lift spectrum of plunging vs the static airfoil at the same angle."""
+    fig, ax = plt.subplots(figsize=(7, 4.2))
+    p = next((x for x in plunges if x["alpha_star_deg"] == alpha), plunges[-1])
+    s = next((x for x in statics if x["alpha_deg"] == p["alpha_star_deg"]), None)
+    f0 = p["k"] / (np.pi)  # forcing frequency ω/2π with ω = kU/b, U = 1, b = 1/2
+    # from the first bin on: the zero-frequency bin holds the removed mean (round-off only)
+    ax.semilogy(
+        np.asarray(p["spectrum"]["frequency"][1:]) / f0,
+        p["spectrum"]["amplitude"][1:],
+        label=rf"plunging, $\alpha^*$ = {p['alpha_star_deg']:g}°",
+    )
+    if s is not None and "spectrum" in s:
+        ax.semilogy(
+            np.asarray(s["spectrum"]["frequency"][1:]) / f0,
+            s["spectrum"]["amplitude"][1:],
+            label="static (URANS)",
+        )
+    ax.set_xlim(0, 6)
+    ax.set_xlabel("frequency / forcing frequency")
+    ax.set_ylabel(r"$|\hat C_L|$")
+    ax.set_title("Lift spectrum: lock-in to the forcing")
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    return fig
+
+
+def fig_vorticity(snap: dict, title: str, clip: float = 20.0) -> plt.Figure:
+    """Figs 11 and 13: vorticity ω_z c/U over the last plunging cycle (URANS snapshots)."""
+    omega = np.asarray(snap["omega"], dtype=float)
+    n = len(omega)
+    cols = min(n, 4)
+    rows = int(np.ceil(n / cols))
+    fig, axes = plt.subplots(rows, cols, figsize=(3.6 * cols, 1.9 * rows + 0.6), squeeze=False)
+    # log-spaced levels both ways, and |ω| < 1 left white: the weak far field is interpolation
+    # noise of the coarse outer cells, not flow
+    pos = np.geomspace(1.0, clip, 9)
+    levels = np.concatenate([-pos[::-1], pos])
+    for ax in axes.ravel()[n:]:
+        ax.set_visible(False)
+    for ax, w, t in zip(axes.ravel(), omega, snap["t_over_T"], strict=False):
+        cs = ax.contourf(
+            snap["x"], snap["y"], np.clip(w, -clip, clip), levels, cmap="RdBu_r", extend="neither"
+        )
+        ax.fill(*np.asarray(snap["outline"]).T, color="0.3")
+        ax.set_aspect("equal")
+        ax.set_title(f"t/T = {t:.3f}", fontsize=9)
+        ax.tick_params(labelsize=7)
+    ticks = [t for t in (1, 2, 5, 10, 20, 50) if t <= clip]
+    fig.colorbar(
+        cs,
+        ax=axes.ravel().tolist(),
+        shrink=0.8,
+        label=r"$\omega_z c/U$",
+        ticks=[-t for t in ticks[::-1]] + ticks,
+    )
+    fig.suptitle(title, fontsize=10)
+    return fig
+
+
+def fig12_lesp_cfd(lesp: pd.DataFrame, plunges: list[dict], critical: float) -> plt.Figure:
+    """Fig. 12 for the URANS cases: LESP (6.1) of each case's kinematics (``lesp``, from
+    :func:`rom.analysis.validation.cases_lesp`) with the critical value, and the case's C_L over
+    its last cycle (does the lift break where LESP passes critical?)."""
+    by_alpha = {p["alpha_star_deg"]: p for p in plunges}
+    fig, ax = plt.subplots(figsize=(7, 4.2))
+    right = ax.twinx()
+    for i, (a, one) in enumerate(lesp.groupby("alpha_star_deg", sort=False)):
+        color = f"C{i}"
+        ax.plot(
+            one["t_over_T"],
+            one["lesp"],
+            color=color,
+            label=rf"LESP, $\alpha^*$ = {a:g}°",
+        )
+        lc = by_alpha[a]["last_cycle"]
+        right.plot(
+            lc["t_over_T"],
+            lc["Cl"],
+            "--",
+            color=color,
+            lw=1,
+            label=rf"URANS $C_L$, {a:g}°",
+        )
+    ax.axhline(critical, color="k", ls=":", lw=1, label=f"critical LESP {critical:g}")
+    ax.set_xlabel("t / T")
+    ax.set_ylabel("LESP (6.1)")
+    right.set_ylabel(r"$C_L$ (URANS, dashed)")
+    h1, l1 = ax.get_legend_handles_labels()
+    h2, l2 = right.get_legend_handles_labels()
+    ax.legend(h1 + h2, l1 + l2, fontsize=7, loc="lower left")
+    ax.set_title("LESP over the plunging cycle and the URANS lift")
+    ax.grid(alpha=0.3)
+    return fig
+
+
+def fig_mesh_sensitivity(table: pd.DataFrame, levels: dict) -> plt.Figure:
+    """Static C_L and C_D on two mesh levels over the study's angles (top) and the change from
+    the campaign's level in per cent (bottom; ``rom.analysis.validation.mesh_sensitivity``)."""
+    fig, axes = plt.subplots(2, 2, figsize=(10, 6), sharex=True, height_ratios=(2, 1))
+    names = {w: f"{v['mesh_level']} ({v['cells']} cells)" for w, v in levels.items()}
+    a = table["alpha_deg"]
+    for col, c, label in ((0, "CL", r"$C_{L,s}$"), (1, "CD", r"$C_{D,s}$")):
+        top, bottom = axes[0, col], axes[1, col]
+        top.plot(a, table[f"{c}_base"], "k-o", label=names["base"])
+        top.plot(a, table[f"{c}_study"], "s--", color="tab:red", mfc="none", label=names["study"])
+        top.set_ylabel(label)
+        top.legend(fontsize=8)
+        bottom.plot(a, table[f"d{c}_pct"], "s-", color="tab:red")
+        bottom.axhline(0, color="grey", lw=0.8)
+        bottom.set_ylabel(f"change of {label} (%)")
+        bottom.set_xlabel(r"$\alpha$ (deg)")
+        for ax in (top, bottom):
+            ax.grid(alpha=0.3)
+    fig.suptitle("Mesh sensitivity of the static URANS polar (attached range)")
+    fig.tight_layout()
+    return fig

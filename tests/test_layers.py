@@ -1,0 +1,107 @@
+"""The package's architecture: layers that import only downwards, a public API, and the workflow's
+code inputs read from the scripts' imports."""
+
+import ast
+from pathlib import Path
+
+import pytest
+
+import rom
+from rom.layers import ENGINE_FILES, LAYERS, PACKAGE, code_files
+
+ROOT = PACKAGE.parent
+MODULES = sorted(PACKAGE.rglob("*.py"))
+
+
+def layer_of(path: Path) -> int:
+    rel = path.relative_to(PACKAGE)
+    return LAYERS[rel.parts[0] if len(rel.parts) > 1 else rel.stem]
+
+
+def imported_rom_modules(path: Path) -> list[tuple[int, str]]:
+    """(line, module) of every ``rom`` import in ``path``, inside functions too."""
+    here = path.relative_to(PACKAGE).parent.parts
+    out = []
+    for node in ast.walk(ast.parse(path.read_text())):
+        if isinstance(node, ast.ImportFrom):
+            if node.level:
+                base = ["rom", *here[: len(here) - node.level + 1]]
+                out.append((node.lineno, ".".join(base + ([node.module] if node.module else []))))
+            elif node.module and node.module.split(".")[0] == "rom":
+                out.append((node.lineno, node.module))
+        elif isinstance(node, ast.Import):
+            out += [(node.lineno, a.name) for a in node.names if a.name.split(".")[0] == "rom"]
+    return out
+
+
+def layer_of_module(module: str) -> int:
+    parts = module.split(".")[1:]
+    return LAYERS[parts[0]] if parts else LAYERS["__init__"]
+
+
+def test_every_module_has_a_layer():
+    unplaced = [str(p.relative_to(ROOT)) for p in MODULES if p.parent == PACKAGE]
+    unplaced = [p for p in unplaced if Path(p).stem not in LAYERS]
+    subpackages = {p.relative_to(PACKAGE).parts[0] for p in MODULES if p.parent != PACKAGE}
+    assert not unplaced and subpackages <= set(LAYERS), (unplaced, subpackages - set(LAYERS))
+
+
+@pytest.mark.parametrize("path", MODULES, ids=lambda p: str(p.relative_to(PACKAGE)))
+def test_no_module_imports_from_a_higher_layer(path):
+    mine = layer_of(path)
+    upward = [
+        f"line {line}: {module} (layer {layer_of_module(module)})"
+        for line, module in imported_rom_modules(path)
+        if layer_of_module(module) > mine
+    ]
+    assert not upward, f"{path.relative_to(ROOT)} (layer {mine}) imports upwards: {upward}"
+
+
+def test_the_engine_is_self_contained():
+    """The engine's source keys the derivation cache: it may use nothing outside ``engine/``
+    but the file writer and the layer map (whose content cannot change a formula)."""
+    for path in (PACKAGE / "engine").glob("*.py"):
+        outside = {
+            m
+            for _, m in imported_rom_modules(path)
+            if not m.startswith("rom.engine") and m not in ("rom.files", "rom.layers")
+        }
+        assert not outside, (path.name, outside)
+    assert set(ENGINE_FILES) == {
+        p.relative_to(PACKAGE).as_posix() for p in (PACKAGE / "engine").glob("*.py")
+    }
+
+
+def test_the_public_api_resolves_every_name():
+    namespace: dict = {}
+    exec("from rom import *", namespace)  # noqa: S102
+    missing = [n for n in rom.__all__ if n not in namespace]
+    assert not missing and len(rom.__all__) == len(set(rom.__all__))
+    for name in rom.__all__:
+        assert name in rom.__doc__, f"{name} is public but not in rom's docstring"
+    with pytest.raises(AttributeError, match="no attribute 'nonsense'"):
+        rom.nonsense  # noqa: B018
+
+
+def test_a_script_runs_the_files_it_imports_and_no_others(tmp_path):
+    fit = set(code_files(ROOT / "workflow/scripts/fit.py"))
+    assert {"rom/polars/fits.py", "rom/polars/polar.py", "rom/files.py"} <= fit
+    assert not any(f.startswith(("rom/engine", "rom/analysis", "rom/plots")) for f in fit)
+    script = tmp_path / "new.py"
+    script.write_text("import json\n\nfrom rom.analysis.paper import URANS_CLAIMS\n")
+    found = set(code_files(script))
+    # the import, what it imports in turn (the engine's symbols), and the packages' __init__
+    assert {"rom/analysis/paper.py", "rom/engine/model.py", "rom/analysis/__init__.py"} <= found
+    assert "rom/analysis/predict.py" not in found
+
+
+def test_the_architecture_page_lists_every_module():
+    page = (ROOT / "docs/architecture.md").read_text()
+    cfd = sorted((ROOT / "cfd_cases").glob("*.py"))
+    missing = [
+        str(p.relative_to(ROOT))
+        for p in MODULES + cfd
+        if p.name != "__init__.py" or p.parent == PACKAGE
+        if f"`{p.relative_to(ROOT).as_posix()}`" not in page
+    ]
+    assert not missing, f"docs/architecture.md does not list {missing}"

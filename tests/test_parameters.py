@@ -1,0 +1,55 @@
+"""One vocabulary for the ROM's constants: the config, its schema, the command line and the
+simulation take the same names with the same defaults (the paper's)."""
+
+import math
+from pathlib import Path
+
+import pytest
+import yaml
+
+from rom.analysis.predict import ROMSettings
+from rom.cli import build_parser
+from rom.numerics.simulate import ModelParameters
+from rom.parameters import ROMConstants, plunge_amplitude, rotational_circulation, tau_v_scaling
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def test_the_shipped_config_and_its_schema_use_the_constants_names_and_defaults():
+    config = yaml.safe_load((ROOT / "config/config.yaml").read_text())
+    assert ROMConstants.from_config(config["rom"]) == ROMConstants()
+    schema = yaml.safe_load((ROOT / "workflow/schemas/config.schema.yaml").read_text())
+    rom = schema["properties"]["rom"]
+    assert set(rom["properties"]) == set(rom["required"]) == set(ROMConstants.names())
+
+
+def test_the_command_line_defaults_are_the_constants_defaults():
+    args = build_parser().parse_args(["averaged", "--polar", "p.csv", "--alpha-deg", "5"])
+    from rom.cli import _kinematics
+
+    _, settings = _kinematics(args)
+    assert settings == ROMSettings()
+    assert ROMSettings().constants() == ROMConstants().constants()
+
+
+def test_the_simulation_takes_the_same_constants():
+    curves = {"lift_curve": math.sin, "separation_curve": math.cos}
+    p = ModelParameters(**ROMSettings(tau2_hat=0.3).constants(), **curves)
+    assert p.tau2_hat == 0.3 and p.constants() == ROMConstants(tau2_hat=0.3).constants()
+    assert ModelParameters(**curves).constants() == ROMConstants().constants()
+    assert p.transfer.k_hf == p.k_hf  # the transfer function follows k_hf
+    with pytest.raises(ValueError, match="high-frequency gain"):
+        ModelParameters(**curves, k_hf=0.3, lift_transfer=ModelParameters(**curves).transfer)
+
+
+def test_derived_quantities_of_the_vocabulary():
+    H = plunge_amplitude(0.5, 5.0)
+    assert math.degrees(math.atan(H * 0.5)) == pytest.approx(5.0, rel=1e-14)  # A_eff = atan(Hk)
+    with pytest.raises(ValueError, match=r"\[0, 90\) deg, got 95"):
+        plunge_amplitude(0.5, 95.0)
+    assert rotational_circulation(-0.5) == pytest.approx(2 * math.pi)  # quarter chord: 2π
+    assert [tau_v_scaling(v) for v in (None, 0.0, 0.7)] == ["finite", "zero", "convective"]
+    with pytest.raises(ValueError, match="tau_v_hat must be >= 0"):
+        ROMConstants(tau_v_hat=-1.0)
+    with pytest.raises(ValueError, match="lift_dynamics must be one of"):
+        ROMConstants(lift_dynamics="quasi-steady")
