@@ -50,7 +50,7 @@ CHANGES: dict[str, object] = {
     "lesp.critical": 0.3,
     "lesp.alpha_star_deg": [16.0],
     "verification.quick": False,
-    "cfd.convergence": "cfd_cases/reference/convergence",
+    "cfd.convergence": None,  # the study dropped
     "cfd.k": 0.4,
     "cfd.a_eff_deg": 4.0,
     "cfd.airfoil": "NACA 0012 (renamed)",

@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import copy
 import fcntl
+import json
 import os
 import shlex
 import shutil
@@ -101,7 +102,7 @@ EXPECTED = {
     | {f"lesp[ps={SECOND_SET}]", f"figure[ps={SECOND_SET}, fig=fig12]"},
     "verification.quick": {"verification", "verification_figure"},
     # the URANS kinematics of the theory curve; the campaign's keys while it is off: nothing
-    "cfd.convergence": {"plunge_convergence"},  # the study's table appears
+    "cfd.convergence": NOTHING,  # dropping the study reruns nothing
     "cfd.k": {"plunge_validation"},
     "cfd.a_eff_deg": {"plunge_validation"},
     **{
@@ -208,6 +209,17 @@ def test_a_plot_change_reruns_figures_only(built):
         "mesh_sensitivity_figure",
         "plunge_validation",
     }
+
+
+def test_a_changed_convergence_study_reruns_its_table_only(built):
+    manifest = ROOT / "cfd_cases/reference/convergence/cases.json"
+    original, stat = manifest.read_bytes(), manifest.stat()
+    try:  # a valid change (the workflow reads the manifest when it parses)
+        manifest.write_text(json.dumps({**json.loads(original), "note": "edited by test_dag"}))
+        assert planned(built["path"]) == {"plunge_convergence"}
+    finally:
+        manifest.write_bytes(original)
+        os.utime(manifest, ns=(stat.st_atime_ns, stat.st_mtime_ns))
 
 
 def test_an_engine_change_reruns_the_derivation_and_what_uses_its_formulas(built):

@@ -63,6 +63,8 @@ def _plunge(alpha, cl_mean, cd_mean, k=0.5, a_eff=5.0):
         "cycle_means": {"CL": [cl_mean] * 8, "CD": [cd_mean] * 8},
         "periodicity_tolerance": 5e-3,
         "response_period_cycles": 1,
+        "provenance": {"mesh_level": "coarse", "cells": 14300, "steps_per_cycle": 430},
+        "spec": {"time_scheme": "Euler"},
     }
 
 
@@ -98,6 +100,9 @@ def test_urans_validation_signs_and_the_paper_comparison(config):
     assert verdict["lift_0"] == "agrees" and verdict["drag_peak"] == "agrees"
     assert verdict["thrust_pre_stall"] == "agrees" and verdict["lev"] == "agrees"
     assert verdict["thrust_18"] == "disagrees"  # χ_T(18°) = −2 here
+    # every number names the mesh and step it was computed on
+    urans = paper_comparison(table)["urans"]
+    assert (urans == "coarse mesh (14300 cells), T/430, Euler").all()
     size = paper_comparison(table).set_index("claim")["size_ratio"]
     assert size["lift_20"] == pytest.approx(100 * 0.3 / static(20)[0] / 40.6, rel=1e-9)
     assert size["lift_15"] == pytest.approx(100 * -0.05 / static(15)[0] / -5.0, rel=1e-9)

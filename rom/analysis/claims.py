@@ -29,6 +29,7 @@ def paper_comparison(table: pd.DataFrame, lev: Mapping[float, bool] | None = Non
     def pct(a):
         return f"{t.loc[a, 'dCL_cfd_percent']:+.1f} % (ΔC̄_L {t.loc[a, 'dCL_cfd']:+.3f})"
 
+    urans = "; ".join(sorted(set(t["urans_case"]))) if "urans_case" in t else ""
     rows = []
     for c in URANS_CLAIMS:
         ours, verdict, size = "not run", "not run", float("nan")
@@ -70,6 +71,8 @@ def paper_comparison(table: pd.DataFrame, lev: Mapping[float, bool] | None = Non
                 "verdict": verdict,
                 # ours over the paper's stated value (the lift claims): 1 is the same size
                 "size_ratio": size,
+                # the mesh and step of our numbers
+                "urans": urans,
             }
         )
     return pd.DataFrame(rows)

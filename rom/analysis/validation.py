@@ -23,6 +23,7 @@ __all__ = [
     "mesh_sensitivity",
     "campaign_cost",
     "cases_lesp",
+    "urans_label",
 ]
 
 
@@ -71,9 +72,20 @@ def plunge_validation(polar_csv: Path | str, plunges: list[dict], config: Mappin
                 "cycles_to_periodicity": cycles_to_periodicity(
                     p["cycle_means"], p["periodicity_tolerance"], p["response_period_cycles"]
                 ),
+                "urans_case": urans_label(p),
             }
         )
     return pd.DataFrame(rows), fit
+
+
+def urans_label(plunge: Mapping) -> str:
+    """Mesh level, cells, step and time scheme of a plunging URANS summary: what a number
+    taken from it was computed on."""
+    prov, spec = plunge["provenance"], plunge.get("spec", {})
+    return (
+        f"{prov['mesh_level']} mesh ({prov['cells']} cells), T/{prov['steps_per_cycle']}, "
+        f"{spec.get('time_scheme', 'Euler')}"
+    )
 
 
 def quasi_steady_lift_change(polar: Polar, alpha_star_deg: float, H: float, k: float) -> float:
