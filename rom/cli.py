@@ -13,6 +13,7 @@ from .engine.corrections import OUTPUTS
 from .engine.derive import ROUTES, TRUNCATIONS, DeriveOptions, derive
 from .engine.model import SUCTION_CHOICES
 from .engine.scaling import LIFT_DYNAMICS, MOTIONS, TAU_V_SCALINGS
+from .files import replacing
 from .parameters import plunge_amplitude
 
 __all__ = ["main", "build_parser"]
@@ -173,8 +174,20 @@ def _add_motion_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--json", action="store_true", help="print one JSON object")
 
 
+def _version() -> str:
+    """The installed distribution's version (and the source it runs from)."""
+    from importlib.metadata import PackageNotFoundError, version
+
+    try:
+        v = version("rom")
+    except PackageNotFoundError:  # run from a source tree without installing
+        v = "unknown (not installed)"
+    return f"{v} ({Path(__file__).resolve().parent})"
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="rom", description=__doc__)
+    parser.add_argument("--version", action="version", version=f"%(prog)s {_version()}")
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
     d = sub.add_parser(
         "derive",
@@ -291,8 +304,8 @@ def _print_record(rec: dict, as_json: bool) -> None:
 def _cmd_averaged(args: argparse.Namespace) -> int:
     from .analysis.predict import averaged
 
+    kin, settings = _kinematics(args)  # the motion's checks first: they cost nothing
     fit = _load_fit(args)
-    kin, settings = _kinematics(args)
     _print_record(averaged(fit, kin, settings), args.json)
     return 0
 
@@ -300,8 +313,8 @@ def _cmd_averaged(args: argparse.Namespace) -> int:
 def _cmd_simulate(args: argparse.Namespace) -> int:
     from .analysis.predict import simulated
 
+    kin, settings = _kinematics(args)  # the motion's checks first: they cost nothing
     fit = _load_fit(args)
-    kin, settings = _kinematics(args)
     _print_record(simulated(fit, kin, settings, eps=args.eps), args.json)
     return 0
 
@@ -312,10 +325,8 @@ def _cmd_fit(args: argparse.Namespace) -> int:
     fit = _load_fit(args)
     table, meta = fit_table(fit, args.step_deg)
     if args.csv:
-        args.csv.parent.mkdir(parents=True, exist_ok=True)
-        tmp = args.csv.with_suffix(".tmp")
-        table.to_csv(tmp, index=False)
-        tmp.replace(args.csv)
+        with replacing(args.csv) as tmp:
+            table.to_csv(tmp, index=False)
         print(f"wrote {args.csv}")
     if args.json:
         print(json.dumps({**meta, **{k: v.tolist() for k, v in table.items()}}))

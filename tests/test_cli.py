@@ -43,3 +43,20 @@ def test_bad_input_is_one_line_exit_2(args, needle):
     lines = proc.stderr.strip().splitlines()
     assert len(lines) == 1 and needle in lines[0]
     assert "Traceback" not in proc.stderr
+
+
+def test_version_names_the_distribution_and_its_source(capsys):
+    from importlib.metadata import version
+
+    with pytest.raises(SystemExit) as stop:
+        main(["--version"])
+    assert stop.value.code == 0
+    out = capsys.readouterr().out
+    assert out.startswith(f"rom {version('rom')} (") and "rom)" in out
+
+
+def test_an_impossible_plunge_amplitude_is_refused_with_its_range():
+    """arctan(Hk) cannot reach 90°: the message says so (it once said "amplitudes >= 0")."""
+    proc = run("averaged", "--polar", "p.csv", "--alpha-deg", "5", "--plunge-aeff-deg", "95")
+    assert proc.returncode == 2
+    assert "must be in [0, 90) deg, got 95" in proc.stderr

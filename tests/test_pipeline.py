@@ -322,8 +322,7 @@ def test_a_convergence_manifest_gives_its_table_and_gci(tmp_path):
         (tmp_path / "s" / f"{name}.json").write_text(json.dumps(d))
     manifest = tmp_path / "cases.json"
     cases = [
-        {"label": f"T/{n}", "plunge": f"s/p{n}.json", "static": "s/static.json"}
-        for n in (430, 860)
+        {"label": f"T/{n}", "plunge": f"s/p{n}.json", "static": "s/static.json"} for n in (430, 860)
     ]
     series = [{"name": "step", "labels": ["T/430", "T/860"], "ratio": 2, "order": 1}]
     manifest.write_text(json.dumps({"cases": cases, "series": series}))

@@ -23,6 +23,9 @@ from rom.polars import read_polar
 ROOT = Path(__file__).resolve().parents[1]
 REFERENCE = ROOT / "cfd_cases" / "reference" / "coarse"
 PLUNGES = sorted((REFERENCE / "plunge").glob("a*.json"))
+# the convergence study's cases on other meshes and steps (issue 16)
+CONVERGENCE = ROOT / "cfd_cases" / "reference" / "convergence"
+REFINED = sorted(CONVERGENCE.glob("*/plunge_a*.json"))
 STATICS = sorted((REFERENCE / "static").glob("a*.json"))
 SETTLING_TOL = inspect.signature(run_static).parameters["tol"].default  # the campaign's own
 
@@ -38,7 +41,7 @@ def test_the_reference_holds_the_issue_7_sweep():
     assert {_load(p)["alpha_deg"] for p in STATICS} >= set(map(float, range(26)))
 
 
-@pytest.mark.parametrize("path", PLUNGES, ids=lambda p: p.stem)
+@pytest.mark.parametrize("path", PLUNGES + REFINED, ids=lambda p: f"{p.parent.name}/{p.stem}")
 def test_each_plunging_last_cycle_is_periodic_and_resolved_at_the_step_scale(path):
     d = _load(path)
     tol = d["periodicity_tolerance"]
@@ -64,3 +67,19 @@ def test_the_polar_is_the_static_summaries():
     assert len(polar.alpha_deg) == len(means)
     for a, cl, cd in zip(polar.alpha_deg, polar.cl, polar.cd, strict=True):
         assert (cl, cd) == pytest.approx(means[round(float(a), 6)], rel=1e-7, abs=1e-9)
+
+
+def test_the_convergence_study_names_committed_summaries_of_one_case():
+    """Every case of the manifest is there, and all are the same case (α*, k, A_eff) on
+    different meshes or steps: a convergence study of one flow."""
+    from rom.analysis.convergence import convergence_study
+
+    table, gcis = convergence_study(CONVERGENCE / "cases.json")
+    assert table["alpha_star_deg"].nunique() == 1
+    cases = json.loads((CONVERGENCE / "cases.json").read_text())["cases"]
+    plunges = [_load(CONVERGENCE / c["plunge"]) for c in cases]
+    assert len({(p["k"], p["a_eff_deg"]) for p in plunges}) == 1
+    labels = [(r.level, r.steps_per_cycle, r.time_scheme) for r in table.itertuples()]
+    assert len(set(labels)) == len(labels), "two cases of the study on the same mesh and step"
+    for g in gcis:  # a series of committed solutions has its GCI (or says why not)
+        assert ("gci" in g) != ("error" in g)
