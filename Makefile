@@ -22,7 +22,7 @@ all: install
 test: system-tools install-dev
 	$(BIN)/ruff check rom cfd_cases tests benchmarks workflow/scripts
 	$(MAKE) workflow-checks
-	$(BIN)/pytest -q
+	$(BIN)/pytest -q --durations=15  # the slowest tests, measured in every run
 
 # Lint, format check, dry runs (their job summaries are the CI report) and the small .test
 # configuration for real.

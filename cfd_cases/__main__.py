@@ -20,8 +20,16 @@ import shutil
 import sys
 from pathlib import Path
 
-from .campaign import run_plunge, run_static, run_sweep, to_jsonable
-from .specs import StaticCase
+from .campaign import (
+    STEADY_ITERATIONS,
+    URANS_DT,
+    URANS_TIME,
+    run_plunge,
+    run_static,
+    run_sweep,
+    to_jsonable,
+)
+from .specs import PlungeCase, StaticCase
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -75,13 +83,16 @@ def main(argv: list[str] | None = None) -> int:
     q.add_argument("--reynolds", type=float, default=5e5)
     q.add_argument("--k", type=float, default=0.5)
     q.add_argument("--a-eff-deg", type=float, default=5.0)
-    q.add_argument("--steps-per-cycle", type=int, default=430)
-    q.add_argument("--cycles", type=int, default=8)
+    q.add_argument("--steps-per-cycle", type=int, default=PlungeCase.steps_per_cycle)
+    q.add_argument("--cycles", type=int, default=PlungeCase.cycles)
     q.add_argument(
         "--max-cycles", type=int, default=None, help="run on to this many cycles if not periodic"
     )
     q.add_argument(
-        "--outer-correctors", type=int, default=10, help="PIMPLE iterations per time step"
+        "--outer-correctors",
+        type=int,
+        default=PlungeCase.outer_correctors,
+        help="PIMPLE iterations per time step",
     )
     q.add_argument(
         "--time-scheme",
@@ -154,9 +165,9 @@ def _static_options(p: argparse.ArgumentParser) -> None:
     p.add_argument("--level", default="coarse")
     p.add_argument("--reynolds", type=float, default=5e5)
     p.add_argument("--airfoil", default="NACA 0012")
-    p.add_argument("--iterations", type=int, default=2500)
-    p.add_argument("--urans-time", type=float, default=120.0)
-    p.add_argument("--urans-dt", type=float, default=0.01)
+    p.add_argument("--iterations", type=int, default=STEADY_ITERATIONS)
+    p.add_argument("--urans-time", type=float, default=URANS_TIME)
+    p.add_argument("--urans-dt", type=float, default=URANS_DT)
     p.add_argument("--processes", type=int, default=1)
     p.add_argument(
         "--outer-correctors",

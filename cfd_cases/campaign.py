@@ -57,15 +57,23 @@ def provenance(level: str, **extra) -> dict:
     }
 
 
+# The campaign's defaults (config/config.yaml's cfd block and the command line take these): the
+# steady iterations before a URANS fallback, and the static URANS's length (chords travelled)
+# and step.
+STEADY_ITERATIONS = 2500
+URANS_TIME = 120.0
+URANS_DT = 0.01
+
+
 def run_static(
     alpha_deg: float,
     root: Path | str,
     level: str = "coarse",
     reynolds: float = 5e5,
     airfoil: str = "NACA 0012",
-    iterations: int = 1500,
-    urans_time: float = 40.0,
-    urans_dt: float = 0.005,
+    iterations: int = STEADY_ITERATIONS,
+    urans_time: float = URANS_TIME,
+    urans_dt: float = URANS_DT,
     processes: int = 1,
     tol: float = 2e-3,
     urans: bool = False,
@@ -341,8 +349,8 @@ def run_plunge(
     airfoil: str = "NACA 0012",
     k: float = 0.5,
     a_eff_deg: float = 5.0,
-    steps_per_cycle: int = 430,
-    cycles: int = 8,
+    steps_per_cycle: int = PlungeCase.steps_per_cycle,
+    cycles: int = PlungeCase.cycles,
     processes: int = 1,
     tol: float = 5e-3,
     max_cycles: int | None = None,

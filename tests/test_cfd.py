@@ -9,6 +9,7 @@ import shutil
 import signal
 import threading
 import time
+from pathlib import Path
 
 import numpy as np
 import pandas as pd
@@ -638,3 +639,36 @@ def test_a_sweep_starts_each_angle_from_the_one_before_and_resumes(tmp_path, mon
     assert ran == ["urans_a16"] and again[2]["alpha_deg"] == 16.0
     with pytest.raises(ValueError, match="--branch-from"):
         campaign.run_static(17.0, root, "tiny", branch_from=tmp_path / "missing")
+
+
+def test_the_campaign_config_and_command_line_share_one_set_of_defaults(monkeypatch):
+    """Issue 14: the CFD settings had three disagreeing copies (config 2500/120/0.01, run_static
+    1500/40/0.005, the command line); the shipped config, the functions and the command line
+    now take theirs from the campaign and the case specs."""
+    import inspect
+
+    import yaml
+
+    from cfd_cases import __main__ as cli
+    from cfd_cases import campaign
+
+    cfd = yaml.safe_load((Path(__file__).parents[1] / "config/config.yaml").read_text())["cfd"]
+    static = inspect.signature(campaign.run_static).parameters
+    plunge = inspect.signature(campaign.run_plunge).parameters
+    assert (cfd["iterations"], cfd["urans_time"], cfd["urans_dt"]) == tuple(
+        static[k].default for k in ("iterations", "urans_time", "urans_dt")
+    )
+    assert (cfd["steps_per_cycle"], cfd["cycles"], cfd["plunge_outer_correctors"]) == (
+        plunge["steps_per_cycle"].default,
+        plunge["cycles"].default,
+        PlungeCase.outer_correctors,
+    )
+    seen = {}
+    for name in ("run_static", "run_plunge"):
+        monkeypatch.setattr(cli, name, lambda *a, **kw: seen.update(a=a, kw=kw) or {})
+    cli.main(["static", "--alpha-deg", "5", "--root", "x"])
+    assert seen["a"][5:8] == (cfd["iterations"], cfd["urans_time"], cfd["urans_dt"])
+    cli.main(["plunge", "--alpha-deg", "5", "--static-case", "x", "--root", "x"])
+    assert seen["kw"]["steps_per_cycle"] == cfd["steps_per_cycle"]
+    assert seen["kw"]["cycles"] == cfd["cycles"]
+    assert seen["kw"]["outer_correctors"] == cfd["plunge_outer_correctors"]
