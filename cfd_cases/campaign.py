@@ -10,13 +10,14 @@ from __future__ import annotations
 
 import json
 import math
-import os
 import platform
 from dataclasses import asdict
 from datetime import date
 from pathlib import Path
 
 import numpy as np
+
+from rom.files import write_atomic
 
 from .acceptance import NotPeriodic, NotSettled, UnresolvedLift, plunge_summary, static_summary
 from .directories import initialize_from, write_case
@@ -238,11 +239,8 @@ def run_sweep(
             summary = json.loads(path.read_text())
         else:
             summary = run_static(a, root, level, branch_from=prev, **static_kw)
-            if path is not None:
-                path.parent.mkdir(parents=True, exist_ok=True)
-                tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
-                tmp.write_text(json.dumps(to_jsonable(summary), indent=1))
-                tmp.replace(path)
+            if path is not None:  # whole or not at all: a rerun trusts what it finds
+                write_atomic(path, json.dumps(to_jsonable(summary), indent=1))
         done.append(summary)
         prev = root / summary["case"]
     return done

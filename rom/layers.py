@@ -18,6 +18,7 @@ derivation cache (:mod:`rom.engine.derive`) and they are the code input of the w
 derive job; changing any other module re-derives nothing.
 """
 
+import functools
 from pathlib import Path
 
 PACKAGE = Path(__file__).parent
@@ -62,7 +63,8 @@ def _package_inits(path: Path) -> list[Path]:
     return [p for p in out if p.is_file()]
 
 
-def _imports(path: Path) -> list[Path]:
+@functools.cache  # the workflow asks once per job: parse each file once
+def _imports(path: Path) -> tuple[Path, ...]:
     """The ``rom`` modules that ``path`` imports at module level (not inside functions: a
     function-level import is a dependency of that function only, see :func:`code_files`)."""
     import ast
@@ -87,7 +89,7 @@ def _imports(path: Path) -> list[Path]:
             f = module_file(name)
             if f is not None:
                 found.append(f)
-    return found
+    return tuple(found)
 
 
 def code_files(*paths: Path | str) -> list[str]:

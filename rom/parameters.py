@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping
-from dataclasses import asdict, dataclass, fields
+from dataclasses import dataclass, fields
 
 __all__ = [
     "HALF_CHORD",
@@ -118,4 +118,4 @@ class ROMConstants:
 
     def constants(self) -> dict:
         """The constants alone, by name (as the ``rom`` config block holds them)."""
-        return {n: v for n, v in asdict(self).items() if n in ROMConstants.names()}
+        return {n: getattr(self, n) for n in ROMConstants.names()}

@@ -10,7 +10,7 @@ import numpy as np
 
 from ..engine.derive import DeriveOptions, derive, thrust_control_parameter
 from ..numerics.evaluate import evaluate
-from ..numerics.simulate import JONES_WAGNER, Case, ModelParameters, simulate_periodic
+from ..numerics.simulate import Case, ModelParameters, jones_wagner, simulate_periodic
 from ..parameters import ROMConstants
 from ..polars.fits import kirchhoff_derivatives
 
@@ -69,7 +69,7 @@ class ROMSettings(ROMConstants):
     k_S_constant: float | None = None
 
     def lift_transfer(self):
-        return JONES_WAGNER.with_high_frequency_gain(self.k_hf)
+        return jones_wagner(self.k_hf)
 
 
 def _context(kin: Kinematics, settings: ROMSettings) -> dict[str, object]:

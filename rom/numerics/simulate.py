@@ -89,6 +89,12 @@ JONES_WAGNER = LiftDynamics(
 )
 
 
+def jones_wagner(k_hf: float) -> LiftDynamics:
+    """R.T. Jones' Wagner approximation with the high-frequency gain ``k_hf`` (the ROM's lift
+    dynamics unless another Ĝ is given)."""
+    return JONES_WAGNER.with_high_frequency_gain(k_hf)
+
+
 @dataclass(frozen=True, kw_only=True)
 class ModelParameters(ROMConstants):
     """Numbers and curves of one ROM: its constants (:class:`rom.parameters.ROMConstants`, the
@@ -123,7 +129,7 @@ class ModelParameters(ROMConstants):
         """Ĝ(p): the given one, else Jones' Wagner approximation with ``k_hf``."""
         if self.lift_transfer is not None:
             return self.lift_transfer
-        return JONES_WAGNER.with_high_frequency_gain(self.k_hf)
+        return jones_wagner(self.k_hf)
 
     @property
     def options(self) -> ROMOptions:
