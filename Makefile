@@ -5,7 +5,7 @@ BIN    := $(VENV)/bin
 
 SNAKEMAKE := $(BIN)/snakemake
 
-.PHONY: all test venv install install-dev system-tools workflow-checks bench clean
+.PHONY: all test venv install install-dev lock system-tools workflow-checks bench clean
 
 # Your own configuration on top of config/config.yaml: make all CONFIG=my.yaml
 CONFIG ?=
@@ -22,7 +22,7 @@ all: install
 test: system-tools install-dev
 	$(BIN)/ruff check rom cfd_cases tests benchmarks workflow/scripts
 	$(MAKE) workflow-checks
-	$(BIN)/pytest -q --durations=15  # the slowest tests, measured in every run
+	$(BIN)/pytest -q -n 2 --dist loadfile --durations=15  # both cores; the 15 slowest tests
 
 # Lint, format check, dry runs (their job summaries are the CI report) and the small .test
 # configuration for real.
@@ -38,14 +38,14 @@ workflow-checks:
 	@echo "== .test configuration with a tiny URANS campaign (real OpenFOAM), for real"
 	$(SNAKEMAKE) --cores 2 --quiet rules --configfile .test/config/config.yaml .test/config/cfd.yaml
 
-# External tools the tests run for real: XFOIL (under a virtual display) and OpenFOAM v1912.
-# Installed from Debian when missing and we are root; otherwise their tests skip with a
-# message (and fail under CI=true).
+# External tools the tests run for real: XFOIL (under a virtual display), OpenFOAM v1912 and
+# Chromium (the report's screenshot). Installed from Debian when missing and we are root;
+# otherwise their tests skip with a message (and fail under CI=true).
 system-tools:
-	@if ! command -v xfoil >/dev/null || ! command -v xvfb-run >/dev/null || ! command -v pimpleFoam >/dev/null; then \
+	@if ! command -v xfoil >/dev/null || ! command -v xvfb-run >/dev/null || ! command -v pimpleFoam >/dev/null || ! command -v chromium >/dev/null; then \
 	  if [ "$$(id -u)" = 0 ]; then \
-	    apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq xfoil xvfb xauth openfoam; \
-	  else echo "note: xfoil/xvfb/openfoam missing and not root: their tests will be skipped"; fi; \
+	    apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq xfoil xvfb xauth openfoam chromium; \
+	  else echo "note: xfoil/xvfb/openfoam/chromium missing and not root: their tests will be skipped"; fi; \
 	fi
 
 $(BIN)/python:
@@ -57,14 +57,21 @@ install: $(VENV)/.installed
 
 install-dev: $(VENV)/.installed-dev
 
-# re-install only when the package's requirements change
-$(VENV)/.installed: pyproject.toml | $(BIN)/python
-	$(BIN)/pip install -q -e .
+# the environment from the lock files (exact versions; `make lock` rewrites them from
+# pyproject.toml), the project itself editable on top; re-installed when they change
+$(VENV)/.installed: pyproject.toml requirements/main.txt | $(BIN)/python
+	$(BIN)/pip install -q -r requirements/main.txt
+	$(BIN)/pip install -q --no-deps -e .
 	touch $@
 
-$(VENV)/.installed-dev: pyproject.toml | $(BIN)/python
-	$(BIN)/pip install -q -e '.[dev]'
+$(VENV)/.installed-dev: pyproject.toml requirements/dev.txt | $(BIN)/python
+	$(BIN)/pip install -q -r requirements/dev.txt
+	$(BIN)/pip install -q --no-deps -e .
 	touch $@ $(VENV)/.installed
+
+# one command to update the pins: pip resolves pyproject.toml's dependencies afresh
+lock: | $(BIN)/python
+	$(BIN)/python requirements/compile.py
 
 bench: install-dev
 	$(BIN)/python benchmarks/bench_derive.py

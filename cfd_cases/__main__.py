@@ -32,7 +32,9 @@ from .campaign import (
 from .specs import PlungeCase, StaticCase
 
 
-def main(argv: list[str] | None = None) -> int:
+def parser() -> argparse.ArgumentParser:
+    """The command line (its flags are a contract: README.md's command blocks are parsed by it
+    in tests/test_docs.py)."""
     p = argparse.ArgumentParser(
         prog="python -m cfd_cases",
         description=__doc__,
@@ -103,7 +105,11 @@ def main(argv: list[str] | None = None) -> int:
     e = sub.add_parser("export-reference", help="copy a campaign's small summaries")
     e.add_argument("--from", dest="src", type=Path, required=True)
     e.add_argument("--to", dest="dst", type=Path, required=True)
-    args = p.parse_args(argv)
+    return p
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = parser().parse_args(argv)
     try:
         if args.cmd == "static":
             out = run_static(

@@ -22,6 +22,7 @@ from pathlib import Path
 
 from .directories import MANIFEST
 from .foam import foam_env, time_directories
+from .progress import Progress, end_time
 
 __all__ = ["CaseDiverged", "RunResult", "run_case", "check_log", "openfoam_available"]
 
@@ -53,11 +54,13 @@ def _run(
     timeout: float | None,
     guards: Guards | None = None,
     poll: float = 5.0,
+    progress: Progress | None = None,
 ) -> subprocess.CompletedProcess:
     """Run one OpenFOAM tool with its output appended to ``log``.
 
     With ``guards``, the log is watched while the solver runs and the run is stopped as soon as
-    it diverges (a diverging run can otherwise go on for hours).
+    it diverges (a diverging run can otherwise go on for hours); with ``progress``, what it
+    reads there is reported as the run goes (:mod:`cfd_cases.progress`).
     """
     log.parent.mkdir(parents=True, exist_ok=True)
     env = {**foam_env(), "PWD": str(case.resolve())}  # OpenFOAM checks PWD == cwd
@@ -68,7 +71,7 @@ def _run(
         proc = subprocess.Popen(cmd, cwd=case, stdout=f, stderr=subprocess.STDOUT, env=env)
         previous = _on_sigterm_interrupt()
         try:
-            return _watch(proc, cmd, case, log, timeout, guards, poll, start)
+            return _watch(proc, cmd, case, log, timeout, guards, poll, start, progress)
         finally:  # an interrupted watcher (Ctrl-C, a stopped job) takes the solver with it
             if proc.poll() is None:
                 proc.kill()
@@ -122,7 +125,7 @@ class Guards:
         return None
 
 
-def _watch(proc, cmd, case, log, timeout, guards, poll, start):
+def _watch(proc, cmd, case, log, timeout, guards, poll, start, progress=None):
     """Wait for the solver, stopping it past the timeout or when a guard trips."""
     t0 = time.perf_counter()
     seen = start
@@ -141,6 +144,8 @@ def _watch(proc, cmd, case, log, timeout, guards, poll, start):
                 g.seek(seen)
                 new = g.read()
             seen += len(new.encode())
+            if progress is not None:
+                progress.update(new)
             why = guards.check(new)
             if why:
                 proc.terminate()
@@ -311,7 +316,10 @@ def run_case(
     guards = Guards(
         max_courant, 0.0 if application == "simpleFoam" else nominal / 100, max_coefficient
     )
-    p = _run(cmd, case, log, timeout, guards=guards)
+    progress = Progress(
+        case, application, start, end_time(case), manifest.get("facts", {}).get("period")
+    )
+    p = _run(cmd, case, log, timeout, guards=guards, progress=progress)
     text = log.read_text()[len(before) :]
     facts = check_log(text, case, max_courant=max_courant)
     if p.returncode != 0:

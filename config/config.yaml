@@ -11,9 +11,6 @@ polar_sets:
     path: resources/polars/naca0012_re700000_sheldahl1981.csv
     airfoil: NACA 0012
     reynolds: 700000
-    mach: 0.0
-    n_crit: 9.0
-    alpha_deg: [0.0, 27.0, 1.0]   # start, stop, step: the grid a tool runs (unused for files)
     mirror: true                  # symmetric airfoil: mirror to negative angles
     fit_range_deg: [-30.0, 30.0]
     smoothing: null               # smoothing parameter of the C_L,s spline; null: GCV
@@ -24,14 +21,11 @@ polar_sets:
     path: cfd_cases/reference/coarse/polar.csv
     airfoil: NACA 0012
     reynolds: 500000
-    mach: 0.0
-    n_crit: 9.0
-    alpha_deg: [0.0, 25.0, 1.0]
     mirror: true
     fit_range_deg: [-30.0, 30.0]
     smoothing: null
     cd_friction: null
-    alpha_grid: {start_deg: 0.0, stop_deg: 20.0}  # the polar ends at 25 deg: α* + A_eff ≤ 25
+    # no alpha_grid of its own: the polar ends at 25 deg, so its α* follow it to 20 deg (A_eff 5)
 
 active_polar_sets: [naca0012_re7e5_sheldahl, openfoam_reference]
 

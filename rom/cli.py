@@ -6,6 +6,7 @@ import argparse
 import json
 import math
 import sys
+import tempfile
 from pathlib import Path
 
 from .analysis.formulas import to_latex, write_all
@@ -14,7 +15,7 @@ from .engine.derive import ROUTES, TRUNCATIONS, DeriveOptions, derive
 from .engine.model import SUCTION_CHOICES
 from .engine.scaling import LIFT_DYNAMICS, MOTIONS, TAU_V_SCALINGS
 from .files import replacing
-from .parameters import plunge_amplitude
+from .parameters import FIT_RANGE_DEG, plunge_amplitude
 
 __all__ = ["main", "build_parser"]
 
@@ -60,9 +61,6 @@ def _positive(text: str) -> float:
     return value
 
 
-FIT_RANGE_DEG = (-40.0, 40.0)  # default window of the polar that is fitted
-
-
 def _add_polar_args(p: argparse.ArgumentParser) -> None:
     p.add_argument(
         "--polar",
@@ -73,7 +71,7 @@ def _add_polar_args(p: argparse.ArgumentParser) -> None:
     p.add_argument(
         "--mirror",
         action="store_true",
-        help="symmetric airfoil: mirror the polar to negative angles",
+        help="symmetric airfoil: complete the polar by symmetry where it has no data",
     )
     p.add_argument(
         "--fit-range-deg",
@@ -174,12 +172,15 @@ def _add_motion_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--json", action="store_true", help="print one JSON object")
 
 
+DISTRIBUTION = "rom-averaging"  # pyproject.toml's name ("rom" on PyPI is another project)
+
+
 def _version() -> str:
     """The installed distribution's version (and the source it runs from)."""
     from importlib.metadata import PackageNotFoundError, version
 
     try:
-        v = version("rom")
+        v = version(DISTRIBUTION)
     except PackageNotFoundError:  # run from a source tree without installing
         v = "unknown (not installed)"
     return f"{v} ({Path(__file__).resolve().parent})"
@@ -250,7 +251,13 @@ def build_parser() -> argparse.ArgumentParser:
         description="Simulate the time-periodic ROM for a decreasing sequence of eps in the "
         "scaling (5.2) and compare the cycle means with the derived and printed formulas.",
     )
-    v.add_argument("--out", type=Path, default=Path("results/verification"))
+    v.add_argument(
+        "--out",
+        type=Path,
+        default=Path("rom-verification"),
+        help="directory of the tables and figure (default: %(default)s; not the workflow's "
+        "results/, which only the workflow writes)",
+    )
     v.add_argument(
         "--quick", action="store_true", help="a small subset (two curves, three motions)"
     )
@@ -342,6 +349,7 @@ def _cmd_verify(args: argparse.Namespace) -> int:
     from .plots.common import save
     from .plots.verification import verification_figure
 
+    _writable_outside_workflow(args.out)
     t0 = time.perf_counter()
     table = run_study(**QUICK_STUDY) if args.quick else run_study()
     paths = write_study(args.out, table)
@@ -356,6 +364,45 @@ def _cmd_verify(args: argparse.Namespace) -> int:
     for p in paths:
         print(f"wrote {p}")
     return 0
+
+
+def _workflow_results(path: Path) -> list[Path]:
+    """The results directories of the workflow whose project holds ``path`` (the nearest
+    parent with a ``Snakefile`` and ``config/config.yaml``): its own and the CI
+    configuration's ``results_dir``."""
+    import yaml
+
+    for root in path.resolve().parents:
+        if (root / "Snakefile").is_file() and (root / "config/config.yaml").is_file():
+            found = []
+            for config in (root / "config/config.yaml", root / ".test/config/config.yaml"):
+                try:
+                    found.append(root / yaml.safe_load(config.read_text())["results_dir"])
+                except (OSError, yaml.YAMLError, TypeError, KeyError):
+                    continue
+            return [p.resolve() for p in found]
+    return []
+
+
+def _writable_outside_workflow(out: Path) -> None:
+    """Refuse an output directory the workflow owns (a quick study there would be shipped in
+    the next report, Snakemake none the wiser) or cannot write, before any simulation."""
+    target = out.resolve()
+    for results in _workflow_results(out):
+        if target == results or results in target.parents:
+            raise ValueError(
+                f"--out {out} lies in the workflow's results directory {results}: only the "
+                "workflow writes there (make all); give a directory of your own, e.g. "
+                "--out rom-verification"
+            )
+    try:
+        target.mkdir(parents=True, exist_ok=True)
+        with tempfile.TemporaryFile(dir=target):
+            pass
+    except OSError as err:
+        raise ValueError(
+            f"--out {out}: cannot write there ({err.strerror}); give a writable directory"
+        ) from None
 
 
 def _cmd_derive(args: argparse.Namespace) -> int:

@@ -7,6 +7,9 @@ runs included.  A config is the validated ``config/config.yaml`` as a dict.
 
 from __future__ import annotations
 
+import importlib.util
+import math
+import shutil
 from collections.abc import Mapping
 from pathlib import Path
 
@@ -14,11 +17,87 @@ import numpy as np
 
 from .polars import PolarError, read_polar
 
-__all__ = ["ConfigError", "alpha_grid", "polar_set_config", "check_config"]
+__all__ = [
+    "ConfigError",
+    "alpha_grid",
+    "polar_set_config",
+    "check_config",
+    "typed_overrides",
+    "schema_problem",
+]
 
 
 class ConfigError(ValueError):
     """A configuration that cannot run, naming the key and the fix."""
+
+
+def typed_overrides(config: dict, schema: Mapping) -> dict:
+    """Numbers, booleans and nulls back from text where the schema wants them, in place.
+
+    Snakemake reads the values nested in a ``--config`` override as text (``--config
+    'kinematics={k: 1.0}'`` gives ``k = '1.0'``); a leaf whose schema type does not allow a
+    string is read again as YAML.  Text the schema allows (an airfoil, a path) is left alone.
+    """
+    import yaml
+
+    defs = schema.get("definitions", {})
+
+    def resolve(node: Mapping) -> Mapping:
+        ref = node.get("$ref", "")
+        return defs.get(ref.rsplit("/", 1)[-1], node) if ref else node
+
+    def fix(value, node: Mapping):
+        node = resolve(node)
+        if isinstance(value, str):
+            types = node.get("type", "string")
+            types = [types] if isinstance(types, str) else types
+            if "string" not in types and "enum" not in node:
+                try:
+                    parsed = yaml.safe_load(value)
+                except yaml.YAMLError:
+                    return value
+                return value if isinstance(parsed, str) else parsed
+            return value
+        if isinstance(value, dict):
+            props, extra = node.get("properties", {}), node.get("additionalProperties")
+            for k, v in value.items():
+                sub = props.get(k, extra if isinstance(extra, Mapping) else {})
+                value[k] = fix(v, sub)
+        elif isinstance(value, list):
+            item = node.get("items", {})
+            value[:] = [fix(v, item) for v in value]
+        return value
+
+    return fix(config, schema)
+
+
+def schema_problem(config: Mapping, schema: Mapping) -> str | None:
+    """The configuration's most relevant schema violation in a line, or None.
+
+    Names the key by its dotted path, and for a misspelt key the nearest valid one (the
+    validator's own report prints the whole schema, hundreds of lines).
+    """
+    import difflib
+
+    import jsonschema
+
+    err = jsonschema.exceptions.best_match(
+        jsonschema.Draft202012Validator(schema).iter_errors(config)
+    )
+    if err is None:
+        return None
+    where = ".".join(str(p) for p in err.absolute_path)
+    at = f"{where}." if where else ""
+    if err.validator == "additionalProperties":
+        valid = list(err.schema.get("properties", {}))
+        unknown = sorted(set(err.instance) - set(valid))
+        key = unknown[0] if unknown else "?"
+        near = difflib.get_close_matches(key, valid, n=1)
+        hint = f"; did you mean {at}{near[0]}?" if near else ""
+        return f"unknown key {at}{key}{hint} (valid here: {', '.join(valid)})"
+    if err.validator == "required":
+        return f"{where or 'the configuration'}: {err.message}"
+    return f"{where or 'the configuration'} = {err.instance!r}: {err.message}"
 
 
 def alpha_grid(config: Mapping) -> np.ndarray:
@@ -30,21 +109,63 @@ def alpha_grid(config: Mapping) -> np.ndarray:
     return np.arange(g["start_deg"], g["stop_deg"] + 1e-9, g["step_deg"])
 
 
-def polar_set_config(config: Mapping, name: str) -> dict:
-    """The configuration as polar set ``name`` sees it: its own ``alpha_grid`` range, if it
-    gives one (a polar narrower than the others), in place of the global one."""
+def polar_set_config(
+    config: Mapping, name: str, polar_range: tuple[float, float] | None = None
+) -> dict:
+    """The configuration as polar set ``name`` sees it.
+
+    A set's own ``alpha_grid`` range (a polar narrower than the others) replaces the global
+    one.  Without one, given the set's ``polar_range`` (degrees, from :func:`check_config`),
+    the global grid follows the polar: it keeps the mean angles α* whose oscillation
+    α* ± ``kinematics.a_eff_deg`` stays on it (the step and the lattice of the global grid are
+    kept, so the sets' α* coincide where they overlap).
+    """
     own = config["polar_sets"][name].get("alpha_grid")
-    if not own:
+    if own:
+        return {**config, "alpha_grid": {**config["alpha_grid"], **own}}
+    if polar_range is None:
         return dict(config)
-    return {**config, "alpha_grid": {**config["alpha_grid"], **own}}
+    g = config["alpha_grid"]
+    a_eff = config["kinematics"]["a_eff_deg"]
+    start, stop, step = g["start_deg"], g["stop_deg"], g["step_deg"]
+    lo, hi = polar_range[0] + a_eff, polar_range[1] - a_eff
+    first = start + max(0, math.ceil((lo - start) / step - 1e-9)) * step
+    last = start + math.floor((min(hi, stop) - start) / step + 1e-9) * step
+    if last < first - 1e-9:
+        raise ConfigError(
+            f"polar set {name!r} covers {polar_range[0]:g}..{polar_range[1]:g} deg: no mean "
+            f"angle of alpha_grid ({start:g}..{stop:g} deg) keeps α* ± a_eff_deg = "
+            f"{a_eff:g} deg on it; widen the polar (or its fit_range_deg) or reduce "
+            "kinematics.a_eff_deg"
+            + ("" if config["polar_sets"][name]["mirror"] else ", or set mirror: true")
+        )
+    return {
+        **config,
+        "alpha_grid": {**g, "start_deg": round(first, 9), "stop_deg": round(last, 9)},
+    }
+
+
+def grid_note(config: Mapping, name: str, polar_range: tuple[float, float]) -> str | None:
+    """A line saying how polar set ``name``'s mean angles follow its polar, if they were cut
+    from the global grid (None when the set uses the grid as given)."""
+    g = config["alpha_grid"]
+    own = polar_set_config(config, name, polar_range)["alpha_grid"]
+    if config["polar_sets"][name].get("alpha_grid") or (
+        own["start_deg"] == g["start_deg"] and own["stop_deg"] == g["stop_deg"]
+    ):
+        return None
+    a_eff = config["kinematics"]["a_eff_deg"]
+    return (
+        f"polar set {name}: mean angles {own['start_deg']:g}..{own['stop_deg']:g} deg of "
+        f"alpha_grid {g['start_deg']:g}..{g['stop_deg']:g}: α* ± {a_eff:g} deg must stay on "
+        f"its polar ({polar_range[0]:g}..{polar_range[1]:g} deg)"
+    )
 
 
 def _polar_range(spec: Mapping, base: Path, name: str) -> tuple[float, float]:
     """The α range (degrees) the fitted polar of a set will cover."""
     lo_fit, hi_fit = spec["fit_range_deg"]
     if spec["source"] == "file":
-        if "path" not in spec:
-            raise ConfigError(f"polar_sets.{name}.path: a 'file' source needs a path")
         path = base / spec["path"]
         if not path.exists():
             raise ConfigError(
@@ -64,8 +185,10 @@ def _polar_range(spec: Mapping, base: Path, name: str) -> tuple[float, float]:
     return max(lo, lo_fit), min(hi, hi_fit)
 
 
-def check_config(config: Mapping, base: Path | str = ".") -> None:
-    """Checks beyond the schema: names, files, and that every oscillation stays on the polar."""
+def check_config(config: Mapping, base: Path | str = ".") -> dict[str, tuple[float, float]]:
+    """Checks beyond the schema: names, files, tools, and that every oscillation stays on the
+    polar.  Returns the α range (degrees) each active polar set's fit will cover, which
+    :func:`polar_set_config` turns into the set's grid of mean angles."""
     base = Path(base)
     sets = config["polar_sets"]
     for name in config["active_polar_sets"]:
@@ -74,19 +197,21 @@ def check_config(config: Mapping, base: Path | str = ".") -> None:
                 f"active_polar_sets: {name!r} is not defined under polar_sets "
                 f"(defined: {', '.join(sets)})"
             )
-    kin = config["kinematics"]
-    a_eff = kin["a_eff_deg"]
+    a_eff = config["kinematics"]["a_eff_deg"]
+    ranges = {}
     for name in config["active_polar_sets"]:
         spec = sets[name]
-        grid = alpha_grid(polar_set_config(config, name))
-        lo, hi = _polar_range(spec, base, name)
+        _check_source(spec, name)
+        lo, hi = ranges[name] = _polar_range(spec, base, name)
+        grid = alpha_grid(polar_set_config(config, name, (lo, hi)))
         need_lo, need_hi = grid[0] - a_eff, grid[-1] + a_eff
-        if need_lo < lo - 1e-9 or need_hi > hi + 1e-9:
+        if need_lo < lo - 1e-9 or need_hi > hi + 1e-9:  # only a set's own grid can get here
             raise ConfigError(
-                f"alpha_grid with kinematics.a_eff_deg = {a_eff:g}: the oscillations span "
-                f"{need_lo:g}..{need_hi:g} deg but polar set {name!r} covers {lo:g}..{hi:g} deg; "
-                f"narrow alpha_grid (or give polar_sets.{name}.alpha_grid), reduce a_eff_deg, "
-                "widen fit_range_deg or set mirror: true"
+                f"polar_sets.{name}.alpha_grid with kinematics.a_eff_deg = {a_eff:g}: the "
+                f"oscillations span {need_lo:g}..{need_hi:g} deg but polar set {name!r} covers "
+                f"{lo:g}..{hi:g} deg; narrow it (or drop it: the grid then follows the polar), "
+                "reduce a_eff_deg or widen fit_range_deg"
+                + ("" if spec["mirror"] else ", or set mirror: true")
             )
         for a in config["lesp"]["alpha_star_deg"]:
             if not lo <= a <= hi:
@@ -118,4 +243,42 @@ def check_config(config: Mapping, base: Path | str = ".") -> None:
         raise ConfigError(
             f"cfd.reference: {base / ref} is not a directory; point it at exported campaign "
             "summaries (`python -m cfd_cases export-reference`) or set cfd.reference: null"
+        )
+    return ranges
+
+
+# the external tools of the polar sources, and how to get them
+_TOOLS = {
+    "xfoil": "apt-get install xfoil xvfb xauth (Debian), or choose another source",
+    "neuralfoil": ".venv/bin/pip install -e '.[sources]', or choose another source",
+}
+
+
+# the keys a source needs beyond those every polar set has (a file needs none of these)
+_SOURCE_KEYS = {
+    "file": ("path",),
+    "xfoil": ("mach", "n_crit", "alpha_deg"),
+    "neuralfoil": ("mach", "n_crit", "alpha_deg"),
+    "openfoam": ("alpha_deg",),
+}
+
+
+def _check_source(spec: Mapping, name: str) -> None:
+    """A polar source's tool is there before any job runs, and a tool gets its angles."""
+    source = spec["source"]
+    if source == "xfoil":
+        missing = shutil.which("xfoil") is None or shutil.which("xvfb-run") is None
+    elif source == "neuralfoil":
+        missing = importlib.util.find_spec("neuralfoil") is None
+    else:
+        missing = False
+    if missing:
+        raise ConfigError(
+            f"polar_sets.{name}.source: {source} is not installed here; {_TOOLS[source]}"
+        )
+    absent = [k for k in _SOURCE_KEYS[source] if k not in spec]
+    if absent:
+        raise ConfigError(
+            f"polar_sets.{name}: source {source} needs {', '.join(absent)} (the flow "
+            "conditions of the tool and the [start, stop, step] angles it runs)"
         )

@@ -16,6 +16,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass, fields
 
 __all__ = [
+    "FIT_RANGE_DEG",
     "HALF_CHORD",
     "LIFT_DYNAMICS_CHOICES",
     "ROMConstants",
@@ -26,6 +27,10 @@ __all__ = [
 
 HALF_CHORD = 0.5  # b, in chords
 LIFT_DYNAMICS_CHOICES = ("paper", "convective")
+# the window of a polar that is fitted unless a polar set's fit_range_deg or `rom fit
+# --fit-range-deg` says otherwise: the paper's oscillations stay within ±30°, and a table to
+# ±180° (Sheldahl & Klimas) has its bluff-body branch outside it
+FIT_RANGE_DEG = (-30.0, 30.0)
 
 
 def plunge_amplitude(k: float, a_eff_deg: float) -> float:

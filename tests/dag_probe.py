@@ -12,8 +12,8 @@ from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 import yaml
+from project_copy import ROOT, environment
 
-ROOT = Path(__file__).resolve().parents[1]
 SNAKEMAKE = shutil.which("snakemake") or str(Path(sys.executable).with_name("snakemake"))
 TEST_CONFIG = ROOT / ".test/config/config.yaml"
 POLAR_SET = "naca0015_re7e5_sheldahl"  # the .test configuration's polar set
@@ -103,10 +103,11 @@ def write_config(cfg: dict, path: Path) -> Path:
     return path
 
 
-def build(config: Path, cores: int = 2) -> subprocess.CompletedProcess:
+def build(config: Path, cores: int = 2, project: Path = ROOT) -> subprocess.CompletedProcess:
     return subprocess.run(
         [SNAKEMAKE, "--cores", str(cores), "--quiet", "rules", "--configfiles", str(config)],
-        cwd=ROOT,
+        cwd=project,
+        env=environment(project),
         capture_output=True,
         text=True,
     )
@@ -115,11 +116,13 @@ def build(config: Path, cores: int = 2) -> subprocess.CompletedProcess:
 _JOB = re.compile(r"^(?:local)?rule (\w+):\n((?:[ \t]+.*\n)*)", re.M)
 
 
-def planned(config: Path) -> set[str]:
-    """The jobs a dry run of ``config`` plans (``--configfiles`` replaces the default file)."""
+def planned(config: Path, project: Path = ROOT) -> set[str]:
+    """The jobs a dry run of ``config`` plans (``--configfiles`` replaces the default file) in
+    ``project`` (the checkout, or a copy of it: tests/project_copy.py)."""
     proc = subprocess.run(
         [SNAKEMAKE, "-n", "--nolock", "--cores", "1", "--configfiles", str(config)],
-        cwd=ROOT,
+        cwd=project,
+        env=environment(project),
         capture_output=True,
         text=True,
     )
@@ -138,7 +141,7 @@ def planned(config: Path) -> set[str]:
 
 
 def plans(
-    base: dict, workdir: Path, changes: dict[str, object], workers: int = 3
+    base: dict, workdir: Path, changes: dict[str, object], workers: int = 3, project: Path = ROOT
 ) -> dict[str, set[str]]:
     """Key -> planned jobs after changing that key alone in ``base`` (a built config)."""
     import copy
@@ -146,7 +149,7 @@ def plans(
     def one(key):
         cfg = set_key(copy.deepcopy(base), key, changes[key])
         path = workdir / f"{key.replace('.', '_')}.yaml"
-        return key, planned(write_config(cfg, path))
+        return key, planned(write_config(cfg, path), project)
 
     with ThreadPoolExecutor(workers) as pool:
         return dict(pool.map(one, changes))

@@ -672,3 +672,24 @@ def test_the_campaign_config_and_command_line_share_one_set_of_defaults(monkeypa
     assert seen["kw"]["steps_per_cycle"] == cfd["steps_per_cycle"]
     assert seen["kw"]["cycles"] == cfd["cycles"]
     assert seen["kw"]["outer_correctors"] == cfd["plunge_outer_correctors"]
+
+
+def test_a_running_case_reports_time_cycle_courant_and_an_eta(tmp_path, capsys):
+    """The status line of a plunging case half-way through its run: what the log says."""
+    from cfd_cases.progress import STATUS_FILE, Progress, end_time
+
+    (tmp_path / "system").mkdir()
+    (tmp_path / "system/controlDict").write_text("startTime 0;\nendTime   12.566;\n")
+    assert end_time(tmp_path) == 12.566
+    progress = Progress(tmp_path, "pimpleFoam", 0.0, end_time(tmp_path), period=6.283, every=0)
+    progress._wall0 -= 100.0  # 100 s of wall time so far
+    log = "".join(
+        f"Courant Number mean: 0.01 max: {co}\ndeltaT = 0.0146\nTime = {t}\n"
+        for t, co in ((6.268, 27.5), (6.283, 29.8))
+    )
+    line = progress.update(log)
+    assert line == (tmp_path / STATUS_FILE).read_text().strip()
+    assert line.startswith("pimpleFoam t = 6.283 of 12.57 (50 %), cycle 1.00 of 2")
+    assert "Courant max 29.8, Δt 0.0146, 50.00 s/step, ETA 2m (" in line  # as long again
+    assert line in capsys.readouterr().err
+    assert progress.update("no step in this piece\n") is None

@@ -3,6 +3,7 @@
 import json
 import subprocess
 import sys
+from pathlib import Path
 
 import pytest
 
@@ -46,13 +47,18 @@ def test_bad_input_is_one_line_exit_2(args, needle):
 
 
 def test_version_names_the_distribution_and_its_source(capsys):
+    import tomllib
     from importlib.metadata import version
 
+    from rom.cli import DISTRIBUTION
+
+    project = tomllib.loads((Path(__file__).parents[1] / "pyproject.toml").read_text())
+    assert project["project"]["name"] == DISTRIBUTION  # not PyPI's unrelated "rom"
     with pytest.raises(SystemExit) as stop:
         main(["--version"])
     assert stop.value.code == 0
     out = capsys.readouterr().out
-    assert out.startswith(f"rom {version('rom')} (") and "rom)" in out
+    assert out.startswith(f"rom {version(DISTRIBUTION)} (") and "rom)" in out
 
 
 def test_an_impossible_plunge_amplitude_is_refused_with_its_range():

@@ -16,6 +16,7 @@ import copy
 import fcntl
 import json
 import os
+import re
 import shlex
 import shutil
 import signal
@@ -27,7 +28,6 @@ import pytest
 from dag_probe import (
     CHANGES,
     POLAR_SET,
-    ROOT,
     SECOND_SET,
     SHIPPED_POLAR,
     SNAKEMAKE,
@@ -37,9 +37,10 @@ from dag_probe import (
     plans,
     write_config,
 )
+from project_copy import DERIVED_CACHE, environment, project_copy
 
 PS = POLAR_SET
-RUNNER = ROOT / "workflow/run_workflow.sh"
+RUNNER = "workflow/run_workflow.sh"  # of the project the test runs in
 
 
 def predictions(*tables, ps=PS):
@@ -129,33 +130,52 @@ for key in [k for k in EXPECTED if k.startswith(("kinematics.", "rom."))]:
     }
 
 
+# the front page shows every figure and table and the derived formulas: it is redone when any
+# of the jobs that make them is
+PAGE_SOURCES = ("derive", "figure[", "verification", "plunge_validation", "mesh_sensitivity")
+PAGE_SOURCES += ("plunge_convergence",)
+
+
+def with_front_page(jobs: set[str]) -> set[str]:
+    return jobs | {"report_page"} if any(j.startswith(PAGE_SOURCES) for j in jobs) else jobs
+
+
+EXPECTED = {key: with_front_page(jobs) for key, jobs in EXPECTED.items()}
+
+
 def test_every_probed_key_has_an_expectation():
     assert set(EXPECTED) == set(CHANGES)
 
 
 @pytest.fixture(scope="module")
-def built(tmp_path_factory):
+def project(tmp_path_factory):
+    """A copy of the project: the tests below edit its code and its study manifest and run
+    its workflow, out of sight of the tests running in the checkout."""
+    return project_copy(tmp_path_factory.mktemp("dag") / "project")
+
+
+@pytest.fixture(scope="module")
+def built(project, tmp_path_factory):
     """A built .test workflow with a second polar set on a copy of a shipped polar file."""
     tmp = tmp_path_factory.mktemp("dag")
     # the derivation cache of the .test run that `make test` does first, if there is one: it is
     # keyed by the engine's source, so a stale entry is never read; a cold derivation is that
     # run's (this fixture is about the data flow, not about deriving again)
-    seed = ROOT / ".test/results/derived/cache"
-    if seed.is_dir():
-        shutil.copytree(seed, tmp / "results/derived/cache")
+    if DERIVED_CACHE.is_dir():
+        shutil.copytree(DERIVED_CACHE, tmp / "results/derived/cache")
     polar = tmp / SHIPPED_POLAR.name
     shutil.copy2(SHIPPED_POLAR, polar)
     cfg = base_config(tmp / "results", polar)
     path = write_config(cfg, tmp / "base.yaml")
-    proc = build(path)
+    proc = build(path, project=project)
     assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
-    assert planned(path) == set(), "a built workflow plans nothing"
-    return {"tmp": tmp, "config": cfg, "path": path, "polar": polar}
+    assert planned(path, project) == set(), "a built workflow plans nothing"
+    return {"tmp": tmp, "config": cfg, "path": path, "polar": polar, "project": project}
 
 
 @pytest.fixture(scope="module")
 def key_plans(built):
-    return plans(built["config"], built["tmp"], CHANGES)
+    return plans(built["config"], built["tmp"], CHANGES, project=built["project"])
 
 
 @pytest.mark.parametrize("key", sorted(CHANGES))
@@ -169,8 +189,10 @@ def test_a_new_polar_set_reruns_nothing_of_the_others(built, tmp_path):
     cfg = copy.deepcopy(built["config"])
     cfg["polar_sets"]["third"] = dict(cfg["polar_sets"][SECOND_SET])
     cfg["active_polar_sets"] = [*cfg["active_polar_sets"], "third"]
-    jobs = planned(write_config(cfg, tmp_path / "third.yaml"))
-    assert jobs and all("ps=third" in j for j in jobs), sorted(jobs)
+    jobs = planned(write_config(cfg, tmp_path / "third.yaml"), built["project"])
+    assert "report_page" in jobs  # the front page gains the set's figures
+    others = jobs - {"report_page"}
+    assert others and all("ps=third" in j for j in others), sorted(jobs)
 
 
 def edited(path: Path, planned_after):
@@ -186,15 +208,15 @@ def edited(path: Path, planned_after):
 
 
 def test_a_changed_polar_file_reruns_its_own_set_only(built):
-    jobs = edited(built["polar"], lambda: planned(built["path"]))
-    assert jobs == {f"polar[ps={SECOND_SET}]"} | downstream_of_fit(SECOND_SET)
+    jobs = edited(built["polar"], lambda: planned(built["path"], built["project"]))
+    assert jobs == with_front_page({f"polar[ps={SECOND_SET}]"} | downstream_of_fit(SECOND_SET))
 
 
 def test_a_touched_polar_file_reruns_nothing(built):
     polar, stat = built["polar"], built["polar"].stat()
     try:
         os.utime(polar, (stat.st_atime, time.time() + 5))
-        assert planned(built["path"]) == set()
+        assert planned(built["path"], built["project"]) == set()
     finally:
         os.utime(polar, ns=(stat.st_atime_ns, stat.st_mtime_ns))
 
@@ -202,32 +224,36 @@ def test_a_touched_polar_file_reruns_nothing(built):
 def test_a_plot_change_reruns_figures_only(built):
     """Code is an input narrowly: the plotting module feeds the figure jobs, no computation
     (the URANS validation draws its figures in the job that makes its tables)."""
-    jobs = edited(ROOT / "rom/plots/common.py", lambda: planned(built["path"]))
+    project = built["project"]
+    jobs = edited(project / "rom/plots/common.py", lambda: planned(built["path"], project))
     every_figure = figures(*FIT_FIGURES, "fig12") | figures(*FIT_FIGURES, "fig12", ps=SECOND_SET)
     assert jobs == every_figure | {
         "verification_figure",
         "mesh_sensitivity_figure",
         "plunge_validation",
+        "report_page",
     }
 
 
 def test_a_changed_convergence_study_reruns_its_table_only(built):
-    manifest = ROOT / "cfd_cases/reference/convergence/cases.json"
+    manifest = built["project"] / "cfd_cases/reference/convergence/cases.json"
     original, stat = manifest.read_bytes(), manifest.stat()
     try:  # a valid change (the workflow reads the manifest when it parses)
         manifest.write_text(json.dumps({**json.loads(original), "note": "edited by test_dag"}))
-        assert planned(built["path"]) == {"plunge_convergence"}
+        assert planned(built["path"], built["project"]) == {"plunge_convergence", "report_page"}
     finally:
         manifest.write_bytes(original)
         os.utime(manifest, ns=(stat.st_atime_ns, stat.st_mtime_ns))
 
 
 def test_an_engine_change_reruns_the_derivation_and_what_uses_its_formulas(built):
-    jobs = edited(ROOT / "rom/engine/lie.py", lambda: planned(built["path"]))
+    project = built["project"]
+    jobs = edited(project / "rom/engine/lie.py", lambda: planned(built["path"], project))
     uses_formulas = {"derive", "verification", "verification_figure", "plunge_validation"}
     for ps in (PS, SECOND_SET):
         uses_formulas |= downstream_of_tables(*TABLES, ps=ps)
-    assert jobs == uses_formulas  # not the polars, fits, LESP or Figs 4, 5(a), 12
+    # not the polars, fits, LESP or Figs 4, 5(a), 12; the front page shows the formulas
+    assert jobs == uses_formulas | {"report_page"}
 
 
 def _outputs(results: Path) -> dict[str, bytes]:
@@ -244,15 +270,18 @@ def _outputs(results: Path) -> dict[str, bytes]:
 def test_a_killed_run_resumes_to_the_outputs_of_a_clean_run(built, tmp_path):
     cfg = copy.deepcopy(built["config"])
     cfg["results_dir"] = str(tmp_path / "results")
-    cfg["polar_sets"][SECOND_SET]["path"] = str(built["polar"])
+    cfg["active_polar_sets"] = [PS]  # one polar set is enough to be killed mid-way
     path = write_config(cfg, tmp_path / "crash.yaml")
     # the derivation's content-addressed cache, as a warm machine has it: the run is about the
     # workflow resuming, not about deriving again
     shutil.copytree(
         Path(built["config"]["results_dir"]) / "derived/cache", tmp_path / "results/derived/cache"
     )
-    args = [str(RUNNER), "--cores", "2", "--quiet", "rules", "--configfiles", str(path)]
-    run = subprocess.Popen(args, cwd=ROOT, start_new_session=True, stdout=subprocess.DEVNULL)
+    project, env = built["project"], environment(built["project"])
+    args = [RUNNER, "--cores", "2", "--quiet", "rules", "--configfiles", str(path)]
+    run = subprocess.Popen(
+        args, cwd=project, env=env, start_new_session=True, stdout=subprocess.DEVNULL
+    )
     results = tmp_path / "results"
     first = [results / f"{PS}/figures/{f}.png" for f in ("fig4", "fig5a", "fig12")]
     t0 = time.monotonic()
@@ -264,27 +293,114 @@ def test_a_killed_run_resumes_to_the_outputs_of_a_clean_run(built, tmp_path):
     assert not (results / "cfd_reference/coarse/plunge_validation.csv").exists()
     os.killpg(run.pid, signal.SIGKILL)
     run.wait()
-    assert any((ROOT / ".snakemake/locks").iterdir()), "the killed run left its lock"
+    assert any((project / ".snakemake/locks").iterdir()), "the killed run left its lock"
     # resumed as `make all` runs it: from a shell whose command line names Snakemake (which
     # must not pass for a Snakemake process running here)
     shell = f"SNAKEMAKE={shlex.quote(SNAKEMAKE)} {shlex.join(args)}"
-    proc = subprocess.run(["sh", "-c", shell], cwd=ROOT, capture_output=True, text=True)
+    proc = subprocess.run(["sh", "-c", shell], cwd=project, env=env, capture_output=True, text=True)
     assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
     assert "clearing the lock of an interrupted run" in proc.stdout
     resumed = _outputs(results)
-    clean = _outputs(Path(built["config"]["results_dir"]))
+    clean = {
+        name: data
+        for name, data in _outputs(Path(built["config"]["results_dir"])).items()
+        if not name.startswith(f"{SECOND_SET}/")
+    }
     assert resumed.keys() == clean.keys()
     differ = [name for name in clean if resumed[name] != clean[name]]
     assert not differ, differ
 
 
-def test_a_second_run_at_once_is_refused_with_a_message(tmp_path):
-    lock = ROOT / ".snakemake/run_workflow.lock"
+def test_a_second_run_at_once_is_refused_with_a_message(project):
+    lock = project / ".snakemake/run_workflow.lock"
     lock.parent.mkdir(exist_ok=True)
     with open(lock, "w") as held:
         fcntl.flock(held, fcntl.LOCK_EX)  # as a run going on would
         proc = subprocess.run(
-            [str(RUNNER), "-n"], cwd=ROOT, capture_output=True, text=True, timeout=60
+            [RUNNER, "-n"],
+            cwd=project,
+            env=environment(project),
+            capture_output=True,
+            text=True,
+            timeout=60,
         )
     assert proc.returncode == 75
     assert "another run of the workflow is going on" in proc.stderr
+
+
+def test_a_caption_change_redoes_the_front_page_only(built):
+    project = built["project"]
+    jobs = edited(
+        project / "workflow/report/captions.yaml", lambda: planned(built["path"], project)
+    )
+    assert jobs == {"report_page"}
+
+
+CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
+if CHROMIUM is None and os.environ.get("CI") == "true":
+    raise RuntimeError("CI needs Chromium for the report's screenshot: `make test` installs it")
+
+
+def test_the_front_page_reads_like_the_paper(built, tmp_path):
+    """results/report/index.html: the sections in the paper's order, every figure of the build
+    with its own caption and a link from the contents, formulas as well-formed MathML, the
+    tables as tables; one file, no outside resource; a headless browser draws it."""
+    import html.parser
+    import xml.etree.ElementTree as ET
+
+    results = Path(built["config"]["results_dir"])
+    page = (results / "report/index.html").read_text()
+    sections = re.findall(r"<h2 id='([\w-]+)'>", page)
+    assert sections == ["model", "averaged", "urans", "verification", "errata"]
+    pngs = sorted(results.glob("*/figures/*.png")) + sorted(
+        results.glob("cfd_reference/*/figures/*.png")
+    )
+    figures = re.findall(r"<figure id='([\w-]+)'><img src='data:image/png;base64,", page)
+    assert len(figures) == len(pngs) + 1  # every figure of the build, and the verification's
+    captions = re.findall(r"<figcaption><b>([^<]+)\.</b> ([^<]+)</figcaption>", page)
+    assert len(captions) == len(figures) and all(len(c) > 40 for _, c in captions)
+    assert len({c for _, c in captions}) == len(captions), "each figure its own caption"
+    links = set(re.findall(r"<a href='#([\w-]+)'>", page))
+    assert set(figures) | set(sections) <= links
+    maths = re.findall(r"<math display=\"block\">.*?</math>", page, re.S)
+    assert len(maths) >= 12  # 3 motions x (lift, drag, separation) x suction laws, as derived
+    for m in maths:
+        ET.fromstring(
+            m.replace("&InvisibleTimes;", "&#8290;").replace("&ApplyFunction;", "&#8289;")
+        )
+    assert page.count("<table") >= 6 and "src='http" not in page and "href='http" not in page
+
+    class Text(html.parser.HTMLParser):
+        text = ""
+
+        def handle_data(self, data):
+            self.text += data
+
+    reader = Text()
+    reader.feed(page)
+    assert PS in reader.text and SECOND_SET in reader.text
+    if CHROMIUM is None:
+        pytest.skip("Chromium is not installed (apt-get install chromium): no screenshot")
+    shot = tmp_path / "front_page.png"
+    proc = subprocess.run(
+        [
+            CHROMIUM,
+            "--headless",
+            "--no-sandbox",
+            "--disable-gpu",
+            "--hide-scrollbars",
+            f"--screenshot={shot}",
+            "--window-size=1200,2400",
+            (results / "report/index.html").as_uri(),
+        ],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
+    assert shot.is_file(), proc.stderr[-2000:]
+    import matplotlib.image as mpimg
+
+    pixels = mpimg.imread(shot)
+    assert pixels.shape[:2] == (2400, 1200)
+    ink = (pixels[..., :3].mean(axis=2) < 0.5).mean()  # dark pixels: text, lines, figures
+    assert 0.01 < ink < 0.6, f"the page drew {ink:.1%} dark pixels"

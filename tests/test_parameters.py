@@ -10,7 +10,13 @@ import yaml
 from rom.analysis.predict import ROMSettings
 from rom.cli import build_parser
 from rom.numerics.simulate import ModelParameters
-from rom.parameters import ROMConstants, plunge_amplitude, rotational_circulation, tau_v_scaling
+from rom.parameters import (
+    FIT_RANGE_DEG,
+    ROMConstants,
+    plunge_amplitude,
+    rotational_circulation,
+    tau_v_scaling,
+)
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -30,6 +36,14 @@ def test_the_command_line_defaults_are_the_constants_defaults():
     _, settings = _kinematics(args)
     assert settings == ROMSettings()
     assert ROMSettings().constants() == ROMConstants().constants()
+
+
+def test_the_fit_window_of_the_command_line_is_the_shipped_polar_sets():
+    """`rom fit` and the workflow fit the same part of a polar unless told otherwise."""
+    config = yaml.safe_load((ROOT / "config/config.yaml").read_text())
+    windows = {tuple(s["fit_range_deg"]) for s in config["polar_sets"].values()}
+    args = build_parser().parse_args(["fit", "--polar", "p.csv"])
+    assert windows == {FIT_RANGE_DEG} == {tuple(args.fit_range_deg)}
 
 
 def test_the_simulation_takes_the_same_constants():

@@ -220,9 +220,11 @@ def test_campaign_cost_totals_and_an_unknown_time():
     assert np.isnan(t.loc["total", "cpu_time_s"]) and t.loc["total", "wall_time_s"] == 1911.0
 
 
-def test_a_narrower_polar_set_brings_its_own_alpha_grid(config, tmp_path):
-    """A polar to 25 deg cannot carry α* up to 25 deg with A_eff = 5 deg: refused with the
-    remedy, and accepted with the set's own range, which only that set's tables use."""
+def test_the_mean_angles_of_a_narrower_polar_follow_it(config, tmp_path):
+    """A polar to 25 deg cannot carry α* up to 25 deg with A_eff = 5 deg: without a grid of
+    its own the set keeps the global grid's α* whose oscillation stays on it (0..20 deg, the
+    global lattice); a grid of its own that leaves the polar is refused with the remedy; the
+    other set keeps the whole grid."""
     from rom.config import ConfigError, alpha_grid, check_config, polar_set_config
 
     a = np.arange(0.0, 26.0)
@@ -234,15 +236,101 @@ def test_a_narrower_polar_set_brings_its_own_alpha_grid(config, tmp_path):
         **config,
         "polar_sets": {**config["polar_sets"], "narrow": spec},
         "active_polar_sets": ["naca0012_re7e5_sheldahl", "narrow"],
-        "alpha_grid": {**config["alpha_grid"], "start_deg": 0.0, "stop_deg": 25.0},
+        "alpha_grid": {"start_deg": -0.3, "stop_deg": 25.0, "step_deg": 0.7},
         "kinematics": {**config["kinematics"], "a_eff_deg": 5.0},
+        "lesp": {**config["lesp"], "alpha_star_deg": [15.0]},
     }
-    with pytest.raises(ConfigError, match=r"polar_sets.narrow.alpha_grid"):
+    ranges = check_config(cfg, ROOT)
+    assert ranges["narrow"] == (-25.0, 25.0)  # mirrored
+    grid = alpha_grid(polar_set_config(cfg, "narrow", ranges["narrow"]))
+    lattice = np.arange(-0.3, 25.0 + 1e-9, 0.7)
+    assert np.allclose(grid, lattice[lattice <= 20.0 + 1e-9])
+    wide = alpha_grid(
+        polar_set_config(cfg, "naca0012_re7e5_sheldahl", ranges["naca0012_re7e5_sheldahl"])
+    )
+    assert np.allclose(wide, lattice)
+    # without mirror the low end follows too: α* from 5 deg
+    cfg["polar_sets"]["narrow"] = {**spec, "mirror": False}
+    ranges = check_config(cfg, ROOT)
+    low = alpha_grid(polar_set_config(cfg, "narrow", ranges["narrow"]))
+    assert low[0] >= 5.0 - 1e-9 and low[0] - 0.7 < 5.0
+    # a grid of its own is the user's word: refused when it leaves the polar
+    cfg["polar_sets"]["narrow"] = {**spec, "alpha_grid": {"start_deg": 0.0, "stop_deg": 22.0}}
+    with pytest.raises(ConfigError, match=r"polar_sets.narrow.alpha_grid.*drop it") as err:
         check_config(cfg, ROOT)
-    cfg["polar_sets"]["narrow"] = {**spec, "alpha_grid": {"start_deg": 0.0, "stop_deg": 20.0}}
-    check_config(cfg, ROOT)
-    assert alpha_grid(polar_set_config(cfg, "narrow"))[-1] == 20.0
-    assert alpha_grid(polar_set_config(cfg, "naca0012_re7e5_sheldahl"))[-1] == 25.0
+    assert "mirror: true" not in str(err.value)  # already set: not suggested
+    # nothing left: the message names the polar's range and the amplitude
+    cfg["polar_sets"]["narrow"] = spec
+    cfg["kinematics"]["a_eff_deg"] = 26.0
+    with pytest.raises(ConfigError, match=r"'narrow' covers -25..25 deg: no mean angle"):
+        check_config(cfg, ROOT)
+
+
+def test_a_file_polar_set_needs_no_tool_keys_and_a_missing_tool_is_refused(config, monkeypatch):
+    from rom import config as rc
+
+    spec = config["polar_sets"]["naca0012_re7e5_sheldahl"]
+    assert not {"mach", "n_crit", "alpha_deg"} & set(spec)  # the shipped file sets omit them
+    rc.check_config(config, ROOT)
+    tool = {**spec, "source": "xfoil"}
+    del tool["path"]
+    cfg = {**config, "polar_sets": {"x": tool}, "active_polar_sets": ["x"]}
+    monkeypatch.setattr(rc.shutil, "which", lambda name: f"/usr/bin/{name}")
+    with pytest.raises(rc.ConfigError, match=r"polar_sets.x: source xfoil needs mach, n_crit"):
+        rc.check_config(cfg, ROOT)
+    monkeypatch.setattr(rc.shutil, "which", lambda name: None)
+    with pytest.raises(rc.ConfigError, match=r"polar_sets.x.source: xfoil is not installed.*apt"):
+        rc.check_config(cfg, ROOT)
+    cfg["polar_sets"]["x"] = {**tool, "source": "neuralfoil"}
+    monkeypatch.setattr(rc.importlib.util, "find_spec", lambda name: None)
+    with pytest.raises(rc.ConfigError, match=r"neuralfoil is not installed.*\[sources\]"):
+        rc.check_config(cfg, ROOT)
+
+
+def test_a_config_error_is_one_line_naming_the_key_and_its_nearest_valid_spelling(config):
+    import copy
+
+    import yaml
+
+    from rom.config import schema_problem
+
+    schema = yaml.safe_load((ROOT / "workflow/schemas/config.schema.yaml").read_text())
+    assert schema_problem(config, schema) is None
+    bad = copy.deepcopy(config)
+    bad["kinematics"]["a_eff_degs"] = 5.0
+    msg = schema_problem(bad, schema)
+    assert msg.startswith("unknown key kinematics.a_eff_degs; did you mean kinematics.a_eff_deg?")
+    assert "\n" not in msg
+    bad = copy.deepcopy(config)
+    bad["polar_sets"]["naca0012_re7e5_sheldahl"]["smoothingg"] = 1.0
+    assert "did you mean polar_sets.naca0012_re7e5_sheldahl.smoothing?" in schema_problem(
+        bad, schema
+    )
+    bad = copy.deepcopy(config)
+    bad["kinematics"]["k"] = -1
+    assert schema_problem(bad, schema).startswith("kinematics.k = -1:")
+
+
+def test_command_line_overrides_arrive_typed(config):
+    """Snakemake reads nested --config values as text; numbers come back where the schema
+    wants numbers, and text stays text."""
+    import copy
+
+    import yaml
+
+    from rom.config import typed_overrides
+
+    schema = yaml.safe_load((ROOT / "workflow/schemas/config.schema.yaml").read_text())
+    cfg = copy.deepcopy(config)
+    cfg["kinematics"]["k"] = "1.0"
+    cfg["lesp"]["alpha_star_deg"] = ["15", "18.5"]
+    cfg["rom"]["k_alphadot"] = "null"
+    cfg["polar_sets"]["naca0012_re7e5_sheldahl"]["airfoil"] = "0012"
+    cfg["verification"]["quick"] = "true"
+    typed_overrides(cfg, schema)
+    assert cfg["kinematics"]["k"] == 1.0 and cfg["lesp"]["alpha_star_deg"] == [15, 18.5]
+    assert cfg["rom"]["k_alphadot"] is None and cfg["verification"]["quick"] is True
+    assert cfg["polar_sets"]["naca0012_re7e5_sheldahl"]["airfoil"] == "0012"
 
 
 def test_grid_convergence_index_of_solutions_in_the_asymptotic_range():

@@ -49,6 +49,30 @@ def test_mirror_of_a_symmetric_airfoil():
     assert p.cl[i] == -p.cl[j] and p.cd[i] == p.cd[j]
 
 
+def test_mirror_completes_a_sweep_that_starts_below_zero():
+    """A sweep from −4° to 26° with mirror: the measured rows are kept, −26°…−5° are added
+    by symmetry (C_L odd, C_D even), and the angles ascend once."""
+    a = np.arange(-4.0, 27.0)
+    measured = Polar(a, 0.1 * a + 0.001 * a**2, 0.01 + 0.001 * a**2 + 0.0001 * a)
+    p = measured.mirrored()
+    assert np.array_equal(p.alpha_deg, np.arange(-26.0, 27.0))
+    kept = p.alpha_deg >= -4
+    assert np.array_equal(p.cl[kept], measured.cl) and np.array_equal(p.cd[kept], measured.cd)
+    added = p.alpha_deg < -4
+    assert np.array_equal(p.cl[added], -measured.cl[measured.alpha_deg > 4][::-1])
+    assert np.array_equal(p.cd[added], measured.cd[measured.alpha_deg > 4][::-1])
+    b = np.arange(-20.0, 5.0)  # the other way round: negative data mirrored upwards
+    up = Polar(b, 0.1 * b, 0.01 + 0.001 * b**2).mirrored()
+    assert np.array_equal(up.alpha_deg, np.arange(-20.0, 21.0))
+    with pytest.raises(PolarError, match="mirroring needs data at"):
+        Polar(a + 10, a, a).mirrored()
+
+
+def test_a_file_of_several_aerodyn_tables_is_refused():
+    with pytest.raises(PolarError, match=r"aerodyn_two_tables.dat: 2 tables.*NumTabs 1"):
+        read_polar(FIX / "aerodyn_two_tables.dat")
+
+
 def test_unsorted_rows_are_sorted_and_announced():
     with pytest.warns(UserWarning, match="sorted"):
         p = read_polar(FIX / "unsorted.csv")

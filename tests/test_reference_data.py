@@ -83,3 +83,22 @@ def test_the_convergence_study_names_committed_summaries_of_one_case():
     assert len(set(labels)) == len(labels), "two cases of the study on the same mesh and step"
     for g in gcis:  # a series of committed solutions has its GCI (or says why not)
         assert ("gci" in g) != ("error" in g)
+
+
+def test_the_cluster_runtimes_cover_the_measured_case_costs():
+    """The SLURM profile's limits come from the committed cases' wall times: a job killed at
+    its limit loses hours. Margin 1.5 over the slowest case; a plunging case may run on to
+    max_cycles, so its limit scales by max_cycles / cycles of the campaign config."""
+    import yaml
+
+    from rom.analysis.validation import campaign_cost
+
+    cost = campaign_cost([_load(p) for p in STATICS], [_load(p) for p in PLUNGES])
+    slowest = cost[cost["case"].isin(["static", "plunge"])].groupby("case")["wall_time_s"].max()
+    profile = yaml.safe_load((ROOT / "workflow/profiles/slurm/config.yaml").read_text())
+    limits = profile["set-resources"]
+    cfd = yaml.safe_load((ROOT / "config/config.yaml").read_text())["cfd"]
+    cfd.update(yaml.safe_load((ROOT / "config/cfd_campaign.yaml").read_text())["cfd"])
+    run_on = cfd["max_cycles"] / cfd["cycles"]
+    assert limits["cfd_static"]["runtime"] >= 1.5 * slowest["static"] / 60
+    assert limits["cfd_plunge"]["runtime"] >= 1.5 * run_on * slowest["plunge"] / 60

@@ -41,8 +41,14 @@ def test_the_test_configuration_parses(tmp_path):
             lambda c: next(iter(c["polar_sets"].values())).update(path="nope.csv"),
             ["path", "nope.csv", "does not exist"],
         ),
-        (lambda c: c["alpha_grid"].update(stop_deg=29.0), ["alpha_grid", "a_eff_deg", "-5..34"]),
-        (lambda c: c["kinematics"].update(a_eff_deg=29.0), ["a_eff_deg", "29"]),
+        (
+            lambda c: next(iter(c["polar_sets"].values())).update(
+                alpha_grid={"start_deg": 0.0, "stop_deg": 29.0}
+            ),
+            ["alpha_grid", "a_eff_deg", "-5..34", "drop it"],
+        ),
+        (lambda c: c["kinematics"].update(a_eff_deg=31.0), ["kinematics.a_eff_deg = 31"]),
+        (lambda c: c["rom"].update(k_hff=0.5), ["unknown key rom.k_hff", "did you mean rom.k_hf"]),
         (
             lambda c: c.update(active_polar_sets=["missing_set"]),
             ["active_polar_sets", "missing_set"],
@@ -56,3 +62,16 @@ def test_bad_configurations_fail_at_parse_time(tmp_path, mutate, needles):
     for n in needles:
         assert n in text, text[-2000:]
     assert not (tmp_path / "results").exists()  # nothing was produced
+    assert len(text.splitlines()) < 40, "the message, not a schema dump"
+
+
+def test_a_global_grid_beyond_the_polar_follows_it_and_says_so(tmp_path):
+    """alpha_grid to 29 deg with A_eff = 5 deg on a polar to ±30 deg: the set's α* stop at
+    25 deg, and the run says so once, naming the set, its α* and the polar's range."""
+    proc = dry_run(tmp_path, lambda c: c["alpha_grid"].update(stop_deg=29.0))
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    assert (
+        "note: polar set naca0015_re7e5_sheldahl: mean angles 0..25 deg of alpha_grid 0..29"
+        in proc.stderr
+    )
+    assert "(-30..30 deg)" in proc.stderr

@@ -6,9 +6,6 @@ polar_sets:
     path: resources/polars/naca0015_re700000_sheldahl1981.csv
     airfoil: NACA 0015
     reynolds: 700000
-    mach: 0.0
-    n_crit: 9.0
-    alpha_deg: [0.0, 27.0, 1.0]
     mirror: true
     fit_range_deg: [-30.0, 30.0]
     smoothing: null

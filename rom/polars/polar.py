@@ -65,19 +65,34 @@ class Polar:
         return float(self.alpha_deg[0]), float(self.alpha_deg[-1])
 
     def mirrored(self) -> Polar:
-        """Extend a symmetric airfoil's polar to negative α: C_L(−α) = −C_L(α), C_D(−α) = C_D(α)."""
-        pos = self.alpha_deg > 0
-        if not np.any(np.isclose(self.alpha_deg, 0.0)) and self.alpha_deg[0] > 0:
-            raise PolarError(f"{self.source}: mirroring needs data at α = 0 deg or below")
-        neg = lambda v, sign: None if v is None else np.concatenate([sign * v[pos][::-1], v])  # noqa: E731
+        """Extend a symmetric airfoil's polar by symmetry, C_L(−α) = −C_L(α), C_D(−α) = C_D(α),
+        to the angles it lacks: the positive side's mirror image below its lowest angle and the
+        negative side's above its highest (a sweep from −4° to 26° gains −26°…−5°; measured
+        rows are kept as they are)."""
+        a = self.alpha_deg
+        if a[0] > 1e-9 or a[-1] < -1e-9:
+            raise PolarError(
+                f"{self.source}: mirroring needs data at α = 0 deg or on both sides of it "
+                f"(the angles span {a[0]:g}..{a[-1]:g} deg); add α = 0 or set mirror: false"
+            )
+        below = a > -a[0] + 1e-9  # positive angles whose mirror image lies below the data
+        above = a < -a[-1] - 1e-9  # negative angles whose mirror image lies above it
+
+        def extend(v, sign):
+            if v is None:
+                return None
+            return np.concatenate([sign * v[below][::-1], v, sign * v[above][::-1]])
+
+        if not below.any() and not above.any():
+            return self
         return replace(
             self,
-            alpha_deg=np.concatenate([-self.alpha_deg[pos][::-1], self.alpha_deg]),
-            cl=neg(self.cl, -1),
-            cd=neg(self.cd, 1),
-            cm=neg(self.cm, -1),
-            confidence=neg(self.confidence, 1),
-            notes=(*self.notes, "mirrored to negative angles (symmetric airfoil)"),
+            alpha_deg=extend(a, -1),
+            cl=extend(self.cl, -1),
+            cd=extend(self.cd, 1),
+            cm=extend(self.cm, -1),
+            confidence=extend(self.confidence, 1),
+            notes=(*self.notes, "mirrored to the angles it lacks (symmetric airfoil)"),
         )
 
     def window(self, lo_deg: float, hi_deg: float) -> Polar:
@@ -356,6 +371,12 @@ def read_aerodyn(path: str | Path) -> Polar:
             break
     if n is None:
         raise PolarError(f"{path}: no NumAlf line; is this an AeroDyn airfoil table?")
+    tables = _aerodyn_tables(lines)
+    if tables > 1:  # several Reynolds numbers or control settings: which one is not ours to guess
+        raise PolarError(
+            f"{path}: {tables} tables (NumTabs {tables}); the workflow reads one polar per "
+            "file: save the table of your Reynolds number alone (NumTabs 1)"
+        )
     rows = []
     for j, ln in enumerate(lines[start:], start=start + 1):
         s = ln.strip()
@@ -373,6 +394,18 @@ def read_aerodyn(path: str | Path) -> Polar:
     return _finalize(
         path, arr[:, 0], arr[:, 1], arr[:, 2], arr[:, 3] if arr.shape[1] > 3 else None, **meta
     )
+
+
+def _aerodyn_tables(lines: list[str]) -> int:
+    """The number of tables an AeroDyn file holds: its ``NumTabs`` value, or its NumAlf lines."""
+    for ln in lines:
+        parts = ln.split()
+        if len(parts) >= 2 and parts[1] == "NumTabs":
+            try:
+                return int(float(parts[0]))
+            except ValueError:
+                break
+    return sum(1 for ln in lines if len(ln.split()) >= 2 and ln.split()[1] == "NumAlf")
 
 
 def write_csv(polar: Polar, path: str | Path) -> Path:

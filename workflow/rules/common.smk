@@ -1,18 +1,45 @@
 # Config validation, project checks and the input functions shared by the rules.
 import json
 import os
+import sys
 from pathlib import Path
 
 from snakemake.utils import validate
 
-from rom.config import ConfigError, check_config, polar_set_config
+import yaml
+
+from rom.config import (
+    ConfigError,
+    check_config,
+    grid_note,
+    polar_set_config,
+    schema_problem,
+    typed_overrides,
+)
 from rom.layers import ENGINE_FILES, code_files
 
+SCHEMA = yaml.safe_load(
+    (Path(workflow.basedir) / "workflow/schemas/config.schema.yaml").read_text()
+)
+typed_overrides(config, SCHEMA)  # --config 'kinematics={k: 1}' arrives as text
+problem = schema_problem(config, SCHEMA)  # one line naming the key, not the schema dump
+if problem:
+    raise ValueError(
+        f"config (config/config.yaml and any --configfile/--config): {problem}"
+    )
 validate(config, schema="../schemas/config.schema.yaml")
 try:
-    check_config(config, Path(workflow.basedir))
+    # the α range each polar set's fit covers: a set's α* grid follows it (rom.config)
+    POLAR_RANGES = check_config(config, Path(workflow.basedir))
 except ConfigError as err:
     raise ValueError(f"config: {err}") from None
+for (
+    name,
+    polar_range,
+) in POLAR_RANGES.items():  # a set whose α* the polar cut, said once
+    note = grid_note(config, name, polar_range)
+    if note:
+        print(f"note: {note}", file=sys.stderr)
 
 R = config["results_dir"]  # every output lives under this directory
 POLAR_SETS = config["active_polar_sets"]
@@ -94,7 +121,8 @@ def polar_params(wildcards):
 
 FIT_KEYS = ("mirror", "fit_range_deg", "smoothing", "cd_friction")
 
-# prediction table -> the config it reads (alpha_grid: the polar set's own range, if it has one)
+# prediction table -> the config it reads (alpha_grid: the polar set's own range if it has one,
+# else the global grid where the set's polar carries the oscillation)
 PREDICTION_KEYS = {
     "plunge": {"kinematics": ("k", "a_eff_deg"), "rom": ALL, "alpha_grid": ALL},
     "pitch": {
@@ -114,7 +142,8 @@ PREDICTIONS = list(PREDICTION_KEYS)
 
 def prediction_params(wildcards):
     return config_subset(
-        PREDICTION_KEYS[wildcards.table], polar_set_config(config, wildcards.ps)
+        PREDICTION_KEYS[wildcards.table],
+        polar_set_config(config, wildcards.ps, POLAR_RANGES[wildcards.ps]),
     )
 
 
@@ -173,6 +202,7 @@ CODE = {
     "verification_figure": code("verification_figure.py"),
     "mesh_sensitivity_figure": code("mesh_sensitivity_figure.py"),
     "convergence": code("plunge_convergence.py"),
+    "report_page": code("report_page.py"),
 }
 
 
@@ -298,6 +328,21 @@ def polar_source_input(wildcards):
     return []
 
 
+def front_page_urans_figures():
+    """The URANS figures the front page shows: those the validation draws, if it runs."""
+    return [f for f in cfd_targets() if f.endswith(".png")]
+
+
+def front_page_urans_tables():
+    tables = [f for f in cfd_targets() if f.endswith(".csv")]
+    cost = f"{VALIDATION_DIR}/campaign_cost.csv"
+    return (
+        tables
+        + ([cost] if tables else [])
+        + [t for t in convergence_targets() if t.endswith(".csv")]
+    )
+
+
 def all_targets():
     targets = [
         f"{R}/derived/derived.json",
@@ -305,6 +350,7 @@ def all_targets():
         f"{R}/verification/verification_summary.csv",
         f"{R}/verification/verification.png",
         f"{R}/report/errata.html",
+        f"{R}/report/index.html",
     ]
     for ps in POLAR_SETS:
         targets += [f"{R}/{ps}/fit.csv", f"{R}/{ps}/fit.json"]

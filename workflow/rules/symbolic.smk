@@ -15,6 +15,8 @@ rule derive:
         ),
     log:
         f"{R}/derived/logs/derive.log",
+    # first: every prediction table and most figures wait for it (the critical path)
+    priority: 10
     conda:
         "../envs/rom.yaml"
     threads: 2

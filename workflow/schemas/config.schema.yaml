@@ -54,8 +54,15 @@ definitions:
           start_deg: {type: number}
           stop_deg: {type: number}
         required: [start_deg, stop_deg]
-    required: [source, airfoil, reynolds, mach, n_crit, alpha_deg, mirror, fit_range_deg,
-               smoothing, cd_friction]
+    required: [source, airfoil, reynolds, mirror, fit_range_deg, smoothing, cd_friction]
+    # a file needs its path; a tool its flow conditions and angles (rom.config names the key)
+    allOf:
+      - if: {properties: {source: {const: file}}}
+        then: {required: [path]}
+      - if: {properties: {source: {enum: [xfoil, neuralfoil]}}}
+        then: {required: [mach, n_crit, alpha_deg]}
+      - if: {properties: {source: {const: openfoam}}}
+        then: {required: [alpha_deg]}
 properties:
   results_dir:
     type: string

@@ -17,8 +17,11 @@ set-resources:
   derive:
     runtime: 15
     mem_mb: 4000
+  # from the committed campaign's wall times (campaign_cost.csv): the slowest static angle
+  # (18 deg, URANS with 10 PIMPLE iterations) took 104 min, the slowest plunging case 42 min
+  # for 8 cycles (a run-on to max_cycles doubles it); 1.5 times that, tested
   cfd_static:
-    runtime: 60
+    runtime: 180
     mem_mb: 3000
   cfd_plunge:
     runtime: 180

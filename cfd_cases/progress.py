@@ -1,0 +1,96 @@
+"""Progress of a running transient case: simulated time, cycle, Courant number and an ETA.
+
+A long run (a plunging case takes hours) says how far it is, as it runs: one line in
+``<case>/status.txt`` (rewritten at every look at the log: ``tail``/``watch cat`` it) and the
+same line on standard error once a minute (the job log of a workflow run).
+"""
+
+from __future__ import annotations
+
+import re
+import sys
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from rom.files import write_atomic
+
+__all__ = ["Progress", "end_time", "STATUS_FILE"]
+
+STATUS_FILE = "status.txt"
+_NUM = r"[-+]?(?:\d+\.?\d*(?:[eE][-+]?\d+)?|nan|inf)"
+
+
+def end_time(case: Path) -> float | None:
+    """``endTime`` of the case's controlDict (the run-on of a plunging case raises it)."""
+    try:
+        text = (case / "system" / "controlDict").read_text()
+    except OSError:
+        return None
+    m = re.search(r"^\s*endTime\s+(" + _NUM + r")\s*;", text, re.M)
+    return float(m.group(1)) if m else None
+
+
+def _clock(seconds: float) -> str:
+    m = int(round(seconds / 60))
+    return f"{m // 60}h{m % 60:02d}m" if m >= 60 else f"{m}m"
+
+
+@dataclass
+class Progress:
+    """What a solver's log says of its progress; ``period`` (c/U) counts cycles."""
+
+    case: Path
+    application: str
+    start: float
+    end: float | None
+    period: float | None = None
+    every: float = 60.0  # seconds between lines on standard error
+    _wall0: float = field(default_factory=time.monotonic)
+    _said: float = 0.0
+    _time: float | None = None
+    _courant: float | None = None
+    _dt: float | None = None
+    _steps: int = 0
+
+    def update(self, text: str) -> str | None:
+        """Read a new piece of the log; write the status line and return it (None: no step)."""
+        times = re.findall(r"^Time = (" + _NUM + r")", text, re.M)
+        if not times:
+            return None
+        self._steps += len(times)
+        self._time = float(times[-1])
+        co = re.findall(r"Courant Number mean: " + _NUM + r" max: (" + _NUM + r")", text)
+        dts = re.findall(r"^deltaT = (" + _NUM + r")", text, re.M)
+        self._courant = float(co[-1]) if co else self._courant
+        self._dt = float(dts[-1]) if dts else self._dt
+        line = self.line()
+        write_atomic(self.case / STATUS_FILE, line + "\n")
+        now = time.monotonic()
+        if now - self._said >= self.every:
+            self._said = now
+            print(f"{self.case.name}: {line}", file=sys.stderr, flush=True)
+        return line
+
+    def line(self) -> str:
+        t = self._time
+        parts = [f"{self.application} t = {t:.4g}"]
+        if self.end:
+            done = (t - self.start) / max(self.end - self.start, 1e-12)
+            parts[0] += f" of {self.end:.4g} ({100 * done:.0f} %)"
+        if self.period:
+            total = f" of {self.end / self.period:.3g}" if self.end else ""
+            parts.append(f"cycle {t / self.period:.2f}{total}")
+        if self._courant is not None:
+            parts.append(f"Courant max {self._courant:.3g}")
+        if self._dt is not None:
+            parts.append(f"Δt {self._dt:.3g}")
+        elapsed = time.monotonic() - self._wall0
+        if self._steps and elapsed > 0:
+            parts.append(f"{elapsed / self._steps:.2f} s/step")
+        rate = (t - self.start) / elapsed if elapsed > 0 else 0.0
+        if self.end and rate > 0:
+            eta = (self.end - t) / rate
+            finish = time.strftime("%H:%M UTC", time.gmtime(time.time() + eta))
+            parts.append(f"ETA {_clock(eta)} ({finish})")
+        return ", ".join(parts)

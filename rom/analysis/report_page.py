@@ -1,0 +1,199 @@
+"""The report's front page: the analysis in the paper's order, readable offline in a browser.
+
+One self-contained HTML file (figures embedded as PNG, formulas as MathML, which browsers
+render natively, tables as HTML tables): the model and the static polar (§4), the averaged
+results with their formulas (§5), the URANS validation (§6), the verification by simulation and
+the errata.  Every figure has its own caption and is one click from the contents at the top.
+"""
+
+from __future__ import annotations
+
+import base64
+import html
+import re
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+import pandas as pd
+
+from ..engine.derive import eval_srepr
+
+__all__ = [
+    "Figure",
+    "Table",
+    "Section",
+    "formula_mathml",
+    "formulas_section",
+    "front_page",
+    "slug",
+]
+
+# the derivation the page shows: the paper's model and route (the page of every derived
+# formula, formulas.html, has the rest)
+SHOWN = {"route": "voc", "truncation": "second", "lift_dynamics": "paper", "tau_v": "finite"}
+MOTIONS = {"plunge": "Plunging", "pitch": "Pitching", "combined": "Combined pitching–plunging"}
+OUTPUTS = {
+    "lift": "mean lift change ΔC̄_L",
+    "drag": "mean drag change ΔC̄_D",
+    "separation": "mean separation change Δx̄_s",
+}
+SUCTION = {"constant": "constant k_S", "alpha": "k_S(α_eff)"}
+
+_BASES = {"C_Ls": ("C", "L,s"), "k_S": ("k", "S"), "x_0": ("x", "0")}
+_GREEK = {"alpha": "α", "phi": "φ", "mu_v": "μ_v", "tau": "τ", "epsilon": "ε"}
+
+
+@dataclass(frozen=True)
+class Figure:
+    """A figure of the page: its anchor, its title and caption, and the PNG it shows."""
+
+    anchor: str
+    title: str
+    caption: str
+    png: Path
+
+
+@dataclass(frozen=True)
+class Table:
+    anchor: str
+    title: str
+    caption: str
+    csv: Path
+
+
+@dataclass(frozen=True)
+class Section:
+    anchor: str
+    title: str
+    intro: str = ""
+    figures: Sequence[Figure] = ()
+    tables: Sequence[Table] = ()
+    html_body: str = ""  # already HTML (formulas, errata)
+
+
+def _derivative_mathml(base: str, sub: str, order: int) -> str:
+    marks = {0: "", 1: "′", 2: "″", 3: "‴"}
+    mark = marks.get(order, f"({order})")
+    sub_ml = "".join(
+        f"<mi>{c}</mi>" if c.isalpha() else f"<mn>{c}</mn>" if c.isdigit() else f"<mo>{c}</mo>"
+        for c in sub
+    )
+    if not mark:
+        return f"<msub><mi>{base}</mi><mrow>{sub_ml}</mrow></msub>"
+    return f"<msubsup><mi>{base}</mi><mrow>{sub_ml}</mrow><mo>{mark}</mo></msubsup>"
+
+
+def formula_mathml(srepr: str) -> str:
+    """A derived expression (its ``srepr`` from ``derived.json``) as presentation MathML, in
+    the paper's notation: C_L,s″ for the second derivative of the steady lift curve at α*."""
+    import sympy as sp
+    from sympy.printing.mathml import mathml
+
+    expr = eval_srepr(srepr)
+    names: dict[str, str] = {}
+    subs = {}
+    for i, sym in enumerate(sorted(expr.free_symbols, key=lambda s: s.name)):
+        base, _, order = sym.name.rpartition("_")
+        if base in _BASES and order.isdigit():
+            markup = _derivative_mathml(*_BASES[base], int(order))
+        elif sym.name in _BASES:
+            markup = _derivative_mathml(*_BASES[sym.name], 0)
+        elif sym.name in _GREEK:
+            markup = f"<mi>{_GREEK[sym.name]}</mi>"
+        else:
+            continue
+        placeholder = f"Zsym{i}Z"
+        subs[sym] = sp.Symbol(placeholder)
+        names[f"<mi>{placeholder}</mi>"] = markup
+    text = mathml(expr.xreplace(subs), printer="presentation")
+    for placeholder, markup in names.items():
+        text = text.replace(placeholder, markup)
+    return f'<math display="block">{text}</math>'
+
+
+def formulas_section(records: Sequence[Mapping]) -> str:
+    """The averaged results of the paper's model, by motion, output and suction law."""
+    shown = [r for r in records if all(r.get(k) == v for k, v in SHOWN.items())]
+    parts = []
+    for motion, title in MOTIONS.items():
+        rows = []
+        for r in shown:
+            if r["motion"] != motion:
+                continue
+            rows.append(
+                f"<tr><td>{html.escape(OUTPUTS[r['output']])}</td>"
+                f"<td>{html.escape(SUCTION[r['suction']])}</td>"
+                f"<td>{formula_mathml(r['correction_srepr'])}</td></tr>"
+            )
+        if rows:
+            parts.append(
+                f"<h3>{title}</h3><table class='formulas'><tr><th>result</th><th>suction</th>"
+                f"<th>cycle mean minus steady value, O(ε²)</th></tr>{''.join(rows)}</table>"
+            )
+    return "".join(parts)
+
+
+def _png(path: Path) -> str:
+    return "data:image/png;base64," + base64.b64encode(path.read_bytes()).decode()
+
+
+def _table_html(csv: Path, max_rows: int = 60) -> str:
+    frame = pd.read_csv(csv, comment="#")
+    note = ""
+    if len(frame) > max_rows:
+        note = f"<p class='note'>first {max_rows} of {len(frame)} rows; all in {csv.name}</p>"
+        frame = frame.head(max_rows)
+    return frame.to_html(index=False, float_format=lambda v: f"{v:.4g}", na_rep="–") + note
+
+
+STYLE = """
+body{font-family:Georgia,serif;max-width:1100px;margin:2em auto;padding:0 1em;color:#222;
+line-height:1.45}h1{font-size:1.6em}h2{border-bottom:1px solid #aaa;margin-top:2em}
+nav{background:#f6f6f6;padding:.5em 1em;border:1px solid #ddd}nav ul{margin:.2em 0}
+figure{margin:1.5em 0;page-break-inside:avoid}figure img{max-width:100%;border:1px solid #eee}
+figcaption{font-size:.92em;color:#333}table{border-collapse:collapse;font-size:.85em;
+margin:.6em 0}td,th{border:1px solid #ccc;padding:3px 6px;vertical-align:top}
+th{background:#f0f0f0}table.formulas td{font-size:1.1em}.note{font-size:.85em;color:#555}
+math{font-size:1.05em}
+"""
+
+
+def front_page(title: str, subtitle: str, sections: Sequence[Section]) -> str:
+    """The whole page: contents with a link to every section, figure and table, then the
+    sections in order."""
+    toc = []
+    body = []
+    for s in sections:
+        items = [
+            f"<li><a href='#{f.anchor}'>{html.escape(f.title)}</a></li>" for f in s.figures
+        ] + [f"<li><a href='#{t.anchor}'>{html.escape(t.title)}</a></li>" for t in s.tables]
+        sub = f"<ul>{''.join(items)}</ul>" if items else ""
+        toc.append(f"<li><a href='#{s.anchor}'>{html.escape(s.title)}</a>{sub}</li>")
+        part = [f"<h2 id='{s.anchor}'>{html.escape(s.title)}</h2>"]
+        if s.intro:
+            part.append(f"<p>{s.intro}</p>")
+        part.append(s.html_body)
+        for f in s.figures:
+            part.append(
+                f"<figure id='{f.anchor}'><img src='{_png(f.png)}' alt='{html.escape(f.title)}'>"
+                f"<figcaption><b>{html.escape(f.title)}.</b> {html.escape(f.caption)}"
+                "</figcaption></figure>"
+            )
+        for t in s.tables:
+            part.append(
+                f"<h3 id='{t.anchor}'>{html.escape(t.title)}</h3>"
+                f"<p class='note'>{html.escape(t.caption)}</p>{_table_html(t.csv)}"
+            )
+        body.append("".join(part))
+    return (
+        "<!DOCTYPE html><html lang='en'><head><meta charset='utf-8'>"
+        f"<title>{html.escape(title)}</title><style>{STYLE}</style></head><body>"
+        f"<h1>{html.escape(title)}</h1><p>{subtitle}</p>"
+        f"<nav><b>Contents</b><ul>{''.join(toc)}</ul></nav>{''.join(body)}</body></html>"
+    )
+
+
+def slug(text: str) -> str:
+    """An HTML anchor for a title."""
+    return re.sub(r"[^a-z0-9]+", "-", text.lower()).strip("-")

@@ -1,0 +1,98 @@
+# The caption of every figure, in the paper's numbering: the front page of the report
+# (results/report/index.html) shows each figure with its own. Theory figures are drawn for each
+# polar set; URANS figures from the campaign or the committed summaries.
+theory:
+  fig4:
+    title: "Fig. 4: curvature of the steady lift curve"
+    caption: >-
+      The steady lift curve C_L,s(α) (smoothing cubic spline of the polar, dots: data) with the
+      sign of its curvature shaded. Eq. (5.13) predicts a lift enhancement where C''_L,s > 0
+      (green, near troughs) and a deficiency where C''_L,s < 0 (red, near peaks); dashed lines
+      mark the peaks and troughs.
+  fig5a:
+    title: "Fig. 5(a): static polar and suction"
+    caption: >-
+      The static C_L, C_D and C_L tan α, the suction force C_S of (5.16) with the skin-friction
+      drag C_D,f named in the title, and the suction parameter k_S of (5.17) (right axis;
+      dotted: the potential-flow value 2π).
+  fig5b:
+    title: "Fig. 5(b): thrust control parameter of plunging"
+    caption: >-
+      χ_T of plunging (χ_T > 0: thrust) from the engine's derivation: total with k_S(α) (the
+      (5.14) bracket with C'² and the (5.18) terms), without the k_S-derivatives, with no
+      suction and with full suction k_S = 2π. Tests (5.14), (5.18).
+  fig6:
+    title: "Fig. 6: thrust control parameter of pitching"
+    caption: >-
+      −ΔC̄_D/(A_α²/4) of pitching for the configured reduced frequencies and pitch axes a
+      (k_α̇ = π(1 − 2a)). Tests (5.19) as derived (see the errata for the printed form).
+  fig7:
+    title: "Fig. 7: steady and mean separation point"
+    caption: >-
+      The steady separation point x0(α) from Kirchhoff's relation (5.21) and the mean
+      separation x̄_s under plunging at the configured A_eff and k, from the derived (5.20).
+      Crosses mark angles where x0 fell outside [0, 1] and was clipped.
+  fig8:
+    title: "Fig. 8: added-mass thrust of pitching"
+    caption: >-
+      The added-mass part of χ_T of pitching (algebraic added mass, τ_v = 0, minus the paper's
+      lagged law) at several reduced frequencies; quadratic in k. Tests (5.23).
+  fig9a:
+    title: "Fig. 9(a): lift enhancement and deficiency"
+    caption: >-
+      The steady lift curve and the mean lift of plunging at the configured k and A_eff
+      predicted by the derived (5.13).
+  fig12:
+    title: "Fig. 12: leading-edge suction parameter"
+    caption: >-
+      LESP (6.1) = sin α* + (ḣ/U) C(k) with Theodorsen's C(k) from Hankel functions (4.12),
+      over the plunging cycle, against the critical value 0.35 postulated for NACA 0012 at
+      Re 5e5; crosses mark the first crossing.
+urans:
+  fig9a:
+    title: "Fig. 9(a), URANS: mean lift of plunging"
+    caption: >-
+      The solver's static C_L,s with the averaged mean lift (5.13) evaluated on it and the
+      URANS plunging means (OpenFOAM v1912, k-ω SST, NACA 0012, Re 5·10⁵, k = 0.5,
+      A_eff = 5°).
+  fig9b:
+    title: "Fig. 9(b): mean-lift change, URANS and theory"
+    caption: >-
+      ΔC̄_L of the URANS cases against the theory (5.13), the ROM (4.17) at the URANS amplitude
+      on the same fitted polar (what the O(ε²) truncation drops) and the quasi-steady mean of
+      the static data over α_eff(t) (what the smoothing spline changes).
+  fig10:
+    title: "Fig. 10: lift over the last cycle"
+    caption: >-
+      URANS C_L over the last plunging cycle at α* = 15° and 20° against the quasi-steady
+      C_L,s(α_eff(t)) of the static polar.
+  fig11:
+    title: "Fig. 11: vorticity at α* = 20°"
+    caption: >-
+      Vorticity ω_z c/U (clipped at ±20) at eight phases of the last plunging cycle at
+      α* = 20°.
+  fig12:
+    title: "Fig. 12, URANS: LESP and lift"
+    caption: >-
+      LESP (6.1) of the cases' kinematics against its critical value, with the URANS lift over
+      the cycle.
+  fig13:
+    title: "Fig. 13: vorticity at α* = 15°"
+    caption: >-
+      Vorticity ω_z c/U (clipped at ±20) at eight phases of the last plunging cycle at
+      α* = 15°.
+  fig14:
+    title: "Fig. 14: thrust control parameter, URANS and theory"
+    caption: >-
+      χ_T of the theory (5.14) + (5.18) and of the ROM at the URANS amplitude against the URANS
+      χ_T by (6.2), with the sign of the erratum (thrust > 0).
+  fig15:
+    title: "Fig. 15: lift spectrum"
+    caption: >-
+      Lift spectrum of the plunging case against the static case at 20°: lock-in of the wake to
+      the forcing.
+  mesh_sensitivity:
+    title: "Mesh sensitivity of the static URANS polar"
+    caption: >-
+      C_L,s and C_D,s in the attached range on the campaign's mesh level and on a finer one
+      (cfd.mesh_study), with the change in per cent.
