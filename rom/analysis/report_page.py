@@ -41,7 +41,19 @@ OUTPUTS = {
 SUCTION = {"constant": "constant k_S", "alpha": "k_S(α_eff)"}
 
 _BASES = {"C_Ls": ("C", "L,s"), "k_S": ("k", "S"), "x_0": ("x", "0")}
-_GREEK = {"alpha": "α", "phi": "φ", "mu_v": "μ_v", "tau": "τ", "epsilon": "ε"}
+# the other symbols of the derived formulas, in the paper's notation
+_NAMED = {
+    "alpha_star": "<msup><mi>α</mi><mo>*</mo></msup>",
+    "A_alpha": "<msub><mi>A</mi><mi>α</mi></msub>",
+    "phi": "<mi>φ</mi>",
+    "mu_v": "<msub><mi>μ</mi><mi>v</mi></msub>",
+    "k_hf": "<msub><mi>k</mi><mi>hf</mi></msub>",
+    "k_alphadot": "<msub><mi>k</mi><mover><mi>α</mi><mo>˙</mo></mover></msub>",
+    "tauhat_2": "<msub><mover><mi>τ</mi><mo>^</mo></mover><mn>2</mn></msub>",
+    "tauhat_v": "<msub><mover><mi>τ</mi><mo>^</mo></mover><mi>v</mi></msub>",
+    "G_re": "<mrow><mi>Re</mi><mi>G</mi></mrow>",
+    "G_im": "<mrow><mi>Im</mi><mi>G</mi></mrow>",
+}
 
 
 @dataclass(frozen=True)
@@ -99,8 +111,8 @@ def formula_mathml(srepr: str) -> str:
             markup = _derivative_mathml(*_BASES[base], int(order))
         elif sym.name in _BASES:
             markup = _derivative_mathml(*_BASES[sym.name], 0)
-        elif sym.name in _GREEK:
-            markup = f"<mi>{_GREEK[sym.name]}</mi>"
+        elif sym.name in _NAMED:
+            markup = _NAMED[sym.name]
         else:
             continue
         placeholder = f"Zsym{i}Z"
@@ -124,7 +136,7 @@ def formulas_section(records: Sequence[Mapping]) -> str:
             rows.append(
                 f"<tr><td>{html.escape(OUTPUTS[r['output']])}</td>"
                 f"<td>{html.escape(SUCTION[r['suction']])}</td>"
-                f"<td>{formula_mathml(r['correction_srepr'])}</td></tr>"
+                f"<td><div class='formula'>{formula_mathml(r['correction_srepr'])}</div></td></tr>"
             )
         if rows:
             parts.append(
@@ -151,11 +163,12 @@ STYLE = """
 body{font-family:Georgia,serif;max-width:1100px;margin:2em auto;padding:0 1em;color:#222;
 line-height:1.45}h1{font-size:1.6em}h2{border-bottom:1px solid #aaa;margin-top:2em}
 nav{background:#f6f6f6;padding:.5em 1em;border:1px solid #ddd}nav ul{margin:.2em 0}
-figure{margin:1.5em 0;page-break-inside:avoid}figure img{max-width:100%;border:1px solid #eee}
+figure{margin:1.5em 0;page-break-inside:avoid}
+figure img{max-width:100%;width:820px;border:1px solid #eee}
 figcaption{font-size:.92em;color:#333}table{border-collapse:collapse;font-size:.85em;
 margin:.6em 0}td,th{border:1px solid #ccc;padding:3px 6px;vertical-align:top}
 th{background:#f0f0f0}table.formulas td{font-size:1.1em}.note{font-size:.85em;color:#555}
-math{font-size:1.05em}
+math{font-size:1.05em}.formula{overflow-x:auto;max-width:820px}
 """
 
 
