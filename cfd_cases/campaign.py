@@ -139,7 +139,7 @@ def run_static(
             else type(why).__name__
         )
         # start from the steady solution, unless it diverged: then from the nearest angle's
-        # finished URANS (an impulsive start from uniform flow diverged at 24 deg)
+        # finished URANS (docs/decisions.md D6)
         if isinstance(why, NotSettled):
             start = steady
         elif start_from is not None:

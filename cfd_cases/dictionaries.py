@@ -156,8 +156,7 @@ def _solution(case: Path, steady: bool, moving: bool, outer_correctors: int = 1)
         }
     entries: dict = {"solvers": solvers}
     if steady:
-        # plain SIMPLE with under-relaxation: SIMPLEC (consistent, U 0.9) diverged on the
-        # y+ ~ 1 C-grid within 200 iterations even at 5 deg
+        # plain SIMPLE with under-relaxation: SIMPLEC diverged on this grid (docs/decisions.md D1)
         entries["SIMPLE"] = {
             "nNonOrthogonalCorrectors": 1,
             "consistent": False,
@@ -168,15 +167,13 @@ def _solution(case: Path, steady: bool, moving: bool, outer_correctors: int = 1)
             "equations": {"U": 0.7, "(k|omega)": 0.5},
         }
     else:
-        # a plunging case needs several under-relaxed outer iterations per step (the paper used
-        # 20): two unrelaxed ones let it diverge in its second cycle; the final one is unrelaxed
+        # several under-relaxed outer iterations per step, the last one unrelaxed (D3)
         entries["PIMPLE"] = {
             "nOuterCorrectors": outer_correctors,
             "nCorrectors": 2,
             "nNonOrthogonalCorrectors": 1,
             "momentumPredictor": True,
-            # a rigid motion keeps the mesh fluxes exact: correcting phi only cost ~1100 GAMG
-            # sweeps of pcorr per step (2/3 of the run time)
+            # a rigid motion keeps the mesh fluxes exact; correcting them cost 2/3 of the run (D4)
             "correctPhi": False,
         }
         if outer_correctors > 1:

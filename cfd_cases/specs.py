@@ -127,16 +127,9 @@ class PlungeCase:
     cycles: int = 8
     snapshots_per_cycle: int = 8
     processes: int = 1
-    # 4 unconverged PIMPLE iterations at Courant ~30 let a spurious suction burst (C_L down to
-    # -8..-16 for ~0.05 c/U) through every 2nd or 3rd cycle past stall (15-17 deg); rerun from
-    # the same state, 10 iterations matched 30 residual-controlled ones (min C_L 0.08 vs 0.10,
-    # no burst) at ~2.3x the cost of 4
-    outer_correctors: int = 10
-    courant_limit: float = 30.0
-    # backward (2nd order) at Courant ~30 in the wake-cut cells grew a step-to-step lift
-    # oscillation and diverged in the 2nd cycle at α* = 15°; Euler at the same step was stable
-    # and within 0.03 in C_L of backward at a Courant limit of 10 (3.3x the cost)
-    time_scheme: str = "Euler"
+    outer_correctors: int = 10  # fewer let spurious suction bursts through (docs/decisions.md D3)
+    courant_limit: float = 30.0  # D5
+    time_scheme: str = "Euler"  # backward diverged at this step (D2)
     kind: str = field(default="plunge", init=False)
 
     def __post_init__(self) -> None:

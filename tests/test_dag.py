@@ -103,7 +103,7 @@ EXPECTED = {
     | {f"lesp[ps={SECOND_SET}]", f"figure[ps={SECOND_SET}, fig=fig12]"},
     "verification.quick": {"verification", "verification_figure"},
     # the URANS kinematics of the theory curve; the campaign's keys while it is off: nothing
-    "cfd.convergence": NOTHING,  # dropping the study reruns nothing
+    "cfd.convergence": {"report_page"},  # dropping the study: the page loses its table
     "cfd.k": {"plunge_validation"},
     "cfd.a_eff_deg": {"plunge_validation"},
     **{
@@ -365,9 +365,7 @@ def test_the_front_page_reads_like_the_paper(built, tmp_path):
     maths = re.findall(r"<math display=\"block\">.*?</math>", page, re.S)
     assert len(maths) >= 12  # 3 motions x (lift, drag, separation) x suction laws, as derived
     for m in maths:
-        ET.fromstring(
-            m.replace("&InvisibleTimes;", "&#8290;").replace("&ApplyFunction;", "&#8289;")
-        )
+        ET.fromstring(m)  # well-formed: a browser draws what it can parse
     assert page.count("<table") >= 6 and "src='http" not in page and "href='http" not in page
 
     class Text(html.parser.HTMLParser):

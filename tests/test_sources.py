@@ -2,6 +2,7 @@
 
 import os
 import shutil
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -60,3 +61,18 @@ def test_neuralfoil_polar_keeps_confidence():
     assert any(10 < x < 18 for x in ext["peaks_deg"])
     with pytest.raises(SourceError, match="incompressible"):
         neuralfoil_polar("NACA 0012", 5e5, np.arange(0, 10.01, 1.0), mach=0.3)
+
+
+def test_a_file_polar_takes_its_airfoil_and_reynolds_from_the_polar_set(tmp_path):
+    """The polar set's airfoil and Re are the user's word: a file named otherwise (here after
+    another Reynolds number) is noted, not obeyed."""
+    from rom.polars.sources import make_polar
+
+    root = Path(__file__).resolve().parents[1]
+    path = tmp_path / "naca0015_re360000_copy.csv"
+    shutil.copy(root / "resources/polars/naca0012_re700000_sheldahl1981.csv", path)
+    spec = {"source": "file", "path": str(path), "airfoil": "NACA 0012", "reynolds": 700000}
+    polar = make_polar(spec)
+    assert (polar.airfoil, polar.reynolds) == ("NACA 0012", 700000.0)
+    assert any("the file gives reynolds 360000" in n for n in polar.notes)
+    assert any("the file gives airfoil NACA 0015" in n for n in polar.notes)

@@ -96,6 +96,12 @@ def _derivative_mathml(base: str, sub: str, order: int) -> str:
     return f"<msubsup><mi>{base}</mi><mrow>{sub_ml}</mrow><mo>{mark}</mo></msubsup>"
 
 
+def _character(entity: re.Match) -> str:
+    if entity.group(1) in ("lt", "gt", "amp", "quot", "apos"):
+        return entity.group(0)
+    return html.unescape(entity.group(0))
+
+
 def formula_mathml(srepr: str) -> str:
     """A derived expression (its ``srepr`` from ``derived.json``) as presentation MathML, in
     the paper's notation: C_L,s″ for the second derivative of the steady lift curve at α*."""
@@ -121,6 +127,8 @@ def formula_mathml(srepr: str) -> str:
     text = mathml(expr.xreplace(subs), printer="presentation")
     for placeholder, markup in names.items():
         text = text.replace(placeholder, markup)
+    # named entities (&InvisibleTimes;, &pi;) as characters: the page is well-formed XML too
+    text = re.sub(r"&(\w+);", _character, text)
     return f'<math display="block">{text}</math>'
 
 

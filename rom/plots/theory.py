@@ -139,13 +139,17 @@ def fig6_pitch_thrust(table: pd.DataFrame, title: str = "") -> plt.Figure:
     """Fig. 6: χ_T of pitching vs α* for several k and pitch axes."""
     fig, ax = plt.subplots(figsize=(7, 4.2))
     styles = ["-", "--", ":", "-."]
-    for i, (k, g) in enumerate(table.groupby("k")):
+    groups = list(table.groupby("k"))
+    for i, (k, g) in enumerate(groups):
+        # where χ_T hardly depends on k the curves coincide: each later k thinner, on top
+        width = 1.2 + 1.6 * (len(groups) - 1 - i) / max(len(groups) - 1, 1)
         for j, (a, h) in enumerate(g.groupby("hinge_a")):
             ax.plot(
                 h["alpha_deg"],
                 h["chi_T"],
                 styles[j % 4],
                 color=f"C{i}",
+                lw=width,
                 label=f"k = {k:g}, a = {a:g}",
             )
     ax.axhline(0, color="grey", lw=0.8)

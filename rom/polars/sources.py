@@ -205,9 +205,22 @@ def make_polar(spec: dict, base: Path | str = ".", log: Path | None = None) -> P
             )
         else:  # pragma: no cover - the schema restricts the sources
             raise PolarError(f"unknown polar source {source!r}")
+    # the set's airfoil and Reynolds number are the user's word; a file that says otherwise (in
+    # its `# key: value` lines or its name) is noted, not obeyed
+    notes = list(polar.notes)
+    for key, said in (("airfoil", polar.airfoil), ("reynolds", polar.reynolds)):
+        if said and str(said) != str(spec[key]) and not _same_number(said, spec[key]):
+            notes.append(f"the file gives {key} {said}; the polar set's {spec[key]} is used")
     return replace(
-        polar, airfoil=polar.airfoil or spec["airfoil"], reynolds=polar.reynolds or spec["reynolds"]
+        polar, airfoil=spec["airfoil"], reynolds=float(spec["reynolds"]), notes=tuple(notes)
     )
+
+
+def _same_number(a, b) -> bool:
+    try:
+        return float(a) == float(b)
+    except (TypeError, ValueError):
+        return False
 
 
 def cfd_polar(summaries: list[dict]) -> tuple[Polar, dict]:
