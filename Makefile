@@ -79,6 +79,7 @@ bench: install-dev
 	$(BIN)/python benchmarks/bench_simulate.py
 	$(BIN)/python benchmarks/bench_validation.py
 	$(BIN)/python benchmarks/bench_workflow.py
+	$(BIN)/python benchmarks/bench_reference_models.py
 
 clean:
 	rm -rf results/derived results/verification results/report .test/results .pytest_cache

@@ -15,7 +15,7 @@ from .engine.derive import ROUTES, TRUNCATIONS, DeriveOptions, derive
 from .engine.model import SUCTION_CHOICES
 from .engine.scaling import LIFT_DYNAMICS, MOTIONS, TAU_V_SCALINGS
 from .files import replacing
-from .parameters import FIT_RANGE_DEG, plunge_amplitude
+from .parameters import FIT_RANGE_DEG, OYE_TAU_HAT, plunge_amplitude
 
 __all__ = ["main", "build_parser"]
 
@@ -240,6 +240,25 @@ def build_parser() -> argparse.ArgumentParser:
         default=1.0,
         help="U = 1/ε (b = 1): moves the paper scaling's fixed poles (default: %(default)s)",
     )
+    r = sub.add_parser(
+        "reference-model",
+        help="cycle-mean lift of an engineering dynamic-stall model on the same polar",
+        description="Øye's dynamic-stall model (1991; Hansen, Gaunaa & Madsen 2004 form) for "
+        "plunging on the quasi-steady effective angle: the periodic state, its mean lift.",
+    )
+    _add_polar_args(r)
+    r.add_argument("--model", choices=["oye"], default="oye")
+    r.add_argument("--alpha-deg", type=_finite, required=True, help="mean angle of attack α*")
+    r.add_argument("--plunge-H", type=_nonnegative, default=0.0, help="plunge amplitude H / b")
+    r.add_argument("--plunge-aeff-deg", type=_nonnegative, default=None, help="or its arctan(Hk)")
+    r.add_argument("--k", type=_positive, default=0.5, help="reduced frequency ωb/U")
+    r.add_argument(
+        "--tau1-hat",
+        type=_nonnegative,
+        default=OYE_TAU_HAT,
+        help="Øye's separation lag Uτ/b (default: %(default)s, the published 3 c/U)",
+    )
+    r.add_argument("--json", action="store_true", help="print one JSON object")
     f = sub.add_parser("fit", help="fitted curves of a polar on a grid")
     _add_polar_args(f)
     f.add_argument("--json", action="store_true")
@@ -323,6 +342,21 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
     kin, settings = _kinematics(args)  # the motion's checks first: they cost nothing
     fit = _load_fit(args)
     _print_record(simulated(fit, kin, settings, eps=args.eps), args.json)
+    return 0
+
+
+def _cmd_reference_model(args: argparse.Namespace) -> int:
+    from .numerics.reference_models import oye_plunge
+
+    if args.plunge_aeff_deg is not None and args.plunge_H:
+        raise ValueError("give --plunge-H or --plunge-aeff-deg, not both")
+    if args.plunge_aeff_deg is not None:
+        plunge_amplitude(args.k, args.plunge_aeff_deg)  # its range check
+        a_eff = args.plunge_aeff_deg
+    else:
+        a_eff = math.degrees(math.atan(args.plunge_H * args.k))
+    fit = _load_fit(args)
+    _print_record(oye_plunge(fit, args.alpha_deg, args.k, a_eff, args.tau1_hat), args.json)
     return 0
 
 
@@ -449,9 +483,13 @@ def main(argv: list[str] | None = None) -> int:
             return _cmd_derive(args)
         if args.command == "verify":
             return _cmd_verify(args)
-        return {"averaged": _cmd_averaged, "simulate": _cmd_simulate, "fit": _cmd_fit}[
-            args.command
-        ](args)
+        commands = {
+            "averaged": _cmd_averaged,
+            "simulate": _cmd_simulate,
+            "fit": _cmd_fit,
+            "reference-model": _cmd_reference_model,
+        }
+        return commands[args.command](args)
     except (ValueError, ArithmeticError) as exc:
         print(f"rom {args.command}: error: {exc}", file=sys.stderr)
         return 2

@@ -17,6 +17,7 @@ from dataclasses import dataclass, fields
 
 __all__ = [
     "FIT_RANGE_DEG",
+    "OYE_TAU_HAT",
     "HALF_CHORD",
     "LIFT_DYNAMICS_CHOICES",
     "ROMConstants",
@@ -31,6 +32,9 @@ LIFT_DYNAMICS_CHOICES = ("paper", "convective")
 # --fit-range-deg` says otherwise: the paper's oscillations stay within ±30°, and a table to
 # ±180° (Sheldahl & Klimas) has its bluff-body branch outside it
 FIT_RANGE_DEG = (-30.0, 30.0)
+# Uτ/b of the separation lag of Øye's reference model (rom.numerics.reference_models): 3 chords
+# travelled, as published (Øye 1991; Hansen, Gaunaa & Madsen 2004 give 3–4 c/U)
+OYE_TAU_HAT = 6.0
 
 
 def plunge_amplitude(k: float, a_eff_deg: float) -> float:
