@@ -68,6 +68,28 @@ def _plunge(alpha, cl_mean, cd_mean, k=0.5, a_eff=5.0):
     }
 
 
+def test_the_model_ranking_scores_every_model_on_the_same_cases():
+    """model_ranking: RMS and largest error of each model's ΔC̄_L against the URANS column of
+    the same table, the sign count leaving out the cases too small to have one, sorted best
+    first; nothing is fitted to the URANS."""
+    from rom.analysis.validation import RANKED, model_ranking
+
+    urans = np.array([0.0, -0.015, -0.062, 0.44, 0.49])
+    table = pd.DataFrame({"dCL_cfd": urans})
+    rng = np.random.default_rng(7)
+    for i, (col, _, _) in enumerate(RANKED):
+        table[col] = urans + rng.normal(0.0, 0.05 * (i + 1), urans.size)
+    table["dCL_theory"] = -urans  # every sign wrong
+    ranking = model_ranking(table).set_index("column")
+    for col, _, _ in RANKED:
+        err = table[col] - urans
+        assert ranking.loc[col, "rms_dCL"] == pytest.approx(np.sqrt((err**2).mean()), rel=1e-12)
+        assert ranking.loc[col, "max_abs_dCL"] == pytest.approx(err.abs().max(), rel=1e-12)
+    assert ranking.loc["dCL_theory", "sign_agreement"] == "0/3"  # 0 and -0.015: below 0.02
+    assert list(ranking["rms_dCL"]) == sorted(ranking["rms_dCL"])
+    assert (ranking["fitted_to_urans"] == "nothing").all() and (ranking["cases"] == 5).all()
+
+
 def test_urans_validation_signs_and_the_paper_comparison(config):
     """χ_T by (6.2) is thrust-positive (the printed sign is an erratum), and every claim of the
     paper's URANS study is judged only on cases that ran."""
@@ -95,6 +117,9 @@ def test_urans_validation_signs_and_the_paper_comparison(config):
     assert t.loc[0.0, "chi_T_cfd"] == pytest.approx(0.2, rel=1e-9)  # less drag: thrust, χ_T > 0
     assert t.loc[16.0, "chi_T_cfd"] == pytest.approx(-9.0, rel=1e-9)
     assert t.loc[20.0, "dCL_cfd"] == pytest.approx(0.3, abs=1e-12)
+    # Øye's model at no amplitude of its own: the lift change is its, and finite
+    assert np.isfinite(t["dCL_oye"]).all() and np.isfinite(t["dCL_oye_pchip"]).all()
+    assert abs(t.loc[0.0, "dCL_oye"]) < 1e-6  # symmetric about α* = 0: no mean change
     verdict = paper_comparison(table, {20.0: True, 15.0: False}).set_index("claim")["verdict"]
     assert verdict["lift_20"] == "agrees in sign" and verdict["lift_15"] == "agrees in sign"
     assert verdict["lift_0"] == "agrees" and verdict["drag_peak"] == "agrees"

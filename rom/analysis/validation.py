@@ -10,14 +10,16 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from ..numerics.reference_models import oye_plunge
 from ..polars import Polar, PolarError, read_polar
-from ..polars.fits import fit_polar
+from ..polars.fits import PchipCurve, fit_polar
 from .predict import Kinematics, averaged, simulated
 from .tables import settings_from_config
 from .theodorsen import lesp_plunge
 
 __all__ = [
     "plunge_validation",
+    "model_ranking",
     "quasi_steady_lift_change",
     "cycles_to_periodicity",
     "mesh_sensitivity",
@@ -34,10 +36,13 @@ def plunge_validation(polar_csv: Path | str, plunges: list[dict], config: Mappin
     Two steps between the O(ε²) theory and the URANS say where a difference comes from: the
     ROM's periodic orbit at the case's finite amplitude on the same fitted polar (``*_rom``:
     what the truncation drops), and the quasi-steady mean of the polar's own points
-    (``dCL_quasi_steady_polar``: what the smoothing spline changes).
+    (``dCL_quasi_steady_polar``: what the smoothing spline changes).  Øye's engineering
+    dynamic-stall model (1991, its published lag) on the same spline (``dCL_oye``) and on PCHIP
+    through the points (``dCL_oye_pchip``) is the reference the theory is ranked against.
     """
     polar = read_polar(polar_csv, mirror=True)
     fit = fit_polar(polar.window(-30, 30))
+    points = PchipCurve(polar.window(-30, 30))
     rows = []
     for p in sorted(plunges, key=lambda s: s["alpha_star_deg"]):
         a = p["alpha_star_deg"]
@@ -48,6 +53,7 @@ def plunge_validation(polar_csv: Path | str, plunges: list[dict], config: Mappin
         cl_s = float(np.interp(a, polar.alpha_deg, polar.cl))
         cd_s = float(np.interp(a, polar.alpha_deg, polar.cd))
         q = p["H"] ** 2 * p["k"] ** 2 / 4
+        a_eff = float(np.degrees(np.arctan(p["H"] * p["k"])))
         rows.append(
             {
                 "alpha_star_deg": a,
@@ -61,6 +67,8 @@ def plunge_validation(polar_csv: Path | str, plunges: list[dict], config: Mappin
                 "dCL_theory": theory["CL_mean"] - theory["CL_s"],
                 "dCL_rom": rom["CL_mean"] - rom["CL_s"],
                 "dCL_quasi_steady_polar": quasi_steady_lift_change(polar, a, p["H"], p["k"]),
+                "dCL_oye": oye_plunge(fit, a, p["k"], a_eff)["dCL"],
+                "dCL_oye_pchip": oye_plunge(points, a, p["k"], a_eff)["dCL"],
                 "CD_s_cfd": cd_s,
                 "CD_mean_cfd": p["CD_mean"],
                 "chi_T_cfd": -(p["CD_mean"] - cd_s) / q,
@@ -76,6 +84,48 @@ def plunge_validation(polar_csv: Path | str, plunges: list[dict], config: Mappin
             }
         )
     return pd.DataFrame(rows), fit
+
+
+# the models of the ranking: column of plunge_validation, what it is, the lift curve it uses
+RANKED = (
+    ("dCL_theory", "averaged theory O(ε²), (5.13)", "smoothing spline (GCV)"),
+    ("dCL_rom", "full ROM (4.17), periodic orbit at the URANS amplitude", "smoothing spline (GCV)"),
+    (
+        "dCL_quasi_steady_polar",
+        "quasi-steady: static points over α_eff(t)",
+        "polar points (linear)",
+    ),
+    ("dCL_oye", "Øye (1991), τ = 3 c/U", "smoothing spline (GCV)"),
+    ("dCL_oye_pchip", "Øye (1991), τ = 3 c/U", "polar points (PCHIP)"),
+)
+
+
+def model_ranking(table: pd.DataFrame, small: float = 0.02) -> pd.DataFrame:
+    """Every model's error in the mean-lift change ΔC̄_L against the URANS sweep: RMS, largest,
+    and in how many cases the sign agrees (cases with |ΔC̄_L,URANS| < ``small`` left out of
+    the sign count).  No model has a constant fitted to these URANS cases: the ROM's come from
+    the paper, Øye's lag from its publication; all use the URANS static polar."""
+    urans = table["dCL_cfd"].to_numpy()
+    signed = np.abs(urans) >= small
+    rows = []
+    for col, model, curve in RANKED:
+        if col not in table:
+            continue
+        err = table[col].to_numpy() - urans
+        agree = np.sign(table[col].to_numpy()[signed]) == np.sign(urans[signed])
+        rows.append(
+            {
+                "model": model,
+                "lift_curve": curve,
+                "column": col,
+                "fitted_to_urans": "nothing",
+                "cases": len(err),
+                "rms_dCL": float(np.sqrt(np.mean(err**2))),
+                "max_abs_dCL": float(np.abs(err).max()),
+                "sign_agreement": f"{int(agree.sum())}/{int(signed.sum())}",
+            }
+        )
+    return pd.DataFrame(rows).sort_values("rms_dCL", kind="stable").reset_index(drop=True)
 
 
 def urans_label(plunge: Mapping) -> str:

@@ -26,7 +26,9 @@ import numpy as np
 from scipy.optimize import brentq
 
 from ..parameters import OYE_TAU_HAT, plunge_amplitude
-from ..polars.fits import PolarFit
+from ..polars.fits import PchipCurve, PolarFit
+
+Curve = PolarFit | PchipCurve  # the smoothing spline, or PCHIP through the polar's points
 
 __all__ = ["OYE_TAU_HAT", "OyeCurves", "oye_curves", "oye_periodic", "oye_plunge"]
 
@@ -42,7 +44,7 @@ class OyeCurves:
         return self.slope * (np.asarray(alpha) - self.alpha0)
 
 
-def oye_curves(fit: PolarFit) -> OyeCurves:
+def oye_curves(fit: Curve) -> OyeCurves:
     """α0 (zero lift, the root of C_L,s nearest 0) and the lift slope there, from the fit."""
     lo, hi = max(fit.alpha_min, np.radians(-10.0)), min(fit.alpha_max, np.radians(10.0))
     try:
@@ -56,7 +58,7 @@ def oye_curves(fit: PolarFit) -> OyeCurves:
     return OyeCurves(alpha0, float(fit.cl(alpha0, 1)))
 
 
-def separation_functions(fit: PolarFit, curves: OyeCurves, alpha: np.ndarray):
+def separation_functions(fit: Curve, curves: OyeCurves, alpha: np.ndarray):
     """(C_L,inv, f_st, C_L,fs) at ``alpha`` (radians), Hansen et al. (2004) eqs (9)–(11)."""
     cl = np.asarray(fit.cl(alpha), float)
     inv = curves.inviscid(alpha)
@@ -70,7 +72,7 @@ def separation_functions(fit: PolarFit, curves: OyeCurves, alpha: np.ndarray):
 
 
 def oye_periodic(
-    fit: PolarFit, alpha_of_t: np.ndarray, period: float, tau_hat: float = OYE_TAU_HAT
+    fit: Curve, alpha_of_t: np.ndarray, period: float, tau_hat: float = OYE_TAU_HAT
 ) -> dict[str, np.ndarray]:
     """The periodic response of Øye's model to α(t) sampled uniformly over one ``period``
     (half-chord time units): lift C_L(t) and separation f(t)."""
@@ -86,7 +88,7 @@ def oye_periodic(
 
 
 def oye_plunge(
-    fit: PolarFit,
+    fit: Curve,
     alpha_star_deg: float,
     k: float,
     a_eff_deg: float,

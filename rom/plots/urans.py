@@ -29,6 +29,8 @@ def fig9b_lift_change(table: pd.DataFrame) -> plt.Figure:
     bars += [
         ("dCL_rom", "ROM (4.17) at the URANS amplitude, same polar"),
         ("dCL_quasi_steady_polar", r"quasi-steady: static data over $\alpha_{eff}(t)$"),
+        ("dCL_oye", "Øye (1991), same polar"),
+        ("dCL_oye_pchip", "Øye (1991), PCHIP through the static points"),
     ]
     bars = [(c, lab) for c, lab in bars if c in table]
     w = 0.8 / len(bars)
@@ -38,7 +40,7 @@ def fig9b_lift_change(table: pd.DataFrame) -> plt.Figure:
     ax.set_xlabel(r"$\alpha^*$ (deg)")
     ax.set_ylabel(r"$\bar C_L - C_{L,s}(\alpha^*)$")
     ax.set_title("Lift enhancement / deficiency due to plunging")
-    ax.legend(fontsize=8)
+    ax.legend(fontsize=7)
     ax.grid(alpha=0.3)
     return fig
 

@@ -30,6 +30,7 @@ from .polar import MIN_POINTS, Polar, PolarError, read_polar
 
 __all__ = [
     "PolarFit",
+    "PchipCurve",
     "fit_polar",
     "save_fit",
     "read_fit",
@@ -42,18 +43,10 @@ __all__ = [
 KIRCHHOFF_RATIO_MAX = 1.25  # C_L/(2π sin α) above this is not a separated-flow lift: refuse x0
 
 
-@dataclass
-class PolarFit:
-    """Fitted curves of one polar (α in radians)."""
+class _OnThePolar:
+    """The range of angles a lift curve of ``self.polar`` may be evaluated on (radians)."""
 
     polar: Polar
-    cl_spline: BSpline
-    cd_spline: BSpline
-    ks_spline: BSpline
-    cd_friction: float
-    lam_cl: float
-    ks_held: np.ndarray = field(repr=False)  # on the polar's angles: k_S held (|C_L| small)
-    cd_friction_source: str = "zero-lift drag"
 
     @property
     def alpha_min(self) -> float:
@@ -67,11 +60,42 @@ class PolarFit:
         """Refuse angles outside the data (no silent extrapolation); radians."""
         if lo < self.alpha_min - 1e-12 or hi > self.alpha_max + 1e-12:
             raise PolarError(
-                f"{self.polar.source}: {what} {np.degrees(lo):.3g}..{np.degrees(hi):.3g} deg lie "
-                f"outside the polar's range {np.degrees(self.alpha_min):.3g}.."
+                f"{self.polar.source}: {what} {np.degrees(lo):.3g}..{np.degrees(hi):.3g} deg "
+                f"lie outside the polar's range {np.degrees(self.alpha_min):.3g}.."
                 f"{np.degrees(self.alpha_max):.3g} deg; use a polar that covers them (or "
                 "--mirror for a symmetric airfoil), or reduce the amplitude"
             )
+
+
+@dataclass(frozen=True)
+class PchipCurve(_OnThePolar):
+    """The static lift curve as a shape-preserving cubic (PCHIP) through the polar's own points:
+    no smoothing, no overshoot, a continuous slope but no second derivative to speak of; for
+    the routes that need none (time-domain models), in place of the smoothing spline's
+    :meth:`PolarFit.cl`.  Angles in radians."""
+
+    polar: Polar
+
+    def cl(self, alpha: np.ndarray | float, nu: int = 0) -> np.ndarray:
+        from scipy.interpolate import PchipInterpolator
+
+        if nu > 1:
+            raise ValueError("a PCHIP lift curve has no second derivative; use the spline fit")
+        return PchipInterpolator(self.polar.alpha, self.polar.cl)(alpha, nu)
+
+
+@dataclass
+class PolarFit(_OnThePolar):
+    """Fitted curves of one polar (α in radians)."""
+
+    polar: Polar
+    cl_spline: BSpline
+    cd_spline: BSpline
+    ks_spline: BSpline
+    cd_friction: float
+    lam_cl: float
+    ks_held: np.ndarray = field(repr=False)  # on the polar's angles: k_S held (|C_L| small)
+    cd_friction_source: str = "zero-lift drag"
 
     def cl(self, alpha: np.ndarray | float, nu: int = 0) -> np.ndarray:
         """C_L,s and its ν-th derivative (per radian^ν)."""

@@ -60,7 +60,9 @@ urans:
     caption: >-
       ΔC̄_L of the URANS cases against the theory (5.13), the ROM (4.17) at the URANS amplitude
       on the same fitted polar (what the O(ε²) truncation drops) and the quasi-steady mean of
-      the static data over α_eff(t) (what the smoothing spline changes).
+      the static data over α_eff(t) (what the smoothing spline changes), and Øye's engineering
+      dynamic-stall model (1991, published lag 3 c/U) on the same spline and on PCHIP through the
+      static points (model_ranking.csv ranks them all).
   fig10:
     title: "Fig. 10: lift over the last cycle"
     caption: >-

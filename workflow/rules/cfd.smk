@@ -141,6 +141,11 @@ rule plunge_validation:
             caption="../report/paper_comparison.rst",
             category="URANS validation",
         ),
+        ranking=report(
+            f"{VALIDATION_DIR}/model_ranking.csv",
+            caption="../report/model_ranking.rst",
+            category="URANS validation",
+        ),
         cost=report(
             f"{VALIDATION_DIR}/campaign_cost.csv",
             caption="../report/campaign_cost.rst",

@@ -335,10 +335,13 @@ def front_page_urans_figures():
 
 def front_page_urans_tables():
     tables = [f for f in cfd_targets() if f.endswith(".csv")]
-    cost = f"{VALIDATION_DIR}/campaign_cost.csv"
+    more = [
+        f"{VALIDATION_DIR}/model_ranking.csv",
+        f"{VALIDATION_DIR}/campaign_cost.csv",
+    ]
     return (
         tables
-        + ([cost] if tables else [])
+        + (more if tables else [])
         + [t for t in convergence_targets() if t.endswith(".csv")]
     )
 

@@ -32,6 +32,7 @@ rule report_page:
             name=[
                 "plunge_validation",
                 "paper_comparison",
+                "model_ranking",
                 "plunge_convergence",
                 "campaign_cost",
                 "verification",

@@ -11,7 +11,7 @@ from common import logged
 from rom.analysis.claims import paper_comparison
 from rom.analysis.formulas import read_derived
 from rom.analysis.tables import cfd_theory_curve
-from rom.analysis.validation import campaign_cost, cases_lesp, plunge_validation
+from rom.analysis.validation import campaign_cost, cases_lesp, model_ranking, plunge_validation
 from rom.plots import urans
 from rom.plots.common import save
 from rom.plots.theory import fig9a_mean_lift
@@ -23,6 +23,8 @@ with logged(snakemake.log[0]):
     formulas = read_derived(snakemake.input.derived)
     table, fit = plunge_validation(snakemake.input.polar, plunges, cfg, formulas)
     table.to_csv(snakemake.output.table, index=False)
+    ranking = model_ranking(table)
+    ranking.to_csv(snakemake.output.ranking, index=False)
     lev = None
     for observed in snakemake.input.observations:  # the LEV judged from the snapshots
         lev = {float(a): v for a, v in json.loads(Path(observed).read_text())["lev"].items()}
@@ -49,3 +51,4 @@ with logged(snakemake.log[0]):
         save(urans.fig_vorticity(snap, title), out[vorticity_figure[a]])
     print(table.to_string())
     print(comparison.to_string())
+    print(ranking.to_string())
