@@ -7,28 +7,28 @@ same line on standard error once a minute (the job log of a workflow run).
 
 from __future__ import annotations
 
-import re
 import sys
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from foamlib import FoamFile
+
 from rom.files import write_atomic
+
+from . import solver_log
 
 __all__ = ["Progress", "end_time", "STATUS_FILE"]
 
 STATUS_FILE = "status.txt"
-_NUM = r"[-+]?(?:\d+\.?\d*(?:[eE][-+]?\d+)?|nan|inf)"
 
 
 def end_time(case: Path) -> float | None:
     """``endTime`` of the case's controlDict (the run-on of a plunging case raises it)."""
     try:
-        text = (case / "system" / "controlDict").read_text()
-    except OSError:
+        return float(FoamFile(case / "system" / "controlDict")["endTime"])
+    except Exception:  # progress is a courtesy: an unreadable controlDict must not stop a run
         return None
-    m = re.search(r"^\s*endTime\s+(" + _NUM + r")\s*;", text, re.M)
-    return float(m.group(1)) if m else None
 
 
 def _clock(seconds: float) -> str:
@@ -55,15 +55,14 @@ class Progress:
 
     def update(self, text: str) -> str | None:
         """Read a new piece of the log; write the status line and return it (None: no step)."""
-        times = re.findall(r"^Time = (" + _NUM + r")", text, re.M)
+        times = solver_log.times(text)
         if not times:
             return None
         self._steps += len(times)
         self._time = float(times[-1])
-        co = re.findall(r"Courant Number mean: " + _NUM + r" max: (" + _NUM + r")", text)
-        dts = re.findall(r"^deltaT = (" + _NUM + r")", text, re.M)
-        self._courant = float(co[-1]) if co else self._courant
-        self._dt = float(dts[-1]) if dts else self._dt
+        co, dts = solver_log.courant_max(text), solver_log.time_steps(text)
+        self._courant = co[-1] if co else self._courant
+        self._dt = dts[-1] if dts else self._dt
         line = self.line()
         write_atomic(self.case / STATUS_FILE, line + "\n")
         now = time.monotonic()

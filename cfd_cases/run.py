@@ -20,13 +20,14 @@ import time
 from dataclasses import dataclass
 from pathlib import Path
 
+from . import solver_log
 from .directories import MANIFEST
 from .foam import foam_env, time_directories
 from .progress import Progress, end_time
 
 __all__ = ["CaseDiverged", "RunResult", "run_case", "check_log", "openfoam_available"]
 
-_NUM = r"[-+]?(?:\d+\.?\d*(?:[eE][-+]?\d+)?|nan|inf)"
+_NUM = solver_log.NUM
 
 
 class CaseDiverged(RuntimeError):
@@ -107,14 +108,11 @@ class Guards:
 
     def check(self, text: str) -> str | None:
         """What in this piece of solver output says the run diverged, or None."""
-        co = [
-            float(c)
-            for c in re.findall(r"Courant Number mean: " + _NUM + r" max: (" + _NUM + r")", text)
-        ]
+        co = solver_log.courant_max(text)
         bad = [c for c in co if not math.isfinite(c) or c > self.max_courant]
         if bad:
             return f"Courant number {bad[0]:.3g} above {self.max_courant:g}"
-        dts = [float(d) for d in re.findall(r"^deltaT = (" + _NUM + r")", text, re.M)]
+        dts = solver_log.time_steps(text)
         small = [d for d in dts if not d >= self.min_delta_t]
         if small:
             return f"time step {small[0]:.3g} below {self.min_delta_t:.3g} (1/100 of nominal)"
@@ -150,8 +148,8 @@ def _watch(proc, cmd, case, log, timeout, guards, poll, start, progress=None):
             if why:
                 proc.terminate()
                 proc.wait()
-                times = re.findall(r"^Time = (" + _NUM + r")", new, re.M)
-                when = f" near t = {times[-1]}" if times else ""
+                stopped = solver_log.times(new)
+                when = f" near t = {stopped[-1]}" if stopped else ""
                 raise CaseDiverged(
                     f"{case}: {why}{when}; the run is diverging and was stopped (reduce the "
                     "time step or the Courant limit, or add outer correctors); the case "
@@ -167,7 +165,7 @@ def check_log(
     skip_steps: int = 5,
 ) -> dict:
     """Scan a solver log; raise :class:`CaseDiverged` on NaN/inf, huge residuals or Courant."""
-    times = re.findall(r"^Time = (" + _NUM + r")", text, re.M)
+    times = solver_log.times(text)
     last_time = float(times[-1]) if times else None
     fatal = re.search(r"FOAM FATAL(?: IO)? ERROR:\s*\n(.+)", text)
     if fatal or re.search(r"sigFpe::sigHandler|Floating point exception \(core", text):
@@ -177,10 +175,7 @@ def check_log(
             f"{case}: the solver stopped{where} ({what}); a floating point "
             "exception means divergence: reduce the time step or smooth the mesh"
         )
-    courants = [
-        float(c)
-        for c in re.findall(r"Courant Number mean: " + _NUM + r" max: (" + _NUM + r")", text)
-    ]
+    courants = solver_log.courant_max(text)
     residuals = re.findall(r"Solving for (\w+), Initial residual = (" + _NUM + r")", text)
     for name, val in residuals:
         if val.lower() in ("nan", "inf", "-inf"):

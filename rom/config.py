@@ -22,6 +22,7 @@ __all__ = [
     "alpha_grid",
     "polar_set_config",
     "check_config",
+    "grid_note",
     "typed_overrides",
     "schema_problem",
 ]
@@ -254,17 +255,9 @@ _TOOLS = {
 }
 
 
-# the keys a source needs beyond those every polar set has (a file needs none of these)
-_SOURCE_KEYS = {
-    "file": ("path",),
-    "xfoil": ("mach", "n_crit", "alpha_deg"),
-    "neuralfoil": ("mach", "n_crit", "alpha_deg"),
-    "openfoam": ("alpha_deg",),
-}
-
-
 def _check_source(spec: Mapping, name: str) -> None:
-    """A polar source's tool is there before any job runs, and a tool gets its angles."""
+    """A polar source's tool is there before any job runs (the keys each source needs are the
+    schema's: workflow/schemas/config.schema.yaml)."""
     source = spec["source"]
     if source == "xfoil":
         missing = shutil.which("xfoil") is None or shutil.which("xvfb-run") is None
@@ -275,10 +268,4 @@ def _check_source(spec: Mapping, name: str) -> None:
     if missing:
         raise ConfigError(
             f"polar_sets.{name}.source: {source} is not installed here; {_TOOLS[source]}"
-        )
-    absent = [k for k in _SOURCE_KEYS[source] if k not in spec]
-    if absent:
-        raise ConfigError(
-            f"polar_sets.{name}: source {source} needs {', '.join(absent)} (the flow "
-            "conditions of the tool and the [start, stop, step] angles it runs)"
         )

@@ -300,9 +300,13 @@ def test_a_file_polar_set_needs_no_tool_keys_and_a_missing_tool_is_refused(confi
     tool = {**spec, "source": "xfoil"}
     del tool["path"]
     cfg = {**config, "polar_sets": {"x": tool}, "active_polar_sets": ["x"]}
-    monkeypatch.setattr(rc.shutil, "which", lambda name: f"/usr/bin/{name}")
-    with pytest.raises(rc.ConfigError, match=r"polar_sets.x: source xfoil needs mach, n_crit"):
-        rc.check_config(cfg, ROOT)
+    # a tool needs its flow conditions and angles: the schema says so, naming the set
+    import yaml
+
+    schema = yaml.safe_load((ROOT / "workflow/schemas/config.schema.yaml").read_text())
+    problem = rc.schema_problem(cfg, schema)
+    assert problem.startswith("polar_sets.x:") and "'mach' is a required property" in problem
+    assert rc.schema_problem({**config}, schema) is None  # the file sets need none of them
     monkeypatch.setattr(rc.shutil, "which", lambda name: None)
     with pytest.raises(rc.ConfigError, match=r"polar_sets.x.source: xfoil is not installed.*apt"):
         rc.check_config(cfg, ROOT)

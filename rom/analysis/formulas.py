@@ -20,6 +20,7 @@ from ..files import write_atomic
 
 __all__ = [
     "to_latex",
+    "derivative_symbol",
     "write_all",
     "DerivedFormulas",
     "read_derived",
@@ -31,12 +32,19 @@ __all__ = [
 _LATEX_NAMES = {"C_Ls": "C_{L,s}", "x_0": "x_0", "k_S": "k_S"}
 
 
+def derivative_symbol(sym: sp.Symbol) -> tuple[str, int] | None:
+    """(curve, j) of a symbol standing for the j-th derivative at α* of a polar curve
+    (``C_Ls_2`` → ("C_Ls", 2); curves C_Ls, k_S, x_0), else None."""
+    base, _, order = sym.name.rpartition("_")
+    return (base, int(order)) if base in _LATEX_NAMES and order.isdigit() else None
+
+
 def _latex_symbol_names(expr: sp.Expr) -> dict[sp.Symbol, str]:
     names: dict[sp.Symbol, str] = {}
     for sym in expr.free_symbols:
-        base, _, order = sym.name.rpartition("_")
-        if base in _LATEX_NAMES and order.isdigit():
-            primes = "'" * int(order) if int(order) <= 3 else f"^{{({order})}}"
+        if (d := derivative_symbol(sym)) is not None:
+            base, order = d
+            primes = "'" * order if order <= 3 else f"^{{({order})}}"
             names[sym] = f"{_LATEX_NAMES[base]}{primes}"
     names.update(
         {

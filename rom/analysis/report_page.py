@@ -18,6 +18,7 @@ from pathlib import Path
 import pandas as pd
 
 from ..engine.derive import eval_srepr
+from .formulas import derivative_symbol
 
 __all__ = [
     "Figure",
@@ -26,7 +27,6 @@ __all__ = [
     "formula_mathml",
     "formulas_section",
     "front_page",
-    "slug",
 ]
 
 # the derivation the page shows: the paper's model and route (the page of every derived
@@ -112,9 +112,8 @@ def formula_mathml(srepr: str) -> str:
     names: dict[str, str] = {}
     subs = {}
     for i, sym in enumerate(sorted(expr.free_symbols, key=lambda s: s.name)):
-        base, _, order = sym.name.rpartition("_")
-        if base in _BASES and order.isdigit():
-            markup = _derivative_mathml(*_BASES[base], int(order))
+        if (d := derivative_symbol(sym)) is not None:
+            markup = _derivative_mathml(*_BASES[d[0]], d[1])
         elif sym.name in _BASES:
             markup = _derivative_mathml(*_BASES[sym.name], 0)
         elif sym.name in _NAMED:
@@ -213,8 +212,3 @@ def front_page(title: str, subtitle: str, sections: Sequence[Section]) -> str:
         f"<h1>{html.escape(title)}</h1><p>{subtitle}</p>"
         f"<nav><b>Contents</b><ul>{''.join(toc)}</ul></nav>{''.join(body)}</body></html>"
     )
-
-
-def slug(text: str) -> str:
-    """An HTML anchor for a title."""
-    return re.sub(r"[^a-z0-9]+", "-", text.lower()).strip("-")
