@@ -185,7 +185,8 @@ def _static_options(p: argparse.ArgumentParser) -> None:
 
 def export_reference(src: Path, dst: Path) -> dict:
     """Copy the polar, its provenance, the per-case summaries, the vorticity snapshots (gridded,
-    float16; no OpenFOAM fields, no meshes) and the mesh study's table with its provenance."""
+    float16; no OpenFOAM fields, no meshes), the mesh study's table with its provenance and the
+    static branches (their polars, provenance and per-angle summaries)."""
     if not (src / "static").exists():
         raise ValueError(f"{src}: no static/ summaries; run the campaign first")
     dst.mkdir(parents=True, exist_ok=True)
@@ -201,10 +202,11 @@ def export_reference(src: Path, dst: Path) -> dict:
         if (src / name).exists():
             shutil.copy2(src / name, dst / name)
             copied.append(name)
-    for sub in ("static", "plunge"):
+    for sub in ("static", "plunge", "branches", "branches/up", "branches/down"):
         if (src / sub).exists():
             (dst / sub).mkdir(exist_ok=True)
-            for f in sorted([*(src / sub).glob("*.json"), *(src / sub).glob("*.npz")]):
+            found = [*(src / sub).glob("*.json"), *(src / sub).glob("*.npz")]
+            for f in sorted([*found, *(src / sub).glob("polar_*.csv")]):
                 shutil.copy2(f, dst / sub / f.name)
                 copied.append(f"{sub}/{f.name}")
     return {"copied": copied, "to": str(dst)}

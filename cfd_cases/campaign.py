@@ -8,6 +8,7 @@ Plunging cases start from the converged static solution at α*.
 
 from __future__ import annotations
 
+import inspect
 import json
 import math
 import platform
@@ -31,6 +32,8 @@ from .spectra import lift_spectrum
 
 __all__ = [
     "run_static",
+    "run_sweep",
+    "branch_order",
     "run_plunge",
     "static_solution",
     "plunge_case_dir",
@@ -229,21 +232,49 @@ def run_sweep(
     With ``summaries`` (a directory) each angle's summary is written there as ``a{α}.json``
     as it finishes, and an angle whose summary is there is not run again: a sweep stopped
     mid-way resumes at its first unfinished angle (that one from its last written time).
+    Each summary records under ``sweep`` the start and the settings it was run with; a kept
+    summary run otherwise (a changed ``urans_time``, another start) is refused, not reused.
     """
     root, prev = Path(root), Path(start)
     out_dir = Path(summaries) if summaries is not None else None
+    # what made each summary: a kept one must match what is asked now, else it is stale
+    # (resolved against run_static's defaults: the command line and the workflow spell them
+    # differently; the processes do not change the flow)
+    defaults = inspect.signature(run_static).parameters
+    keys = ("reynolds", "airfoil", "iterations", "urans_time", "urans_dt", "tol")
+    keys += ("outer_correctors",)
+    asked = {"level": level, **{k: static_kw.get(k, defaults[k].default) for k in keys}}
     done = []
     for a in alphas_deg:
         path = out_dir / f"a{a:g}.json" if out_dir is not None else None
+        made = {"start": str(prev), **asked}
         if path is not None and path.exists():
             summary = json.loads(path.read_text())
+            if summary.get("sweep") != made:
+                raise ValueError(
+                    f"{path}: this angle of the branch was run with {summary.get('sweep')}, "
+                    f"now asked for {made}; fix: delete {out_dir} and {root} to rerun the "
+                    "branch with the new settings, or restore them"
+                )
         else:
-            summary = run_static(a, root, level, branch_from=prev, **static_kw)
+            summary = {**run_static(a, root, level, branch_from=prev, **static_kw), "sweep": made}
             if path is not None:  # whole or not at all: a rerun trusts what it finds
                 write_atomic(path, json.dumps(to_jsonable(summary), indent=1))
         done.append(summary)
         prev = root / summary["case"]
     return done
+
+
+def branch_order(alpha_deg: list[float], direction: str) -> list[float]:
+    """The angles a static branch runs, in sweep order (issue 16): ``up`` all of them rising
+    (the first from a lower angle's solution); ``down`` the rest falling, from the top angle's
+    own solution (the campaign's, which starts the downward branch)."""
+    angles = sorted({float(a) for a in alpha_deg})
+    if direction == "up":
+        return angles
+    if direction == "down":
+        return angles[::-1][1:]
+    raise ValueError(f"branch direction {direction!r}: up or down")
 
 
 def static_solution(root: Path | str, summary: dict) -> Path:

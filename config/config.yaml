@@ -86,6 +86,12 @@ cfd:
   cycles: 8
   max_cycles: 16                  # a response not yet periodic after `cycles` runs on up to this
   plunge_outer_correctors: 10     # PIMPLE iterations per plunging step (4 let spurious bursts through)
+  # both static branches past stall (null: none): an upward sweep from the campaign's solution
+  # at up_from_deg through alpha_deg, each angle from the previous angle's final state, and a
+  # downward one from the campaign's solution at the top angle
+  branches:
+    alpha_deg: [14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25]
+    up_from_deg: 13
   # the static attached range on a second mesh level: the polar's mesh sensitivity (null: none)
   mesh_study:
     level: medium

@@ -239,6 +239,22 @@ def check_config(config: Mapping, base: Path | str = ".") -> dict[str, tuple[flo
                 f"cfd.mesh_study.alpha_deg: {extra} deg not in cfd.static_alpha_deg, so there is "
                 "no base-level result to compare with; add them there or drop them here"
             )
+    branches = cfd.get("branches")
+    if branches:
+        up_from, top = branches["up_from_deg"], max(branches["alpha_deg"])
+        if up_from >= min(branches["alpha_deg"]):
+            raise ConfigError(
+                f"cfd.branches.up_from_deg = {up_from:g} is not below the branch "
+                f"({min(branches['alpha_deg']):g}..{top:g} deg): the upward branch starts "
+                "from a lower angle's solution; lower it"
+            )
+        missing = [a for a in (up_from, top) if a not in cfd["static_alpha_deg"]]
+        if missing:
+            raise ConfigError(
+                f"cfd.branches: {missing} deg not in cfd.static_alpha_deg, so no campaign "
+                "solution to start the branch from (up: up_from_deg; down: the top angle); "
+                "add them there"
+            )
     ref = cfd.get("reference")
     if not cfd["enabled"] and ref is not None and not (base / ref).is_dir():
         raise ConfigError(

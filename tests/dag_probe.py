@@ -51,6 +51,7 @@ CHANGES: dict[str, object] = {
     "lesp.alpha_star_deg": [16.0],
     "verification.quick": False,
     "cfd.convergence": None,  # the study dropped
+    "cfd.branches.up_from_deg": 12.0,
     "cfd.k": 0.4,
     "cfd.a_eff_deg": 4.0,
     "cfd.airfoil": "NACA 0012 (renamed)",

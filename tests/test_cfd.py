@@ -637,6 +637,10 @@ def test_a_sweep_starts_each_angle_from_the_one_before_and_resumes(tmp_path, mon
     ran.clear()
     again = campaign.run_sweep([14.0, 15.0, 16.0], root, first, "tiny", summaries=out)
     assert ran == ["urans_a16"] and again[2]["alpha_deg"] == 16.0
+    # a kept summary from other settings is stale: refused with the fix, never reused
+    with pytest.raises(ValueError, match=r"a14.json: .*'urans_time': 60.0.*fix: delete"):
+        campaign.run_sweep([14.0, 15.0, 16.0], root, first, "tiny", summaries=out, urans_time=60.0)
+    assert sorted(p.name for p in out.iterdir()) == ["a14.json", "a15.json", "a16.json"]
     with pytest.raises(ValueError, match="--branch-from"):
         campaign.run_static(17.0, root, "tiny", branch_from=tmp_path / "missing")
 

@@ -120,6 +120,7 @@ EXPECTED = {
             "max_cycles",
             "plunge_outer_correctors",
             "processes",
+            "branches.up_from_deg",  # the campaign's; no committed branches yet
         )
     },
 }

@@ -102,3 +102,6 @@ def test_the_cluster_runtimes_cover_the_measured_case_costs():
     run_on = cfd["max_cycles"] / cfd["cycles"]
     assert limits["cfd_static"]["runtime"] >= 1.5 * slowest["static"] / 60
     assert limits["cfd_plunge"]["runtime"] >= 1.5 * run_on * slowest["plunge"] / 60
+    # a static branch is one job of all its angles, one after another
+    n_branch = len(cfd["branches"]["alpha_deg"])
+    assert limits["cfd_branch"]["runtime"] >= 1.5 * n_branch * slowest["static"] / 60

@@ -50,6 +50,14 @@ def test_the_test_configuration_parses(tmp_path):
         (lambda c: c["kinematics"].update(a_eff_deg=31.0), ["kinematics.a_eff_deg = 31"]),
         (lambda c: c["rom"].update(k_hff=0.5), ["unknown key rom.k_hff", "did you mean rom.k_hf"]),
         (
+            lambda c: c["cfd"].update(branches={"alpha_deg": [14, 25], "up_from_deg": 15}),
+            ["cfd.branches.up_from_deg = 15", "not below the branch", "lower it"],
+        ),
+        (
+            lambda c: c["cfd"].update(branches={"alpha_deg": [14, 26], "up_from_deg": 13}),
+            ["cfd.branches: [26]", "cfd.static_alpha_deg", "add them"],
+        ),
+        (
             lambda c: c.update(active_polar_sets=["missing_set"]),
             ["active_polar_sets", "missing_set"],
         ),

@@ -19,3 +19,6 @@ cfd:
   mesh_study:  # one angle on a second level: the mesh-study rules end to end
     level: coarse
     alpha_deg: [2]
+  branches:  # both static branches of two angles: the branch rules and the hysteresis figure
+    alpha_deg: [6, 8]
+    up_from_deg: 5

@@ -1,5 +1,5 @@
 """The figures of the URANS validation (§6): Figs 9(b), 10, 11, 13, 14, 15, LESP of the cases
-(Fig. 12) and the mesh sensitivity of the static polar."""
+(Fig. 12), the mesh sensitivity of the static polar and its two branches past stall."""
 
 from __future__ import annotations
 
@@ -15,6 +15,7 @@ __all__ = [
     "fig_vorticity",
     "fig12_lesp_cfd",
     "fig_mesh_sensitivity",
+    "fig_static_hysteresis",
 ]
 
 
@@ -202,5 +203,28 @@ def fig_mesh_sensitivity(table: pd.DataFrame, levels: dict) -> plt.Figure:
         for ax in (top, bottom):
             ax.grid(alpha=0.3)
     fig.suptitle("Mesh sensitivity of the static URANS polar (attached range)")
+    fig.tight_layout()
+    return fig
+
+
+def fig_static_hysteresis(campaign, up, down, branch_deg: list[float]) -> plt.Figure:
+    """The static hysteresis loop past stall (issue 16): C_L and C_D of the upward and the
+    downward branch (``rom.polars.sources.branch_polar``) over their angles ``branch_deg`` and
+    two degrees below, against the campaign's polar, whose angles each started afresh."""
+    lo_deg = min(branch_deg) - 2.0
+    fig, axes = plt.subplots(1, 2, figsize=(10, 4))
+    for ax, coef, label in ((axes[0], "cl", r"$C_{L,s}$"), (axes[1], "cd", r"$C_{D,s}$")):
+        for polar, style, name in (
+            (campaign, dict(color="k", marker="x", ls="none", ms=7), "campaign (fresh starts)"),
+            (up, dict(color="tab:blue", marker="^", ls="-"), "upward sweep"),
+            (down, dict(color="tab:red", marker="v", ls="--"), "downward sweep"),
+        ):
+            keep = polar.alpha_deg >= lo_deg
+            ax.plot(polar.alpha_deg[keep], getattr(polar, coef)[keep], label=name, **style)
+        ax.set_xlabel(r"$\alpha$ (deg)")
+        ax.set_ylabel(label)
+        ax.grid(alpha=0.3)
+    axes[0].legend(fontsize=8)
+    fig.suptitle("Static URANS polar past stall: the two branches")
     fig.tight_layout()
     return fig

@@ -26,6 +26,7 @@ __all__ = [
     "neuralfoil_polar",
     "make_polar",
     "cfd_polar",
+    "branch_polar",
     "SourceError",
 ]
 
@@ -255,3 +256,27 @@ def cfd_polar(summaries: list[dict]) -> tuple[Polar, dict]:
         "settling_change": {f"{s['alpha_deg']:g}": s["settling_change"] for s in rows},
     }
     return polar, provenance
+
+
+def branch_polar(
+    campaign: list[dict], branch: list[dict], direction: str, start: dict
+) -> tuple[Polar, dict]:
+    """The static URANS polar of one flow state past stall (issue 16): the campaign's angles
+    below the branch, the branch's own angles (``cfd_cases.campaign.run_sweep``, each started
+    from its neighbour's final state) and, going ``down``, the campaign's angle ``start`` it
+    started from.  A polar from one branch, not a mix of the two states a fresh start can
+    land in.  Summaries as ``cfd_cases.campaign.run_static`` writes them."""
+    lo = min(s["alpha_deg"] for s in branch)
+    keep = [s for s in campaign if s["alpha_deg"] < lo]
+    if direction == "down":
+        top = max(s["alpha_deg"] for s in branch)
+        if start["alpha_deg"] <= top:
+            raise SourceError(
+                f"the downward branch {top:g}..{lo:g} deg starts at {start['alpha_deg']:g} deg, "
+                "not above it: start it from the campaign's solution at its top angle"
+            )
+        keep.append(start)
+    polar, prov = cfd_polar([*keep, *branch])
+    polar = replace(polar, source=f"{polar.source}; {direction}ward static branch")
+    branch_angles = sorted(s["alpha_deg"] for s in branch)
+    return polar, {**prov, "branch": direction, "branch_angles_deg": branch_angles}

@@ -93,6 +93,13 @@ urans:
     caption: >-
       Lift spectrum of the plunging case against the static case at 20°: lock-in of the wake to
       the forcing.
+  static_hysteresis:
+    title: "The two branches of the static URANS polar past stall"
+    caption: >-
+      C_L,s and C_D,s of an upward sweep (each angle's URANS from the final state of the angle
+      below) and a downward one from the top angle (cfd.branches), against the campaign's polar,
+      whose angles each started afresh and may land in either the low-lift separated or the
+      shedding high-lift state.
   mesh_sensitivity:
     title: "Mesh sensitivity of the static URANS polar"
     caption: >-

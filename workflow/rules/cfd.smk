@@ -50,6 +50,64 @@ rule cfd_polar:
         "../scripts/cfd_polar.py"
 
 
+rule cfd_branch:
+    # one flow state past stall (issue 16): each angle from its neighbour's final state; the
+    # per-angle summaries (not outputs, like the case directories) let a stopped branch resume
+    input:
+        start=branch_start,
+        campaign=expand(
+            f"{CFD_DIR}/static/a{{alpha}}.json", alpha=CFD["static_alpha_deg"]
+        ),
+        code=CODE["cfd_branch"],
+    output:
+        polar=f"{CFD_DIR}/branches/polar_{{direction}}.csv",
+        provenance=f"{CFD_DIR}/branches/polar_{{direction}}_provenance.json",
+    log:
+        f"{CFD_DIR}/logs/branch_{{direction}}.log",
+    wildcard_constraints:
+        direction="up|down",
+    conda:
+        "../envs/rom.yaml"
+    threads: CFD["processes"]
+    resources:
+        runtime=branch_runtime,
+        mem_mb=3000,
+    params:
+        cfd=cfd_keys(
+            "level", "airfoil", "reynolds", "iterations", "urans_time", "urans_dt"
+        ),
+        alpha_deg=lambda w: BRANCHES["alpha_deg"],
+        cases=lambda w: f"{CFD_DIR}/cases/branch_{w.direction}",
+        campaign_cases=f"{CFD_DIR}/cases",
+        summaries=lambda w: f"{CFD_DIR}/branches/{w.direction}",
+    script:
+        "../scripts/cfd_branch.py"
+
+
+rule static_hysteresis_figure:
+    input:
+        polar=f"{CFD_SOURCE}/polar.csv",
+        up=f"{CFD_SOURCE}/branches/polar_up.csv",
+        down=f"{CFD_SOURCE}/branches/polar_down.csv",
+        provenance=f"{CFD_SOURCE}/branches/polar_up_provenance.json",
+        code=CODE["static_hysteresis_figure"],
+    output:
+        report(
+            f"{VALIDATION_DIR}/figures/static_hysteresis.png",
+            caption="../report/static_hysteresis.rst",
+            category="URANS validation",
+        ),
+    log:
+        f"{VALIDATION_DIR}/logs/static_hysteresis.log",
+    conda:
+        "../envs/rom.yaml"
+    resources:
+        runtime=5,
+        mem_mb=500,
+    script:
+        "../scripts/static_hysteresis_figure.py"
+
+
 rule cfd_plunge:
     input:
         static=f"{CFD_DIR}/static/a{{alpha}}.json",

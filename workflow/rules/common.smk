@@ -61,6 +61,7 @@ CFD_SOURCE = CFD_DIR if CFD["enabled"] else CFD_REFERENCE
 VALIDATION_DIR = CFD_DIR if CFD["enabled"] else f"{R}/cfd_reference/{CFD['level']}"
 VORTICITY_FIGURES = {"fig11": 20, "fig13": 15}  # the paper's α* of Figs 11 and 13
 MESH_STUDY = CFD.get("mesh_study")  # the attached range on a second mesh level, or None
+BRANCHES = CFD.get("branches")  # both static branches past stall (issue 16), or None
 
 
 def cfd_keys(*keys):
@@ -198,6 +199,8 @@ CODE = {
     "verification": code("verification.py", *ENGINE),
     "validation": code("plunge_validation.py"),
     "cfd_polar": code("cfd_polar.py"),
+    "cfd_branch": code("cfd_branch.py"),
+    "static_hysteresis_figure": code("static_hysteresis_figure.py"),
     "plots": code("figure.py"),
     "verification_figure": code("verification_figure.py"),
     "mesh_sensitivity_figure": code("mesh_sensitivity_figure.py"),
@@ -301,8 +304,42 @@ def mesh_study_targets():
     return [f"{VALIDATION_DIR}/figures/mesh_sensitivity.png"] if present else []
 
 
+def branch_start(wildcards):
+    """The campaign angle a static branch starts from: below it (up), its top angle (down)."""
+    a = (
+        BRANCHES["up_from_deg"]
+        if wildcards.direction == "up"
+        else max(BRANCHES["alpha_deg"])
+    )
+    # the config's own spelling of the angle (13, not 13.0): the name the static rule writes
+    a = next(x for x in CFD["static_alpha_deg"] if x == a)
+    return f"{CFD_DIR}/static/a{a}.json"
+
+
+def branch_runtime(wildcards):
+    """Minutes for a whole branch: its angles one after another, at the static rule's 60
+    each (the cluster profile sets its own)."""
+    return 60 * len(BRANCHES["alpha_deg"])
+
+
+def branch_targets():
+    """Both static branches and the hysteresis figure: run (campaign) or committed."""
+    if CFD["enabled"]:
+        present = bool(BRANCHES)
+    else:
+        present = all(
+            Path(
+                workflow.basedir, CFD_REFERENCE or "-", f"branches/polar_{d}.csv"
+            ).exists()
+            for d in ("up", "down")
+        )
+    if not present:
+        return []
+    return [f"{VALIDATION_DIR}/figures/static_hysteresis.png"]
+
+
 def cfd_targets():
-    targets = mesh_study_targets()
+    targets = mesh_study_targets() + branch_targets()
     if not CFD["enabled"] and not reference_ready():
         return targets
     return (

@@ -144,6 +144,13 @@ properties:
       cycles: {type: integer, minimum: 3}
       max_cycles: {type: integer, minimum: 3}
       plunge_outer_correctors: {type: integer, minimum: 1}
+      branches:
+        type: [object, "null"]
+        additionalProperties: false
+        properties:
+          alpha_deg: {type: array, items: {type: number, minimum: -30, maximum: 30}, minItems: 2}
+          up_from_deg: {type: number, minimum: -30, maximum: 30}
+        required: [alpha_deg, up_from_deg]
       mesh_study:
         type: [object, "null"]
         additionalProperties: false

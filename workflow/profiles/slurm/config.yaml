@@ -26,3 +26,6 @@ set-resources:
   cfd_plunge:
     runtime: 180
     mem_mb: 3000
+  cfd_branch:  # one job of all the branch's angles (cfd.branches.alpha_deg: 12) in turn
+    runtime: 2160
+    mem_mb: 3000

@@ -1,0 +1,35 @@
+"""Rule cfd_branch: one static branch past stall (up or down), angle after angle from the
+previous angle's final state, and its polar with provenance (issue 16)."""
+
+import json
+from pathlib import Path
+
+from common import logged
+
+from cfd_cases.campaign import branch_order, run_sweep, static_solution
+from rom.polars import write_csv
+from rom.polars.sources import branch_polar
+
+with logged(snakemake.log[0]):
+    c = snakemake.params.cfd
+    direction = snakemake.wildcards.direction
+    start = json.loads(Path(snakemake.input.start).read_text())
+    summaries = run_sweep(
+        branch_order(snakemake.params.alpha_deg, direction),
+        snakemake.params.cases,
+        static_solution(snakemake.params.campaign_cases, start),
+        c["level"],
+        # each angle's summary as it finishes: a stopped branch resumes at its first unfinished
+        summaries=snakemake.params.summaries,
+        reynolds=c["reynolds"],
+        airfoil=c["airfoil"],
+        iterations=c["iterations"],
+        urans_time=c["urans_time"],
+        urans_dt=c["urans_dt"],
+        processes=snakemake.threads,
+    )
+    campaign = [json.loads(Path(p).read_text()) for p in snakemake.input.campaign]
+    polar, prov = branch_polar(campaign, summaries, direction, start)
+    write_csv(polar, Path(snakemake.output.polar))
+    Path(snakemake.output.provenance).write_text(json.dumps(prov, indent=1))
+    print(json.dumps({"branch": direction, "angles_deg": prov["branch_angles_deg"]}))
