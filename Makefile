@@ -78,6 +78,7 @@ bench: install-dev
 	$(BIN)/python benchmarks/bench_predict.py
 	$(BIN)/python benchmarks/bench_simulate.py
 	$(BIN)/python benchmarks/bench_validation.py
+	$(BIN)/python benchmarks/bench_finite_amplitude.py
 	$(BIN)/python benchmarks/bench_workflow.py
 	$(BIN)/python benchmarks/bench_reference_models.py
 

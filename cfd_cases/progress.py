@@ -75,7 +75,7 @@ class Progress:
         t = self._time
         parts = [f"{self.application} t = {t:.4g}"]
         if self.end:
-            done = (t - self.start) / max(self.end - self.start, 1e-12)
+            done = t / self.end  # of the whole run, also when this one resumed it mid-way
             parts[0] += f" of {self.end:.4g} ({100 * done:.0f} %)"
         if self.period:
             total = f" of {self.end / self.period:.3g}" if self.end else ""

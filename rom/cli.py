@@ -15,7 +15,7 @@ from .engine.derive import ROUTES, TRUNCATIONS, DeriveOptions, derive
 from .engine.model import SUCTION_CHOICES
 from .engine.scaling import LIFT_DYNAMICS, MOTIONS, TAU_V_SCALINGS
 from .files import replacing
-from .parameters import FIT_RANGE_DEG, OYE_TAU_HAT, plunge_amplitude
+from .parameters import AVERAGING_METHODS, FIT_RANGE_DEG, OYE_TAU_HAT, plunge_amplitude
 
 __all__ = ["main", "build_parser"]
 
@@ -227,6 +227,14 @@ def build_parser() -> argparse.ArgumentParser:
     )
     _add_polar_args(a)
     _add_motion_args(a)
+    a.add_argument(
+        "--method",
+        choices=AVERAGING_METHODS,
+        default="series",
+        help="series: the derived O(ε²) formulas (5.13)-(5.23), the paper's; finite: averaging "
+        "at the actual amplitude, the ROM's periodic response harmonic by harmonic "
+        "(default: %(default)s)",
+    )
     sm = sub.add_parser(
         "simulate",
         help="cycle means of the periodic orbit of the ROM for a polar",
@@ -332,7 +340,7 @@ def _cmd_averaged(args: argparse.Namespace) -> int:
 
     kin, settings = _kinematics(args)  # the motion's checks first: they cost nothing
     fit = _load_fit(args)
-    _print_record(averaged(fit, kin, settings), args.json)
+    _print_record(averaged(fit, kin, settings, method=args.method), args.json)
     return 0
 
 

@@ -18,6 +18,7 @@ from dataclasses import dataclass, fields
 __all__ = [
     "FIT_RANGE_DEG",
     "OYE_TAU_HAT",
+    "AVERAGING_METHODS",
     "HALF_CHORD",
     "LIFT_DYNAMICS_CHOICES",
     "ROMConstants",
@@ -35,6 +36,9 @@ FIT_RANGE_DEG = (-30.0, 30.0)
 # Uτ/b of the separation lag of Øye's reference model (rom.numerics.reference_models): 3 chords
 # travelled, as published (Øye 1991; Hansen, Gaunaa & Madsen 2004 give 3–4 c/U)
 OYE_TAU_HAT = 6.0
+# how a cycle mean is averaged: the derived O(ε²) series (the paper's) or at the actual
+# amplitude (the ROM's periodic response harmonic by harmonic, rom.numerics.finite_amplitude)
+AVERAGING_METHODS = ("series", "finite")
 
 
 def plunge_amplitude(k: float, a_eff_deg: float) -> float:

@@ -697,3 +697,6 @@ def test_a_running_case_reports_time_cycle_courant_and_an_eta(tmp_path, capsys):
     assert "Courant max 29.8, Δt 0.0146, 50.00 s/step, ETA 2m (" in line  # as long again
     assert line in capsys.readouterr().err
     assert progress.update("no step in this piece\n") is None
+    # a run resumed at 6 c/U: the share of the whole run, not of what is left
+    resumed = Progress(tmp_path, "pimpleFoam", 6.0, end_time(tmp_path), period=6.283, every=0)
+    assert "t = 6.283 of 12.57 (50 %)" in resumed.update(log)

@@ -10,8 +10,9 @@ import numpy as np
 
 from ..engine.derive import DeriveOptions, derive, thrust_control_parameter
 from ..numerics.evaluate import evaluate
+from ..numerics.finite_amplitude import finite_amplitude_periodic
 from ..numerics.simulate import Case, ModelParameters, jones_wagner, simulate_periodic
-from ..parameters import ROMConstants
+from ..parameters import AVERAGING_METHODS, ROMConstants
 from ..polars.fits import kirchhoff_derivatives
 
 __all__ = [
@@ -88,15 +89,25 @@ def _context(kin: Kinematics, settings: ROMSettings) -> dict[str, object]:
 
 
 def averaged(
-    fit, kin: Kinematics, settings: ROMSettings | None = None, formulas=None
+    fit,
+    kin: Kinematics,
+    settings: ROMSettings | None = None,
+    formulas=None,
+    method: str = "series",
 ) -> dict[str, object]:
     """Cycle-mean lift, drag and separation of the paper's analysis for a fitted polar.
 
-    Evaluates the engine's derived O(ε²) corrections (``rom.engine.derive``) with the fitted
-    C_L,s, k_S and Kirchhoff x0 and their derivatives at α*.  ``kin.alpha_deg`` may be an array.
-    ``formulas`` (a :class:`rom.analysis.formulas.DerivedFormulas`, e.g. the workflow's
-    ``derived.json``) gives the corrections; by default they are derived (or read from the
-    engine's cache).
+    ``method="series"`` (the paper's): evaluates the engine's derived O(ε²) corrections
+    (``rom.engine.derive``) with the fitted C_L,s, k_S and Kirchhoff x0 and their derivatives
+    at α*.  ``kin.alpha_deg`` may be an array.  ``formulas`` (a
+    :class:`rom.analysis.formulas.DerivedFormulas`, e.g. the workflow's ``derived.json``) gives
+    the corrections; by default they are derived (or read from the engine's cache).
+
+    ``method="finite"``: averaging at the actual amplitude, without the O(ε²) truncation: the
+    cycle means of the ROM's periodic response computed harmonic by harmonic
+    (:func:`rom.numerics.finite_amplitude.finite_amplitude_periodic`; no time marching), the
+    static nonlinearities taken along the actual α_eff(t).  It needs no derivative of the
+    polar at α*, so it holds where A_eff spans the stall drop.  Same keys.
 
     Returns
     -------
@@ -106,6 +117,10 @@ def averaged(
     """
 
     settings = settings or ROMSettings()
+    if method not in AVERAGING_METHODS:
+        raise ValueError(f"method {method!r}: one of {', '.join(AVERAGING_METHODS)}")
+    if method == "finite":
+        return _finite_amplitude(fit, kin, settings)
     scalar = np.ndim(kin.alpha_deg) == 0
     alpha = np.atleast_1d(np.radians(np.asarray(kin.alpha_deg, dtype=float)))
     lo, hi = float(np.min(alpha)) - kin.a_eff, float(np.max(alpha)) + kin.a_eff
@@ -169,53 +184,132 @@ def averaged(
     }
 
 
+_PARAMETERS: dict[tuple, tuple[object, ModelParameters]] = {}
+
+
+def _model_parameters(fit, settings: ROMSettings, suction) -> ModelParameters:
+    """One :class:`ModelParameters` per fit and settings, so that the compiled model (cached
+    per parameters object in ``rom.numerics.simulate``) is built once, not at every call."""
+    key = (id(fit), settings, suction)
+    hit = _PARAMETERS.get(key)
+    if hit is None or hit[0] is not fit:
+        params = ModelParameters(
+            **settings.constants(),
+            lift_curve=fit.cl_spline,
+            separation_curve=lambda a: fit.x0(a, strict=False),
+            suction=fit.ks_spline if suction == "alpha" else suction,
+        )
+        if len(_PARAMETERS) > 64:  # a long-lived process fitting many polars
+            _PARAMETERS.clear()
+        hit = _PARAMETERS[key] = (fit, params)
+    return hit[1]
+
+
+def _periodic_model(fit, kin: Kinematics, settings: ROMSettings, alphas, eps: float = 1.0):
+    """The ROM (4.17) on a fitted polar and one motion per mean angle: the model numbers and
+    the cases (U = 1/ε, b = 1), after refusing an oscillation off the polar or its x0."""
+    for alpha in alphas:
+        fit.check_range(
+            alpha - kin.a_eff, alpha + kin.a_eff, what="the oscillation α* ± A_eff spans"
+        )
+        fit.x0(np.linspace(alpha - kin.a_eff, alpha + kin.a_eff, 41))  # an undefined x0: now
+    suction = (
+        "alpha"
+        if settings.suction == "alpha"
+        else float(fit.ks(alphas[0]) if settings.k_S_constant is None else settings.k_S_constant)
+    )
+    params = _model_parameters(fit, settings, suction)
+    cases = [
+        Case(
+            float(alpha),
+            np.radians(kin.pitch_amplitude_deg),
+            kin.H,
+            np.radians(kin.phase_deg),
+            kin.k,
+            1.0 / eps,
+        )
+        for alpha in alphas
+    ]
+    return params, cases
+
+
+def _means(fit, kin: Kinematics, r, i: int, alpha: float) -> dict[str, float | None]:
+    """The cycle means of case ``i`` of a periodic result, in the keys of :func:`averaged`. C_D
+    adds the polar's skin friction: the ROM's drag is C_D − C_D,f by the definition
+    (5.16)–(5.17) of k_S."""
+    cd_s = float(fit.cd(alpha))
+    d_drag = float(r.CD_mean[i] - r.CD_s[i])
+    chi = None
+    if kin.motion == "plunge" and kin.H > 0:
+        chi = -d_drag / (kin.H**2 * kin.k**2 / 4)  # (6.2) with the sign of χ_T
+    return {
+        "CL_s": float(r.CL_s[i]),
+        "CL_mean": float(r.CL_mean[i]),
+        "CD_s": cd_s,
+        "CD_mean": cd_s + d_drag,
+        "chi_T": chi,
+        "xs_0": float(r.xs_0[i]),
+        "xs_mean": float(r.xs_mean[i]),
+    }
+
+
+def _finite_amplitude(fit, kin: Kinematics, settings: ROMSettings) -> dict[str, object]:
+    """:func:`averaged` with ``method="finite"``: every mean angle in one vectorised solve."""
+    scalar = np.ndim(kin.alpha_deg) == 0
+    alpha = np.atleast_1d(np.radians(np.asarray(kin.alpha_deg, dtype=float)))
+    if settings.suction == "alpha" or settings.k_S_constant is not None:
+        params, cases = _periodic_model(fit, kin, settings, alpha)  # one model, every α*
+        r = finite_amplitude_periodic(params, cases)
+        rows = [_means(fit, kin, r, i, a) for i, a in enumerate(alpha)]
+    else:  # k_S frozen at each α*: a model per angle
+        rows = []
+        for a in alpha:
+            params, cases = _periodic_model(fit, kin, settings, [a])
+            rows.append(_means(fit, kin, finite_amplitude_periodic(params, cases), 0, a))
+    keys = ("CL_s", "CL_mean", "CD_s", "CD_mean", "chi_T", "xs_0", "xs_mean")
+
+    def out(key):
+        v = [row[key] for row in rows]
+        if v[0] is None:
+            return None
+        return v[0] if scalar else np.array(v, dtype=float)
+
+    return {
+        "alpha_deg": kin.alpha_deg if scalar else np.asarray(kin.alpha_deg, float),
+        **_context(kin, settings),
+        **{key: out(key) for key in keys},
+        "xs_0_clipped": bool(np.any(fit.x0_flags(alpha))) if scalar else fit.x0_flags(alpha),
+        "dCL_dalpha": _per_angle(fit.cl(alpha, 1), scalar),
+        "d2CL_dalpha2": _per_angle(fit.cl(alpha, 2), scalar),
+        "k_S": _per_angle(fit.ks(alpha), scalar),
+        "cd_friction": fit.cd_friction,
+    }
+
+
+def _per_angle(v, scalar: bool):
+    v = np.asarray(v, dtype=float)
+    return float(v[0]) if scalar else v
+
+
 def simulated(fit, kin: Kinematics, settings: ROMSettings | None = None, eps: float = 1.0):
     """Cycle means of the ROM's periodic orbit for a fitted polar (same keys as :func:`averaged`).
 
     The model is (4.17) with the fitted C_L,s, Kirchhoff x0 and k_S(α) (or its value at α*), at
-    the given finite amplitudes, with U = 1/ε and b = 1.  C_D adds the polar's skin friction: the
-    ROM's drag is C_D − C_D,f by the definition (5.16)–(5.17) of k_S.
+    the given finite amplitudes, with U = 1/ε and b = 1, integrated over one period by shooting
+    (:func:`rom.numerics.simulate.simulate_periodic`).
     """
 
     settings = settings or ROMSettings()
     if np.ndim(kin.alpha_deg) != 0:
         raise ValueError("simulated() takes one mean angle at a time")
     alpha = float(np.radians(kin.alpha_deg))
-    fit.check_range(alpha - kin.a_eff, alpha + kin.a_eff, what="the oscillation α* ± A_eff spans")
-    fit.x0(np.linspace(alpha - kin.a_eff, alpha + kin.a_eff, 41))  # refuse an undefined x0 now
-    params = ModelParameters(
-        **settings.constants(),
-        lift_curve=fit.cl_spline,
-        separation_curve=lambda a: fit.x0(a, strict=False),
-        suction=fit.ks_spline
-        if settings.suction == "alpha"
-        else float(fit.ks(alpha) if settings.k_S_constant is None else settings.k_S_constant),
-    )
-    case = Case(
-        alpha,
-        np.radians(kin.pitch_amplitude_deg),
-        kin.H,
-        np.radians(kin.phase_deg),
-        kin.k,
-        1.0 / eps,
-    )
-    r = simulate_periodic(params, [case])
-    cd_s = float(fit.cd(alpha))
-    d_drag = float(r.CD_mean[0] - r.CD_s[0])
-    chi = None
-    if kin.motion == "plunge" and kin.H > 0:
-        chi = -d_drag / (kin.H**2 * kin.k**2 / 4)  # (6.2) with the sign of χ_T
+    params, cases = _periodic_model(fit, kin, settings, [alpha], eps)
+    r = simulate_periodic(params, cases)
     return {
         "alpha_deg": kin.alpha_deg,
         **_context(kin, settings),
         "eps": eps,
-        "CL_s": float(r.CL_s[0]),
-        "CL_mean": float(r.CL_mean[0]),
-        "CD_s": cd_s,
-        "CD_mean": cd_s + d_drag,
-        "chi_T": chi,
-        "xs_0": float(r.xs_0[0]),
-        "xs_mean": float(r.xs_mean[0]),
+        **_means(fit, kin, r, 0, alpha),
         "dCL_dalpha": float(fit.cl(alpha, 1)),
         "d2CL_dalpha2": float(fit.cl(alpha, 2)),
         "k_S": float(fit.ks(alpha)),

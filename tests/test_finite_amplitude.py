@@ -1,0 +1,121 @@
+"""Averaging at finite amplitude (issue 15, item 3): the ROM's periodic response harmonic by
+harmonic, against the time-marched periodic orbit and, as the amplitude shrinks, against the
+derived O(ε²) series."""
+
+import dataclasses
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+from test_simulate import CASE, _params
+
+from rom.analysis.predict import Kinematics, ROMSettings, averaged, simulated
+from rom.numerics.finite_amplitude import NotLinearInState, finite_amplitude_periodic
+from rom.numerics.simulate import simulate_periodic
+from rom.polars import read_polar
+from rom.polars.fits import fit_polar
+
+CASES = [
+    CASE,
+    dataclasses.replace(CASE, alpha_star=0.3, U=5.0),
+    dataclasses.replace(CASE, H=0.0),
+    dataclasses.replace(CASE, A_alpha=0.0, H=0.3),  # α_eff over ±9°: far past small amplitude
+]
+
+
+@pytest.mark.parametrize("lift_dynamics", ["paper", "convective"])
+@pytest.mark.parametrize("tau_v_hat", [None, 0.0, 0.8])
+def test_the_frequency_domain_orbit_is_the_time_marched_one(lift_dynamics, tau_v_hat):
+    """Both are the periodic orbit of one linear system with the same forcing: they agree to
+    the integrator's tolerance (rtol 1e-11), at every amplitude, history and means."""
+    p = _params(lift_dynamics=lift_dynamics, tau_v_hat=tau_v_hat)
+    marched = simulate_periodic(p, CASES, samples=64)
+    fourier = finite_amplitude_periodic(p, CASES, samples=64)
+    for name in ("CL", "CD", "xs"):
+        a, b = getattr(marched, name), getattr(fourier, name)
+        assert np.abs(a - b).max() <= 1e-8 * max(1.0, np.abs(a).max()), name
+
+
+def test_a_model_nonlinear_in_its_states_is_refused(monkeypatch):
+    """The one-solve response rests on the aerodynamic states entering linearly; a model
+    where they do not is refused with the way out, not answered wrongly."""
+    from rom.numerics import simulate
+
+    p = _params()
+    model = simulate._Model(p, [CASE])
+    linear = type(model).dy_dtheta
+
+    def bent(self, theta, y):
+        return linear(self, theta, y) + 1e-3 * np.asarray(y) ** 2
+
+    monkeypatch.setattr(type(model), "dy_dtheta", bent)
+    with pytest.raises(NotLinearInState, match="harmonic balance"):
+        finite_amplitude_periodic(p, [CASE])
+
+
+@pytest.fixture(scope="module")
+def urans_fit():
+    return fit_polar(read_polar("cfd_cases/reference/coarse/polar.csv").mirrored())
+
+
+@pytest.mark.parametrize("alpha_deg", [0.0, 12.0, 14.0, 15.0, 16.0, 17.0, 18.0, 20.0])
+def test_on_the_urans_polar_it_is_the_full_roms_mean(urans_fit, alpha_deg):
+    """The sweep's cases (k = 0.5, A_eff = 5°), where A_eff spans the stall drop: the
+    finite-amplitude means are the shooting orbit's within the issue's 2 % of ΔC̄_L or 1e-3
+    (here far closer: the same orbit)."""
+    kin = Kinematics(alpha_deg, np.tan(np.radians(5.0)) / 0.5, 0.0, 0.0, 0.5)
+    f = averaged(urans_fit, kin, method="finite")
+    m = simulated(urans_fit, kin)
+    assert set(f) >= set(m) - {"eps"}
+    d_f, d_m = f["CL_mean"] - f["CL_s"], m["CL_mean"] - m["CL_s"]
+    assert abs(d_f - d_m) <= max(0.02 * abs(d_m), 1e-3)
+    assert abs(d_f - d_m) <= 1e-7
+    assert f["CD_mean"] == pytest.approx(m["CD_mean"], abs=1e-7)
+    # x0 clipped to [0, 1] has a kink: its sampled harmonics (N = 256) alias at O(N⁻²)
+    assert f["xs_mean"] == pytest.approx(m["xs_mean"], abs=256.0**-2)
+
+
+@pytest.mark.parametrize("lift_dynamics", ["paper", "convective"])
+def test_as_the_amplitude_shrinks_it_becomes_the_averaged_series(lift_dynamics):
+    """The series keeps the terms to O(ε²); what it neglects is O(ε³), so finite − series
+    shrinks at order 3 as A_eff halves (observed order above 2.5: more than the kept order 2)."""
+    fit = fit_polar(read_polar("resources/polars/naca0012_re700000_sheldahl1981.csv").mirrored())
+    settings = ROMSettings(lift_dynamics=lift_dynamics)
+    gaps = []
+    for a_eff in (1.0, 0.5, 0.25):
+        kin = Kinematics(12.0, np.tan(np.radians(a_eff)) / 0.5, 0.0, 0.0, 0.5)
+        s = averaged(fit, kin, settings)
+        f = averaged(fit, kin, settings, method="finite")
+        gaps.append([f[k] - s[k] for k in ("CL_mean", "CD_mean", "xs_mean")])
+    gaps = np.abs(np.array(gaps))
+    orders = np.log2(gaps[:-1] / gaps[1:])
+    assert (orders > 2.5).all(), orders
+
+
+def test_every_angle_at_once_equals_one_at_a_time(urans_fit):
+    kin = Kinematics(np.array([2.0, 9.0, 17.0]), 0.1, 0.0, 0.0, 0.5)
+    together = averaged(urans_fit, kin, method="finite")
+    for i, a in enumerate(kin.alpha_deg):
+        alone = averaged(urans_fit, dataclasses.replace(kin, alpha_deg=a), method="finite")
+        assert together["CL_mean"][i] == pytest.approx(alone["CL_mean"], abs=1e-12)
+        assert together["chi_T"][i] == pytest.approx(alone["chi_T"], abs=1e-9)
+
+
+def test_the_command_line_takes_the_method_and_keeps_its_keys():
+    """`rom averaged --method series|finite` (issue 15's contract): the same JSON keys."""
+    import json
+
+    base = [sys.executable, "-m", "rom.cli", "averaged", "--json", "--alpha-deg", "16"]
+    base += ["--polar", "cfd_cases/reference/coarse/polar.csv", "--mirror"]
+    base += ["--plunge-aeff-deg", "5"]
+    out = {}
+    for method in ("series", "finite"):
+        proc = subprocess.run([*base, "--method", method], capture_output=True, text=True)
+        assert proc.returncode == 0, proc.stderr
+        out[method] = json.loads(proc.stdout)
+    assert list(out["series"]) == list(out["finite"])
+    assert out["series"]["CL_s"] == out["finite"]["CL_s"]
+    assert out["series"]["CL_mean"] != out["finite"]["CL_mean"]  # A_eff spans the stall
+    proc = subprocess.run([*base, "--method", "exact"], capture_output=True, text=True)
+    assert proc.returncode == 2 and "--method" in proc.stderr
