@@ -5,6 +5,7 @@ sensitivity of the static polar and the campaign's cost."""
 from __future__ import annotations
 
 from collections.abc import Mapping
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -43,6 +44,9 @@ def plunge_validation(polar_csv: Path | str, plunges: list[dict], config: Mappin
     polar = read_polar(polar_csv, mirror=True)
     fit = fit_polar(polar.window(-30, 30))
     points = PchipCurve(polar.window(-30, 30))
+    # the ROM on the polar's own points: its lift curve (and with it Kirchhoff's x0) by PCHIP,
+    # the spline's k_S; for the finite-amplitude averaging, which needs no C″_L,s
+    on_points = replace(fit, cl_spline=points.interpolant)
     rows = []
     for p in sorted(plunges, key=lambda s: s["alpha_star_deg"]):
         a = p["alpha_star_deg"]
@@ -66,6 +70,9 @@ def plunge_validation(polar_csv: Path | str, plunges: list[dict], config: Mappin
                 else np.nan,
                 "dCL_theory": theory["CL_mean"] - theory["CL_s"],
                 "dCL_rom": rom["CL_mean"] - rom["CL_s"],
+                "dCL_finite_pchip": _lift_change(
+                    averaged(on_points, kin, settings, method="finite")
+                ),
                 "dCL_quasi_steady_polar": quasi_steady_lift_change(polar, a, p["H"], p["k"]),
                 "dCL_oye": oye_plunge(fit, a, p["k"], a_eff)["dCL"],
                 "dCL_oye_pchip": oye_plunge(points, a, p["k"], a_eff)["dCL"],
@@ -90,6 +97,11 @@ def plunge_validation(polar_csv: Path | str, plunges: list[dict], config: Mappin
 RANKED = (
     ("dCL_theory", "averaged theory O(ε²), (5.13)", "smoothing spline (GCV)"),
     ("dCL_rom", "full ROM (4.17), periodic orbit at the URANS amplitude", "smoothing spline (GCV)"),
+    (
+        "dCL_finite_pchip",
+        "ROM (4.17) averaged at finite amplitude (= its periodic orbit)",
+        "polar points (PCHIP)",
+    ),
     (
         "dCL_quasi_steady_polar",
         "quasi-steady: static points over α_eff(t)",
@@ -126,6 +138,42 @@ def model_ranking(table: pd.DataFrame, small: float = 0.02) -> pd.DataFrame:
             }
         )
     return pd.DataFrame(rows).sort_values("rms_dCL", kind="stable").reset_index(drop=True)
+
+
+def _lift_change(record: Mapping) -> float:
+    return record["CL_mean"] - record["CL_s"]
+
+
+def branch_validation(
+    polars: Mapping[str, Path | str], plunges: list[dict], config: Mapping, formulas=None
+) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """The URANS validation redone on each static branch past stall (issue 16).
+
+    ``polars`` maps a name (``campaign``, ``up``, ``down``) to its polar CSV.  Returns, per
+    plunging case and polar, the static C_L,s(α*) the polar gives and the plunging mean's
+    distance from it (which flow state the plunging flow is nearer), and :func:`model_ranking`
+    on each polar (the theory and the models fed a polar from one flow state, not a mix).
+    """
+    rows, rankings = [], []
+    for name, path in polars.items():
+        table, _ = plunge_validation(path, plunges, config, formulas)
+        for r in table.itertuples():
+            rows.append(
+                {
+                    "alpha_star_deg": r.alpha_star_deg,
+                    "polar": name,
+                    "CL_mean_cfd": r.CL_mean_cfd,
+                    "CL_s_cfd": r.CL_s_cfd,
+                    "dCL_cfd": r.dCL_cfd,
+                    "CD_s_cfd": r.CD_s_cfd,
+                    "chi_T_cfd": r.chi_T_cfd,
+                    "dCL_theory": r.dCL_theory,
+                    "dCL_rom": r.dCL_rom,
+                    "dCL_oye_pchip": r.dCL_oye_pchip,
+                }
+            )
+        rankings.append(model_ranking(table).assign(polar=name))
+    return pd.DataFrame(rows), pd.concat(rankings, ignore_index=True)
 
 
 def urans_label(plunge: Mapping) -> str:

@@ -76,12 +76,17 @@ class PchipCurve(_OnThePolar):
 
     polar: Polar
 
-    def cl(self, alpha: np.ndarray | float, nu: int = 0) -> np.ndarray:
+    @property
+    def interpolant(self):
+        """The PCHIP itself (callable as ``(alpha, nu)``, like the spline it stands in for)."""
         from scipy.interpolate import PchipInterpolator
 
+        return PchipInterpolator(self.polar.alpha, self.polar.cl)
+
+    def cl(self, alpha: np.ndarray | float, nu: int = 0) -> np.ndarray:
         if nu > 1:
             raise ValueError("a PCHIP lift curve has no second derivative; use the spline fit")
-        return PchipInterpolator(self.polar.alpha, self.polar.cl)(alpha, nu)
+        return self.interpolant(alpha, nu)
 
 
 @dataclass

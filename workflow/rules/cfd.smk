@@ -108,6 +108,46 @@ rule static_hysteresis_figure:
         "../scripts/static_hysteresis_figure.py"
 
 
+rule branch_validation:
+    input:
+        campaign=f"{CFD_SOURCE}/polar.csv",
+        up=f"{CFD_SOURCE}/branches/polar_up.csv",
+        down=f"{CFD_SOURCE}/branches/polar_down.csv",
+        plunge=validation_plunges(),
+        derived=f"{R}/derived/derived.json",
+        code=CODE["branch_validation"],
+    output:
+        table=report(
+            f"{VALIDATION_DIR}/branches/branch_validation.csv",
+            caption="../report/branch_validation.rst",
+            category="URANS validation",
+        ),
+        ranking=report(
+            f"{VALIDATION_DIR}/branches/model_ranking_by_branch.csv",
+            caption="../report/branch_validation.rst",
+            category="URANS validation",
+        ),
+    log:
+        f"{VALIDATION_DIR}/logs/branch_validation.log",
+    conda:
+        "../envs/rom.yaml"
+    resources:
+        runtime=5,
+        mem_mb=1000,
+    params:
+        # what plunge_validation reads (the theory's ROM constants; the URANS kinematics)
+        config=config_subset(
+            {
+                "rom": ALL,
+                "alpha_grid": ALL,
+                "cfd": ("k", "a_eff_deg"),
+                "lesp": ("critical",),
+            }
+        ),
+    script:
+        "../scripts/branch_validation.py"
+
+
 rule cfd_plunge:
     input:
         static=f"{CFD_DIR}/static/a{{alpha}}.json",

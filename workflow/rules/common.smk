@@ -201,6 +201,7 @@ CODE = {
     "cfd_polar": code("cfd_polar.py"),
     "cfd_branch": code("cfd_branch.py"),
     "static_hysteresis_figure": code("static_hysteresis_figure.py"),
+    "branch_validation": code("branch_validation.py"),
     "plots": code("figure.py"),
     "verification_figure": code("verification_figure.py"),
     "mesh_sensitivity_figure": code("mesh_sensitivity_figure.py"),
@@ -335,7 +336,10 @@ def branch_targets():
         )
     if not present:
         return []
-    return [f"{VALIDATION_DIR}/figures/static_hysteresis.png"]
+    return [
+        f"{VALIDATION_DIR}/figures/static_hysteresis.png",
+        f"{VALIDATION_DIR}/branches/branch_validation.csv",
+    ]
 
 
 def cfd_targets():

@@ -35,6 +35,7 @@ rule report_page:
                 "model_ranking",
                 "plunge_convergence",
                 "campaign_cost",
+                "branch_validation",
                 "verification",
                 "verification_table",
             ],

@@ -1,0 +1,21 @@
+"""Rule branch_validation: the URANS validation on the campaign polar and on each static
+branch past stall (issue 16): which flow state the plunging means are nearer, and the model
+ranking on a polar from one flow state."""
+
+import json
+from pathlib import Path
+
+from common import logged
+
+from rom.analysis.formulas import read_derived
+from rom.analysis.validation import branch_validation
+
+with logged(snakemake.log[0]):
+    plunges = [json.loads(Path(p).read_text()) for p in snakemake.input.plunge]
+    polars = {name: snakemake.input[name] for name in ("campaign", "up", "down")}
+    formulas = read_derived(snakemake.input.derived)
+    table, ranking = branch_validation(polars, plunges, snakemake.params.config, formulas)
+    table.to_csv(snakemake.output.table, index=False)
+    ranking.to_csv(snakemake.output.ranking, index=False)
+    print(table.to_string())
+    print(ranking.to_string())
