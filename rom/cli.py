@@ -251,11 +251,13 @@ def build_parser() -> argparse.ArgumentParser:
     r = sub.add_parser(
         "reference-model",
         help="cycle-mean lift of an engineering dynamic-stall model on the same polar",
-        description="Øye's dynamic-stall model (1991; Hansen, Gaunaa & Madsen 2004 form) for "
-        "plunging on the quasi-steady effective angle: the periodic state, its mean lift.",
+        description="Øye's dynamic-stall model (1991; Hansen, Gaunaa & Madsen 2004 form) or "
+        "Hansen, Gaunaa & Madsen's four-state Beddoes-Leishman-type model (Risø-R-1354, 2004; "
+        "its published constants) for plunging on the quasi-steady effective angle: the "
+        "periodic state, its mean lift.",
     )
     _add_polar_args(r)
-    r.add_argument("--model", choices=["oye"], default="oye")
+    r.add_argument("--model", choices=["oye", "hgm"], default="oye")
     r.add_argument("--alpha-deg", type=_finite, required=True, help="mean angle of attack α*")
     r.add_argument("--plunge-H", type=_nonnegative, default=0.0, help="plunge amplitude H / b")
     r.add_argument("--plunge-aeff-deg", type=_nonnegative, default=None, help="or its arctan(Hk)")
@@ -264,7 +266,8 @@ def build_parser() -> argparse.ArgumentParser:
         "--tau1-hat",
         type=_nonnegative,
         default=OYE_TAU_HAT,
-        help="Øye's separation lag Uτ/b (default: %(default)s, the published 3 c/U)",
+        help="the separation lag Uτ/b (Øye's τ, HGM's T_f; default: %(default)s, the "
+        "published 3 c/U of both)",
     )
     r.add_argument("--json", action="store_true", help="print one JSON object")
     f = sub.add_parser("fit", help="fitted curves of a polar on a grid")
@@ -354,7 +357,7 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
 
 
 def _cmd_reference_model(args: argparse.Namespace) -> int:
-    from .numerics.reference_models import oye_plunge
+    from .numerics.reference_models import reference_plunge
 
     if args.plunge_aeff_deg is not None and args.plunge_H:
         raise ValueError("give --plunge-H or --plunge-aeff-deg, not both")
@@ -364,7 +367,8 @@ def _cmd_reference_model(args: argparse.Namespace) -> int:
     else:
         a_eff = math.degrees(math.atan(args.plunge_H * args.k))
     fit = _load_fit(args)
-    _print_record(oye_plunge(fit, args.alpha_deg, args.k, a_eff, args.tau1_hat), args.json)
+    record = reference_plunge(args.model, fit, args.alpha_deg, args.k, a_eff, args.tau1_hat)
+    _print_record(record, args.json)
     return 0
 
 

@@ -33,6 +33,7 @@ def fig9b_lift_change(table: pd.DataFrame) -> plt.Figure:
         ("dCL_quasi_steady_polar", r"quasi-steady: static data over $\alpha_{eff}(t)$"),
         ("dCL_oye", "Øye (1991), same polar"),
         ("dCL_oye_pchip", "Øye (1991), PCHIP through the static points"),
+        ("dCL_hgm_pchip", "Hansen–Gaunaa–Madsen (2004), PCHIP through the static points"),
     ]
     bars = [(c, lab) for c, lab in bars if c in table]
     w = 0.8 / len(bars)
