@@ -19,6 +19,7 @@ from pathlib import Path
 import numpy as np
 
 from rom.files import write_atomic
+from rom.parameters import HALF_CHORD, plunge_amplitude
 
 from .acceptance import NotPeriodic, NotSettled, UnresolvedLift, plunge_summary, static_summary
 from .directories import initialize_from, write_case
@@ -364,7 +365,7 @@ def plunge_vorticity(
     root: Path | str, alpha_star_deg: float, k: float, a_eff_deg: float, airfoil: str
 ) -> dict:
     """Vorticity snapshots of the last cycle of a finished plunging case (Figs 11, 13)."""
-    period = 2 * math.pi * 0.5 / k
+    period = 2 * math.pi * HALF_CHORD / k
     case = plunge_case_dir(root, alpha_star_deg, k, a_eff_deg)
     return vorticity_snapshots(case, period, alpha_star_deg, airfoil)
 
@@ -394,7 +395,7 @@ def run_plunge(
     PIMPLE iterations per step (a lift that jumps at the step scale is refused, not run on).
     """
     root = Path(root)
-    H = math.tan(math.radians(a_eff_deg)) / k
+    H = plunge_amplitude(k, a_eff_deg)
     max_cycles = cycles if max_cycles is None else max_cycles
     if max_cycles < cycles:
         raise ValueError(f"max_cycles = {max_cycles} is below cycles = {cycles}")
@@ -436,9 +437,9 @@ def run_plunge(
                 raise
             n = min(n + max(cycles // 2, 1), max_cycles)
     moved = mesh_displacement(case)
-    if moved < 0.5 * spec.H * 0.5:
+    if moved < 0.5 * spec.H * HALF_CHORD:  # half the amplitude H b: the motion did not apply
         raise RuntimeError(
-            f"{case}: the mesh moved by {moved:.3g} only (expected {2 * H * 0.5:.3g});"
+            f"{case}: the mesh moved by {moved:.3g} only (expected {2 * H * HALF_CHORD:.3g});"
             " check constant/dynamicMeshDict"
         )
     times = _times(case)

@@ -19,6 +19,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from rom.parameters import HALF_CHORD
+
 from .geometry import naca4
 from .mesh import LEVELS, MeshLevel
 
@@ -137,7 +139,7 @@ class PlungeCase:
         _check_scheme(self.time_scheme)
         if not math.isfinite(self.k) or self.k <= 0 or self.k > 10:
             raise CaseError(f"reduced frequency k = {self.k} must lie in (0, 10]")
-        if not math.isfinite(self.H) or self.H <= 0 or self.H * 0.5 > 2.0:
+        if not math.isfinite(self.H) or self.H <= 0 or self.H * HALF_CHORD > 2.0:
             raise CaseError(
                 f"plunge amplitude H = {self.H} (per half chord) must be positive and the "
                 "displacement H b at most 2 chords"
@@ -153,7 +155,7 @@ class PlungeCase:
     @property
     def period(self) -> float:
         """T = 2π/ω with ω = kU/b, U = 1, b = 1/2."""
-        return 2 * math.pi * 0.5 / self.k
+        return 2 * math.pi * HALF_CHORD / self.k
 
     @property
     def delta_t(self) -> float:
@@ -164,7 +166,7 @@ class PlungeCase:
         h(t) = H b cos(ωt + φ), h down positive."""
         w = 2 * math.pi / self.period
         phi = math.radians(self.phase_deg)
-        hb = self.H * 0.5
+        hb = self.H * HALF_CHORD
         if abs(math.sin(phi)) < 1e-12:
             return -hb * (np.cos(w * t + phi) - math.cos(phi))
         # start at rest: ramp s(t) = (1 − cos(π t/T))/2 over the first cycle
