@@ -447,6 +447,14 @@ def test_a_convergence_manifest_gives_its_table_and_gci(tmp_path):
     assert list(table["case"]) == ["T/430", "T/860"]
     cl = next(g for g in gcis if g["quantity"] == "CL_mean")
     assert cl["gci"] == pytest.approx(3 * 0.1 / 1.0) and cl["extrapolated"] == pytest.approx(0.9)
+    # a finer level whose static case still runs: its C̄_L and C̄_D count, its ΔC̄_L waits
+    cases[1]["static"] = None
+    manifest.write_text(json.dumps({"cases": cases, "series": series}))
+    table, gcis = convergence_study(manifest)
+    assert np.isnan(table["dCL"].iloc[1]) and np.isnan(table["chi_T"].iloc[1])
+    by = {g["quantity"]: g for g in gcis}
+    assert by["CL_mean"]["gci"] == pytest.approx(3 * 0.1 / 1.0)
+    assert "no static C_L,s" in by["dCL"]["error"] and "gci" not in by["dCL"]
     cases[1]["plunge"] = "s/missing.json"
     manifest.write_text(json.dumps({"cases": cases, "series": series}))
     with pytest.raises(FileNotFoundError, match="missing.json.*not there"):

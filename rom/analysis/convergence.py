@@ -19,11 +19,13 @@ def plunge_convergence(cases: Mapping[str, tuple[dict, dict]]) -> pd.DataFrame:
     """The same plunging case on several meshes or time steps, side by side (issue 16).
 
     ``cases`` maps a label to (plunging summary, static summary at α* on the same mesh level),
-    both as written by ``cfd_cases.campaign``.  One row each: mesh level, cells, first cell,
-    steps per cycle, the mean step taken, time scheme, C̄_L, C̄_D, ΔC̄_L = C̄_L − C_L,s, χ_T by
-    (6.2), the response period, the cycle from which it is periodic, and the solver CPU time.
+    both as written by ``cfd_cases.campaign``; a static summary ``None`` (not run yet on that
+    level) leaves ΔC̄_L and χ_T of the case NaN rather than taking them from another mesh.
+    One row each: mesh level, cells, first cell, steps per cycle, the mean step taken, time
+    scheme, C̄_L, C̄_D, ΔC̄_L = C̄_L − C_L,s, χ_T by (6.2), the response period, the cycle from
+    which it is periodic, and the solver CPU time.
     """
-    rows = []
+    rows, nan = [], float("nan")
     for label, (p, s) in cases.items():
         prov, spec = p["provenance"], p.get("spec", {})
         q = p["H"] ** 2 * p["k"] ** 2 / 4
@@ -42,10 +44,10 @@ def plunge_convergence(cases: Mapping[str, tuple[dict, dict]]) -> pd.DataFrame:
                 "time_scheme": spec.get("time_scheme", "Euler"),
                 "CL_mean": p["CL_mean"],
                 "CD_mean": p["CD_mean"],
-                "CL_s": s["CL"],
-                "CD_s": s["CD"],
-                "dCL": p["CL_mean"] - s["CL"],
-                "chi_T": -(p["CD_mean"] - s["CD"]) / q,
+                "CL_s": nan if s is None else s["CL"],
+                "CD_s": nan if s is None else s["CD"],
+                "dCL": nan if s is None else p["CL_mean"] - s["CL"],
+                "chi_T": nan if s is None else -(p["CD_mean"] - s["CD"]) / q,
                 "response_period_cycles": period,
                 "cycles_run": p["cycles_run"],
                 "periodic_from_cycle": cycles_to_periodicity(
@@ -97,7 +99,8 @@ def convergence_study(manifest: Path | str) -> tuple[pd.DataFrame, list[dict]]:
     """The convergence table and GCIs that a manifest (``cases.json``) describes.
 
     The manifest lists ``cases`` (``label``, ``plunge`` and ``static`` summaries, paths relative
-    to the manifest) and ``series`` (``labels`` coarse → fine, refinement ``ratio`` of mesh size
+    to the manifest; ``static`` may be null while that level's static case runs) and
+    ``series`` (``labels`` coarse → fine, refinement ``ratio`` of mesh size
     or time step, the scheme's formal ``order`` where only two solutions exist).  Each series
     gives Roache's GCI of C̄_L, C̄_D and ΔC̄_L of its finest solution.
     """
@@ -108,6 +111,9 @@ def convergence_study(manifest: Path | str) -> tuple[pd.DataFrame, list[dict]]:
     for c in spec["cases"]:
         summaries = []
         for key in ("plunge", "static"):
+            if key == "static" and c.get(key) is None:
+                summaries.append(None)
+                continue
             path = base / c[key]
             if not path.is_file():
                 raise FileNotFoundError(
@@ -125,6 +131,19 @@ def convergence_study(manifest: Path | str) -> tuple[pd.DataFrame, list[dict]]:
             raise ValueError(f"{manifest}: series {s['name']!r} names unknown cases {unknown}")
         for quantity in ("CL_mean", "CD_mean", "dCL"):
             values = [float(by_label.loc[label, quantity]) for label in s["labels"]]
+            if not np.all(np.isfinite(values)):
+                missing = [
+                    lab for lab, v in zip(s["labels"], values, strict=True) if not np.isfinite(v)
+                ]
+                gcis.append(
+                    {
+                        "series": s["name"],
+                        "quantity": quantity,
+                        "values": values,
+                        "error": f"{missing}: no static C_L,s on that level yet",
+                    }
+                )
+                continue
             try:
                 g = grid_convergence_index(values, s["ratio"], s.get("order"))
             except ValueError as why:  # non-monotone three-level series: said, not hidden

@@ -278,7 +278,12 @@ def convergence_summaries():
     cases = json.loads(manifest.read_text())["cases"]
     base = Path(CFD_CONVERGENCE)
     return sorted(
-        {os.path.normpath(base / c[key]) for c in cases for key in ("plunge", "static")}
+        {
+            os.path.normpath(base / c[key])
+            for c in cases
+            for key in ("plunge", "static")
+            if c.get(key) is not None  # a static case still running
+        }
     )
 
 
