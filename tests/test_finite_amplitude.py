@@ -11,8 +11,8 @@ import pytest
 from test_simulate import CASE, _params
 
 from rom.analysis.predict import Kinematics, ROMSettings, averaged, simulated
-from rom.numerics.finite_amplitude import NotLinearInState, finite_amplitude_periodic
-from rom.numerics.simulate import simulate_periodic
+from rom.numerics.finite_amplitude import NotConverged, finite_amplitude_periodic
+from rom.numerics.simulate import long_integration, simulate_periodic
 from rom.polars import read_polar
 from rom.polars.fits import fit_polar
 
@@ -37,21 +37,39 @@ def test_the_frequency_domain_orbit_is_the_time_marched_one(lift_dynamics, tau_v
         assert np.abs(a - b).max() <= 1e-8 * max(1.0, np.abs(a).max()), name
 
 
-def test_a_model_nonlinear_in_its_states_is_refused(monkeypatch):
-    """The one-solve response rests on the aerodynamic states entering linearly; a model
-    where they do not is refused with the way out, not answered wrongly."""
+def _bent(p, coefficient):
+    """The compiled model of ``p`` with a quadratic term in x_s added to its own equation:
+    a ROM whose states enter nonlinearly (as a stall-aware lift would)."""
+    from rom.engine.model import SYM
     from rom.numerics import simulate
 
-    p = _params()
-    model = simulate._Model(p, [CASE])
-    linear = type(model).dy_dtheta
+    compiled = simulate._compiled(p)
+    i = compiled.rom.index[SYM.x_s]
+    linear = compiled.num.rhs
 
-    def bent(self, theta, y):
-        return linear(self, theta, y) + 1e-3 * np.asarray(y) ** 2
+    def rhs(x, ua, uh, values=None):
+        out = linear(x, ua, uh, values)
+        out[i] = out[i] - coefficient * np.asarray(x[i]) ** 2
+        return out
 
-    monkeypatch.setattr(type(model), "dy_dtheta", bent)
-    with pytest.raises(NotLinearInState, match="harmonic balance"):
-        finite_amplitude_periodic(p, [CASE])
+    compiled.num.rhs = rhs
+    return p
+
+
+def test_states_that_enter_nonlinearly_are_balanced_by_sweeps():
+    """Against the slow, independent path: the full ROM integrated from rest until its cycle
+    means settle (1e-10), with a quadratic x_s term the constant matrix does not carry."""
+    p = _bent(_params(), 0.1)
+    balanced = finite_amplitude_periodic(p, [CASE])
+    cl, cd, xs, _ = long_integration(p, CASE, tol=1e-11)
+    assert balanced.xs_mean[0] == pytest.approx(xs, abs=1e-8)
+    assert balanced.CL_mean[0] == pytest.approx(cl, abs=1e-8)
+    assert balanced.CD_mean[0] == pytest.approx(cd, abs=1e-8)
+
+
+def test_a_balance_that_does_not_settle_is_refused():
+    with pytest.raises(NotConverged, match="did not settle"):
+        finite_amplitude_periodic(_bent(_params(), -30.0), [CASE], max_iterations=20)
 
 
 @pytest.fixture(scope="module")

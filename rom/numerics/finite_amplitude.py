@@ -10,7 +10,9 @@ along the motion (Γ0 of C_L,s(α_eff), the added-mass acceleration, x0(α_eff �
 
 Sampling r over one cycle at N points gives its harmonics r_n (FFT); each harmonic of the
 periodic response is y_n = (i n ω I − M)⁻¹ r_n, the describing function of the static
-nonlinearity along the actual α_eff(t) followed by the linear dynamics; the outputs (4.19),
+nonlinearity along the actual α_eff(t) followed by the linear dynamics (a model whose states
+also enter nonlinearly is balanced by fixed-point sweeps: the part that is not M y is
+re-evaluated on the last response until it no longer changes); the outputs (4.19),
 quadratic in the circulation through the suction, are evaluated on the sampled response and
 averaged.  For a smooth lift curve the harmonics decay geometrically, so the result is the
 periodic orbit of :func:`rom.numerics.simulate.simulate_periodic` to round-off once N
@@ -30,44 +32,35 @@ import numpy as np
 from ..engine.model import SYM
 from .simulate import Case, ModelParameters, PeriodicResult, _kinematics, _Model
 
-__all__ = ["finite_amplitude_periodic", "NotLinearInState"]
+__all__ = ["finite_amplitude_periodic", "NotConverged"]
 
 
-class NotLinearInState(ValueError):
-    """A ROM whose aerodynamic right-hand side is not linear in its states: the one-solve
-    frequency-domain response does not apply (harmonic balance would need iterating)."""
+class NotConverged(ValueError):
+    """The harmonic balance's fixed-point sweeps did not settle (a ROM whose states enter
+    their own dynamics too nonlinearly for them)."""
 
 
-def _forcing(model: _Model, theta: np.ndarray) -> np.ndarray:
-    """r(θ) = ẏ at y = 0 along the motion, in time units: shape (na, m, N)."""
+def _state_part(model: _Model, theta: np.ndarray, y: np.ndarray) -> np.ndarray:
+    """ẏ(y) − M y along the motion: the forcing, plus whatever of the states the constant
+    matrix M does not carry (zero for the paper's ROM), shape (na, m, N)."""
     alpha, alphadot, hdot, ua, uh = _kinematics(model.cases, theta)
     rom = model.c.rom
     x = np.zeros((model.nstate, model.m, theta.size))
+    x[model.c.aero] = y
     x[rom.index[SYM.alpha]] = alpha
     x[rom.index[SYM.alphadot]] = alphadot
     x[rom.index[SYM.hdot]] = hdot
     vals = {key: np.asarray(v)[:, None] for key, v in model.vals.items()}
-    dx = model.c.num.rhs(x, ua, uh, vals)
-    return np.broadcast_to(dx[model.c.aero], (model.na, model.m, theta.size))
-
-
-def _check_linear(model: _Model, theta: np.ndarray, r: np.ndarray) -> None:
-    """The premise, checked where it is used: ẏ(y) − ẏ(0) = M y at a sampled phase."""
-    rng = np.random.default_rng(0)
-    y = rng.standard_normal((model.na, model.m)) * model.scale().reshape(model.na, model.m)
-    j = theta.size // 3
-    got = model.dy_dtheta(theta[j], y.ravel()).reshape(model.na, model.m) * model.omega
-    want = r[:, :, j] + np.einsum("mij,jm->im", model.M, y)
-    if not np.allclose(got, want, rtol=1e-9, atol=1e-9 * np.abs(want).max()):
-        raise NotLinearInState(
-            "this ROM's aerodynamic states enter their own dynamics nonlinearly; the "
-            "finite-amplitude response needs harmonic balance iterations, not one solve: "
-            "use rom.numerics.simulate.simulate_periodic"
-        )
+    dx = np.broadcast_to(model.c.num.rhs(x, ua, uh, vals)[model.c.aero], y.shape)
+    return dx - np.einsum("mij,jmn->imn", model.M, y)
 
 
 def finite_amplitude_periodic(
-    params: ModelParameters, cases: Sequence[Case], samples: int = 256
+    params: ModelParameters,
+    cases: Sequence[Case],
+    samples: int = 256,
+    tol: float = 1e-13,
+    max_iterations: int = 50,
 ) -> PeriodicResult:
     """The periodic orbit of the ROM for each case, harmonic by harmonic (no time marching).
 
@@ -79,6 +72,11 @@ def finite_amplitude_periodic(
         Motions (3.1), at any amplitude the polar covers.
     samples
         Points per cycle: harmonics up to ``samples // 2`` of the forcing are kept.
+    tol, max_iterations
+        The harmonic balance's fixed-point sweeps: each solves the constant-matrix part
+        exactly and re-evaluates the rest on the last response; they stop when the states
+        change by less than ``tol`` of their scale.  The paper's ROM, linear in its states,
+        needs one sweep (and one to confirm).
 
     Returns
     -------
@@ -90,17 +88,30 @@ def finite_amplitude_periodic(
         raise ValueError(f"samples = {samples}: give an even number of at least 8")
     model = _Model(params, cases)
     theta = np.linspace(0.0, 2 * np.pi, samples, endpoint=False)
-    r = _forcing(model, theta)
-    _check_linear(model, theta, r)
-    R = np.fft.rfft(r, axis=-1)  # (na, m, samples // 2 + 1)
-    n = np.arange(R.shape[-1])
+    n = np.arange(samples // 2 + 1)
     eye = np.eye(model.na)
-    Y = np.empty_like(R)
-    for i in range(model.m):
-        # (i n ω I − M) y_n = r_n for every harmonic at once
-        lhs = 1j * n[:, None, None] * model.omega[i] * eye - model.M[i][None]
-        Y[:, i, :] = np.linalg.solve(lhs, R[:, i, :].T[:, :, None])[:, :, 0].T
-    y = np.fft.irfft(Y, n=samples, axis=-1)
+    # (i n ω I − M) per case and harmonic, factorised once
+    lhs = [1j * n[:, None, None] * model.omega[i] * eye - model.M[i][None] for i in range(model.m)]
+    y = np.zeros((model.na, model.m, samples))
+    scale = model.scale().reshape(model.na, model.m)[:, :, None]
+    change = np.inf
+    for _ in range(max_iterations):
+        R = np.fft.rfft(_state_part(model, theta, y), axis=-1)
+        Y = np.empty_like(R)
+        for i in range(model.m):
+            Y[:, i, :] = np.linalg.solve(lhs[i], R[:, i, :].T[:, :, None])[:, :, 0].T
+        new = np.fft.irfft(Y, n=samples, axis=-1)
+        with np.errstate(invalid="ignore", over="ignore"):
+            change = float(np.max(np.abs(new - y) / scale))
+        y = new
+        if not np.isfinite(change) or change <= tol:
+            break
+    if not change <= tol:  # diverged (not finite) or not settled
+        raise NotConverged(
+            f"the harmonic balance did not settle in {max_iterations} iterations (last change "
+            f"{change:.2g}): the states enter too nonlinearly for a fixed-point sweep; "
+            "use rom.numerics.simulate.simulate_periodic"
+        )
     CL, CD, xs = model.outputs(theta, y)
     cl_s, cd_s, x0 = model.steady()
     return PeriodicResult(list(cases), theta, CL, CD, xs, cl_s, cd_s, x0)
