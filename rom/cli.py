@@ -12,7 +12,7 @@ from pathlib import Path
 from .analysis.formulas import to_latex, write_all
 from .engine.corrections import OUTPUTS
 from .engine.derive import ROUTES, TRUNCATIONS, DeriveOptions, derive
-from .engine.model import SUCTION_CHOICES
+from .engine.model import STALL_MODEL_CHOICES, SUCTION_CHOICES
 from .engine.scaling import LIFT_DYNAMICS, MOTIONS, TAU_V_SCALINGS
 from .files import replacing
 from .parameters import AVERAGING_METHODS, FIT_RANGE_DEG, OYE_TAU_HAT, plunge_amplitude
@@ -137,6 +137,14 @@ def _add_motion_args(p: argparse.ArgumentParser) -> None:
     )
     p.add_argument(
         "--mu-v", type=_finite, default=d.mu_v, help="added mass / πρb² (default: %(default)s)"
+    )
+    p.add_argument(
+        "--stall-model",
+        choices=STALL_MODEL_CHOICES,
+        default="none",
+        help="none: the circulatory lift of the static curve C_L,s(α_eff), the paper's; "
+        "kirchhoff: Kirchhoff's lift (4.15) at the lagged separation x_s (a delayed stall; "
+        "its lag is --tau1-hat); averaged with --method finite (default: %(default)s)",
     )
     p.add_argument(
         "--tau-v-hat",
@@ -325,6 +333,7 @@ def _kinematics(args: argparse.Namespace):
         tau1_hat=args.tau1_hat,
         tau2_hat=args.tau2_hat,
         suction=args.suction,
+        stall_model=args.stall_model,
     )
     return kin, settings
 

@@ -137,3 +137,58 @@ def test_the_command_line_takes_the_method_and_keeps_its_keys():
     assert out["series"]["CL_mean"] != out["finite"]["CL_mean"]  # A_eff spans the stall
     proc = subprocess.run([*base, "--method", "exact"], capture_output=True, text=True)
     assert proc.returncode == 2 and "--method" in proc.stderr
+
+
+# --- the stall-aware ROM (issue 15, item 1) ---------------------------------------------------
+
+
+@pytest.fixture(scope="module")
+def kirchhoff_polar_fit():
+    """A polar of Kirchhoff's form whose x0 stays inside (0, 1): no clipping anywhere."""
+    from rom.polars import Polar
+
+    a = np.arange(-30.0, 30.01, 0.5)
+    r = np.radians(a)
+    f = 0.02 + 0.96 / (1.0 + np.exp((np.abs(a) - 15.0) / 2.0))
+    cl = 2 * np.pi * np.sin(r) * ((1 + np.sqrt(f)) / 2) ** 2
+    return fit_polar(Polar(a, cl, 0.01 + 0.5 * r**2), lam=0.0)
+
+
+def test_the_kirchhoff_stall_model_is_the_papers_rom_where_x_s_sits_at_x0(kirchhoff_polar_fit):
+    """Kirchhoff's lift at the lagged x_s is C_L,s(α_eff) once x_s = x0(α_eff): at rest, and
+    as the lag τ̂₁ → 0 the two ROMs' mean-lift changes close at first order in τ̂₁."""
+    fit = kirchhoff_polar_fit
+    still = Kinematics(16.0, 0.0, 0.0, 0.0, 0.5)
+    for model in ("none", "kirchhoff"):
+        r = averaged(fit, still, ROMSettings(stall_model=model), method="finite")
+        assert r["CL_mean"] == pytest.approx(float(fit.cl(np.radians(16.0))), abs=1e-6)
+    kin = Kinematics(16.0, np.tan(np.radians(5.0)) / 0.5, 0.0, 0.0, 0.5)
+    gaps = []
+    for tau in (0.04, 0.02, 0.01):
+        d = [
+            averaged(fit, kin, ROMSettings(stall_model=m, tau1_hat=tau), method="finite")
+            for m in ("none", "kirchhoff")
+        ]
+        gaps.append(abs(d[1]["CL_mean"] - d[0]["CL_mean"]))
+    orders = np.log2(np.array(gaps[:-1]) / np.array(gaps[1:]))
+    assert (orders > 0.8).all() and gaps[-1] < 1e-2, (gaps, orders)
+
+
+def test_the_kirchhoff_stall_models_balance_is_its_time_marched_orbit(kirchhoff_polar_fit):
+    """Nonlinear in x_s: balanced by sweeps, against the full ROM integrated from rest."""
+    kin = Kinematics(15.0, np.tan(np.radians(5.0)) / 0.5, 0.0, 0.0, 0.5)
+    settings = ROMSettings(stall_model="kirchhoff")
+    f = averaged(kirchhoff_polar_fit, kin, settings, method="finite")
+    m = simulated(kirchhoff_polar_fit, kin, settings)
+    assert f["CL_mean"] == pytest.approx(m["CL_mean"], abs=1e-7)
+    assert f["CD_mean"] == pytest.approx(m["CD_mean"], abs=1e-7)
+    assert f["xs_mean"] == pytest.approx(m["xs_mean"], abs=1e-7)
+    assert f["stall_model"] == "kirchhoff"
+
+
+def test_a_stall_model_has_no_series_yet_and_says_so(kirchhoff_polar_fit):
+    kin = Kinematics(15.0, 0.1, 0.0, 0.0, 0.5)
+    with pytest.raises(ValueError, match="not derived.*--method finite"):
+        averaged(kirchhoff_polar_fit, kin, ROMSettings(stall_model="kirchhoff"))
+    with pytest.raises(ValueError, match="stall_model must be one of"):
+        ROMSettings(stall_model="beddoes")

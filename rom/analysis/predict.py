@@ -9,9 +9,17 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..engine.derive import DeriveOptions, derive, thrust_control_parameter
+from ..engine.model import STALL_MODEL_CHOICES
 from ..numerics.evaluate import evaluate
 from ..numerics.finite_amplitude import finite_amplitude_periodic
-from ..numerics.simulate import Case, ModelParameters, jones_wagner, simulate_periodic
+from ..numerics.simulate import (
+    Case,
+    ModelParameters,
+    _Model,
+    jones_wagner,
+    long_integration,
+    simulate_periodic,
+)
 from ..parameters import AVERAGING_METHODS, ROMConstants
 from ..polars.fits import kirchhoff_derivatives
 
@@ -64,10 +72,20 @@ class Kinematics:
 class ROMSettings(ROMConstants):
     """The ROM's constants of a prediction (:class:`rom.parameters.ROMConstants`, the paper's
     by default) and how its suction is taken: k_S(α) of the polar (``alpha``) or a constant
-    (``constant``: ``k_S_constant``, or k_S at α* if that is ``None``)."""
+    (``constant``: ``k_S_constant``, or k_S at α* if that is ``None``); ``stall_model``: how
+    the circulatory lift sees separation (:data:`rom.engine.model.STALL_MODEL_CHOICES`;
+    ``none``, the paper's)."""
 
     suction: str = "alpha"
     k_S_constant: float | None = None
+    stall_model: str = "none"
+
+    def __post_init__(self) -> None:
+        super().__post_init__()
+        if self.stall_model not in STALL_MODEL_CHOICES:
+            raise ValueError(
+                f"stall_model must be one of {STALL_MODEL_CHOICES}, got {self.stall_model!r}"
+            )
 
     def lift_transfer(self):
         return jones_wagner(self.k_hf)
@@ -85,6 +103,8 @@ def _context(kin: Kinematics, settings: ROMSettings) -> dict[str, object]:
         "lift_dynamics": settings.lift_dynamics,
         "tau_v": settings.tau_v_scaling,
         "suction_model": settings.suction,
+        # named where it is not the paper's (the records of the paper's ROM keep their keys)
+        **({"stall_model": settings.stall_model} if settings.stall_model != "none" else {}),
     }
 
 
@@ -121,6 +141,12 @@ def averaged(
         raise ValueError(f"method {method!r}: one of {', '.join(AVERAGING_METHODS)}")
     if method == "finite":
         return _finite_amplitude(fit, kin, settings)
+    if settings.stall_model != "none":
+        raise ValueError(
+            f"stall model {settings.stall_model!r}: its averaged O(ε²) series is not derived "
+            "(the engine derives the paper's ROM); use the finite-amplitude averaging "
+            "(method='finite', rom averaged --method finite)"
+        )
     scalar = np.ndim(kin.alpha_deg) == 0
     alpha = np.atleast_1d(np.radians(np.asarray(kin.alpha_deg, dtype=float)))
     lo, hi = float(np.min(alpha)) - kin.a_eff, float(np.max(alpha)) + kin.a_eff
@@ -198,6 +224,7 @@ def _model_parameters(fit, settings: ROMSettings, suction) -> ModelParameters:
             lift_curve=fit.cl_spline,
             separation_curve=lambda a: fit.x0(a, strict=False),
             suction=fit.ks_spline if suction == "alpha" else suction,
+            stall_model=settings.stall_model,
         )
         if len(_PARAMETERS) > 64:  # a long-lived process fitting many polars
             _PARAMETERS.clear()
@@ -291,6 +318,19 @@ def _per_angle(v, scalar: bool):
     return float(v[0]) if scalar else v
 
 
+def _settled(params: ModelParameters, case: Case, tol: float = 1e-10):
+    """Cycle means of the full ROM integrated from rest until they settle, in the shape of a
+    periodic result (:func:`rom.numerics.simulate.long_integration`)."""
+    from types import SimpleNamespace
+
+    cl, cd, xs, _ = long_integration(params, case, tol=tol)
+    cl_s, cd_s, x0 = _Model(params, [case]).steady()
+    one = lambda v: np.array([v])  # noqa: E731
+    return SimpleNamespace(
+        CL_mean=one(cl), CD_mean=one(cd), xs_mean=one(xs), CL_s=cl_s, CD_s=cd_s, xs_0=x0
+    )
+
+
 def simulated(fit, kin: Kinematics, settings: ROMSettings | None = None, eps: float = 1.0):
     """Cycle means of the ROM's periodic orbit for a fitted polar (same keys as :func:`averaged`).
 
@@ -304,7 +344,10 @@ def simulated(fit, kin: Kinematics, settings: ROMSettings | None = None, eps: fl
         raise ValueError("simulated() takes one mean angle at a time")
     alpha = float(np.radians(kin.alpha_deg))
     params, cases = _periodic_model(fit, kin, settings, [alpha], eps)
-    r = simulate_periodic(params, cases)
+    if settings.stall_model == "none":
+        r = simulate_periodic(params, cases)
+    else:  # nonlinear in its states: integrated from rest until the cycle means settle
+        r = _settled(params, cases[0])
     return {
         "alpha_deg": kin.alpha_deg,
         **_context(kin, settings),

@@ -52,6 +52,7 @@ def plunge_validation(polar_csv: Path | str, plunges: list[dict], config: Mappin
         a = p["alpha_star_deg"]
         kin = Kinematics(a, H=p["H"], k=p["k"])
         settings = settings_from_config(config, suction="alpha")
+        stall = replace(settings, stall_model="kirchhoff")
         theory = averaged(fit, kin, settings, formulas)
         rom = simulated(fit, kin, settings)  # the full ROM (4.17) at the URANS amplitude
         cl_s = float(np.interp(a, polar.alpha_deg, polar.cl))
@@ -72,6 +73,11 @@ def plunge_validation(polar_csv: Path | str, plunges: list[dict], config: Mappin
                 "dCL_rom": rom["CL_mean"] - rom["CL_s"],
                 "dCL_finite_pchip": _lift_change(
                     averaged(on_points, kin, settings, method="finite")
+                ),
+                # the stall-aware ROM: Kirchhoff's lift at the lagged x_s (the paper's τ̂₁)
+                "dCL_kirchhoff": _lift_change(averaged(fit, kin, stall, method="finite")),
+                "dCL_kirchhoff_pchip": _lift_change(
+                    averaged(on_points, kin, stall, method="finite")
                 ),
                 "dCL_quasi_steady_polar": quasi_steady_lift_change(polar, a, p["H"], p["k"]),
                 "dCL_oye": oye_plunge(fit, a, p["k"], a_eff)["dCL"],
@@ -102,6 +108,16 @@ RANKED = (
     (
         "dCL_finite_pchip",
         "ROM (4.17) averaged at finite amplitude (= its periodic orbit)",
+        "polar points (PCHIP)",
+    ),
+    (
+        "dCL_kirchhoff",
+        "stall-aware ROM: Kirchhoff's lift at the lagged x_s, averaged at finite amplitude",
+        "smoothing spline (GCV)",
+    ),
+    (
+        "dCL_kirchhoff_pchip",
+        "stall-aware ROM: Kirchhoff's lift at the lagged x_s, averaged at finite amplitude",
         "polar points (PCHIP)",
     ),
     (

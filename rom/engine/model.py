@@ -35,6 +35,10 @@ __all__ = [
 
 TAU_V_CHOICES = ("finite", "zero")
 SUCTION_CHOICES = ("constant", "alpha")
+# how the circulatory lift sees separation: ``none`` the paper's, C_L,s(α_eff) of the static
+# polar; ``kirchhoff`` through the ROM's own lagged separation state, 2π sin α_eff
+# ((1 + √x_s)/2)² (4.15) (issue 15: a delayed stall; the paper's where x_s sits at x0)
+STALL_MODEL_CHOICES = ("none", "kirchhoff")
 
 
 class _Symbols:
@@ -114,11 +118,16 @@ class ROMOptions:
         (4.5), x_v = a_1/2, so the lift output depends on the inputs directly.
     suction
         ``"constant"``: k_S is a constant; ``"alpha"``: k_S = k_S(α_eff).
+    stall_model
+        ``"none"``: the quasi-steady circulation Γ0 (4.16) of the static lift curve C_L,s(α_eff)
+        (the paper's); ``"kirchhoff"``: of Kirchhoff's lift (4.15) with the lagged separation
+        x_s of the Goman–Khrabrov equation in place of x0 (they agree where x_s = x0(α_eff)).
     """
 
     order: int = 2
     tau_v: str = "finite"
     suction: str = "constant"
+    stall_model: str = "none"
 
     def __post_init__(self) -> None:
         if not isinstance(self.order, int) or isinstance(self.order, bool) or self.order < 1:
@@ -129,6 +138,10 @@ class ROMOptions:
             raise ValueError(f"tau_v must be one of {TAU_V_CHOICES}, got {self.tau_v!r}")
         if self.suction not in SUCTION_CHOICES:
             raise ValueError(f"suction must be one of {SUCTION_CHOICES}, got {self.suction!r}")
+        if self.stall_model not in STALL_MODEL_CHOICES:
+            raise ValueError(
+                f"stall_model must be one of {STALL_MODEL_CHOICES}, got {self.stall_model!r}"
+            )
 
 
 def companion_realization(n: int) -> tuple[sp.Matrix, sp.Matrix, sp.Matrix, sp.Expr]:
@@ -224,7 +237,11 @@ def build_rom(options: ROMOptions | None = None) -> ROM:
     xc = sp.Matrix(s.x_c(n))
     alpha, q, w = s.alpha, s.alphadot, s.hdot
     alpha_eff = alpha + sp.atan(w / s.U)  # effective angle of attack, §4.4
-    gamma0 = s.U * s.b * s.C_Ls(alpha_eff) + s.b**2 * s.k_ad * q  # (4.16)
+    if opts.stall_model == "kirchhoff":  # Kirchhoff's lift (4.15) at the lagged separation
+        lift_curve = 2 * sp.pi * sp.sin(alpha_eff) * ((1 + sp.sqrt(s.x_s)) / 2) ** 2
+    else:
+        lift_curve = s.C_Ls(alpha_eff)
+    gamma0 = s.U * s.b * lift_curve + s.b**2 * s.k_ad * q  # (4.16)
     # normal velocity of the mid-chord and its rate (4.6), differentiated along the motion
     v_half = s.U * sp.sin(alpha) + w * sp.cos(alpha) - s.a * s.b * q
     a_half = sp.expand(_time_derivative(v_half))

@@ -25,7 +25,7 @@ import sympy as sp
 from scipy.integrate import solve_ivp
 from scipy.linalg import expm
 
-from ..engine.model import SYM, NumericROM, ROMOptions, build_rom
+from ..engine.model import STALL_MODEL_CHOICES, SYM, NumericROM, ROMOptions, build_rom
 from ..parameters import ROMConstants
 
 __all__ = [
@@ -109,15 +109,24 @@ class ModelParameters(ROMConstants):
     lift_transfer
         Ĝ(p) of (4.9); ``None``: R.T. Jones' Wagner approximation with the high-frequency gain
         ``k_hf``.  Given, its own gain must be ``k_hf``.
+    stall_model
+        How the circulatory lift sees separation (:class:`rom.engine.model.ROMOptions`):
+        ``none`` (the paper's) or ``kirchhoff`` (through the lagged x_s; the ROM is then
+        nonlinear in its states, which shooting does not handle).
     """
 
     lift_curve: Curve
     separation_curve: Curve
     suction: float | Curve = 2 * np.pi
     lift_transfer: LiftDynamics | None = None
+    stall_model: str = "none"
 
     def __post_init__(self) -> None:
         super().__post_init__()
+        if self.stall_model not in STALL_MODEL_CHOICES:
+            raise ValueError(
+                f"stall_model must be one of {STALL_MODEL_CHOICES}, got {self.stall_model!r}"
+            )
         if self.lift_transfer is not None and not np.isclose(self.lift_transfer.k_hf, self.k_hf):
             raise ValueError(
                 f"the lift transfer function's high-frequency gain {self.lift_transfer.k_hf:g} "
@@ -137,6 +146,7 @@ class ModelParameters(ROMConstants):
             order=self.transfer.order,
             tau_v="zero" if self.tau_v_hat == 0 else "finite",
             suction="alpha" if callable(self.suction) else "constant",
+            stall_model=self.stall_model,
         )
 
 
@@ -397,6 +407,12 @@ def simulate_periodic(
         If given, classical RK4 with this many fixed steps per period instead (for
         step-refinement studies).
     """
+    if params.stall_model != "none":
+        raise ValueError(
+            f"stall_model {params.stall_model!r}: the ROM is nonlinear in its states and "
+            "shooting with the monodromy matrix needs it linear; use "
+            "rom.numerics.finite_amplitude.finite_amplitude_periodic or long_integration"
+        )
     model = _Model(params, cases)
     m, na = model.m, model.na
     atol = 1e-3 * rtol * model.scale()
