@@ -290,8 +290,9 @@ def test_a_killed_run_resumes_to_the_outputs_of_a_clean_run(built, tmp_path):
         assert time.monotonic() - t0 < 600, "no job finished in 10 min"
         time.sleep(0.1)
     assert run.poll() is None, "the run ended before it could be killed"
-    # mid-way: a first figure is drawn, the last jobs have not run
-    assert not (results / "cfd_reference/coarse/plunge_validation.csv").exists()
+    # mid-way: a first figure is drawn, the last job (the front page, which reads every
+    # output) has not run; which other jobs ran first depends on the machine's load
+    assert not (results / "report/index.html").exists()
     os.killpg(run.pid, signal.SIGKILL)
     run.wait()
     assert any((project / ".snakemake/locks").iterdir()), "the killed run left its lock"
