@@ -9,7 +9,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..engine.derive import DeriveOptions, derive, thrust_control_parameter
-from ..engine.model import STALL_MODEL_CHOICES
+from ..engine.model import check_stall_model
 from ..numerics.evaluate import evaluate
 from ..numerics.finite_amplitude import finite_amplitude_periodic
 from ..numerics.simulate import (
@@ -82,10 +82,7 @@ class ROMSettings(ROMConstants):
 
     def __post_init__(self) -> None:
         super().__post_init__()
-        if self.stall_model not in STALL_MODEL_CHOICES:
-            raise ValueError(
-                f"stall_model must be one of {STALL_MODEL_CHOICES}, got {self.stall_model!r}"
-            )
+        check_stall_model(self.stall_model)
 
     def lift_transfer(self):
         return jones_wagner(self.k_hf)

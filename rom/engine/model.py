@@ -41,6 +41,13 @@ SUCTION_CHOICES = ("constant", "alpha")
 STALL_MODEL_CHOICES = ("none", "kirchhoff")
 
 
+def check_stall_model(value: str) -> str:
+    """``value`` if it names a stall model, else the error that lists them."""
+    if value not in STALL_MODEL_CHOICES:
+        raise ValueError(f"stall_model must be one of {STALL_MODEL_CHOICES}, got {value!r}")
+    return value
+
+
 class _Symbols:
     """Symbols shared by the model, the derivations and the paper's reference formulas."""
 
@@ -138,10 +145,7 @@ class ROMOptions:
             raise ValueError(f"tau_v must be one of {TAU_V_CHOICES}, got {self.tau_v!r}")
         if self.suction not in SUCTION_CHOICES:
             raise ValueError(f"suction must be one of {SUCTION_CHOICES}, got {self.suction!r}")
-        if self.stall_model not in STALL_MODEL_CHOICES:
-            raise ValueError(
-                f"stall_model must be one of {STALL_MODEL_CHOICES}, got {self.stall_model!r}"
-            )
+        check_stall_model(self.stall_model)
 
 
 def companion_realization(n: int) -> tuple[sp.Matrix, sp.Matrix, sp.Matrix, sp.Expr]:

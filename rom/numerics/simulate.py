@@ -25,7 +25,7 @@ import sympy as sp
 from scipy.integrate import solve_ivp
 from scipy.linalg import expm
 
-from ..engine.model import STALL_MODEL_CHOICES, SYM, NumericROM, ROMOptions, build_rom
+from ..engine.model import SYM, NumericROM, ROMOptions, build_rom, check_stall_model
 from ..parameters import ROMConstants
 
 __all__ = [
@@ -123,10 +123,7 @@ class ModelParameters(ROMConstants):
 
     def __post_init__(self) -> None:
         super().__post_init__()
-        if self.stall_model not in STALL_MODEL_CHOICES:
-            raise ValueError(
-                f"stall_model must be one of {STALL_MODEL_CHOICES}, got {self.stall_model!r}"
-            )
+        check_stall_model(self.stall_model)
         if self.lift_transfer is not None and not np.isclose(self.lift_transfer.k_hf, self.k_hf):
             raise ValueError(
                 f"the lift transfer function's high-frequency gain {self.lift_transfer.k_hf:g} "
