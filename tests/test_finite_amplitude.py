@@ -67,6 +67,7 @@ def test_states_that_enter_nonlinearly_are_balanced_by_sweeps():
     assert balanced.CD_mean[0] == pytest.approx(cd, abs=1e-8)
 
 
+@pytest.mark.filterwarnings("ignore::RuntimeWarning")  # the bent model overflows: the point
 def test_a_balance_that_does_not_settle_is_refused():
     with pytest.raises(NotConverged, match="did not settle"):
         finite_amplitude_periodic(_bent(_params(), -30.0), [CASE], max_iterations=20)
