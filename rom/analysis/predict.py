@@ -257,23 +257,30 @@ def _periodic_model(fit, kin: Kinematics, settings: ROMSettings, alphas, eps: fl
     return params, cases
 
 
-def _means(fit, kin: Kinematics, r, i: int, alpha: float) -> dict[str, float | None]:
-    """The cycle means of case ``i`` of a periodic result, in the keys of :func:`averaged`. C_D
+def _case_means(r, i: int) -> dict[str, float]:
+    """Case ``i`` of a :class:`rom.numerics.simulate.PeriodicResult`: its cycle means and the
+    static values at α*."""
+    names = ("CL_mean", "CD_mean", "xs_mean", "CL_s", "CD_s", "xs_0")
+    return {n: float(getattr(r, n)[i]) for n in names}
+
+
+def _means(fit, kin: Kinematics, m: dict[str, float], alpha: float) -> dict[str, float | None]:
+    """The ROM's cycle means ``m`` (:func:`_case_means`) in the keys of :func:`averaged`. C_D
     adds the polar's skin friction: the ROM's drag is C_D − C_D,f by the definition
     (5.16)–(5.17) of k_S."""
     cd_s = float(fit.cd(alpha))
-    d_drag = float(r.CD_mean[i] - r.CD_s[i])
+    d_drag = m["CD_mean"] - m["CD_s"]
     chi = None
     if kin.motion == "plunge" and kin.H > 0:
         chi = -d_drag / (kin.H**2 * kin.k**2 / 4)  # (6.2) with the sign of χ_T
     return {
-        "CL_s": float(r.CL_s[i]),
-        "CL_mean": float(r.CL_mean[i]),
+        "CL_s": m["CL_s"],
+        "CL_mean": m["CL_mean"],
         "CD_s": cd_s,
         "CD_mean": cd_s + d_drag,
         "chi_T": chi,
-        "xs_0": float(r.xs_0[i]),
-        "xs_mean": float(r.xs_mean[i]),
+        "xs_0": m["xs_0"],
+        "xs_mean": m["xs_mean"],
     }
 
 
@@ -284,12 +291,13 @@ def _finite_amplitude(fit, kin: Kinematics, settings: ROMSettings) -> dict[str, 
     if settings.suction == "alpha" or settings.k_S_constant is not None:
         params, cases = _periodic_model(fit, kin, settings, alpha)  # one model, every α*
         r = finite_amplitude_periodic(params, cases)
-        rows = [_means(fit, kin, r, i, a) for i, a in enumerate(alpha)]
+        rows = [_means(fit, kin, _case_means(r, i), a) for i, a in enumerate(alpha)]
     else:  # k_S frozen at each α*: a model per angle
         rows = []
         for a in alpha:
             params, cases = _periodic_model(fit, kin, settings, [a])
-            rows.append(_means(fit, kin, finite_amplitude_periodic(params, cases), 0, a))
+            r = finite_amplitude_periodic(params, cases)
+            rows.append(_means(fit, kin, _case_means(r, 0), a))
     keys = ("CL_s", "CL_mean", "CD_s", "CD_mean", "chi_T", "xs_0", "xs_mean")
 
     def out(key):
@@ -315,17 +323,12 @@ def _per_angle(v, scalar: bool):
     return float(v[0]) if scalar else v
 
 
-def _settled(params: ModelParameters, case: Case, tol: float = 1e-10):
-    """Cycle means of the full ROM integrated from rest until they settle, in the shape of a
-    periodic result (:func:`rom.numerics.simulate.long_integration`)."""
-    from types import SimpleNamespace
-
+def _settled(params: ModelParameters, case: Case, tol: float = 1e-10) -> dict[str, float]:
+    """Cycle means of the full ROM integrated from rest until they settle
+    (:func:`rom.numerics.simulate.long_integration`), as :func:`_case_means` gives them."""
     cl, cd, xs, _ = long_integration(params, case, tol=tol)
-    cl_s, cd_s, x0 = _Model(params, [case]).steady()
-    one = lambda v: np.array([v])  # noqa: E731
-    return SimpleNamespace(
-        CL_mean=one(cl), CD_mean=one(cd), xs_mean=one(xs), CL_s=cl_s, CD_s=cd_s, xs_0=x0
-    )
+    cl_s, cd_s, x0 = (float(v[0]) for v in _Model(params, [case]).steady())
+    return {"CL_mean": cl, "CD_mean": cd, "xs_mean": xs, "CL_s": cl_s, "CD_s": cd_s, "xs_0": x0}
 
 
 def simulated(fit, kin: Kinematics, settings: ROMSettings | None = None, eps: float = 1.0):
@@ -342,14 +345,14 @@ def simulated(fit, kin: Kinematics, settings: ROMSettings | None = None, eps: fl
     alpha = float(np.radians(kin.alpha_deg))
     params, cases = _periodic_model(fit, kin, settings, [alpha], eps)
     if settings.stall_model == "none":
-        r = simulate_periodic(params, cases)
+        means = _case_means(simulate_periodic(params, cases), 0)
     else:  # nonlinear in its states: integrated from rest until the cycle means settle
-        r = _settled(params, cases[0])
+        means = _settled(params, cases[0])
     return {
         "alpha_deg": kin.alpha_deg,
         **_context(kin, settings),
         "eps": eps,
-        **_means(fit, kin, r, 0, alpha),
+        **_means(fit, kin, means, alpha),
         "dCL_dalpha": float(fit.cl(alpha, 1)),
         "d2CL_dalpha2": float(fit.cl(alpha, 2)),
         "k_S": float(fit.ks(alpha)),

@@ -11,7 +11,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from ..numerics.reference_models import hgm_plunge, oye_plunge
+from ..numerics.reference_models import oye_plunge, reference_plunge
 from ..polars import Polar, PolarError, read_polar
 from ..polars.fits import PchipCurve, fit_polar
 from .predict import Kinematics, averaged, simulated
@@ -82,8 +82,8 @@ def plunge_validation(polar_csv: Path | str, plunges: list[dict], config: Mappin
                 "dCL_quasi_steady_polar": quasi_steady_lift_change(polar, a, p["H"], p["k"]),
                 "dCL_oye": oye_plunge(fit, a, p["k"], a_eff)["dCL"],
                 "dCL_oye_pchip": oye_plunge(points, a, p["k"], a_eff)["dCL"],
-                "dCL_hgm": hgm_plunge(fit, a, p["k"], a_eff)["dCL"],
-                "dCL_hgm_pchip": hgm_plunge(points, a, p["k"], a_eff)["dCL"],
+                "dCL_hgm": reference_plunge("hgm", fit, a, p["k"], a_eff)["dCL"],
+                "dCL_hgm_pchip": reference_plunge("hgm", points, a, p["k"], a_eff)["dCL"],
                 "CD_s_cfd": cd_s,
                 "CD_mean_cfd": p["CD_mean"],
                 "chi_T_cfd": -(p["CD_mean"] - cd_s) / q,

@@ -29,8 +29,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from ..engine.model import SYM
-from .simulate import Case, ModelParameters, PeriodicResult, _kinematics, _Model
+from .simulate import Case, ModelParameters, PeriodicResult, _Model
 
 __all__ = ["finite_amplitude_periodic", "NotConverged"]
 
@@ -43,15 +42,9 @@ class NotConverged(ValueError):
 def _state_part(model: _Model, theta: np.ndarray, y: np.ndarray) -> np.ndarray:
     """ẏ(y) − M y along the motion: the forcing, plus whatever of the states the constant
     matrix M does not carry (zero for the paper's ROM), shape (na, m, N)."""
-    alpha, alphadot, hdot, ua, uh = _kinematics(model.cases, theta)
-    rom = model.c.rom
-    x = np.zeros((model.nstate, model.m, theta.size))
-    x[model.c.aero] = y
-    x[rom.index[SYM.alpha]] = alpha
-    x[rom.index[SYM.alphadot]] = alphadot
-    x[rom.index[SYM.hdot]] = hdot
-    vals = {key: np.asarray(v)[:, None] for key, v in model.vals.items()}
-    dx = np.broadcast_to(model.c.num.rhs(x, ua, uh, vals)[model.c.aero], y.shape)
+    x, ua, uh = model.states_on_grid(theta, y)
+    dx = model.c.num.rhs(x, ua, uh, model.grid_values)[model.c.aero]
+    dx = np.broadcast_to(dx, y.shape)
     return dx - np.einsum("mij,jmn->imn", model.M, y)
 
 

@@ -50,7 +50,6 @@ __all__ = [
     "oye_periodic",
     "oye_plunge",
     "hgm_periodic",
-    "hgm_plunge",
     "reference_plunge",
 ]
 
@@ -218,16 +217,3 @@ def oye_plunge(
 ) -> dict[str, float]:
     """Øye's model for plunging (:func:`reference_plunge` with ``model="oye"``)."""
     return reference_plunge("oye", fit, alpha_star_deg, k, a_eff_deg, tau_hat, samples)
-
-
-def hgm_plunge(
-    fit: Curve,
-    alpha_star_deg: float,
-    k: float,
-    a_eff_deg: float,
-    tau_hat: float | None = None,
-    samples: int = 4096,
-) -> dict[str, float]:
-    """Hansen, Gaunaa & Madsen's model for plunging (:func:`reference_plunge` with
-    ``model="hgm"``; ``tau_hat`` in place of the published T_f)."""
-    return reference_plunge("hgm", fit, alpha_star_deg, k, a_eff_deg, tau_hat, samples)

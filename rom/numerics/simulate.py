@@ -306,8 +306,14 @@ class _Model:
                 s[i] = self.U**2
         return s.ravel()
 
-    def outputs(self, theta: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, ...]:
-        """C_L, C_D, x_s on a θ grid from the aerodynamic states y, shape (na, m, N)."""
+    @cached_property
+    def grid_values(self) -> dict[sp.Symbol, np.ndarray]:
+        """The per-case parameter values shaped (m, 1), to broadcast over a θ grid."""
+        return {key: np.asarray(v)[:, None] for key, v in self.vals.items()}
+
+    def states_on_grid(self, theta: np.ndarray, y: np.ndarray):
+        """The full states (n_states, m, N) on a θ grid from the aerodynamic states y, shape
+        (na, m, N), with the prescribed kinematics, and the inputs u_α, u_h (m, N)."""
         alpha, alphadot, hdot, ua, uh = _kinematics(self.cases, theta)
         x = np.zeros((self.nstate, self.m, theta.size))
         x[self.c.aero] = y
@@ -315,11 +321,15 @@ class _Model:
         x[rom.index[SYM.alpha]] = alpha
         x[rom.index[SYM.alphadot]] = alphadot
         x[rom.index[SYM.hdot]] = hdot
-        return self.outputs_full(x, ua, uh)
+        return x, ua, uh
+
+    def outputs(self, theta: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, ...]:
+        """C_L, C_D, x_s on a θ grid from the aerodynamic states y, shape (na, m, N)."""
+        return self.outputs_full(*self.states_on_grid(theta, y))
 
     def outputs_full(self, x: np.ndarray, ua: np.ndarray, uh: np.ndarray) -> tuple[np.ndarray, ...]:
         """C_L, C_D, x_s from full states x, shape (n_states, m, N), and inputs (m, N)."""
-        vals = {key: np.asarray(v)[:, None] for key, v in self.vals.items()}
+        vals = self.grid_values
         q = (self.U**2)[:, None]
         CL = self.c.num.output("lift", x, ua, uh, vals) / q
         CD = self.c.num.output("drag", x, ua, uh, vals) / q
