@@ -25,13 +25,28 @@ from .directories import MANIFEST
 from .foam import foam_env, time_directories
 from .progress import Progress, end_time
 
-__all__ = ["CaseDiverged", "RunResult", "run_case", "check_log", "openfoam_available"]
+__all__ = [
+    "CaseDiverged",
+    "CaseInterrupted",
+    "RunResult",
+    "run_case",
+    "check_log",
+    "openfoam_available",
+]
 
 _NUM = solver_log.NUM
 
 
 class CaseDiverged(RuntimeError):
     """A run that failed or diverged, naming the case, the time and what went wrong."""
+
+
+class CaseInterrupted(RuntimeError):
+    """A solver stopped from outside (a signal: kill, a scheduler, a shut-down machine).
+
+    Not a divergence: the callers that answer a divergence with a fallback (a steady angle's
+    URANS) must not answer a kill with one; the case resumes from its last written time.
+    """
 
 
 @dataclass
@@ -315,6 +330,11 @@ def run_case(
         case, application, start, end_time(case), manifest.get("facts", {}).get("period")
     )
     p = _run(cmd, case, log, timeout, guards=guards, progress=progress)
+    if p.returncode < 0:  # killed by a signal: the run was stopped, it did not fail
+        raise CaseInterrupted(
+            f"{case}: {application} was stopped by signal {-p.returncode} (started at "
+            f"t = {start:g}); rerun the same command to resume from its last written time"
+        )
     text = log.read_text()[len(before) :]
     facts = check_log(text, case, max_courant=max_courant)
     if p.returncode != 0:

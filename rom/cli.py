@@ -16,6 +16,7 @@ from .engine.model import STALL_MODEL_CHOICES, SUCTION_CHOICES
 from .engine.scaling import LIFT_DYNAMICS, MOTIONS, TAU_V_SCALINGS
 from .files import replacing
 from .parameters import AVERAGING_METHODS, FIT_RANGE_DEG, OYE_TAU_HAT, plunge_amplitude
+from .polars.fits import FIT_CHOICES
 
 __all__ = ["main", "build_parser"]
 
@@ -88,6 +89,14 @@ def _add_polar_args(p: argparse.ArgumentParser) -> None:
         help="smoothing parameter of the C_L,s spline (default: GCV)",
     )
     p.add_argument(
+        "--fit",
+        choices=FIT_CHOICES,
+        default="gcv",
+        help="the lift curve: gcv (smoothing spline), weighted (the same, each point weighted "
+        "by 1/cl_std², the polar's cl_std column) or pchip (through the points, no C″: not for "
+        "--method series) (default: %(default)s)",
+    )
+    p.add_argument(
         "--cd-friction",
         type=_nonnegative,
         default=None,
@@ -144,7 +153,8 @@ def _add_motion_args(p: argparse.ArgumentParser) -> None:
         default="none",
         help="none: the circulatory lift of the static curve C_L,s(α_eff), the paper's; "
         "kirchhoff: Kirchhoff's lift (4.15) at the lagged separation x_s (a delayed stall; "
-        "its lag is --tau1-hat); averaged with --method finite (default: %(default)s)",
+        "its lag is --tau1-hat; on the pure motions its O(ε²) series is derived too) "
+        "(default: %(default)s)",
     )
     p.add_argument(
         "--tau-v-hat",
@@ -222,6 +232,13 @@ def build_parser() -> argparse.ArgumentParser:
     )
     d.add_argument("--route", choices=ROUTES, default="voc")
     d.add_argument("--order", type=_positive_int, default=2, help="order n of the lift dynamics")
+    d.add_argument(
+        "--stall-model",
+        choices=STALL_MODEL_CHOICES,
+        default="none",
+        help="none: the paper's ROM; kirchhoff: the lift through the lagged separation x_s "
+        "(its series adds the delayed-stall term, printed too; default: %(default)s)",
+    )
     d.add_argument("--format", choices=("text", "latex", "json"), default="text")
     d.add_argument(
         "--all", action="store_true", help="derive every motion/option set and write them to --out"
@@ -310,6 +327,7 @@ def _load_fit(args: argparse.Namespace):
         "fit_range_deg": args.fit_range_deg,
         "smoothing": args.smoothing,
         "cd_friction": args.cd_friction,
+        "fit": args.fit,
     }
     return load_fit(args.polar, spec, range_name="--fit-range-deg")
 
@@ -400,13 +418,13 @@ def _cmd_fit(args: argparse.Namespace) -> int:
 def _cmd_verify(args: argparse.Namespace) -> int:
     import time
 
-    from .analysis.verification import QUICK_STUDY, run_study, summary, write_study
+    from .analysis.verification import study, summary, write_study
     from .plots.common import save
     from .plots.verification import verification_figure
 
     _writable_outside_workflow(args.out)
     t0 = time.perf_counter()
-    table = run_study(**QUICK_STUDY) if args.quick else run_study()
+    table = study(quick=args.quick)
     paths = write_study(args.out, table)
     paths += save(verification_figure(table), Path(args.out) / "verification")
     s = summary(table)
@@ -476,13 +494,23 @@ def _cmd_derive(args: argparse.Namespace) -> int:
         args.truncation,
         args.route,
         args.order,
+        args.stall_model,
     )
     r = derive(opts, use_cache=not args.no_cache)[args.output]
+    # a stall model: what the lag of x_s adds to the paper's result on Kirchhoff's curve
+    stall = None
+    if args.stall_model != "none":
+        from .engine.stall import delayed_stall_terms
+
+        stall = delayed_stall_terms(opts, simplify=args.suction == "constant")[args.output]
     if args.format == "text":
         print(f"mean {args.output} - steady = {r.correction}")
+        if stall is not None:
+            print(f"of which the delayed stall (lag of x_s) = {stall}")
     elif args.format == "latex":
         print(to_latex(r.correction))
     else:
+        extra = {} if stall is None else {"delayed_stall": str(stall)}
         print(
             json.dumps(
                 {
@@ -491,6 +519,7 @@ def _cmd_derive(args: argparse.Namespace) -> int:
                     "steady": str(r.steady),
                     "correction": str(r.correction),
                     "latex": to_latex(r.correction),
+                    **extra,
                 }
             )
         )

@@ -28,7 +28,7 @@ from cfd_cases.foam import time_directories
 from cfd_cases.forces import ForceError, mesh_displacement, read_force_coefficients, solver_times
 from cfd_cases.geometry import GeometryError, naca4
 from cfd_cases.mesh import LEVELS, cell_count
-from cfd_cases.run import CaseDiverged, openfoam_available, run_case
+from cfd_cases.run import CaseDiverged, CaseInterrupted, openfoam_available, run_case
 from cfd_cases.specs import CaseError, Flow, PlungeCase, StaticCase
 
 HAVE_OF = openfoam_available()
@@ -279,7 +279,7 @@ def test_a_killed_case_resumes_from_its_last_complete_time_with_the_same_result(
     cut = write_case(spec, tmp_path / "cut")
     initialize_from(cut, static)
     killer = _kill_solver_in(cut, after_writes=4)  # written every 5 of the 40 steps
-    with pytest.raises(CaseDiverged, match="exit status -9"):
+    with pytest.raises(CaseInterrupted, match="stopped by signal 9.*rerun the same command"):
         run_case(cut)
     killer.join()
     written = [d for t, d in time_directories(cut) if t > 0]
@@ -700,3 +700,22 @@ def test_a_running_case_reports_time_cycle_courant_and_an_eta(tmp_path, capsys):
     # a run resumed at 6 c/U: the share of the whole run, not of what is left
     resumed = Progress(tmp_path, "pimpleFoam", 6.0, end_time(tmp_path), period=6.283, every=0)
     assert "t = 6.283 of 12.57 (50 %)" in resumed.update(log)
+
+
+def test_a_stopped_steady_run_is_not_taken_for_a_diverged_one(tmp_path, monkeypatch):
+    """A steady solver killed from outside (a scheduler, a shut-down machine) once fell back to a
+    transient URANS from uniform flow, as a diverged steady run does: the kill must stop the
+    angle instead, so that a rerun resumes the steady iterations."""
+    from cfd_cases import campaign
+
+    ran = []
+
+    def killed(case):
+        ran.append(case.name)
+        raise CaseInterrupted(f"{case}: simpleFoam was stopped by signal 15")
+
+    monkeypatch.setattr(campaign, "run_case", killed)
+    with pytest.raises(CaseInterrupted, match="signal 15"):
+        campaign.run_static(3.0, tmp_path, "tiny")
+    assert ran == ["steady_a3"]  # no URANS attempted
+    assert not (tmp_path / "urans_a3").exists()

@@ -95,17 +95,21 @@ def test_on_the_urans_polar_it_is_the_full_roms_mean(urans_fit, alpha_deg):
     assert f["xs_mean"] == pytest.approx(m["xs_mean"], abs=256.0**-2)
 
 
-@pytest.mark.parametrize("lift_dynamics", ["paper", "convective"])
-def test_as_the_amplitude_shrinks_it_becomes_the_averaged_series(lift_dynamics):
+@pytest.mark.parametrize(
+    "lift_dynamics,stall_model", [("paper", "none"), ("convective", "none"), ("paper", "kirchhoff")]
+)
+def test_as_the_amplitude_shrinks_it_becomes_the_averaged_series(lift_dynamics, stall_model):
     """The series keeps the terms to O(ε²); what it neglects is O(ε³), so finite − series
-    shrinks at order 3 as A_eff halves (observed order above 2.5: more than the kept order 2)."""
+    shrinks at order 3 as A_eff halves (observed order above 2.5: more than the kept order 2).
+    The Kirchhoff stall model's series (issue 15 item 2) likewise, from the same steady value."""
     fit = fit_polar(read_polar("resources/polars/naca0012_re700000_sheldahl1981.csv").mirrored())
-    settings = ROMSettings(lift_dynamics=lift_dynamics)
+    settings = ROMSettings(lift_dynamics=lift_dynamics, stall_model=stall_model)
     gaps = []
     for a_eff in (1.0, 0.5, 0.25):
         kin = Kinematics(12.0, np.tan(np.radians(a_eff)) / 0.5, 0.0, 0.0, 0.5)
         s = averaged(fit, kin, settings)
         f = averaged(fit, kin, settings, method="finite")
+        assert s["CL_s"] == pytest.approx(f["CL_s"], abs=1e-12)
         gaps.append([f[k] - s[k] for k in ("CL_mean", "CD_mean", "xs_mean")])
     gaps = np.abs(np.array(gaps))
     orders = np.log2(gaps[:-1] / gaps[1:])
@@ -187,9 +191,6 @@ def test_the_kirchhoff_stall_models_balance_is_its_time_marched_orbit(kirchhoff_
     assert f["stall_model"] == "kirchhoff"
 
 
-def test_a_stall_model_has_no_series_yet_and_says_so(kirchhoff_polar_fit):
-    kin = Kinematics(15.0, 0.1, 0.0, 0.0, 0.5)
-    with pytest.raises(ValueError, match="not derived.*--method finite"):
-        averaged(kirchhoff_polar_fit, kin, ROMSettings(stall_model="kirchhoff"))
+def test_a_stall_model_is_named_or_refused():
     with pytest.raises(ValueError, match="stall_model must be one of"):
         ROMSettings(stall_model="beddoes")

@@ -259,3 +259,114 @@ def test_a_file_that_is_not_a_fit_is_refused_naming_it(tmp_path):
     np.savez(bad, alpha_deg=np.arange(3.0))
     with pytest.raises(PolarError, match=r"fit\.npz.*not a fit written by rom.*rebuild"):
         read_fit(bad)
+
+
+# --- fit choices (issue 15 item 5): gcv, weighted by each point's cl_std, PCHIP --------------
+
+
+def _noisy_polar(tmp_path, outlier_std=0.5):
+    """A smooth lift curve sampled every 1°, one point pushed 0.3 off and marked uncertain."""
+    a = np.arange(0.0, 20.01, 1.0)
+    cl = 1.2 * np.sin(np.radians(a) * 4.5)
+    std = np.full(a.size, 0.01)
+    cl[12] += 0.3
+    std[12] = outlier_std
+    cd = 0.01 + 0.3 * np.radians(a) ** 2
+    path = tmp_path / "noisy.csv"
+    rows = ["alpha_deg,cl,cd,cl_std"] + [
+        f"{x:g},{y:.8g},{d:.8g},{s:g}" for x, y, d, s in zip(a, cl, cd, std, strict=True)
+    ]
+    path.write_text("\n".join(rows) + "\n")
+    return path, np.radians(a[12]), 1.2 * np.sin(np.radians(a[12]) * 4.5)
+
+
+def test_a_cl_std_column_is_read_mirrored_windowed_and_written(tmp_path):
+    from rom.polars.polar import write_csv
+
+    path, _, _ = _noisy_polar(tmp_path)
+    p = read_polar(path, mirror=True)
+    assert p.cl_std is not None and p.cl_std.size == p.alpha_deg.size
+    assert p.cl_std[p.alpha_deg == -8.0] == p.cl_std[p.alpha_deg == 8.0]  # mirrored as is
+    w = p.window(0, 10)
+    assert w.cl_std.size == w.alpha_deg.size == 11
+    write_csv(w, tmp_path / "again.csv")
+    np.testing.assert_array_equal(read_polar(tmp_path / "again.csv").cl_std, w.cl_std)
+
+
+@pytest.mark.parametrize("value", ["0", "-0.1", "nan"])
+def test_a_cl_std_that_is_not_positive_is_refused_naming_the_row(tmp_path, value):
+    path, _, _ = _noisy_polar(tmp_path)
+    lines = path.read_text().splitlines()
+    lines[4] = ",".join(lines[4].split(",")[:3] + [value])
+    path.write_text("\n".join(lines) + "\n")
+    with pytest.raises(PolarError, match=r"noisy.csv: cl_std is .* at data row 4.*> 0"):
+        read_polar(path)
+
+
+def test_the_weighted_fit_trusts_the_certain_points(tmp_path):
+    """A point known to ±0.5 pulls the weighted spline far less than the GCV spline, which
+    takes every point as equally certain."""
+    path, a_out, truth = _noisy_polar(tmp_path)
+    polar = read_polar(path)
+    gcv = fit_polar(polar)
+    weighted = fit_polar(polar, fit="weighted")
+    assert weighted.curve == "weighted" and gcv.curve == "gcv"
+    off_gcv = abs(float(gcv.cl(a_out)) - truth)
+    off_weighted = abs(float(weighted.cl(a_out)) - truth)
+    # the uncertain point has 1/2500 of the weight: the weighted curve passes within a tenth of
+    # its 0.3 displacement, at most half as far off as the unweighted one
+    assert off_weighted < 0.03 and off_weighted < 0.5 * off_gcv, (off_weighted, off_gcv)
+    # with equal uncertainties the weighted fit is the GCV fit
+    equal = Polar(polar.alpha_deg, polar.cl, polar.cd, cl_std=np.full(polar.cl.size, 0.1))
+    np.testing.assert_allclose(
+        fit_polar(equal, fit="weighted").cl(polar.alpha), fit_polar(equal).cl(polar.alpha)
+    )
+
+
+def test_a_weighted_fit_without_uncertainties_says_what_is_missing():
+    polar = read_polar("resources/polars/naca0012_re700000_sheldahl1981.csv")
+    with pytest.raises(PolarError, match="cl_std column.*--fit gcv"):
+        fit_polar(polar, fit="weighted")
+    with pytest.raises(ValueError, match="fit must be one of"):
+        fit_polar(polar, fit="spline")
+
+
+def test_pchip_goes_through_the_points_and_refuses_the_series(tmp_path):
+    from rom.analysis.predict import Kinematics, averaged
+    from rom.polars.fits import read_fit, save_fit
+
+    path, _, _ = _noisy_polar(tmp_path)
+    polar = read_polar(path, mirror=True)
+    pchip = fit_polar(polar, fit="pchip")
+    np.testing.assert_allclose(pchip.cl(polar.alpha), polar.cl, atol=1e-12)
+    kin = Kinematics(6.0, 0.05, 0.0, 0.0, 0.5)
+    with pytest.raises(PolarError, match="PCHIP.*--method finite"):
+        averaged(pchip, kin)
+    assert np.isfinite(averaged(pchip, kin, method="finite")["CL_mean"])
+    with pytest.raises(PolarError, match="not a B-spline"):
+        save_fit(pchip, tmp_path / "pchip.npz")
+    weighted = fit_polar(polar, fit="weighted")
+    back = read_fit(save_fit(weighted, tmp_path / "weighted.npz"))
+    assert back.curve == "weighted"
+    np.testing.assert_array_equal(back.polar.cl_std, polar.cl_std)
+
+
+def test_the_fit_flag_of_the_command_line(tmp_path):
+    """`--fit gcv|weighted|pchip` (issue 15's contract): pchip with the series is exit 2 with
+    the reason and the way out; weighted on a polar without cl_std likewise."""
+    path, _, _ = _noisy_polar(tmp_path)
+    base = [sys.executable, "-m", "rom.cli", "averaged", "--json", "--alpha-deg", "6"]
+    base += ["--mirror", "--plunge-aeff-deg", "2"]
+    ok = subprocess.run(
+        [*base, "--polar", str(path), "--fit", "weighted"], capture_output=True, text=True
+    )
+    assert ok.returncode == 0, ok.stderr
+    bad = subprocess.run(
+        [*base, "--polar", str(path), "--fit", "pchip"], capture_output=True, text=True
+    )
+    assert bad.returncode == 2 and "--method finite" in bad.stderr
+    sheldahl = "resources/polars/naca0012_re700000_sheldahl1981.csv"
+    bad = subprocess.run(
+        [*base, "--polar", sheldahl, "--fit", "weighted"], capture_output=True, text=True
+    )
+    assert bad.returncode == 2 and "cl_std" in bad.stderr

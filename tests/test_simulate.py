@@ -40,6 +40,25 @@ def test_shooting_matches_long_integration(tau_v_hat):
     assert fast.xs_mean[0] == pytest.approx(xs, abs=1e-8)
 
 
+@pytest.mark.parametrize("tau_v_hat", [None, 0.0])
+def test_newton_shooting_of_the_stall_model_matches_long_integration(tau_v_hat):
+    """The Kirchhoff stall model is nonlinear in x_s: Newton shooting finds its periodic orbit,
+    the same as integrating the full ROM from rest until the means settle; cases at once equal
+    cases alone; fixed RK4 steps (the linear shooting's refinement study) are refused."""
+    p = _params(tau_v_hat=tau_v_hat, stall_model="kirchhoff")
+    other = dataclasses.replace(CASE, alpha_star=0.3, H=0.1)
+    fast = simulate_periodic(p, [CASE, other])
+    cl, cd, xs, periods = long_integration(p, CASE, tol=1e-10)
+    assert periods > 5
+    assert fast.CL_mean[0] == pytest.approx(cl, abs=1e-8)
+    assert fast.CD_mean[0] == pytest.approx(cd, abs=1e-8)
+    assert fast.xs_mean[0] == pytest.approx(xs, abs=1e-8)
+    alone = simulate_periodic(p, [other])
+    assert fast.CL_mean[1] == pytest.approx(alone.CL_mean[0], abs=1e-9)
+    with pytest.raises(ValueError, match="RK4"):
+        simulate_periodic(p, [CASE], steps=256)
+
+
 def test_orbit_is_periodic_and_vectorised_cases_match_single_ones():
     p = _params()
     cases = [

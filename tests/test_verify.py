@@ -56,6 +56,7 @@ def test_orders_of_an_exact_power_law():
             "suction": "s",
             "tau_v": "t",
             "lift_dynamics": "l",
+            "stall_model": "none",
             "output": "o",
             "eps": e,
             "err_derived": 3 * e**3,

@@ -53,6 +53,7 @@ def _latex_symbol_names(expr: sp.Expr) -> dict[sp.Symbol, str]:
             SYM.k_ad: r"k_{\dot\alpha}",
             SYM.k_hf: r"k_{hf}",
             SYM.mu_v: r"\mu_v",
+            SYM.tau_1_hat: r"\hat\tau_1",
             SYM.tau_2_hat: r"\hat\tau_2",
             SYM.tau_v_hat: r"\hat\tau_v",
             SYM.G_re: r"\operatorname{Re}G(ik)",
@@ -104,14 +105,14 @@ def write_all(
 class DerivedFormulas:
     """The formulas of a ``derived.json`` (:func:`write_all`), looked up by option set.
 
-    Expressions are rebuilt on first use only (a prediction needs a few of the 108 records).
+    Expressions are rebuilt on first use only (a prediction needs a few of the records).
     """
 
     def __init__(self, records: list[dict], source: str = "derived.json"):
         self.source = source
         self._records: dict[tuple[str, str], dict] = {}
         for r in records:
-            opts = DeriveOptions(**{f: r[f] for f in DeriveOptions.__dataclass_fields__})
+            opts = DeriveOptions(**{f: r[f] for f in DeriveOptions.__dataclass_fields__ if f in r})
             self._records[(opts.key(), r["output"])] = r
         self._parsed: dict[str, dict[str, MeanResult]] = {}
 
@@ -140,6 +141,11 @@ def read_derived(path: Path | str) -> DerivedFormulas:
     return DerivedFormulas(json.loads(path.read_text()), source=str(path))
 
 
+def _stall_label(record: dict) -> str:
+    stall = record.get("stall_model", "none")
+    return "" if stall == "none" else f", stall model {stall}"
+
+
 def formulas_html(records: list[dict]) -> str:
     """A self-contained page of the derived corrections (plain text and LaTeX source)."""
     import html
@@ -148,7 +154,7 @@ def formulas_html(records: list[dict]) -> str:
     for r in records:
         label = (
             f"{r['motion']}, {r['output']}, lift dynamics {r['lift_dynamics']}, "
-            f"τ_v {r['tau_v']}, k_S {r['suction']}"
+            f"τ_v {r['tau_v']}, k_S {r['suction']}{_stall_label(r)}"
         )
         rows.append(
             f"<tr><td>{html.escape(label)}</td><td><code>{html.escape(r['correction'])}</code>"
@@ -178,7 +184,7 @@ def formulas_tex(records: list[dict]) -> str:
     for r in records:
         label = (
             f"{r['motion']}, {r['output']}, lift dynamics {r['lift_dynamics']}, "
-            f"$\\tau_v$ {r['tau_v']}, $k_S$ {r['suction']}"
+            f"$\\tau_v$ {r['tau_v']}, $k_S$ {r['suction']}{_stall_label(r)}"
         )
         lines += [rf"\paragraph{{{label}}}", r"\begin{multline*}", r["latex"], r"\end{multline*}"]
     lines.append(r"\end{document}")

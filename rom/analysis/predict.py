@@ -15,9 +15,7 @@ from ..numerics.finite_amplitude import finite_amplitude_periodic
 from ..numerics.simulate import (
     Case,
     ModelParameters,
-    _Model,
     jones_wagner,
-    long_integration,
     simulate_periodic,
 )
 from ..parameters import AVERAGING_METHODS, ROMConstants
@@ -138,18 +136,17 @@ def averaged(
         raise ValueError(f"method {method!r}: one of {', '.join(AVERAGING_METHODS)}")
     if method == "finite":
         return _finite_amplitude(fit, kin, settings)
-    if settings.stall_model != "none":
-        raise ValueError(
-            f"stall model {settings.stall_model!r}: its averaged O(ε²) series is not derived "
-            "(the engine derives the paper's ROM); use the finite-amplitude averaging "
-            "(method='finite', rom averaged --method finite)"
-        )
+    fit.check_curvature()
     scalar = np.ndim(kin.alpha_deg) == 0
     alpha = np.atleast_1d(np.radians(np.asarray(kin.alpha_deg, dtype=float)))
     lo, hi = float(np.min(alpha)) - kin.a_eff, float(np.max(alpha)) + kin.a_eff
     fit.check_range(lo, hi, what="the oscillation α* ± A_eff spans")
     opts = DeriveOptions(
-        kin.motion, settings.lift_dynamics, settings.tau_v_scaling, settings.suction
+        kin.motion,
+        settings.lift_dynamics,
+        settings.tau_v_scaling,
+        settings.suction,
+        stall_model=settings.stall_model,
     )
     res = formulas(opts) if formulas is not None else derive(opts)
     g = complex(settings.lift_transfer().transfer(1j * kin.k))
@@ -164,6 +161,7 @@ def averaged(
         "k_alphadot": settings.k_ad,
         "a": settings.hinge_a,
         "mu_v": settings.mu_v,
+        "tauhat_1": settings.tau1_hat,
         "tauhat_2": settings.tau2_hat,
         "tauhat_v": settings.tau_v_hat or 0.0,
         "G_re": g.real,
@@ -180,7 +178,10 @@ def averaged(
     d_lift = evaluate(res["lift"].correction, vals)
     d_drag = evaluate(res["drag"].correction, vals)
     d_sep = evaluate(res["separation"].correction, vals)
-    cl_s, cd_s, xs0 = fit.cl(alpha), fit.cd(alpha), x0d[0]
+    # the model's own steady lift: C_L,s, or with a stall model (4.15) at x0(α*); C_D keeps the
+    # polar's (friction included) and adds the model's change
+    cl_s = fit.cl(alpha) if settings.stall_model == "none" else evaluate(res["lift"].steady, vals)
+    cd_s, xs0 = fit.cd(alpha), x0d[0]
     chi = None
     if kin.motion == "plunge" and kin.H > 0:
         chi = evaluate(thrust_control_parameter(res["drag"].correction, "plunge"), vals)
@@ -323,20 +324,12 @@ def _per_angle(v, scalar: bool):
     return float(v[0]) if scalar else v
 
 
-def _settled(params: ModelParameters, case: Case, tol: float = 1e-10) -> dict[str, float]:
-    """Cycle means of the full ROM integrated from rest until they settle
-    (:func:`rom.numerics.simulate.long_integration`), as :func:`_case_means` gives them."""
-    cl, cd, xs, _ = long_integration(params, case, tol=tol)
-    cl_s, cd_s, x0 = (float(v[0]) for v in _Model(params, [case]).steady())
-    return {"CL_mean": cl, "CD_mean": cd, "xs_mean": xs, "CL_s": cl_s, "CD_s": cd_s, "xs_0": x0}
-
-
 def simulated(fit, kin: Kinematics, settings: ROMSettings | None = None, eps: float = 1.0):
     """Cycle means of the ROM's periodic orbit for a fitted polar (same keys as :func:`averaged`).
 
     The model is (4.17) with the fitted C_L,s, Kirchhoff x0 and k_S(α) (or its value at α*), at
     the given finite amplitudes, with U = 1/ε and b = 1, integrated over one period by shooting
-    (:func:`rom.numerics.simulate.simulate_periodic`).
+    (:func:`rom.numerics.simulate.simulate_periodic`; Newton shooting with a stall model).
     """
 
     settings = settings or ROMSettings()
@@ -344,10 +337,7 @@ def simulated(fit, kin: Kinematics, settings: ROMSettings | None = None, eps: fl
         raise ValueError("simulated() takes one mean angle at a time")
     alpha = float(np.radians(kin.alpha_deg))
     params, cases = _periodic_model(fit, kin, settings, [alpha], eps)
-    if settings.stall_model == "none":
-        means = _case_means(simulate_periodic(params, cases), 0)
-    else:  # nonlinear in its states: integrated from rest until the cycle means settle
-        means = _settled(params, cases[0])
+    means = _case_means(simulate_periodic(params, cases), 0)
     return {
         "alpha_deg": kin.alpha_deg,
         **_context(kin, settings),

@@ -49,6 +49,7 @@ _NAMED = {
     "mu_v": "<msub><mi>μ</mi><mi>v</mi></msub>",
     "k_hf": "<msub><mi>k</mi><mi>hf</mi></msub>",
     "k_alphadot": "<msub><mi>k</mi><mover><mi>α</mi><mo>˙</mo></mover></msub>",
+    "tauhat_1": "<msub><mover><mi>τ</mi><mo>^</mo></mover><mn>1</mn></msub>",
     "tauhat_2": "<msub><mover><mi>τ</mi><mo>^</mo></mover><mn>2</mn></msub>",
     "tauhat_v": "<msub><mover><mi>τ</mi><mo>^</mo></mover><mi>v</mi></msub>",
     "G_re": "<mrow><mi>Re</mi><mi>G</mi></mrow>",
@@ -133,7 +134,11 @@ def formula_mathml(srepr: str) -> str:
 
 def formulas_section(records: Sequence[Mapping]) -> str:
     """The averaged results of the paper's model, by motion, output and suction law."""
-    shown = [r for r in records if all(r.get(k) == v for k, v in SHOWN.items())]
+    shown = [
+        r
+        for r in records
+        if all(r.get(k) == v for k, v in SHOWN.items()) and r.get("stall_model", "none") == "none"
+    ]
     parts = []
     for motion, title in MOTIONS.items():
         rows = []

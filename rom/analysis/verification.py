@@ -24,11 +24,28 @@ from ..numerics.evaluate import evaluate
 from ..numerics.simulate import Case, ModelParameters, simulate_periodic
 from .paper import printed_prediction
 
-__all__ = ["AnalyticCurve", "CURVES", "StudyConfig", "run_study", "observed_orders", "EPS"]
+__all__ = [
+    "AnalyticCurve",
+    "CURVES",
+    "StudyConfig",
+    "run_study",
+    "study",
+    "observed_orders",
+    "EPS",
+]
 
 EPS = (0.2, 0.1, 0.05, 0.025, 0.0125)
 # one case group of the study: the ε-sequence of one curve, motion, model variant and output
-CASE_GROUP = ["curve", "motion", "phase_deg", "suction", "tau_v", "lift_dynamics", "output"]
+CASE_GROUP = [
+    "curve",
+    "motion",
+    "phase_deg",
+    "suction",
+    "tau_v",
+    "lift_dynamics",
+    "stall_model",
+    "output",
+]
 ORDER_PAIR = (0.05, 0.025)  # the pair the verdicts use (unless the error changes sign there)
 _x = sp.Symbol("x", real=True)
 
@@ -104,7 +121,9 @@ def _amplitudes(motion: str, cfg: StudyConfig) -> tuple[float, float]:
     )
 
 
-def _parameters(curve: AnalyticCurve, suction: str, tau_v: str, lift: str, cfg: StudyConfig):
+def _parameters(
+    curve: AnalyticCurve, suction: str, tau_v: str, lift: str, cfg: StudyConfig, stall: str
+):
     tv = {"zero": 0.0, "finite": None, "convective": cfg.tau_v_hat}[tau_v]
     ks = curve.function("k_S") if suction == "alpha" else 2 * np.pi
     return ModelParameters(
@@ -117,6 +136,7 @@ def _parameters(curve: AnalyticCurve, suction: str, tau_v: str, lift: str, cfg: 
         tau_v_hat=tv,
         tau1_hat=cfg.tau1_hat,
         tau2_hat=cfg.tau2_hat,
+        stall_model=stall,
     )
 
 
@@ -141,6 +161,7 @@ def _values(
         "k_alphadot": params.k_ad,
         "a": cfg.hinge_a,
         "mu_v": cfg.mu_v,
+        "tauhat_1": cfg.tau1_hat,
         "tauhat_2": cfg.tau2_hat,
         "tauhat_v": cfg.tau_v_hat,
         "G_re": g.real,
@@ -162,6 +183,24 @@ QUICK_STUDY = {  # a small subset of the study (two curves, three motions): CI, 
     "tau_vs": ("zero", "finite"),
     "lifts": ("convective",),
 }
+# the Kirchhoff stall model (issue 15) on the pure motions: its combined-motion series costs
+# minutes to derive (√x_s), the pure motions seconds
+STALL_STUDY = {"motions": (("plunge", 0.0), ("pitch", 0.0)), "stall_models": ("kirchhoff",)}
+QUICK_STALL_STUDY = {
+    **STALL_STUDY,
+    "curves": ("peak", "trough"),
+    "suctions": ("alpha",),
+    "tau_vs": ("finite",),
+    "lifts": ("convective",),
+}
+
+
+def study(quick: bool = False) -> pd.DataFrame:
+    """The verification study of ``rom verify`` and the workflow: the paper's ROM in every
+    option set (``quick``: :data:`QUICK_STUDY`) and the Kirchhoff stall model on the pure
+    motions, in one table."""
+    parts = (QUICK_STUDY, QUICK_STALL_STUDY) if quick else ({}, STALL_STUDY)
+    return pd.concat([run_study(**p) for p in parts], ignore_index=True)
 
 
 def run_study(
@@ -172,13 +211,18 @@ def run_study(
     lifts: Sequence[str] = ("paper", "convective"),
     eps: Sequence[float] = EPS,
     cfg: StudyConfig | None = None,
+    stall_models: Sequence[str] = ("none",),
 ) -> pd.DataFrame:
-    """Run the study; one row per (curve, motion, phase, option set, output, ε)."""
+    """Run the study; one row per (curve, motion, phase, option set, output, ε).  The paper
+    prints formulas for its own ROM only: a stall model's rows have no printed prediction
+    (NaN)."""
     cfg = cfg or StudyConfig()
     rows = []
-    for cname, suction, tau_v, lift in itertools.product(curves, suctions, tau_vs, lifts):
+    for cname, suction, tau_v, lift, stall in itertools.product(
+        curves, suctions, tau_vs, lifts, stall_models
+    ):
         curve = CURVES[cname]
-        params = _parameters(curve, suction, tau_v, lift, cfg)
+        params = _parameters(curve, suction, tau_v, lift, cfg, stall)
         cases, keys = [], []
         for (motion, phase), e in itertools.product(motions, eps):
             A0, H0 = _amplitudes(motion, cfg)
@@ -186,12 +230,12 @@ def run_study(
             keys.append((motion, phase, e))
         sim = simulate_periodic(params, cases)
         print(
-            f"simulated {cname}, k_S {suction}, tau_v {tau_v}, {lift} lift dynamics: "
-            f"{len(cases)} cases",
+            f"simulated {cname}, k_S {suction}, tau_v {tau_v}, {lift} lift dynamics, "
+            f"stall model {stall}: {len(cases)} cases",
             flush=True,
         )
         for i, (motion, phase, e) in enumerate(keys):
-            opts = DeriveOptions(motion, lift, tau_v, suction)
+            opts = DeriveOptions(motion, lift, tau_v, suction, stall_model=stall)
             derived = derive(opts)
             vals = _values(curve, suction, motion, phase, cfg, e, params)
             for out, mean, steady in (
@@ -201,7 +245,11 @@ def run_study(
             ):
                 d = evaluate(derived[out].correction, vals)
                 tv_printed = "zero" if tau_v == "zero" else "finite"
-                pr = evaluate(printed_prediction(motion, out, tv_printed, suction), vals)
+                pr = (
+                    evaluate(printed_prediction(motion, out, tv_printed, suction), vals)
+                    if stall == "none"
+                    else np.nan
+                )
                 change = mean - steady
                 rows.append(
                     {
@@ -211,6 +259,7 @@ def run_study(
                         "suction": suction,
                         "tau_v": tau_v,
                         "lift_dynamics": lift,
+                        "stall_model": stall,
                         "output": out,
                         "eps": e,
                         "sim_change_over_eps2": change / e**2,

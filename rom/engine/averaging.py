@@ -79,15 +79,35 @@ def _evaluator(env: Mapping[sp.Symbol, TrigSeries], work: int) -> SeriesEvaluato
     )
 
 
-def _linear_split(rom: ROM, F: sp.Matrix) -> tuple[sp.Matrix, sp.Matrix]:
-    """F_lin = M z_lin + r(z_kin): return M (constant) and r."""
-    idx = [rom.index[s] for s in rom.aerodynamic_states]
-    F_lin = sp.Matrix([F[i] for i in idx])
-    z_lin = sp.Matrix(rom.aerodynamic_states)
-    M = F_lin.jacobian(z_lin)
+def _lag_rows(rom: ROM, F: sp.Matrix) -> dict[sp.Symbol, tuple[sp.Expr, sp.Expr]]:
+    """Each aerodynamic state outside the lift block as a first-order lag ż = −λ z + r(z_kin):
+    ``{state: (λ, r)}``, λ free of the states and r of the aerodynamic states."""
+    aero = set(rom.aerodynamic_states)
+    out = {}
+    for st in rom.aerodynamic_states:
+        if st in rom.lift_states:
+            continue
+        row = sp.expand(F[rom.index[st]])
+        rate = sp.simplify(-sp.diff(row, st))
+        forcing = sp.expand(row + rate * st)
+        if rate.free_symbols & set(rom.states) or forcing.free_symbols & aero:
+            raise ValueError(f"the {st} row is not a lag driven by the kinematics")
+        out[st] = (rate, forcing)
+    return out
+
+
+def _lift_split(rom: ROM, F: sp.Matrix) -> tuple[sp.Matrix, sp.Matrix]:
+    """Lift rows F_c = M x_c + r: M constant, r free of x_c (r may depend on the lag states
+    nonlinearly, as with a stall model; they are solved first)."""
+    idx = [rom.index[s] for s in rom.lift_states]
+    F_c = sp.Matrix([F[i] for i in idx])
+    x_c = sp.Matrix(rom.lift_states)
+    M = F_c.jacobian(x_c)
     if M.free_symbols & set(rom.states):
-        raise ValueError("the aerodynamic block is not linear with constant coefficients")
-    r = sp.expand(F_lin - M * z_lin)
+        raise ValueError("the lift block is not linear with constant coefficients")
+    r = sp.expand(F_c - M * x_c)
+    if r.free_symbols & set(rom.lift_states):
+        raise ValueError("the lift block is not linear with constant coefficients")
     return M, r
 
 
@@ -98,6 +118,7 @@ def voc_average(
     order: int = 2,
     truncation: str = "second",
     work_order: int = 4,
+    stall_model: str = "none",
 ) -> dict[str, MeanResult]:
     """Cycle means of lift, drag and separation to O(ε²) by VOC + averaging.
 
@@ -116,11 +137,16 @@ def voc_average(
         which freezes the pulled-back angle of attack at α*.
     work_order
         Working ε-order of the series (the result must be known to ε²).
+    stall_model
+        ``"none"`` (the paper's lift) or ``"kirchhoff"``: the lift through the lagged x_s
+        (:class:`rom.engine.model.ROMOptions`).
     """
     scaling = scaling or Scaling()
     if truncation not in ("first", "second"):
         raise ValueError(f"truncation must be 'first' or 'second', got {truncation!r}")
-    rom = build_rom(ROMOptions(order=order, tau_v=scaling.model_tau_v, suction=suction))
+    rom = build_rom(
+        ROMOptions(order=order, tau_v=scaling.model_tau_v, suction=suction, stall_model=stall_model)
+    )
     pm = parameter_map(scaling)
     F, disp = voc_pullback(rom)
     F = F.subs(pm)
@@ -152,40 +178,36 @@ def voc_average(
     else:  # pragma: no cover - the chain is nilpotent
         raise RuntimeError("kinematic part of the pulled-back system did not settle")
 
-    # 3b. the linear aerodynamic block: equilibrium and oscillation.  First-order averaging
-    # (the paper's) evaluates the averaged field at the frozen angle z_α = α*.
-    M, r = _linear_split(rom, F)
+    # 3b. the aerodynamic block: first the lags driven by the kinematics (x_v, x_s), then the
+    # linear lift block driven by them and the kinematics (with a stall model the lift sees
+    # x_s).  First-order averaging (the paper's) evaluates the averaged field at z_α = α*.
     z_aero = dict(z)
     if truncation == "first":
         z_aero[s.alpha] = constant(s.alpha_star, EXACT)
     ev = _evaluator({**z_aero, **Qser}, work_order)
-    aero = list(rom.aerodynamic_states)
+    zlin: dict[sp.Symbol, TrigSeries] = {
+        st: lag_response(ev(forcing), rate, work_order)
+        for st, (rate, forcing) in _lag_rows(rom, F).items()
+    }
+    ev = _evaluator({**z_aero, **zlin, **Qser}, work_order)
+    M, r = _lift_split(rom, F)
     n = order
     A, B, C, D = rom.lift_block
-    lift_idx = [aero.index(v) for v in rom.lift_states]
-    zlin: dict[sp.Symbol, TrigSeries] = {}
     if scaling.lift_dynamics == "paper":
-        rc = [ev(r[i]) for i in lift_idx]
-        zc = matrix_response(M[lift_idx, lift_idx], rc, work_order)
+        rc = [ev(r[i]) for i in range(n)]
+        zc = matrix_response(M, rc, work_order)
         c_xc = constant(0, EXACT)
         for i in range(n):
             if C[0, i] != 0:
                 c_xc = c_xc + zc[i] * C[0, i]
     else:
         # r_c = B γ: the lift block sees the scalar γ; C x_c = (G(ink) − D) γ harmonic by harmonic
-        rc_sym = sp.Matrix([r[i] for i in lift_idx])
-        gamma = sp.cancel(rc_sym[n - 1] / B[n - 1])
-        if sp.simplify(rc_sym - B * gamma) != sp.zeros(n, 1):
+        gamma = sp.cancel(r[n - 1] / B[n - 1])
+        if sp.simplify(r - B * gamma) != sp.zeros(n, 1):
             raise ValueError("lift-block forcing is not along B")
         dc = sp.simplify((-C * A.inv() * B)[0, 0])  # = 1 − D by the unit DC gain
         gser = ev(gamma)
         c_xc = gser.map_harmonics(lambda m: dc if m == 0 else lift_gain(m, scaling) - D)
-    for st in aero:
-        if st in rom.lift_states:
-            continue
-        i = aero.index(st)
-        rate = sp.simplify(-M[i, i])
-        zlin[st] = lag_response(ev(r[i]), rate, work_order)
 
     # 4. back through the fast flow: x = z + Φ displacement, then the outputs
     env = {**z, **zlin, **Qser}

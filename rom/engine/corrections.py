@@ -37,8 +37,14 @@ def normalize(name: str, series: TrigSeries) -> TrigSeries:
 
 def realify(expr: sp.Expr) -> sp.Expr:
     """Write a cycle-mean coefficient with real trigonometric functions of φ; check it is real."""
-    e = sp.expand(sp.expand_complex(sp.expand(to_sympy(expr))))
+    e = sp.expand(to_sympy(expr))
+    # the steady separation point x0(α*) is positive (a stall model expands √x_s about it):
+    # say so while taking real parts, then give the symbol back
+    x00 = SYM.derivative("x_0", 0)
+    x00_pos = sp.Symbol(x00.name, positive=True)
+    e = sp.expand(sp.expand_complex(e.subs(x00, x00_pos)))
     re, im = e.as_real_imag()
+    re, im = re.subs(x00_pos, x00), im.subs(x00_pos, x00)
     if sp.simplify(im) != 0:
         raise ArithmeticError(f"cycle mean is not real: imaginary part {im}")
     out = sp.expand(re)

@@ -26,7 +26,7 @@ import sympy as sp
 from ..files import write_atomic
 from ..layers import ENGINE_FILES, PACKAGE
 from .corrections import OUTPUTS, MeanResult
-from .model import SUCTION_CHOICES, SYM
+from .model import STALL_MODEL_CHOICES, SUCTION_CHOICES, SYM
 from .scaling import LIFT_DYNAMICS, MOTIONS, TAU_V_SCALINGS, Scaling
 
 __all__ = [
@@ -65,6 +65,9 @@ class DeriveOptions:
         ``voc`` (Lie brackets, VOC, averaging) or ``orbit`` (periodic-orbit expansion).
     order
         Order n of the lift dynamics (results do not depend on it).
+    stall_model
+        ``none`` (the paper's ROM) or ``kirchhoff``: the circulatory lift through the lagged
+        separation x_s (:class:`rom.engine.model.ROMOptions`).
     """
 
     motion: str = "combined"
@@ -74,6 +77,7 @@ class DeriveOptions:
     truncation: str = "second"
     route: str = "voc"
     order: int = 2
+    stall_model: str = "none"
 
     def __post_init__(self) -> None:
         for name, value, choices in (
@@ -83,6 +87,7 @@ class DeriveOptions:
             ("suction", self.suction, SUCTION_CHOICES),
             ("truncation", self.truncation, TRUNCATIONS),
             ("route", self.route, ROUTES),
+            ("stall_model", self.stall_model, STALL_MODEL_CHOICES),
         ):
             if value not in choices:
                 raise ValueError(f"{name} must be one of {choices}, got {value!r}")
@@ -93,15 +98,23 @@ class DeriveOptions:
 
     @property
     def master(self) -> DeriveOptions:
-        """The general case this one specialises."""
+        """The general case this one specialises.  A stall model's series is derived per
+        motion: √x_s makes the combined case cost minutes, the pure motions seconds."""
+        if self.stall_model != "none":
+            return replace(self, suction="alpha")
         return replace(self, motion="combined", suction="alpha")
 
     def key(self) -> str:
-        return "-".join(str(v) for v in asdict(self).values())
+        values = asdict(self)
+        if values["stall_model"] == "none":  # the paper's ROM keeps the keys it always had
+            del values["stall_model"]
+        return "-".join(str(v) for v in values.values())
 
 
 def all_options(**fixed: object) -> Iterator[DeriveOptions]:
-    """Every motion × lift dynamics × τ_v × suction (second-order, VOC route)."""
+    """Every motion × lift dynamics × τ_v × suction of the paper's ROM (second-order, VOC
+    route): the workflow's ``derived.json``.  A stall model's series are derived on request
+    (``rom derive --stall-model``, the verification study), not for every option set."""
     for motion in MOTIONS:
         for ld in LIFT_DYNAMICS:
             for tv in TAU_V_SCALINGS:
@@ -150,11 +163,18 @@ def _compute(opts: DeriveOptions) -> dict[str, MeanResult]:
         from .averaging import voc_average
 
         return voc_average(
-            opts.motion, scaling, opts.suction, opts.order, truncation=opts.truncation
+            opts.motion,
+            scaling,
+            opts.suction,
+            opts.order,
+            truncation=opts.truncation,
+            stall_model=opts.stall_model,
         )
     from .periodic_orbit import orbit_average
 
-    return orbit_average(opts.motion, scaling, opts.suction, opts.order)
+    return orbit_average(
+        opts.motion, scaling, opts.suction, opts.order, stall_model=opts.stall_model
+    )
 
 
 def _cache_file(opts: DeriveOptions, directory: Path) -> Path:

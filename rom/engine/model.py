@@ -31,6 +31,7 @@ __all__ = [
     "companion_realization",
     "transfer_function",
     "NumericROM",
+    "kirchhoff_lift",
 ]
 
 TAU_V_CHOICES = ("finite", "zero")
@@ -39,6 +40,11 @@ SUCTION_CHOICES = ("constant", "alpha")
 # polar; ``kirchhoff`` through the ROM's own lagged separation state, 2π sin α_eff
 # ((1 + √x_s)/2)² (4.15) (issue 15: a delayed stall; the paper's where x_s sits at x0)
 STALL_MODEL_CHOICES = ("none", "kirchhoff")
+
+
+def kirchhoff_lift(alpha: sp.Expr, x: sp.Expr) -> sp.Expr:
+    """Kirchhoff's lift (4.15) at separation point x: 2π sin α ((1 + √x)/2)²."""
+    return 2 * sp.pi * sp.sin(alpha) * ((1 + sp.sqrt(x)) / 2) ** 2
 
 
 def check_stall_model(value: str) -> str:
@@ -242,7 +248,7 @@ def build_rom(options: ROMOptions | None = None) -> ROM:
     alpha, q, w = s.alpha, s.alphadot, s.hdot
     alpha_eff = alpha + sp.atan(w / s.U)  # effective angle of attack, §4.4
     if opts.stall_model == "kirchhoff":  # Kirchhoff's lift (4.15) at the lagged separation
-        lift_curve = 2 * sp.pi * sp.sin(alpha_eff) * ((1 + sp.sqrt(s.x_s)) / 2) ** 2
+        lift_curve = kirchhoff_lift(alpha_eff, s.x_s)
     else:
         lift_curve = s.C_Ls(alpha_eff)
     gamma0 = s.U * s.b * lift_curve + s.b**2 * s.k_ad * q  # (4.16)

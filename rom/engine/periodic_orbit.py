@@ -85,18 +85,26 @@ def periodic_orbit(
         new[s.alpha] = ev(rhs[rom.index[s.alpha]]).antiderivative(OMEGA0) + s.alpha_star
         new[s.alphadot] = ev(rhs[rom.index[s.alphadot]]).antiderivative(OMEGA0)
         new[s.hdot] = ev(rhs[rom.index[s.hdot]]).antiderivative(OMEGA0)
-        # lift block through its transfer function: C x_c = (G − D) Γ0, harmonic by harmonic
-        g_ser = ev(gamma)
-        cx = constant(0, EXACT)
-        for n in {m for (_, m) in g_ser.terms}:
-            cx = cx + g_ser.harmonic_part(n) * lift_filter(n)
-        new[x_cn] = cx.truncate(work_order)
-        # first-order lags: ż = −rate z + (rest of the row)
+        # first-order lags: ż = −rate z + (rest of the row); they see only the kinematics
         for st in aero_lags:
             row = rhs[rom.index[st]]
             rate = sp.simplify(-sp.diff(row, st))
             forcing = ev(sp.expand(row + rate * st))
             new[st] = lag_response(forcing, rate, work_order)
+        # lift block through its transfer function: C x_c = (G − D) Γ0, harmonic by harmonic;
+        # Γ0 of a stall model sees the lag x_s, taken from this sweep (its mean x0(α*) makes
+        # the expansion of √x_s regular from the first sweep on)
+        ev_lift = SeriesEvaluator(
+            {eps: constant(1, EXACT, p=1), **state, **{st: new[st] for st in aero_lags}, **u},
+            work_order,
+            s.alpha_star,
+            s.derivative,
+        )
+        g_ser = ev_lift(gamma)
+        cx = constant(0, EXACT)
+        for n in {m for (_, m) in g_ser.terms}:
+            cx = cx + g_ser.harmonic_part(n) * lift_filter(n)
+        new[x_cn] = cx.truncate(work_order)
         for st in rom.lift_states[:-1]:
             new[st] = constant(0, EXACT)  # not needed: outputs see x_c through C x_c only
         if all(new[k].terms == state[k].terms for k in new):
@@ -111,13 +119,16 @@ def orbit_average(
     suction: str = "constant",
     order: int = 2,
     work_order: int = 4,
+    stall_model: str = "none",
 ) -> dict[str, MeanResult]:
     """Cycle means of lift, drag and separation to O(ε²) from the periodic orbit.
 
     Same parameters as :func:`rom.engine.averaging.voc_average`.
     """
     scaling = scaling or Scaling()
-    rom = build_rom(ROMOptions(order=order, tau_v=scaling.model_tau_v, suction=suction))
+    rom = build_rom(
+        ROMOptions(order=order, tau_v=scaling.model_tau_v, suction=suction, stall_model=stall_model)
+    )
     orbit = periodic_orbit(rom, scaling, motion, work_order)
     kin = kinematics(motion)
     pm = parameter_map(scaling)

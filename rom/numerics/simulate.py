@@ -25,7 +25,14 @@ import sympy as sp
 from scipy.integrate import solve_ivp
 from scipy.linalg import expm
 
-from ..engine.model import SYM, NumericROM, ROMOptions, build_rom, check_stall_model
+from ..engine.model import (
+    SYM,
+    NumericROM,
+    ROMOptions,
+    build_rom,
+    check_stall_model,
+    kirchhoff_lift,
+)
 from ..parameters import ROMConstants
 
 __all__ = [
@@ -337,14 +344,23 @@ class _Model:
         return CL, CD, np.array(xs)
 
     def steady(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """C_L, C_D (without friction) and x_s at rest at α*: the model's own equilibrium,
+        which for the Kirchhoff stall model is (4.15) at x0(α*) (C_L,s where x0 is unclipped)."""
         p = self.c.params
         al = np.array([c.alpha_star for c in self.cases])
-        cl = np.asarray(p.lift_curve(al), dtype=float)
+        x0 = np.asarray(p.separation_curve(al), dtype=float)
+        if p.stall_model == "kirchhoff":
+            cl = _KIRCHHOFF_LIFT(al, x0)
+        else:
+            cl = np.asarray(p.lift_curve(al), dtype=float)
         ks = p.suction(al) if callable(p.suction) else p.suction
         cd = cl * np.tan(al) - ks * cl**2 / (4 * np.pi**2)
-        return cl, cd, np.asarray(p.separation_curve(al), dtype=float)
+        return cl, cd, x0
 
 
+_KIRCHHOFF_LIFT = sp.lambdify(
+    (SYM.alpha, SYM.x_s), kirchhoff_lift(SYM.alpha, SYM.x_s), modules="numpy"
+)
 _CACHE: dict[int, _Compiled] = {}
 
 
@@ -397,7 +413,8 @@ def simulate_periodic(
     rtol: float = 1e-11,
     steps: int | None = None,
 ) -> PeriodicResult:
-    """Periodic orbit of the ROM for each case by shooting (one period + one linear solve).
+    """Periodic orbit of the ROM for each case by shooting (one period + one linear solve;
+    with a stall model, whose states enter nonlinearly, Newton shooting).
 
     Parameters
     ----------
@@ -415,11 +432,9 @@ def simulate_periodic(
         step-refinement studies).
     """
     if params.stall_model != "none":
-        raise ValueError(
-            f"stall_model {params.stall_model!r}: the ROM is nonlinear in its states and "
-            "shooting with the monodromy matrix needs it linear; use "
-            "rom.numerics.finite_amplitude.finite_amplitude_periodic or long_integration"
-        )
+        if steps is not None:
+            raise ValueError("fixed RK4 steps are for the linear shooting (stall_model 'none')")
+        return _newton_periodic(params, cases, samples, rtol)
     model = _Model(params, cases)
     m, na = model.m, model.na
     atol = 1e-3 * rtol * model.scale()
@@ -436,6 +451,57 @@ def simulate_periodic(
         y0 = np.linalg.solve(np.eye(na) - Phi[-1], yp_end[:, i])
         y[:, i, :] = yp[:, i, :] + np.einsum("tij,j->it", Phi[:-1], y0)
     CL, CD, xs = model.outputs(theta, y)
+    cl_s, cd_s, x0 = model.steady()
+    return PeriodicResult(list(cases), theta, CL, CD, xs, cl_s, cd_s, x0)
+
+
+def _newton_periodic(
+    params: ModelParameters,
+    cases: Sequence[Case],
+    samples: int,
+    rtol: float,
+    max_iterations: int = 12,
+) -> PeriodicResult:
+    """Periodic orbit of a ROM whose states enter nonlinearly (a stall model) by Newton
+    shooting: the period map P(y0) integrated for y0 and its na perturbations together (one
+    vectorised integration of (na + 1)·m cases per iteration, a finite-difference Jacobian),
+    y0 ← y0 − (∂P − I)⁻¹ (P(y0) − y0) until the residual is at the integration's accuracy.
+    The start puts x_s at x0 of the initial angle (√x_s needs x_s ≥ 0; the lag keeps it so)."""
+    model = _Model(params, cases)
+    m, na = model.m, model.na
+    reps = _Model(params, list(cases) * (na + 1))
+    scale = model.scale().reshape(na, m)
+    atol = 1e-3 * rtol * reps.scale()
+    T = 2 * np.pi
+    theta = np.linspace(0.0, T, samples, endpoint=False)
+    y0 = np.zeros((na, m))
+    i_s = model.c.rom.aerodynamic_states.index(SYM.x_s)
+    alpha0, _, hdot0, _, _ = (v[:, 0] for v in _kinematics(cases, 0.0))
+    U = np.array([c.U for c in cases])
+    y0[i_s] = params.separation_curve(alpha0 + np.arctan(hdot0 / U))
+    h = 1e-7 * scale
+    previous = np.inf
+    for _ in range(max_iterations):
+        stacked = np.concatenate([y0] + [y0 + np.eye(na)[:, j, None] * h[j] for j in range(na)], 1)
+        end, _ = _integrate(reps, stacked.ravel(), T, theta[:1], rtol, atol, None)
+        end = end.reshape(na, na + 1, m)
+        residual = end[:, 0] - y0
+        for i in range(m):
+            jac = (end[:, 1:, i] - end[:, :1, i]) / h[:, i] - np.eye(na)
+            y0[:, i] -= np.linalg.solve(jac, residual[:, i])
+        size = float(np.max(np.abs(residual) / (scale + np.abs(y0))))
+        # converged: at the tolerance, or no longer falling at the level of the integration's
+        # own global error (~1e-9 of the state over a period with rtol 1e-11)
+        if size <= rtol or (size <= 1e-7 and size > 0.1 * previous):
+            break
+        previous = size
+    else:
+        raise RuntimeError(
+            f"Newton shooting of the periodic orbit did not converge in {max_iterations} "
+            f"iterations (residual {np.max(np.abs(residual) / scale):.3g})"
+        )
+    _, y = _integrate(model, y0.ravel(), T, theta, rtol, atol[: na * m], None)
+    CL, CD, xs = model.outputs(theta, y.reshape(na, m, samples))
     cl_s, cd_s, x0 = model.steady()
     return PeriodicResult(list(cases), theta, CL, CD, xs, cl_s, cd_s, x0)
 

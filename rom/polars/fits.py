@@ -38,8 +38,13 @@ __all__ = [
     "fit_table",
     "kirchhoff_derivatives",
     "KIRCHHOFF_RATIO_MAX",
+    "FIT_CHOICES",
 ]
 
+# how the static lift curve is fitted (issue 15 item 5): the GCV smoothing spline (the default),
+# a spline weighted by each point's uncertainty (the polar's ``cl_std``), or PCHIP through the
+# points (shape-preserving, no second derivative: for the routes that need none)
+FIT_CHOICES = ("gcv", "weighted", "pchip")
 KIRCHHOFF_RATIO_MAX = 1.25  # C_L/(2π sin α) above this is not a separated-flow lift: refuse x0
 
 
@@ -101,10 +106,26 @@ class PolarFit(_OnThePolar):
     lam_cl: float
     ks_held: np.ndarray = field(repr=False)  # on the polar's angles: k_S held (|C_L| small)
     cd_friction_source: str = "zero-lift drag"
+    curve: str = "gcv"  # how C_L,s was fitted (FIT_CHOICES)
+
+    @property
+    def has_curvature(self) -> bool:
+        """Whether C″_L,s means anything (not for PCHIP, whose second derivative jumps)."""
+        return self.curve != "pchip"
 
     def cl(self, alpha: np.ndarray | float, nu: int = 0) -> np.ndarray:
-        """C_L,s and its ν-th derivative (per radian^ν)."""
+        """C_L,s and its ν-th derivative (per radian^ν; for PCHIP piecewise, jumping at the
+        polar's angles from ν = 2 on)."""
         return self.cl_spline(alpha, nu)
+
+    def check_curvature(self) -> None:
+        """Refuse a route that needs C″_L,s (the O(ε²) series) on a lift curve without one."""
+        if not self.has_curvature:
+            raise PolarError(
+                f"{self.polar.source}: the lift curve is PCHIP through the points (--fit pchip), "
+                "whose second derivative jumps at every point; the O(ε²) series needs C″_L,s "
+                "at α*: use --method finite, or --fit gcv|weighted"
+            )
 
     def cd(self, alpha: np.ndarray | float) -> np.ndarray:
         return self.cd_spline(alpha)
@@ -175,8 +196,10 @@ class PolarFit(_OnThePolar):
         ]
 
 
-def _smooth(x: np.ndarray, y: np.ndarray, lam: float | None) -> tuple[BSpline, float]:
-    spl = make_smoothing_spline(x, y, lam=lam)
+def _smooth(
+    x: np.ndarray, y: np.ndarray, lam: float | None, w: np.ndarray | None = None
+) -> tuple[BSpline, float]:
+    spl = make_smoothing_spline(x, y, w=w, lam=lam)
     if lam is None:
         lam = float("nan")  # chosen by GCV inside SciPy (not exposed)
     return spl, lam
@@ -187,6 +210,7 @@ def fit_polar(
     lam: float | None = None,
     cd_friction: float | None = None,
     ks_min_cl: float = 0.1,
+    fit: str = "gcv",
 ) -> PolarFit:
     """Fit the curves of a polar.
 
@@ -200,9 +224,30 @@ def fit_polar(
         Skin-friction drag C_D,f of (5.16) (``None``: the drag at zero lift).
     ks_min_cl
         Below this |C_L| the suction parameter is held (0/0 in (5.17)).
+    fit
+        The lift curve: ``gcv`` (smoothing spline, λ by generalised cross-validation unless
+        ``lam``), ``weighted`` (the same, each point weighted by 1/σ² with σ the polar's
+        ``cl_std``: a point known to ±0.01 pulls the curve harder than one known to ±0.1) or
+        ``pchip`` (shape-preserving cubic through the points; no C″_L,s).  C_D and k_S are
+        fitted as for ``gcv`` in every case.
     """
+    if fit not in FIT_CHOICES:
+        raise ValueError(f"fit must be one of {FIT_CHOICES}, got {fit!r}")
     a = polar.alpha
-    cl_spline, lam_used = _smooth(a, polar.cl, lam)
+    if fit == "pchip":
+        from scipy.interpolate import PchipInterpolator
+
+        cl_spline, lam_used = PchipInterpolator(a, polar.cl), float("nan")
+    elif fit == "weighted":
+        if polar.cl_std is None:
+            raise PolarError(
+                f"{polar.source}: the weighted fit needs each point's uncertainty, a cl_std "
+                "column, and this polar has none; add it or use --fit gcv (or pchip)"
+            )
+        w = polar.cl_std.min() ** 2 / polar.cl_std**2  # relative weights, the best point 1
+        cl_spline, lam_used = _smooth(a, polar.cl, lam, w)
+    else:
+        cl_spline, lam_used = _smooth(a, polar.cl, lam)
     cd_spline = make_interp_spline(a, polar.cd, k=1)  # drag enters only through its value
     source = "given"
     if cd_friction is None:
@@ -228,7 +273,7 @@ def fit_polar(
         ks[i] = ks[ok[np.argmin(np.abs(ok - i))]]
     ks_spline, _ = _smooth(a, ks, None)
     return PolarFit(
-        polar, cl_spline, cd_spline, ks_spline, float(cd_friction), lam_used, held, source
+        polar, cl_spline, cd_spline, ks_spline, float(cd_friction), lam_used, held, source, fit
     )
 
 
@@ -241,6 +286,11 @@ def save_fit(fit: PolarFit, path: Path | str) -> Path:
     :func:`read_fit` rebuilds the identical :class:`PolarFit` (the same floats), so the jobs
     downstream of the workflow's fit evaluate exactly the curves the fit job made."""
     path = Path(path)
+    if not isinstance(fit.cl_spline, BSpline):
+        raise PolarError(
+            f"{fit.polar.source}: a {fit.curve} lift curve is not a B-spline; fit files hold "
+            "splines (fit gcv or weighted)"
+        )
     p = fit.polar
     arrays: dict[str, np.ndarray] = {
         "alpha_deg": p.alpha_deg,
@@ -250,7 +300,7 @@ def save_fit(fit: PolarFit, path: Path | str) -> Path:
         "cd_friction": np.array(fit.cd_friction),
         "lam_cl": np.array(fit.lam_cl),
     }
-    for name in ("cm", "confidence"):
+    for name in ("cm", "confidence", "cl_std"):
         if getattr(p, name) is not None:
             arrays[name] = getattr(p, name)
     for name in ("cl", "cd", "ks"):
@@ -267,6 +317,7 @@ def save_fit(fit: PolarFit, path: Path | str) -> Path:
         "notes": list(p.notes),
         "missing_deg": list(p.missing_deg),
         "cd_friction_source": fit.cd_friction_source,
+        "curve": fit.curve,
     }
     arrays["meta"] = np.array(json.dumps(meta))
     with replacing(path) as tmp, open(tmp, "wb") as f:  # a file: np.savez must not add ".npz"
@@ -303,6 +354,7 @@ def read_fit(path: Path | str) -> PolarFit:
         confidence=data.get("confidence"),
         notes=tuple(meta["notes"]),
         missing_deg=tuple(meta["missing_deg"]),
+        cl_std=data.get("cl_std"),
     )
 
     def spline(name: str) -> BSpline:
@@ -322,6 +374,7 @@ def read_fit(path: Path | str) -> PolarFit:
         float(data["lam_cl"]),
         data["ks_held"],
         meta["cd_friction_source"],
+        meta.get("curve", "gcv"),
     )
 
 
@@ -383,7 +436,12 @@ def load_fit(
             f"{path}: only {polar.alpha_deg.size} angles in {range_name} {lo:g} {hi:g} (the fit "
             f"needs {MIN_POINTS}); widen the range"
         )
-    return fit_polar(polar, lam=spec["smoothing"], cd_friction=spec["cd_friction"])
+    return fit_polar(
+        polar,
+        lam=spec["smoothing"],
+        cd_friction=spec["cd_friction"],
+        fit=spec.get("fit", "gcv"),
+    )
 
 
 def fit_table(fit: PolarFit, step_deg: float = 0.25) -> tuple[pd.DataFrame, dict]:

@@ -1,6 +1,7 @@
 """Static airfoil polars: the :class:`Polar` record and readers with clear errors.
 
-Formats: the project's CSV (``alpha_deg,cl,cd[,cm]``, ``#`` comment lines, optional
+Formats: the project's CSV (``alpha_deg,cl,cd[,cm][,cl_std]``, ``cl_std`` each point's standard
+uncertainty of C_L for a weighted fit, ``#`` comment lines, optional
 ``# key: value`` metadata lines), XFOIL polar save files (``PACC``), and OpenFAST/AeroDyn airfoil
 tables (``NumAlf`` followed by α, C_l, C_d[, C_m] rows).  Every problem with a file stops with a
 :class:`PolarError` that names the file, the row/column or value, and the fix; nothing partial is
@@ -54,6 +55,7 @@ class Polar:
     confidence: np.ndarray | None = None
     notes: tuple[str, ...] = field(default_factory=tuple)
     missing_deg: tuple[float, ...] = ()  # requested angles a solver did not converge at
+    cl_std: np.ndarray | None = None  # each point's standard uncertainty of C_L, if known
 
     @property
     def alpha(self) -> np.ndarray:
@@ -92,6 +94,7 @@ class Polar:
             cd=extend(self.cd, 1),
             cm=extend(self.cm, -1),
             confidence=extend(self.confidence, 1),
+            cl_std=extend(self.cl_std, 1),
             notes=(*self.notes, "mirrored to the angles it lacks (symmetric airfoil)"),
         )
 
@@ -106,6 +109,7 @@ class Polar:
             cd=self.cd[m],
             cm=pick(self.cm),
             confidence=pick(self.confidence),
+            cl_std=pick(self.cl_std),
         )
 
 
@@ -178,12 +182,21 @@ def _check_angles(path: Path, alpha: np.ndarray, cl: np.ndarray, unit: str) -> N
 
 
 def _finalize(
-    path: Path, alpha_deg, cl, cd, cm=None, min_points: int = MIN_POINTS, **meta
+    path: Path, alpha_deg, cl, cd, cm=None, min_points: int = MIN_POINTS, cl_std=None, **meta
 ) -> Polar:
     alpha_deg = np.asarray(alpha_deg, dtype=float)
     cols = {"alpha": alpha_deg, "cl": np.asarray(cl, float), "cd": np.asarray(cd, float)}
     if cm is not None:
         cols["cm"] = np.asarray(cm, float)
+    if cl_std is not None:
+        cols["cl_std"] = np.asarray(cl_std, float)
+        bad = ~(cols["cl_std"] > 0)
+        if bad.any():
+            i = int(np.argmax(bad))
+            raise PolarError(
+                f"{path}: cl_std is {cols['cl_std'][i]} at data row {i + 1}; a point's "
+                "uncertainty must be > 0 (fill it, or drop the cl_std column)"
+            )
     for name, v in cols.items():
         bad = ~np.isfinite(v)
         if bad.any():
@@ -225,6 +238,7 @@ def _finalize(
         cols["cl"],
         cols["cd"],
         cols.get("cm"),
+        cl_std=cols.get("cl_std"),
         source=str(origin or path),
         notes=tuple(notes),
         **meta,
@@ -255,7 +269,16 @@ def read_csv(path: str | Path) -> Polar:
             if m:
                 key = {"re": "reynolds"}.get(m.group(1).lower(), m.group(1).lower())
                 val = m.group(2).strip()
-                meta[key] = float(val) if key in ("reynolds", "mach") else val
+                if key in ("reynolds", "mach"):
+                    try:
+                        meta[key] = float(val)
+                    except ValueError:
+                        raise PolarError(
+                            f"{path}: line {lineno}: {key} {val!r} is not a number; write it as "
+                            "one (e.g. 5e5) or delete the line"
+                        ) from None
+                else:
+                    meta[key] = val
             continue
         cells = [c.strip() for c in s.split(",")]
         if header is None:
@@ -276,7 +299,7 @@ def read_csv(path: str | Path) -> Polar:
         )
     idx = {c: header.index(c) for c in header}
     a_col = "alpha_deg" if unit == "deg" else "alpha_rad"
-    wanted = [a_col, "cl", "cd"] + (["cm"] if "cm" in idx else [])
+    wanted = [a_col, "cl", "cd"] + [c for c in ("cm", "cl_std") if c in idx]
     data = {c: [] for c in wanted}
     for lineno, cells in rows:
         if len(cells) != len(header):
@@ -297,7 +320,9 @@ def read_csv(path: str | Path) -> Polar:
     if alpha.size and np.all(np.isfinite(alpha)) and np.all(np.isfinite(cl)):
         _check_angles(path, alpha, cl, unit)
     alpha_deg = alpha if unit == "deg" else np.degrees(alpha)
-    return _finalize(path, alpha_deg, cl, data["cd"], data.get("cm"), **meta)
+    return _finalize(
+        path, alpha_deg, cl, data["cd"], data.get("cm"), cl_std=data.get("cl_std"), **meta
+    )
 
 
 def read_xfoil(path: str | Path, min_points: int = MIN_POINTS) -> Polar:
@@ -412,11 +437,10 @@ def write_csv(polar: Polar, path: str | Path) -> Path:
     """Write a polar in the project's CSV format, metadata as ``# key: value`` lines (atomic)."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    head = [
-        f"# airfoil: {polar.airfoil}",
-        f"# reynolds: {polar.reynolds}",
-        f"# source: {polar.source}",
-    ]
+    head = [f"# airfoil: {polar.airfoil}"] if polar.airfoil else []
+    if polar.reynolds is not None:  # an unknown Reynolds number is left out, not written "None"
+        head.append(f"# reynolds: {polar.reynolds}")
+    head.append(f"# source: {polar.source}")
     if polar.mach is not None:
         head.append(f"# mach: {polar.mach}")
     head += [f"# note: {n}" for n in polar.notes]
@@ -425,6 +449,8 @@ def write_csv(polar: Polar, path: str | Path) -> Path:
     cols = ["alpha_deg", "cl", "cd"] + (["cm"] if polar.cm is not None else [])
     if polar.confidence is not None:
         cols.append("confidence")
+    if polar.cl_std is not None:
+        cols.append("cl_std")
     lines = [",".join(cols)]
     for i in range(polar.alpha_deg.size):
         row = [polar.alpha_deg[i], polar.cl[i], polar.cd[i]]
@@ -432,6 +458,8 @@ def write_csv(polar: Polar, path: str | Path) -> Path:
             row.append(polar.cm[i])
         if polar.confidence is not None:
             row.append(polar.confidence[i])
+        if polar.cl_std is not None:
+            row.append(polar.cl_std[i])
         lines.append(",".join(f"{v:.8g}" for v in row))
     return write_atomic(path, "\n".join(head + lines) + "\n")
 

@@ -9,11 +9,11 @@ from common import logged
 # the engine's content-addressed cache, kept with the results (set before rom.engine.derive is used)
 os.environ["ROM_CACHE_DIR"] = str(Path(snakemake.params.cache).resolve())
 
-from rom.analysis.verification import QUICK_STUDY, run_study, write_study  # noqa: E402
+from rom.analysis.verification import study, write_study  # noqa: E402
 
 with logged(snakemake.log[0]):
     t0 = time.perf_counter()
-    table = run_study(**QUICK_STUDY) if snakemake.params.quick else run_study()
+    table = study(quick=snakemake.params.quick)
     for p in write_study(Path(snakemake.output.table).parent, table):
         print(f"wrote {p}")
     print(f"{len(table)} simulated means in {time.perf_counter() - t0:.1f} s")

@@ -1,0 +1,123 @@
+"""The averaged theory of the Kirchhoff stall model (issue 15 item 2), derived by the engine:
+both routes agree, the delayed-stall terms have the closed form of a first-order lag, and the
+series is verified against the brute-force periodic orbit at observed order ≥ 3."""
+
+import numpy as np
+import pytest
+import sympy as sp
+
+from rom.analysis.verification import QUICK_STALL_STUDY, StudyConfig, run_study, summary
+from rom.engine.averaging import voc_average
+from rom.engine.derive import DeriveOptions
+from rom.engine.model import SYM, kirchhoff_lift
+from rom.engine.periodic_orbit import orbit_average
+from rom.engine.scaling import Scaling
+from rom.engine.stall import composite_lift_derivatives, delayed_stall_terms
+
+s = SYM
+X0, X1 = s.derivative("x_0", 0), s.derivative("x_0", 1)
+
+
+@pytest.mark.parametrize(
+    "motion,lift_dynamics,suction",
+    [
+        ("plunge", "paper", "constant"),
+        ("plunge", "convective", "alpha"),
+        ("pitch", "paper", "constant"),
+    ],
+)
+def test_two_routes_agree_for_the_kirchhoff_stall_model(motion, lift_dynamics, suction):
+    sc = Scaling(lift_dynamics, "finite")
+    r1 = voc_average(motion, sc, suction, stall_model="kirchhoff")
+    r2 = orbit_average(motion, sc, suction, stall_model="kirchhoff")
+    for name in r1:
+        assert sp.simplify(r1[name].steady - r2[name].steady) == 0, name
+        assert sp.simplify(r1[name].correction - r2[name].correction) == 0, name
+    # at rest the stall model sits at x0(α*): its steady lift is (4.15) there
+    assert sp.simplify(r1["lift"].steady - kirchhoff_lift(s.alpha_star, X0)) == 0
+
+
+def test_composite_derivatives_are_those_of_kirchhoffs_curve():
+    a = sp.Symbol("a", real=True)
+    x0 = 0.6 + 0.2 * sp.sin(3 * a)  # any smooth separation curve
+    curve = kirchhoff_lift(a, x0)
+    at = {
+        s.alpha_star: 0.3,
+        **{s.derivative("x_0", j): sp.diff(x0, a, j).subs(a, 0.3) for j in range(5)},
+    }
+    for sym, expr in composite_lift_derivatives().items():
+        j = int(sym.name.rsplit("_", 1)[1])
+        assert float(expr.subs(at)) == pytest.approx(
+            float(sp.diff(curve, a, j).subs(a, 0.3)), rel=1e-12
+        )
+
+
+@pytest.mark.parametrize("lift_dynamics", ["paper", "convective"])
+def test_delayed_stall_lift_term_of_the_plunge_is_the_lag_of_x_s(lift_dynamics):
+    """Written by hand: α_eff = α* + δ, δ = −kH sin θ to first order; x_s = x0 + x0′ G1 δ with
+    G1 = 1/(1 + ik τ̂1) the Goman–Khrabrov lag at the reduced frequency. Expanding K(α, x) to
+    second order, the mean of K(α*+δ, x_s) − K(α*+δ, x0(α*+δ)) is
+    −(k²H²/2) (1 − Re G1) x0′ (K_αx + ½ x0′ K_xx): a lag that raises the mean lift where x0′ < 0
+    and K_αx > 0, as past the stall onset (the delayed stall)."""
+    terms = delayed_stall_terms(
+        DeriveOptions("plunge", lift_dynamics, "finite", "constant", stall_model="kirchhoff")
+    )
+    a, x = sp.symbols("a x", positive=True)
+    K = kirchhoff_lift(a, x)
+    at = {a: s.alpha_star, x: X0}
+    K_ax, K_xx = sp.diff(K, a, x).subs(at), sp.diff(K, x, 2).subs(at)
+    ktau = s.k * s.tau_1_hat
+    one_minus_re_g1 = ktau**2 / (1 + ktau**2)
+    expected = -(s.k**2 * s.H**2 / 2) * one_minus_re_g1 * X1 * (K_ax + X1 * K_xx / 2)
+    assert sp.simplify(terms["lift"] - expected) == 0
+    assert terms["separation"] == 0  # x_s obeys the same lag in both models
+    for name, term in terms.items():  # no lag, no delayed stall
+        assert sp.simplify(term.subs(s.tau_1_hat, 0)) == 0, name
+
+
+@pytest.fixture(scope="module")
+def stall_table():
+    return run_study(**QUICK_STALL_STUDY)
+
+
+def test_stall_series_leave_an_error_of_order_three(stall_table):
+    s_ = summary(stall_table)
+    assert len(s_) == 12 and set(s_["stall_model"]) == {"kirchhoff"}
+    coef = np.maximum(1.0, s_["derived_coefficient"].abs())
+    # as for the paper's ROM (tests/test_verify.py): the fitted ε² part of the error is the
+    # leakage of higher orders, ~ε³ ≈ 1e-4, against an O(1) coefficient
+    assert (s_["c2_derived"].abs() / coef).max() < 1e-3
+    steady_sign = ~s_["crossing_derived"]
+    assert steady_sign.sum() >= 0.8 * len(s_)
+    assert s_.loc[steady_sign, "verdict_order_derived"].min() > 2.5
+    assert s_["printed_coefficient"].isna().all()  # the paper prints no stall-model formula
+
+
+def test_the_simulation_sees_the_delayed_stall_term(stall_table):
+    """Without the delayed-stall terms (the paper's series on Kirchhoff's curve) the error of
+    the lift would be O(ε²): its ε² coefficient is the term itself, far above the fit residual."""
+    from rom.analysis.verification import CURVES, _parameters, _values
+    from rom.numerics.evaluate import evaluate
+
+    cfg = StudyConfig()
+    s_ = summary(stall_table).set_index(["curve", "motion", "output"])
+    checked = []
+    for curve in QUICK_STALL_STUDY["curves"]:
+        for motion, phase in QUICK_STALL_STUDY["motions"]:
+            opts = DeriveOptions(motion, "convective", "finite", "alpha", stall_model="kirchhoff")
+            params = _parameters(CURVES[curve], "alpha", "finite", "convective", cfg, "kirchhoff")
+            vals = _values(CURVES[curve], "alpha", motion, phase, cfg, 1.0, params)
+            lift_term = delayed_stall_terms(opts, simplify=False)["lift"]
+            term = float(evaluate(lift_term, vals))
+            row = s_.loc[(curve, motion, "lift")]
+            if abs(CURVES[curve].derivatives("x_0", 1)[1]) < 1e-12:
+                # the trough's x0 is flat at α*: the lag of x_s then moves nothing at O(ε²);
+                # what is left is the Goman–Khrabrov delay τ̂₂ (x_s follows x0(α − τ₂α̇),
+                # whose mean differs from that of x0(α) by ½ x0″ τ₂² ⟨α̇²⟩ when pitching)
+                undelayed = float(evaluate(lift_term, {**vals, "tauhat_2": 0.0}))
+                assert undelayed == pytest.approx(0.0, abs=1e-12), (curve, motion)
+                assert (term != 0) == (motion == "pitch"), (curve, motion, term)
+            else:
+                assert abs(term) > 100 * abs(row["c2_derived"]), (curve, motion, term)
+                checked.append((curve, motion))
+    assert len(checked) == 2  # the peak curve, plunging and pitching
