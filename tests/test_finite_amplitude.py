@@ -159,12 +159,13 @@ def kirchhoff_polar_fit():
     return fit_polar(Polar(a, cl, 0.01 + 0.5 * r**2), lam=0.0)
 
 
-def test_the_kirchhoff_stall_model_is_the_papers_rom_where_x_s_sits_at_x0(kirchhoff_polar_fit):
-    """Kirchhoff's lift at the lagged x_s is C_L,s(α_eff) once x_s = x0(α_eff): at rest, and
-    as the lag τ̂₁ → 0 the two ROMs' mean-lift changes close at first order in τ̂₁."""
+@pytest.mark.parametrize("stall_model", ["kirchhoff", "oye"])
+def test_each_stall_model_is_the_papers_rom_where_x_s_sits_at_x0(kirchhoff_polar_fit, stall_model):
+    """Kirchhoff's lift and Øye's form at the lagged x_s are C_L,s(α_eff) once x_s = x0(α_eff):
+    at rest, and as the lag τ̂₁ → 0 the ROMs' mean-lift changes close at first order in τ̂₁."""
     fit = kirchhoff_polar_fit
     still = Kinematics(16.0, 0.0, 0.0, 0.0, 0.5)
-    for model in ("none", "kirchhoff"):
+    for model in ("none", stall_model):
         r = averaged(fit, still, ROMSettings(stall_model=model), method="finite")
         assert r["CL_mean"] == pytest.approx(float(fit.cl(np.radians(16.0))), abs=1e-6)
     kin = Kinematics(16.0, np.tan(np.radians(5.0)) / 0.5, 0.0, 0.0, 0.5)
@@ -172,23 +173,25 @@ def test_the_kirchhoff_stall_model_is_the_papers_rom_where_x_s_sits_at_x0(kirchh
     for tau in (0.04, 0.02, 0.01):
         d = [
             averaged(fit, kin, ROMSettings(stall_model=m, tau1_hat=tau), method="finite")
-            for m in ("none", "kirchhoff")
+            for m in ("none", stall_model)
         ]
         gaps.append(abs(d[1]["CL_mean"] - d[0]["CL_mean"]))
     orders = np.log2(np.array(gaps[:-1]) / np.array(gaps[1:]))
     assert (orders > 0.8).all() and gaps[-1] < 1e-2, (gaps, orders)
 
 
-def test_the_kirchhoff_stall_models_balance_is_its_time_marched_orbit(kirchhoff_polar_fit):
-    """Nonlinear in x_s: balanced by sweeps, against the full ROM integrated from rest."""
+@pytest.mark.parametrize("stall_model", ["kirchhoff", "oye"])
+def test_the_stall_models_balance_is_its_time_marched_orbit(kirchhoff_polar_fit, stall_model):
+    """Nonlinear in x_s: balanced by sweeps, against the full ROM's periodic orbit (Newton
+    shooting, itself checked against integration from rest in tests/test_simulate.py)."""
     kin = Kinematics(15.0, np.tan(np.radians(5.0)) / 0.5, 0.0, 0.0, 0.5)
-    settings = ROMSettings(stall_model="kirchhoff")
+    settings = ROMSettings(stall_model=stall_model)
     f = averaged(kirchhoff_polar_fit, kin, settings, method="finite")
     m = simulated(kirchhoff_polar_fit, kin, settings)
     assert f["CL_mean"] == pytest.approx(m["CL_mean"], abs=1e-7)
     assert f["CD_mean"] == pytest.approx(m["CD_mean"], abs=1e-7)
     assert f["xs_mean"] == pytest.approx(m["xs_mean"], abs=1e-7)
-    assert f["stall_model"] == "kirchhoff"
+    assert f["stall_model"] == stall_model
 
 
 def test_a_stall_model_is_named_or_refused():

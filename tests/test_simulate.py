@@ -40,12 +40,14 @@ def test_shooting_matches_long_integration(tau_v_hat):
     assert fast.xs_mean[0] == pytest.approx(xs, abs=1e-8)
 
 
-@pytest.mark.parametrize("tau_v_hat", [None, 0.0])
-def test_newton_shooting_of_the_stall_model_matches_long_integration(tau_v_hat):
-    """The Kirchhoff stall model is nonlinear in x_s: Newton shooting finds its periodic orbit,
-    the same as integrating the full ROM from rest until the means settle; cases at once equal
+@pytest.mark.parametrize(
+    "tau_v_hat,stall_model", [(None, "kirchhoff"), (0.0, "kirchhoff"), (None, "oye")]
+)
+def test_newton_shooting_of_the_stall_model_matches_long_integration(tau_v_hat, stall_model):
+    """The stall models are nonlinear in x_s: Newton shooting finds their periodic orbit, the
+    same as integrating the full ROM from rest until the means settle; cases at once equal
     cases alone; fixed RK4 steps (the linear shooting's refinement study) are refused."""
-    p = _params(tau_v_hat=tau_v_hat, stall_model="kirchhoff")
+    p = _params(tau_v_hat=tau_v_hat, stall_model=stall_model)
     other = dataclasses.replace(CASE, alpha_star=0.3, H=0.1)
     fast = simulate_periodic(p, [CASE, other])
     cl, cd, xs, periods = long_integration(p, CASE, tol=1e-10)

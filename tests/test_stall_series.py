@@ -1,6 +1,7 @@
-"""The averaged theory of the Kirchhoff stall model (issue 15 item 2), derived by the engine:
-both routes agree, the delayed-stall terms have the closed form of a first-order lag, and the
-series is verified against the brute-force periodic orbit at observed order ≥ 3."""
+"""The averaged theory of the stall models (issue 15 items 1–2), derived by the engine: each
+model is the paper's ROM where x_s sits at x0, both routes agree, the delayed-stall terms have
+the closed form of a first-order lag, and the series is verified against the brute-force
+periodic orbit at observed order ≥ 3."""
 
 import numpy as np
 import pytest
@@ -9,13 +10,68 @@ import sympy as sp
 from rom.analysis.verification import QUICK_STALL_STUDY, StudyConfig, run_study, summary
 from rom.engine.averaging import voc_average
 from rom.engine.derive import DeriveOptions
-from rom.engine.model import SYM, kirchhoff_lift
+from rom.engine.model import (
+    SYM,
+    ROMOptions,
+    build_rom,
+    fully_separated_lift,
+    kirchhoff_lift,
+    stall_lift,
+)
 from rom.engine.periodic_orbit import orbit_average
 from rom.engine.scaling import Scaling
 from rom.engine.stall import composite_lift_derivatives, delayed_stall_terms
 
 s = SYM
 X0, X1 = s.derivative("x_0", 0), s.derivative("x_0", 1)
+
+
+def _agree(a: sp.Expr, b: sp.Expr, points: int = 3, seed: int = 0) -> bool:
+    """Whether two expressions are one function: equal at random points of all their symbols
+    (to the ~1e-12 of evaluating each; a simplify of the drag difference takes minutes)."""
+    rng = np.random.default_rng(seed)
+    syms = sorted((a - b).free_symbols | a.free_symbols, key=str)
+    for _ in range(points):
+        at = {x: sp.Float(rng.uniform(0.2, 0.8), 30) for x in syms}
+        va, vb = complex(a.evalf(30, subs=at)), complex(b.evalf(30, subs=at))
+        if not abs(va - vb) <= 1e-12 * (1 + abs(va)):
+            return False
+    return True
+
+
+@pytest.mark.parametrize("model", ["kirchhoff", "oye"])
+def test_each_stall_model_is_the_papers_rom_where_x_s_sits_at_x0(model):
+    """Issue 15 item 1: with x_s = x0(α_eff) a stall model's ROM is the paper's on the steady
+    lift curve K(α, x0(α)) of (4.15), row for row and output for output."""
+    a = sp.Symbol("a", real=True)
+    x0 = s.x_0(a)
+    assert sp.simplify(stall_lift(model, a, x0, x0) - kirchhoff_lift(a, x0)) == 0
+    stall = build_rom(ROMOptions(order=2, suction="alpha", stall_model=model))
+    paper = build_rom(ROMOptions(order=2, suction="alpha"))
+    alpha_eff = s.alpha + sp.atan(s.hdot / s.U)
+    at_x0 = {s.x_s: s.x_0(alpha_eff)}
+
+    def on_kirchhoffs_curve(e):
+        return e.replace(s.C_Ls, sp.Lambda(a, kirchhoff_lift(a, s.x_0(a))))
+
+    lift_rows = slice(0, 2)  # the circulatory states: the rows Γ0 drives
+    for mine, theirs in zip(stall.f[lift_rows, 0], paper.f[lift_rows, 0], strict=True):
+        assert sp.simplify(mine.subs(at_x0) - on_kirchhoffs_curve(theirs)) == 0
+    assert list(stall.f[2:, 0]) == list(paper.f[2:, 0])  # lags and kinematics: the paper's
+    for name in ("lift", "drag"):
+        diff = stall.outputs[name].subs(at_x0) - on_kirchhoffs_curve(paper.outputs[name])
+        assert sp.simplify(diff) == 0, name
+    assert stall.outputs["separation"] == paper.outputs["separation"] == s.x_s
+
+
+def test_oyes_separated_lift_is_the_polars_where_that_is_defined():
+    """C_L,fs of Øye/HGM is (C_L,s − x0 C_L,att)/(1 − x0) on the static curve; the closed form
+    has no 0/0 at x0 = 1, where it is half the attached lift."""
+    a, x = sp.Rational(3, 10), sp.Rational(49, 100)
+    att = 2 * sp.pi * sp.sin(a)
+    from_polar = (kirchhoff_lift(a, x) - x * att) / (1 - x)
+    assert sp.simplify(fully_separated_lift(a, x) - from_polar) == 0
+    assert sp.simplify(fully_separated_lift(a, 1) - att / 2) == 0
 
 
 @pytest.mark.parametrize(
@@ -52,27 +108,35 @@ def test_composite_derivatives_are_those_of_kirchhoffs_curve():
         )
 
 
-@pytest.mark.parametrize("lift_dynamics", ["paper", "convective"])
-def test_delayed_stall_lift_term_of_the_plunge_is_the_lag_of_x_s(lift_dynamics):
+@pytest.mark.parametrize(
+    "model,lift_dynamics", [("kirchhoff", "paper"), ("kirchhoff", "convective")]
+)
+def test_delayed_stall_lift_term_of_the_plunge_is_the_lag_of_x_s(model, lift_dynamics):
     """Written by hand: α_eff = α* + δ, δ = −kH sin θ to first order; x_s = x0 + x0′ G1 δ with
-    G1 = 1/(1 + ik τ̂1) the Goman–Khrabrov lag at the reduced frequency. Expanding K(α, x) to
-    second order, the mean of K(α*+δ, x_s) − K(α*+δ, x0(α*+δ)) is
-    −(k²H²/2) (1 − Re G1) x0′ (K_αx + ½ x0′ K_xx): a lag that raises the mean lift where x0′ < 0
-    and K_αx > 0, as past the stall onset (the delayed stall)."""
-    terms = delayed_stall_terms(
-        DeriveOptions("plunge", lift_dynamics, "finite", "constant", stall_model="kirchhoff")
-    )
+    G1 = 1/(1 + ik τ̂1) the Goman–Khrabrov lag at the reduced frequency. Expanding the model's
+    lift L(α, x) to second order, the mean of L(α*+δ, x_s) − L(α*+δ, x0(α*+δ)) is
+    −(k²H²/2) (1 − Re G1) x0′ (L_αx + ½ x0′ L_xx): a lag that raises the mean lift where
+    x0′ < 0 and L_αx > 0, as past the stall onset (the delayed stall)."""
+    opts = DeriveOptions("plunge", lift_dynamics, "finite", "constant", stall_model=model)
+    terms = delayed_stall_terms(opts)
     a, x = sp.symbols("a x", positive=True)
-    K = kirchhoff_lift(a, x)
-    at = {a: s.alpha_star, x: X0}
-    K_ax, K_xx = sp.diff(K, a, x).subs(at), sp.diff(K, x, 2).subs(at)
+    x0 = sp.Function("x0_of")(a)
+    L = stall_lift(model, a, x, x0)
+    at = {sp.Derivative(x0, a): X1, x0: X0, x: X0}
+    L_ax = sp.diff(L, a, x).subs(at).subs(a, s.alpha_star)
+    L_xx = sp.diff(L, x, 2).subs(at).subs(a, s.alpha_star)
     ktau = s.k * s.tau_1_hat
     one_minus_re_g1 = ktau**2 / (1 + ktau**2)
-    expected = -(s.k**2 * s.H**2 / 2) * one_minus_re_g1 * X1 * (K_ax + X1 * K_xx / 2)
-    assert sp.simplify(terms["lift"] - expected) == 0
-    assert terms["separation"] == 0  # x_s obeys the same lag in both models
+    expected = -(s.k**2 * s.H**2 / 2) * one_minus_re_g1 * X1 * (L_ax + X1 * L_xx / 2)
+    assert _agree(terms["lift"], expected)
+    assert _agree(terms["separation"], sp.Integer(0))  # x_s obeys the same lag in both models
     for name, term in terms.items():  # no lag, no delayed stall
-        assert sp.simplify(term.subs(s.tau_1_hat, 0)) == 0, name
+        assert _agree(term.subs(s.tau_1_hat, 0), sp.Integer(0)), name
+
+
+def test_oyes_series_is_refused_with_what_to_use():
+    with pytest.raises(ValueError, match="Øye.*not derived yet.*--method finite"):
+        DeriveOptions("plunge", stall_model="oye")
 
 
 @pytest.fixture(scope="module")

@@ -53,6 +53,7 @@ def plunge_validation(polar_csv: Path | str, plunges: list[dict], config: Mappin
         kin = Kinematics(a, H=p["H"], k=p["k"])
         settings = settings_from_config(config, suction="alpha")
         stall = replace(settings, stall_model="kirchhoff")
+        oye_form = replace(settings, stall_model="oye")
         theory = averaged(fit, kin, settings, formulas)
         rom = simulated(fit, kin, settings)  # the full ROM (4.17) at the URANS amplitude
         cl_s = float(np.interp(a, polar.alpha_deg, polar.cl))
@@ -78,6 +79,11 @@ def plunge_validation(polar_csv: Path | str, plunges: list[dict], config: Mappin
                 "dCL_kirchhoff": _lift_change(averaged(fit, kin, stall, method="finite")),
                 "dCL_kirchhoff_pchip": _lift_change(
                     averaged(on_points, kin, stall, method="finite")
+                ),
+                # the stall-aware ROM in Øye's form: x_s C_L,att + (1 − x_s) C_L,fs
+                "dCL_oye_form": _lift_change(averaged(fit, kin, oye_form, method="finite")),
+                "dCL_oye_form_pchip": _lift_change(
+                    averaged(on_points, kin, oye_form, method="finite")
                 ),
                 "dCL_quasi_steady_polar": quasi_steady_lift_change(polar, a, p["H"], p["k"]),
                 "dCL_oye": oye_plunge(fit, a, p["k"], a_eff)["dCL"],
@@ -118,6 +124,18 @@ RANKED = (
     (
         "dCL_kirchhoff_pchip",
         "stall-aware ROM: Kirchhoff's lift at the lagged x_s, averaged at finite amplitude",
+        "polar points (PCHIP)",
+    ),
+    (
+        "dCL_oye_form",
+        "stall-aware ROM: Øye's form x_s C_L,att + (1 − x_s) C_L,fs at the lagged x_s, "
+        "averaged at finite amplitude",
+        "smoothing spline (GCV)",
+    ),
+    (
+        "dCL_oye_form_pchip",
+        "stall-aware ROM: Øye's form x_s C_L,att + (1 − x_s) C_L,fs at the lagged x_s, "
+        "averaged at finite amplitude",
         "polar points (PCHIP)",
     ),
     (

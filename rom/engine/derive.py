@@ -66,8 +66,8 @@ class DeriveOptions:
     order
         Order n of the lift dynamics (results do not depend on it).
     stall_model
-        ``none`` (the paper's ROM) or ``kirchhoff``: the circulatory lift through the lagged
-        separation x_s (:class:`rom.engine.model.ROMOptions`).
+        ``none`` (the paper's ROM), ``kirchhoff`` or ``oye``: the circulatory lift through the
+        lagged separation x_s (:class:`rom.engine.model.ROMOptions`).
     """
 
     motion: str = "combined"
@@ -95,6 +95,8 @@ class DeriveOptions:
             raise ValueError(f"order must be an integer >= 1, got {self.order!r}")
         if self.route == "orbit" and self.truncation != "second":
             raise ValueError("the periodic-orbit route has no truncation choice")
+        if self.stall_model in SERIES_NOT_DERIVED:
+            raise ValueError(SERIES_NOT_DERIVED[self.stall_model])
 
     @property
     def master(self) -> DeriveOptions:
@@ -127,6 +129,15 @@ def _engine_hash() -> str:
     for name in ENGINE_FILES:
         h.update((PACKAGE / name).read_bytes())
     return h.hexdigest()[:16]
+
+
+# stall models whose O(ε²) series the engine does not derive yet, with why and what to use
+SERIES_NOT_DERIVED = {
+    "oye": "the O(ε²) series of Øye's stall model is not derived yet (its fully separated lift "
+    "1/(1 + √x0(α_eff)) makes the engine's real-part step take tens of minutes); use the "
+    "averaging at finite amplitude (--method finite) or the simulation, or --stall-model "
+    "kirchhoff for a series",
+}
 
 
 def cache_dir() -> Path:

@@ -32,19 +32,52 @@ __all__ = [
     "transfer_function",
     "NumericROM",
     "kirchhoff_lift",
+    "fully_separated_lift",
+    "oye_lift",
+    "stall_lift",
 ]
 
 TAU_V_CHOICES = ("finite", "zero")
 SUCTION_CHOICES = ("constant", "alpha")
-# how the circulatory lift sees separation: ``none`` the paper's, C_L,s(α_eff) of the static
-# polar; ``kirchhoff`` through the ROM's own lagged separation state, 2π sin α_eff
-# ((1 + √x_s)/2)² (4.15) (issue 15: a delayed stall; the paper's where x_s sits at x0)
-STALL_MODEL_CHOICES = ("none", "kirchhoff")
+# how the circulatory lift sees separation (issue 15: a delayed stall): ``none`` the paper's,
+# C_L,s(α_eff) of the static polar; ``kirchhoff`` through the ROM's own lagged separation
+# state, Kirchhoff's (4.15) at x_s (as Beddoes–Leishman and Hansen–Gaunaa–Madsen do); ``oye``
+# Øye's interpolation x_s C_L,att + (1 − x_s) C_L,fs between the attached and the fully
+# separated lift.  Each is the paper's C_L,s(α_eff) where x_s sits at x0(α_eff).
+STALL_MODEL_CHOICES = ("none", "kirchhoff", "oye")
 
 
 def kirchhoff_lift(alpha: sp.Expr, x: sp.Expr) -> sp.Expr:
     """Kirchhoff's lift (4.15) at separation point x: 2π sin α ((1 + √x)/2)²."""
     return 2 * sp.pi * sp.sin(alpha) * ((1 + sp.sqrt(x)) / 2) ** 2
+
+
+def fully_separated_lift(alpha: sp.Expr, x0: sp.Expr) -> sp.Expr:
+    """Øye's fully separated lift C_L,fs(α) on Kirchhoff's separation x0 = x0(α).
+
+    Øye (and Hansen, Gaunaa & Madsen 2004, eq. 13) define it from the static curve by
+    C_L,s = x0 C_L,att + (1 − x0) C_L,fs with the attached lift C_L,att = 2π sin α; with
+    C_L,s = K(α, x0) of (4.15), (K − x0 C_L,att)/(1 − x0) is, without its 0/0 at x0 = 1,
+    2π sin α (1 + 3√x0) / (4 (1 + √x0)): half the attached lift where the flow is attached.
+    """
+    r = sp.sqrt(x0)
+    return 2 * sp.pi * sp.sin(alpha) * (1 + 3 * r) / (4 * (1 + r))
+
+
+def oye_lift(alpha: sp.Expr, x: sp.Expr, x0: sp.Expr) -> sp.Expr:
+    """Øye's lift at separation state x: x 2π sin α + (1 − x) C_L,fs(α), with C_L,fs of
+    :func:`fully_separated_lift` on the static x0 = x0(α); equal to (4.15) where x = x0."""
+    return x * 2 * sp.pi * sp.sin(alpha) + (1 - x) * fully_separated_lift(alpha, x0)
+
+
+def stall_lift(stall_model: str, alpha: sp.Expr, x: sp.Expr, x0: sp.Expr) -> sp.Expr:
+    """The circulatory lift curve of a stall model at α and the lagged separation x (x0: the
+    static separation at α, which Øye's fully separated lift depends on)."""
+    if stall_model == "kirchhoff":
+        return kirchhoff_lift(alpha, x)
+    if stall_model == "oye":
+        return oye_lift(alpha, x, x0)
+    raise ValueError(f"stall_model {stall_model!r} has no lift through x_s")
 
 
 def check_stall_model(value: str) -> str:
@@ -134,7 +167,9 @@ class ROMOptions:
     stall_model
         ``"none"``: the quasi-steady circulation Γ0 (4.16) of the static lift curve C_L,s(α_eff)
         (the paper's); ``"kirchhoff"``: of Kirchhoff's lift (4.15) with the lagged separation
-        x_s of the Goman–Khrabrov equation in place of x0 (they agree where x_s = x0(α_eff)).
+        x_s of the Goman–Khrabrov equation in place of x0; ``"oye"``: of Øye's
+        x_s C_L,att + (1 − x_s) C_L,fs (:func:`oye_lift`). Each agrees with the paper's where
+        x_s = x0(α_eff).
     """
 
     order: int = 2
@@ -247,10 +282,10 @@ def build_rom(options: ROMOptions | None = None) -> ROM:
     xc = sp.Matrix(s.x_c(n))
     alpha, q, w = s.alpha, s.alphadot, s.hdot
     alpha_eff = alpha + sp.atan(w / s.U)  # effective angle of attack, §4.4
-    if opts.stall_model == "kirchhoff":  # Kirchhoff's lift (4.15) at the lagged separation
-        lift_curve = kirchhoff_lift(alpha_eff, s.x_s)
-    else:
+    if opts.stall_model == "none":
         lift_curve = s.C_Ls(alpha_eff)
+    else:  # the lift through the lagged separation, C_L,s(α_eff) where x_s = x0(α_eff)
+        lift_curve = stall_lift(opts.stall_model, alpha_eff, s.x_s, s.x_0(alpha_eff))
     gamma0 = s.U * s.b * lift_curve + s.b**2 * s.k_ad * q  # (4.16)
     # normal velocity of the mid-chord and its rate (4.6), differentiated along the motion
     v_half = s.U * sp.sin(alpha) + w * sp.cos(alpha) - s.a * s.b * q

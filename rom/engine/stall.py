@@ -1,12 +1,12 @@
 """What a stall model adds to the averaged results: the delayed-stall terms.
 
-With the Kirchhoff stall model (:class:`rom.engine.model.ROMOptions`) the circulatory lift is
-K(α_eff, x_s), Kirchhoff's (4.15) at the ROM's own lagged separation x_s, instead of
-C_L,s(α_eff).  At rest x_s = x0(α), so the steady lift curve of that model is
-C_L,s(α) = K(α, x0(α)).  Writing the paper's averaged results with this C_L,s (its derivatives
-at α* composed from those of K and x0) and subtracting them from the stall model's own results
-leaves exactly what the lag of x_s behind x0(α_eff) does to the cycle means: the analytic
-delayed-stall effect.
+With a stall model (:class:`rom.engine.model.ROMOptions`) the circulatory lift depends on the
+ROM's own lagged separation x_s instead of on α_eff alone: Kirchhoff's (4.15) K(α_eff, x_s),
+or Øye's x_s C_L,att + (1 − x_s) C_L,fs(α_eff).  At rest x_s = x0(α), where both are
+K(α, x0(α)): the steady lift curve of either model is C_L,s(α) = K(α, x0(α)).  Writing the
+paper's averaged results with this C_L,s (its derivatives at α* composed from those of K and
+x0) and subtracting them from the stall model's own results leaves exactly what the lag of x_s
+behind x0(α_eff) does to the cycle means: the analytic delayed-stall effect.
 """
 
 from __future__ import annotations
@@ -21,7 +21,8 @@ __all__ = ["composite_lift_derivatives", "delayed_stall_terms"]
 
 
 def composite_lift_derivatives(upto: int = 4) -> dict[sp.Symbol, sp.Expr]:
-    """C_Ls_j ↦ d^j/dα^j K(α, x0(α)) at α*, written in x_0_0 … x_0_j and α*."""
+    """C_Ls_j ↦ d^j/dα^j K(α, x0(α)) at α*, written in x_0_0 … x_0_j and α*: the steady
+    lift curve of every stall model (their lifts are (4.15) where x_s = x0(α))."""
     a = sp.Symbol("a", real=True)
     x = sp.Function("x0_of")(a)
     curve = kirchhoff_lift(a, x)

@@ -118,8 +118,8 @@ class ModelParameters(ROMConstants):
         ``k_hf``.  Given, its own gain must be ``k_hf``.
     stall_model
         How the circulatory lift sees separation (:class:`rom.engine.model.ROMOptions`):
-        ``none`` (the paper's) or ``kirchhoff`` (through the lagged x_s; the ROM is then
-        nonlinear in its states, which shooting does not handle).
+        ``none`` (the paper's), ``kirchhoff`` or ``oye`` (through the lagged x_s; the ROM is
+        then nonlinear in its states: its periodic orbit is found by Newton shooting).
     """
 
     lift_curve: Curve
@@ -349,7 +349,7 @@ class _Model:
         p = self.c.params
         al = np.array([c.alpha_star for c in self.cases])
         x0 = np.asarray(p.separation_curve(al), dtype=float)
-        if p.stall_model == "kirchhoff":
+        if p.stall_model != "none":  # every stall model's lift is (4.15) where x_s = x0
             cl = _KIRCHHOFF_LIFT(al, x0)
         else:
             cl = np.asarray(p.lift_curve(al), dtype=float)
