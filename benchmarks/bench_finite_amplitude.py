@@ -10,12 +10,14 @@ from pathlib import Path
 
 import numpy as np
 
-from rom.analysis.predict import Kinematics, averaged, simulated
+from rom.analysis.predict import Kinematics, ROMSettings, averaged, simulated
+from rom.engine.model import STALL_MODEL_CHOICES
 from rom.polars.fits import load_fit
 
 POLAR = Path(__file__).resolve().parents[1] / "cfd_cases/reference/coarse/polar.csv"
 SPEC = {"mirror": True, "fit_range_deg": (-30.0, 30.0), "smoothing": None, "cd_friction": None}
 ALPHAS = [0.0, 12.0, 14.0, 15.0, 16.0, 17.0, 18.0, 20.0]  # the URANS sweep's α*
+GRID = np.arange(0.0, 20.01, 0.25)  # the figures' α* grid
 
 
 def best_of(fn, repeat: int = 5) -> float:
@@ -34,15 +36,22 @@ def main() -> None:
     def kin(a):
         return Kinematics(a, H, 0.0, 0.0, 0.5)
 
-    averaged(fit, kin(12.0), method="finite")  # warm: the compiled model
-    one = best_of(lambda: [averaged(fit, kin(a), method="finite") for a in ALPHAS]) / len(ALPHAS)
-    grid = np.arange(0.0, 20.01, 0.25)
-    every = best_of(lambda: averaged(fit, kin(grid), method="finite")) / grid.size
-    shoot = best_of(lambda: [simulated(fit, kin(a)) for a in ALPHAS], repeat=2) / len(ALPHAS)
-    print(f"finite-amplitude averaging, one case at a time: {one * 1e3:.2f} ms per case")
-    print(f"finite-amplitude averaging, {grid.size} angles at once: {every * 1e3:.2f} ms per case")
-    print(f"shooting periodic orbit (rom simulate): {shoot * 1e3:.1f} ms per case")
-    print(f"speed-up one at a time: {shoot / one:.0f}x")
+    for model in STALL_MODEL_CHOICES:  # the paper's ROM and each stall-aware option
+        st = ROMSettings(stall_model=model)
+        averaged(fit, kin(12.0), st, method="finite")  # warm: the compiled model
+        one = best_of(lambda st=st: [averaged(fit, kin(a), st, method="finite") for a in ALPHAS])
+        one /= len(ALPHAS)
+        every = best_of(lambda st=st: averaged(fit, kin(GRID), st, method="finite")) / GRID.size
+        shoot = best_of(lambda st=st: [simulated(fit, kin(a), st) for a in ALPHAS], repeat=2)
+        shoot /= len(ALPHAS)
+        print(f"stall model {model}:")
+        print(f"  finite-amplitude averaging, one case at a time: {one * 1e3:.2f} ms per case")
+        print(
+            f"  finite-amplitude averaging, {GRID.size} angles at once: "
+            f"{every * 1e3:.2f} ms per case"
+        )
+        print(f"  periodic orbit by shooting (rom simulate): {shoot * 1e3:.1f} ms per case")
+        print(f"  speed-up one at a time: {shoot / one:.0f}x")
 
 
 if __name__ == "__main__":
