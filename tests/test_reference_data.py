@@ -69,18 +69,22 @@ def test_the_polar_is_the_static_summaries():
         assert (cl, cd) == pytest.approx(means[round(float(a), 6)], rel=1e-7, abs=1e-9)
 
 
-def test_the_convergence_study_names_committed_summaries_of_one_case():
-    """Every case of the manifest is there, and all are the same case (α*, k, A_eff) on
-    different meshes or steps: a convergence study of one flow."""
+def test_the_convergence_study_names_committed_summaries_of_each_case():
+    """Every case of the manifest is there; the cases of one α* are the same flow (k, A_eff) on
+    different meshes or steps, and a refinement series stays within one α*: a convergence
+    study of each flow (issue 16: 20°, 15° and 0°)."""
     from rom.analysis.convergence import convergence_study
 
     table, gcis = convergence_study(CONVERGENCE / "cases.json")
-    assert table["alpha_star_deg"].nunique() == 1
-    cases = json.loads((CONVERGENCE / "cases.json").read_text())["cases"]
-    plunges = [_load(CONVERGENCE / c["plunge"]) for c in cases]
+    spec = json.loads((CONVERGENCE / "cases.json").read_text())
+    plunges = [_load(CONVERGENCE / c["plunge"]) for c in spec["cases"]]
     assert len({(p["k"], p["a_eff_deg"]) for p in plunges}) == 1
-    labels = [(r.level, r.steps_per_cycle, r.time_scheme) for r in table.itertuples()]
-    assert len(set(labels)) == len(labels), "two cases of the study on the same mesh and step"
+    for _, flow in table.groupby("alpha_star_deg"):
+        labels = [(r.level, r.steps_per_cycle, r.time_scheme) for r in flow.itertuples()]
+        assert len(set(labels)) == len(labels), "two cases of one flow on the same mesh and step"
+    alpha = table.set_index("case")["alpha_star_deg"]
+    for series in spec["series"]:
+        assert alpha[series["labels"]].nunique() == 1, series["name"]
     for g in gcis:  # a series of committed solutions has its GCI (or says why not)
         assert ("gci" in g) != ("error" in g)
 
