@@ -153,8 +153,8 @@ def _add_motion_args(p: argparse.ArgumentParser) -> None:
         default="none",
         help="none: the circulatory lift of the static curve C_L,s(α_eff), the paper's; "
         "kirchhoff: Kirchhoff's lift (4.15) at the lagged separation x_s (a delayed stall; "
-        "its lag is --tau1-hat); oye: Øye's x_s C_L,att + (1 - x_s) C_L,fs at that x_s; on "
-        "the pure motions their O(ε²) series are derived too "
+        "its lag is --tau1-hat; its O(ε²) series is derived too, for the pure motions); oye: "
+        "Øye's x_s C_L,att + (1 - x_s) C_L,fs at that x_s (--method finite and simulate only) "
         "(default: %(default)s)",
     )
     p.add_argument(
@@ -237,9 +237,9 @@ def build_parser() -> argparse.ArgumentParser:
         "--stall-model",
         choices=STALL_MODEL_CHOICES,
         default="none",
-        help="none: the paper's ROM; kirchhoff, oye: the lift through the lagged separation "
-        "x_s (Kirchhoff's (4.15) or Øye's form; the series adds the delayed-stall term, "
-        "printed too; default: %(default)s)",
+        help="none: the paper's ROM; kirchhoff: the lift through the lagged separation x_s "
+        "(its series adds the delayed-stall term, printed too); oye: refused, its series is "
+        "not derived yet (default: %(default)s)",
     )
     d.add_argument("--format", choices=("text", "latex", "json"), default="text")
     d.add_argument(

@@ -500,7 +500,9 @@ def _newton_periodic(
             f"Newton shooting of the periodic orbit did not converge in {max_iterations} "
             f"iterations (residual {np.max(np.abs(residual) / scale):.3g})"
         )
-    _, y = _integrate(model, y0.ravel(), T, theta, rtol, atol[: na * m], None)
+    # the replicas' tolerances are state-major over (na + 1)·m cases: the orbit's own are not
+    # their first na·m entries
+    _, y = _integrate(model, y0.ravel(), T, theta, rtol, 1e-3 * rtol * model.scale(), None)
     CL, CD, xs = model.outputs(theta, y.reshape(na, m, samples))
     cl_s, cd_s, x0 = model.steady()
     return PeriodicResult(list(cases), theta, CL, CD, xs, cl_s, cd_s, x0)

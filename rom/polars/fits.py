@@ -235,9 +235,7 @@ def fit_polar(
         raise ValueError(f"fit must be one of {FIT_CHOICES}, got {fit!r}")
     a = polar.alpha
     if fit == "pchip":
-        from scipy.interpolate import PchipInterpolator
-
-        cl_spline, lam_used = PchipInterpolator(a, polar.cl), float("nan")
+        cl_spline, lam_used = PchipCurve(polar).interpolant, float("nan")
     elif fit == "weighted":
         if polar.cl_std is None:
             raise PolarError(
