@@ -90,6 +90,42 @@ def test_the_model_ranking_scores_every_model_on_the_same_cases():
     assert (ranking["fitted_to_urans"] == "nothing").all() and (ranking["cases"] == 5).all()
 
 
+def test_the_model_ranking_scores_mean_lift_drag_and_cost_where_a_model_has_them():
+    """model_ranking's C̄_L error (the model's own C_L,s(α*) included), its ΔC̄_D error and drag
+    sign (cases with |ΔC̄_D,URANS| < 0.002 left out) and median CPU per case, from the companion
+    columns of each ranked model; a model of lift alone has no drag columns: NaN, not 0."""
+    from rom.analysis.validation import model_ranking
+
+    urans_dcl = np.array([0.01, 0.2, -0.1, 0.4])
+    urans_dcd = np.array([-0.008, 0.001, 0.05, 0.13])
+    table = pd.DataFrame(
+        {
+            "dCL_cfd": urans_dcl,
+            "CL_mean_cfd": 1.0 + urans_dcl,
+            "dCD_cfd": urans_dcd,
+            # the theory: right ΔC̄_L, its lift curve 0.1 high, drag signs all flipped
+            "dCL_theory": urans_dcl,
+            "CL_mean_theory": 1.1 + urans_dcl,
+            "dCD_theory": -urans_dcd,
+            "cpu_ms_theory": [1.0, 2.0, 3.0, 50.0],
+            # Øye: lift only
+            "dCL_oye": urans_dcl + 0.3,
+            "CL_mean_oye": 1.0 + urans_dcl + 0.3,
+            "dCD_oye": np.nan,
+        }
+    )
+    ranking = model_ranking(table).set_index("column")
+    theory, oye = ranking.loc["dCL_theory"], ranking.loc["dCL_oye"]
+    assert theory["rms_dCL"] == 0.0 and theory["rms_CL_mean"] == pytest.approx(0.1, rel=1e-12)
+    assert theory["rms_dCD"] == pytest.approx(2 * np.sqrt((urans_dcd**2).mean()), rel=1e-12)
+    assert theory["max_abs_dCD"] == pytest.approx(0.26, rel=1e-12)
+    assert theory["sign_agreement_dCD"] == "0/3"  # 0.001 is below 0.002
+    assert theory["cpu_ms_per_case"] == 2.5  # the median: one slow case does not set it
+    assert oye["rms_CL_mean"] == pytest.approx(0.3, rel=1e-12)
+    assert np.isnan(oye["rms_dCD"]) and np.isnan(oye["cpu_ms_per_case"])
+    assert list(ranking.index) == ["dCL_theory", "dCL_oye"]
+
+
 def test_urans_validation_signs_and_the_paper_comparison(config):
     """χ_T by (6.2) is thrust-positive (the printed sign is an erratum), and every claim of the
     paper's URANS study is judged only on cases that ran."""

@@ -4,6 +4,7 @@ sensitivity of the static polar and the campaign's cost."""
 
 from __future__ import annotations
 
+import time
 from collections.abc import Mapping
 from dataclasses import replace
 from pathlib import Path
@@ -54,12 +55,33 @@ def plunge_validation(polar_csv: Path | str, plunges: list[dict], config: Mappin
         settings = settings_from_config(config, suction="alpha")
         stall = replace(settings, stall_model="kirchhoff")
         oye_form = replace(settings, stall_model="oye")
-        theory = averaged(fit, kin, settings, formulas)
-        rom = simulated(fit, kin, settings)  # the full ROM (4.17) at the URANS amplitude
         cl_s = float(np.interp(a, polar.alpha_deg, polar.cl))
         cd_s = float(np.interp(a, polar.alpha_deg, polar.cd))
         q = p["H"] ** 2 * p["k"] ** 2 / 4
         a_eff = float(np.degrees(np.arctan(p["H"] * p["k"])))
+        # every ranked model, by its column suffix: the call giving its cycle means
+        finite = {"method": "finite"}
+        models = {
+            "theory": (averaged, (fit, kin, settings, formulas), {}),
+            "rom": (simulated, (fit, kin, settings), {}),  # the full ROM at the URANS amplitude
+            "finite_pchip": (averaged, (on_points, kin, settings), finite),
+            # the stall-aware ROM: Kirchhoff's lift at the lagged x_s (the paper's τ̂₁)
+            "kirchhoff": (averaged, (fit, kin, stall), finite),
+            "kirchhoff_pchip": (averaged, (on_points, kin, stall), finite),
+            # the stall-aware ROM in Øye's form: x_s C_L,att + (1 − x_s) C_L,fs
+            "oye_form": (averaged, (fit, kin, oye_form), finite),
+            "oye_form_pchip": (averaged, (on_points, kin, oye_form), finite),
+            "quasi_steady_polar": (_quasi_steady_means, (polar, a, p["H"], p["k"]), {}),
+            "oye": (oye_plunge, (fit, a, p["k"], a_eff), {}),
+            "oye_pchip": (oye_plunge, (points, a, p["k"], a_eff), {}),
+            "hgm": (reference_plunge, ("hgm", fit, a, p["k"], a_eff), {}),
+            "hgm_pchip": (reference_plunge, ("hgm", points, a, p["k"], a_eff), {}),
+        }
+        means = {}
+        for name, (model, args, kwargs) in models.items():
+            c0 = time.process_time()
+            record = model(*args, **kwargs)
+            means |= _model_means(name, record, 1e3 * (time.process_time() - c0))
         rows.append(
             {
                 "alpha_star_deg": a,
@@ -70,31 +92,13 @@ def plunge_validation(polar_csv: Path | str, plunges: list[dict], config: Mappin
                 "dCL_cfd_percent": 100 * (p["CL_mean"] - cl_s) / cl_s
                 if abs(cl_s) > 0.05
                 else np.nan,
-                "dCL_theory": theory["CL_mean"] - theory["CL_s"],
-                "dCL_rom": rom["CL_mean"] - rom["CL_s"],
-                "dCL_finite_pchip": _lift_change(
-                    averaged(on_points, kin, settings, method="finite")
-                ),
-                # the stall-aware ROM: Kirchhoff's lift at the lagged x_s (the paper's τ̂₁)
-                "dCL_kirchhoff": _lift_change(averaged(fit, kin, stall, method="finite")),
-                "dCL_kirchhoff_pchip": _lift_change(
-                    averaged(on_points, kin, stall, method="finite")
-                ),
-                # the stall-aware ROM in Øye's form: x_s C_L,att + (1 − x_s) C_L,fs
-                "dCL_oye_form": _lift_change(averaged(fit, kin, oye_form, method="finite")),
-                "dCL_oye_form_pchip": _lift_change(
-                    averaged(on_points, kin, oye_form, method="finite")
-                ),
-                "dCL_quasi_steady_polar": quasi_steady_lift_change(polar, a, p["H"], p["k"]),
-                "dCL_oye": oye_plunge(fit, a, p["k"], a_eff)["dCL"],
-                "dCL_oye_pchip": oye_plunge(points, a, p["k"], a_eff)["dCL"],
-                "dCL_hgm": reference_plunge("hgm", fit, a, p["k"], a_eff)["dCL"],
-                "dCL_hgm_pchip": reference_plunge("hgm", points, a, p["k"], a_eff)["dCL"],
+                **{k: v for k, v in means.items() if k.startswith("dCL_")},
                 "CD_s_cfd": cd_s,
                 "CD_mean_cfd": p["CD_mean"],
+                "dCD_cfd": p["CD_mean"] - cd_s,
                 "chi_T_cfd": -(p["CD_mean"] - cd_s) / q,
-                "chi_T_theory": theory["chi_T"],
-                "chi_T_rom": rom["chi_T"],
+                "chi_T_theory": means.pop("chi_T_theory"),
+                "chi_T_rom": means.pop("chi_T_rom"),
                 "periodicity": p["periodicity"],
                 "cycles": p["cycles_run"],
                 "response_period_cycles": p["response_period_cycles"],
@@ -102,6 +106,7 @@ def plunge_validation(polar_csv: Path | str, plunges: list[dict], config: Mappin
                     p["cycle_means"], p["periodicity_tolerance"], p["response_period_cycles"]
                 ),
                 "urans_case": urans_label(p),
+                **{k: v for k, v in means.items() if not k.startswith("dCL_")},
             }
         )
     return pd.DataFrame(rows), fit
@@ -154,36 +159,77 @@ RANKED = (
 )
 
 
-def model_ranking(table: pd.DataFrame, small: float = 0.02) -> pd.DataFrame:
-    """Every model's error in the mean-lift change ΔC̄_L against the URANS sweep: RMS, largest,
-    and in how many cases the sign agrees (cases with |ΔC̄_L,URANS| < ``small`` left out of
-    the sign count).  No model has a constant fitted to these URANS cases: the ROM's come from
-    the paper, Øye's lag from its publication; all use the URANS static polar."""
+def _model_means(name: str, record: Mapping, cpu_ms: float) -> dict[str, float]:
+    """A model's cycle means as columns of :func:`plunge_validation`, suffixed by its name: the
+    mean-lift change ΔC̄_L from its own C_L,s(α*), C̄_L itself, the drag change ΔC̄_D (NaN for a
+    model of lift alone), χ_T where it has one, and the CPU time it took for the case."""
+    drag = record.get("CD_mean") is not None and record.get("CD_s") is not None
+    out = {
+        f"dCL_{name}": record["CL_mean"] - record["CL_s"],
+        f"CL_mean_{name}": record["CL_mean"],
+        f"dCD_{name}": record["CD_mean"] - record["CD_s"] if drag else np.nan,
+        f"cpu_ms_{name}": cpu_ms,
+    }
+    if record.get("chi_T") is not None:
+        out[f"chi_T_{name}"] = record["chi_T"]
+    return out
+
+
+def model_ranking(table: pd.DataFrame, small: float = 0.02, small_drag: float = 0.002):
+    """Every model against the URANS sweep: the RMS and largest error of its mean-lift change
+    ΔC̄_L, of C̄_L itself and of its drag change ΔC̄_D, the cases whose sign agrees (cases with
+    |ΔC̄_L,URANS| < ``small``, |ΔC̄_D,URANS| < ``small_drag`` left out of the count), and its median
+    CPU time per case.  A model's ΔC̄_L is taken from its own C_L,s(α*), its C̄_L error includes
+    how far its lift curve is off the static point.  Columns a table lacks (a model of lift alone
+    has no drag) are NaN.  No model has a constant fitted to these URANS cases: the ROM's come
+    from the paper, Øye's and HGM's from their publications; all use the URANS static polar."""
     urans = table["dCL_cfd"].to_numpy()
     signed = np.abs(urans) >= small
     rows = []
     for col, model, curve in RANKED:
         if col not in table:
             continue
+        name = col.removeprefix("dCL_")
         err = table[col].to_numpy() - urans
         agree = np.sign(table[col].to_numpy()[signed]) == np.sign(urans[signed])
-        rows.append(
-            {
-                "model": model,
-                "lift_curve": curve,
-                "column": col,
-                "fitted_to_urans": "nothing",
-                "cases": len(err),
-                "rms_dCL": float(np.sqrt(np.mean(err**2))),
-                "max_abs_dCL": float(np.abs(err).max()),
-                "sign_agreement": f"{int(agree.sum())}/{int(signed.sum())}",
+        row = {
+            "model": model,
+            "lift_curve": curve,
+            "column": col,
+            "fitted_to_urans": "nothing",
+            "cases": len(err),
+            "rms_dCL": _rms(err),
+            "max_abs_dCL": float(np.abs(err).max()),
+            "sign_agreement": f"{int(agree.sum())}/{int(signed.sum())}",
+            "rms_CL_mean": np.nan,
+            "max_abs_CL_mean": np.nan,
+            "rms_dCD": np.nan,
+            "max_abs_dCD": np.nan,
+            "sign_agreement_dCD": "",
+            "cpu_ms_per_case": np.nan,
+        }
+        if f"CL_mean_{name}" in table and "CL_mean_cfd" in table:
+            e = (table[f"CL_mean_{name}"] - table["CL_mean_cfd"]).to_numpy()
+            row |= {"rms_CL_mean": _rms(e), "max_abs_CL_mean": float(np.abs(e).max())}
+        drag = table.get(f"dCD_{name}")
+        if drag is not None and "dCD_cfd" in table and drag.notna().all():
+            urans_drag = table["dCD_cfd"].to_numpy()
+            e = drag.to_numpy() - urans_drag
+            signed_drag = np.abs(urans_drag) >= small_drag
+            same = np.sign(drag.to_numpy()[signed_drag]) == np.sign(urans_drag[signed_drag])
+            row |= {
+                "rms_dCD": _rms(e),
+                "max_abs_dCD": float(np.abs(e).max()),
+                "sign_agreement_dCD": f"{int(same.sum())}/{int(signed_drag.sum())}",
             }
-        )
+        if f"cpu_ms_{name}" in table:
+            row["cpu_ms_per_case"] = float(table[f"cpu_ms_{name}"].median())
+        rows.append(row)
     return pd.DataFrame(rows).sort_values("rms_dCL", kind="stable").reset_index(drop=True)
 
 
-def _lift_change(record: Mapping) -> float:
-    return record["CL_mean"] - record["CL_s"]
+def _rms(err: np.ndarray) -> float:
+    return float(np.sqrt(np.mean(np.asarray(err, dtype=float) ** 2)))
 
 
 def branch_validation(
@@ -226,6 +272,12 @@ def urans_label(plunge: Mapping) -> str:
         f"{prov['mesh_level']} mesh ({prov['cells']} cells), T/{prov['steps_per_cycle']}, "
         f"{spec.get('time_scheme', 'Euler')}"
     )
+
+
+def _quasi_steady_means(polar: Polar, alpha_star_deg: float, H: float, k: float) -> dict:
+    """:func:`quasi_steady_lift_change` as cycle means (C_L,s(α*) of the points, linear)."""
+    cl_s = float(np.interp(alpha_star_deg, polar.alpha_deg, polar.cl))
+    return {"CL_s": cl_s, "CL_mean": cl_s + quasi_steady_lift_change(polar, alpha_star_deg, H, k)}
 
 
 def quasi_steady_lift_change(polar: Polar, alpha_star_deg: float, H: float, k: float) -> float:
