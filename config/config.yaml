@@ -61,6 +61,13 @@ lesp:
   critical: 0.35
   alpha_star_deg: [15.0, 20.0]
 
+# Uncertainty bands of the predictions (Figs 5a, 9a, 9b, 14 and the *_lo/*_hi columns): an
+# ensemble of admissible fits of each polar, wild-bootstrapped points x fit choices.
+uncertainty:
+  bootstrap: 32                   # bootstrap copies of the points; 0: the fit choices alone
+  level: 0.9                      # central fraction of the members that a band spans
+  seed: 0                         # of the bootstrap's random signs
+
 # The eps -> 0 verification of the averaged formulas against simulation.
 verification:
   quick: false

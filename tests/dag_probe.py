@@ -49,6 +49,9 @@ CHANGES: dict[str, object] = {
     "alpha_grid.step_deg": 0.5,
     "lesp.critical": 0.3,
     "lesp.alpha_star_deg": [16.0],
+    "uncertainty.bootstrap": 3,
+    "uncertainty.level": 0.8,
+    "uncertainty.seed": 1,
     "verification.quick": False,
     "cfd.convergence": None,  # the study dropped
     "cfd.branches.up_from_deg": 12.0,

@@ -54,7 +54,11 @@ def figures(*figs, ps=PS):
 TABLES = ("plunge", "pitch", "added_mass", "separation")
 FIT_FIGURES = ("fig4", "fig5a", "fig5b", "fig6", "fig7", "fig8", "fig9a")  # all but LESP's
 # the figures drawn from each prediction table
-DRAWN_FROM = {"plunge": ("fig5b", "fig9a"), "pitch": ("fig6",), "added_mass": ("fig8",)}
+DRAWN_FROM = {
+    "plunge": ("fig5a", "fig5b", "fig9a"),  # 5(a): the bands of C_L,s and k_S
+    "pitch": ("fig6",),
+    "added_mass": ("fig8",),
+}
 DRAWN_FROM["separation"] = ("fig7",)
 
 
@@ -101,6 +105,12 @@ EXPECTED = {
     "lesp.critical": figures("fig12") | figures("fig12", ps=SECOND_SET) | {"plunge_validation"},
     "lesp.alpha_star_deg": LESP_KINEMATICS
     | {f"lesp[ps={SECOND_SET}]", f"figure[ps={SECOND_SET}, fig=fig12]"},
+    **{
+        f"uncertainty.{k}": downstream_of_tables("plunge")
+        | downstream_of_tables("plunge", ps=SECOND_SET)
+        | {"plunge_validation"}
+        for k in ("bootstrap", "level", "seed")
+    },
     "verification.quick": {"verification", "verification_figure"},
     # the URANS kinematics of the theory curve; the campaign's keys while it is off: nothing
     "cfd.convergence": {"report_page"},  # dropping the study: the page loses its table

@@ -148,7 +148,8 @@ def test_urans_validation_signs_and_the_paper_comparison(config):
     for a, dcl, dcd in cases:
         cl, cd = static(a)
         plunges.append(_plunge(float(a), cl + dcl, cd + dcd))
-    table, _ = plunge_validation(path, plunges, config)
+    no_bands = {k: v for k, v in config.items() if k != "uncertainty"}  # not what is tested here
+    table, _, _ = plunge_validation(path, plunges, no_bands)
     t = table.set_index("alpha_star_deg")
     assert t.loc[0.0, "chi_T_cfd"] == pytest.approx(0.2, rel=1e-9)  # less drag: thrust, χ_T > 0
     assert t.loc[16.0, "chi_T_cfd"] == pytest.approx(-9.0, rel=1e-9)

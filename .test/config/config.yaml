@@ -35,6 +35,10 @@ alpha_grid:
 lesp:
   critical: 0.35
   alpha_star_deg: [15.0, 20.0]
+uncertainty:
+  bootstrap: 4
+  level: 0.9
+  seed: 0
 verification:
   quick: true
 cfd:

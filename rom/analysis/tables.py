@@ -14,6 +14,7 @@ import pandas as pd
 
 from ..config import ConfigError, alpha_grid
 from ..parameters import plunge_amplitude
+from ..polars.ensemble import FitEnsemble, fit_ensemble
 from ..polars.fits import PolarFit
 from .predict import Kinematics, ROMSettings, averaged
 
@@ -26,6 +27,7 @@ __all__ = [
     "separation_table",
     "PREDICTION_TABLES",
     "cfd_theory_curve",
+    "prediction_ensemble",
 ]
 
 
@@ -40,11 +42,31 @@ def settings_from_config(config: Mapping, **changes) -> ROMSettings:
     return ROMSettings.from_config(config["rom"], **changes)
 
 
-def plunge_table(fit: PolarFit, config: Mapping, formulas=None) -> pd.DataFrame:
+def prediction_ensemble(
+    fit: PolarFit, config: Mapping, needs_curvature: bool = True
+) -> FitEnsemble | None:
+    """The ensemble of admissible fits of ``fit``'s polar that the ``uncertainty`` block of the
+    config asks for (:func:`rom.polars.ensemble.fit_ensemble`); ``None`` without the block."""
+    u = config.get("uncertainty")
+    if u is None:
+        return None
+    return fit_ensemble(
+        fit, u["bootstrap"], seed=u["seed"], level=u["level"], needs_curvature=needs_curvature
+    )
+
+
+def plunge_table(
+    fit: PolarFit, config: Mapping, formulas=None, ensemble: FitEnsemble | None = None
+) -> pd.DataFrame:
     """Plunging at A_eff over the α* grid: mean lift, drag, separation and χ_T (Figs 5b, 7, 9a).
 
     χ_T variants of Fig. 5(b): total with k_S(α) ((5.14) + (5.18)); (5.14) alone (k_S at α*, no
     k_S-derivatives); no suction (k_S = 0); full suction (k_S = 2π).
+
+    With an ``ensemble`` of fits (default: the config's ``uncertainty`` block, see
+    :func:`prediction_ensemble`), the band of C_L,s, k_S, C̄_L, ΔC̄_L = C̄_L − C_L,s, x̄_s and the
+    total χ_T over its members that have a C″_L,s, as ``<column>_lo`` / ``<column>_hi`` (each
+    member's ΔC̄_L from its own C_L,s: the band of a difference, not the difference of bands).
     """
     grid = alpha_grid(config)
     kin = plunge_kinematics(config, grid)
@@ -72,6 +94,23 @@ def plunge_table(fit: PolarFit, config: Mapping, formulas=None) -> pd.DataFrame:
         settings = settings_from_config(config, suction="constant", k_S_constant=ks)
         res = averaged(fit, kin, settings, formulas)
         table[col] = res["chi_T"]
+    if ensemble is None:
+        ensemble = prediction_ensemble(fit, config)
+    if ensemble is not None:
+        table = table.assign(dCL=table["CL_mean"] - table["CL_s"])
+        settings = settings_from_config(config, suction="alpha")
+        runs = [averaged(m, kin, settings, formulas) for m in ensemble.with_curvature()]
+        a = np.radians(grid)
+        members = {
+            "CL_s": [m.cl(a) for m in ensemble.with_curvature()],
+            "k_S": [m.ks(a) for m in ensemble.with_curvature()],
+            "CL_mean": [r["CL_mean"] for r in runs],
+            "dCL": [r["CL_mean"] - r["CL_s"] for r in runs],
+            "xs_mean": [r["xs_mean"] for r in runs],
+            "chi_T_total": [r["chi_T"] for r in runs],
+        }
+        for col, values in members.items():
+            table[f"{col}_lo"], table[f"{col}_hi"] = ensemble.band(values)
     table.attrs["H"] = kin.H
     return table
 
@@ -142,9 +181,12 @@ PREDICTION_TABLES = {  # the workflow's prediction rule: table name -> builder
 }
 
 
-def cfd_theory_curve(fit: PolarFit, config: Mapping, formulas=None) -> pd.DataFrame:
+def cfd_theory_curve(
+    fit: PolarFit, config: Mapping, formulas=None, ensemble: FitEnsemble | None = None
+) -> pd.DataFrame:
     """The averaged mean lift of plunging (Fig. 9a) with the URANS cases' kinematics (cfd.k,
-    cfd.a_eff_deg), over the part of ``alpha_grid`` the CFD polar covers with the oscillation."""
+    cfd.a_eff_deg), over the part of ``alpha_grid`` the CFD polar covers with the oscillation
+    (with its band, as :func:`plunge_table`)."""
     cfd = config["cfd"]
     a_eff = cfd["a_eff_deg"]
     g = config["alpha_grid"]
@@ -161,4 +203,4 @@ def cfd_theory_curve(fit: PolarFit, config: Mapping, formulas=None) -> pd.DataFr
         "alpha_grid": {**g, "start_deg": float(lo), "stop_deg": float(hi)},
         "kinematics": {**config.get("kinematics", {}), "k": cfd["k"], "a_eff_deg": a_eff},
     }
-    return plunge_table(fit, sub, formulas)
+    return plunge_table(fit, sub, formulas, ensemble)

@@ -14,9 +14,10 @@ import pandas as pd
 
 from ..numerics.reference_models import oye_plunge, reference_plunge
 from ..polars import Polar, PolarError, read_polar
+from ..polars.ensemble import FitEnsemble
 from ..polars.fits import PchipCurve, fit_polar
 from .predict import Kinematics, averaged, simulated
-from .tables import settings_from_config
+from .tables import prediction_ensemble, settings_from_config
 from .theodorsen import lesp_plunge
 
 __all__ = [
@@ -31,7 +32,13 @@ __all__ = [
 ]
 
 
-def plunge_validation(polar_csv: Path | str, plunges: list[dict], config: Mapping, formulas=None):
+def plunge_validation(
+    polar_csv: Path | str,
+    plunges: list[dict],
+    config: Mapping,
+    formulas=None,
+    ensemble: FitEnsemble | None = None,
+):
     """Theory on the CFD static polar against the CFD plunging means (§6, Figs 9b and 14).
 
     χ_T from CFD by (6.2): −(C̄_D − C_D,s(α*))/(H²k²/4) with the sign of χ_T (thrust > 0).
@@ -41,6 +48,14 @@ def plunge_validation(polar_csv: Path | str, plunges: list[dict], config: Mappin
     (``dCL_quasi_steady_polar``: what the smoothing spline changes).  Øye's engineering
     dynamic-stall model (1991, its published lag) on the same spline (``dCL_oye``) and on PCHIP
     through the points (``dCL_oye_pchip``) is the reference the theory is ranked against.
+
+    With an ensemble of fits (``ensemble``, default: the config's ``uncertainty`` block, see
+    :func:`rom.analysis.tables.prediction_ensemble`), the bands ``<column>_lo``/``_hi`` of the
+    theory (``dCL_theory``, ``chi_T_theory``: its members with a C″_L,s) and of the finite-amplitude
+    ROM, the stall-aware ROM and Øye's model on the points (``dCL_finite_pchip``,
+    ``dCL_kirchhoff_pchip``, ``dCL_oye_pchip``: over every member, PCHIP and splines alike, so
+    that the band holds the choice of fit as well as the scatter of the points).  Returns the
+    table, the fit and the ensemble (``None`` without one).
     """
     polar = read_polar(polar_csv, mirror=True)
     fit = fit_polar(polar.window(-30, 30))
@@ -48,8 +63,11 @@ def plunge_validation(polar_csv: Path | str, plunges: list[dict], config: Mappin
     # the ROM on the polar's own points: its lift curve (and with it Kirchhoff's x0) by PCHIP,
     # the spline's k_S; for the finite-amplitude averaging, which needs no C″_L,s
     on_points = replace(fit, cl_spline=points.interpolant)
+    if ensemble is None:
+        ensemble = prediction_ensemble(fit, config, needs_curvature=False)
     rows = []
-    for p in sorted(plunges, key=lambda s: s["alpha_star_deg"]):
+    plunges = sorted(plunges, key=lambda s: s["alpha_star_deg"])
+    for p in plunges:
         a = p["alpha_star_deg"]
         kin = Kinematics(a, H=p["H"], k=p["k"])
         settings = settings_from_config(config, suction="alpha")
@@ -109,7 +127,52 @@ def plunge_validation(polar_csv: Path | str, plunges: list[dict], config: Mappin
                 **{k: v for k, v in means.items() if not k.startswith("dCL_")},
             }
         )
-    return pd.DataFrame(rows), fit
+    table = pd.DataFrame(rows)
+    if ensemble is not None:
+        table = pd.concat([table, _bands(ensemble, plunges, config, formulas)], axis=1)
+    return table, fit, ensemble
+
+
+def _bands(ensemble: FitEnsemble, plunges: list[dict], config: Mapping, formulas) -> pd.DataFrame:
+    """The ensemble's bands of the plunging cases ``plunges`` (see :func:`plunge_validation`),
+    one row per case in their order.  Cases of one (H, k) are one vectorised call per member."""
+    settings = settings_from_config(config, suction="alpha")
+    stall = replace(settings, stall_model="kirchhoff")
+    alpha = np.array([p["alpha_star_deg"] for p in plunges], dtype=float)
+    columns = ("dCL_theory", "chi_T_theory", "dCL_finite_pchip", "dCL_kirchhoff_pchip")
+    columns += ("dCL_oye_pchip",)
+    members = {c: np.empty((len(ensemble.members), alpha.size)) for c in columns}
+    curved = np.array([m.has_curvature for m in ensemble.members])
+    for (H, k), idx in _by_kinematics(plunges).items():
+        kin = Kinematics(alpha[idx], H=H, k=k)
+        a_eff = float(np.degrees(np.arctan(H * k)))
+        for i, m in enumerate(ensemble.members):
+            if m.has_curvature:  # the O(ε²) series needs C″_L,s: splines only
+                r = averaged(m, kin, settings, formulas)
+                members["dCL_theory"][i, idx] = r["CL_mean"] - r["CL_s"]
+                members["chi_T_theory"][i, idx] = r["chi_T"]
+            members["dCL_finite_pchip"][i, idx] = _lift(averaged(m, kin, settings, method="finite"))
+            members["dCL_kirchhoff_pchip"][i, idx] = _lift(averaged(m, kin, stall, method="finite"))
+            members["dCL_oye_pchip"][i, idx] = [
+                oye_plunge(m, a, k, a_eff)["dCL"] for a in kin.alpha_deg
+            ]
+    out = {}
+    for col, values in members.items():
+        rows = values[curved] if col in ("dCL_theory", "chi_T_theory") else values
+        out[f"{col}_lo"], out[f"{col}_hi"] = ensemble.band(rows)
+    return pd.DataFrame(out)
+
+
+def _by_kinematics(plunges: list[dict]) -> dict[tuple[float, float], np.ndarray]:
+    """Indices of the cases of each (H, k)."""
+    groups: dict[tuple[float, float], list[int]] = {}
+    for i, p in enumerate(plunges):
+        groups.setdefault((float(p["H"]), float(p["k"])), []).append(i)
+    return {key: np.array(idx) for key, idx in groups.items()}
+
+
+def _lift(record: Mapping) -> float:
+    return record["CL_mean"] - record["CL_s"]
 
 
 # the models of the ranking: column of plunge_validation, what it is, the lift curve it uses
@@ -165,7 +228,7 @@ def _model_means(name: str, record: Mapping, cpu_ms: float) -> dict[str, float]:
     model of lift alone), χ_T where it has one, and the CPU time it took for the case."""
     drag = record.get("CD_mean") is not None and record.get("CD_s") is not None
     out = {
-        f"dCL_{name}": record["CL_mean"] - record["CL_s"],
+        f"dCL_{name}": _lift(record),
         f"CL_mean_{name}": record["CL_mean"],
         f"dCD_{name}": record["CD_mean"] - record["CD_s"] if drag else np.nan,
         f"cpu_ms_{name}": cpu_ms,
@@ -244,7 +307,7 @@ def branch_validation(
     """
     rows, rankings = [], []
     for name, path in polars.items():
-        table, _ = plunge_validation(path, plunges, config, formulas)
+        table, _, _ = plunge_validation(path, plunges, config, formulas)
         for r in table.itertuples():
             rows.append(
                 {

@@ -8,7 +8,7 @@ from pathlib import Path
 import matplotlib.pyplot as plt
 import numpy as np
 
-__all__ = ["save", "angle_grid", "polar_label"]
+__all__ = ["save", "angle_grid", "polar_label", "has_band", "band_label", "draw_band", "band_yerr"]
 
 
 def save(fig: plt.Figure, stem: Path) -> list[Path]:
@@ -35,3 +35,37 @@ def polar_label(fit) -> str:
     p = fit.polar
     re = f", Re = {p.reynolds:.3g}" if p.reynolds else ""
     return f"{p.airfoil or 'polar'}{re}"
+
+
+def has_band(table, column: str) -> bool:
+    """Whether ``table`` carries the uncertainty band ``<column>_lo``/``_hi`` of a prediction."""
+    return f"{column}_lo" in table and f"{column}_hi" in table
+
+
+def band_label() -> str:
+    return "band over the ensemble of fits"
+
+
+def draw_band(ax, x, table, column: str, color, label: str | None = None) -> None:
+    """Shade the band of ``column`` between its ``_lo`` and ``_hi`` columns (if it has one)."""
+    if has_band(table, column):
+        ax.fill_between(
+            x,
+            table[f"{column}_lo"],
+            table[f"{column}_hi"],
+            color=color,
+            alpha=0.2,
+            lw=0,
+            label=label,
+        )
+
+
+def band_yerr(table, column: str):
+    """Error bars (below, above) of ``column`` from its band, or ``None`` without one; a band
+    that does not hold the central value (it is not the members' median) clips to zero."""
+    if not has_band(table, column):
+        return None
+    v = table[column].to_numpy()
+    below = np.clip(v - table[f"{column}_lo"].to_numpy(), 0.0, None)
+    above = np.clip(table[f"{column}_hi"].to_numpy() - v, 0.0, None)
+    return np.vstack([below, above])

@@ -6,7 +6,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 
-from .common import angle_grid, polar_label
+from .common import angle_grid, band_label, draw_band, has_band, polar_label
 
 __all__ = [
     "fig4_curvature",
@@ -61,12 +61,17 @@ def fig4_curvature(fit) -> plt.Figure:
     return fig
 
 
-def fig5a_static(fit) -> plt.Figure:
-    """Fig. 5(a): C_L, C_D, C_L tan α, the suction C_S (5.16) and k_S (5.17) against α."""
+def fig5a_static(fit, table: pd.DataFrame | None = None) -> plt.Figure:
+    """Fig. 5(a): C_L, C_D, C_L tan α, the suction C_S (5.16) and k_S (5.17) against α; with a
+    plunge table that carries them, the bands of C_L,s and k_S over the ensemble of fits."""
     a = angle_grid(fit)
     deg = np.degrees(a)
     fig, ax = plt.subplots(figsize=(7.5, 4.5))
-    ax.plot(deg, fit.cl(a), label=r"$C_L$")
+    (line,) = ax.plot(deg, fit.cl(a), label=r"$C_L$")
+    if table is not None and has_band(table, "CL_s"):
+        draw_band(
+            ax, table["alpha_deg"], table, "CL_s", line.get_color(), rf"$C_L$, {band_label()}"
+        )
     ax.plot(deg, fit.cd(a), label=r"$C_D$")
     ax.plot(deg, fit.cl(a) * np.tan(a), label=r"$C_L\tan\alpha$")
     ax.plot(deg, fit.suction(a), label=r"$C_S$ (5.16)")
@@ -75,6 +80,8 @@ def fig5a_static(fit) -> plt.Figure:
     ax.grid(alpha=0.3)
     ax2 = ax.twinx()
     ax2.plot(deg, fit.ks(a), "k--", label=r"$k_S$ (5.17)")
+    if table is not None and has_band(table, "k_S"):
+        draw_band(ax2, table["alpha_deg"], table, "k_S", "k", rf"$k_S$, {band_label()}")
     ax2.axhline(2 * np.pi, color="grey", lw=0.8, ls=":")
     ax2.set_ylabel(r"$k_S$")
     h1, l1 = ax.get_legend_handles_labels()
@@ -195,6 +202,7 @@ def fig9a_mean_lift(fit, table: pd.DataFrame, cfd: pd.DataFrame | None = None) -
         "tab:blue",
         label=r"mean $\bar C_L$, plunging (theory, O($\epsilon^2$))",
     )
+    draw_band(ax, table["alpha_deg"], table, "CL_mean", "tab:blue", rf"$\bar C_L$, {band_label()}")
     if cfd is not None and len(cfd):
         ax.plot(cfd["alpha_deg"], cfd["CL_mean"], "o", color="tab:red", label="URANS plunging")
     ax.set_xlabel(r"$\alpha^*$ (deg)")

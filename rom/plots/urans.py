@@ -7,6 +7,8 @@ import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 
+from .common import band_label, band_yerr, draw_band, has_band
+
 __all__ = [
     "fig9b_lift_change",
     "fig10_cycle",
@@ -38,11 +40,23 @@ def fig9b_lift_change(table: pd.DataFrame) -> plt.Figure:
     bars = [(c, lab) for c, lab in bars if c in table]
     w = 0.8 / len(bars)
     for i, (col, label) in enumerate(bars):
-        ax.bar(x + (i - (len(bars) - 1) / 2) * w, table[col], w, label=label)
+        # the bands over the ensemble of fits as error bars, where a model has one
+        yerr = band_yerr(table, col)
+        ax.bar(
+            x + (i - (len(bars) - 1) / 2) * w,
+            table[col],
+            w,
+            label=label,
+            yerr=yerr,
+            error_kw={"lw": 0.8, "capsize": 1.5},
+        )
     ax.axhline(0, color="grey", lw=0.8)
     ax.set_xlabel(r"$\alpha^*$ (deg)")
     ax.set_ylabel(r"$\bar C_L - C_{L,s}(\alpha^*)$")
-    ax.set_title("Lift enhancement / deficiency due to plunging")
+    title = "Lift enhancement / deficiency due to plunging"
+    if any(has_band(table, c) for c, _ in bars):
+        title += f"\n(error bars: {band_label()})"
+    ax.set_title(title)
     ax.legend(fontsize=7)
     ax.grid(alpha=0.3)
     return fig
@@ -72,6 +86,7 @@ def fig14_thrust(table: pd.DataFrame) -> plt.Figure:
     """Fig. 14: χ_T of plunging, theory (5.14)+(5.18) on the CFD polar vs URANS by (6.2)."""
     fig, ax = plt.subplots(figsize=(7, 4.2))
     ax.plot(table["alpha_star_deg"], table["chi_T_theory"], "k-o", label="theory (5.14)+(5.18)")
+    draw_band(ax, table["alpha_star_deg"], table, "chi_T_theory", "k", f"theory, {band_label()}")
     if "chi_T_rom" in table:
         ax.plot(
             table["alpha_star_deg"],

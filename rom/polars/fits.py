@@ -39,6 +39,9 @@ __all__ = [
     "kirchhoff_derivatives",
     "KIRCHHOFF_RATIO_MAX",
     "FIT_CHOICES",
+    "recovered_smoothing",
+    "suction_data",
+    "lift_weights",
 ]
 
 # how the static lift curve is fitted (issue 15 item 5): the GCV smoothing spline (the default),
@@ -205,12 +208,63 @@ def _smooth(
     return spl, lam
 
 
+def recovered_smoothing(
+    x: np.ndarray, y: np.ndarray, spline, w: np.ndarray | None = None, rtol: float = 1e-6
+) -> float | None:
+    """The smoothing parameter λ of ``make_smoothing_spline(x, y, w)`` that reproduces
+    ``spline`` on ``x`` (SciPy chooses λ by GCV and does not return it): the λ whose fit is
+    nearest ``spline``, searched on log λ, and ``None`` if none reproduces it to ``rtol`` of
+    the data's range.  The fit of a fixed λ is linear in the data, which the bootstrap of an
+    ensemble of fits needs (:mod:`rom.polars.ensemble`)."""
+    from scipy.optimize import minimize_scalar
+
+    target = spline(x)
+    scale = float(np.ptp(y)) or 1.0
+
+    def misfit(log_lam: float) -> float:
+        fit = make_smoothing_spline(x, y, w=w, lam=10.0**log_lam)
+        return float(np.max(np.abs(fit(x) - target)))
+
+    grid = np.arange(-14.0, 6.01, 1.0)  # a coarse scan first: the misfit need not be unimodal
+    best = grid[int(np.argmin([misfit(g) for g in grid]))]
+    res = minimize_scalar(
+        misfit, bounds=(best - 1.0, best + 1.0), method="bounded", options={"xatol": 1e-6}
+    )
+    return float(10.0**res.x) if res.fun <= rtol * scale else None
+
+
+def suction_data(polar: Polar, cd_friction: float, ks_min_cl: float = 0.1):
+    """k_S of (5.17) at the polar's angles, held where |C_L| < ``ks_min_cl`` (0/0) at its value
+    at the nearest angle where it is not, and the mask of the held angles."""
+    cs = polar.cl * np.tan(polar.alpha) - (polar.cd - cd_friction)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        ks = 4 * np.pi**2 * cs / polar.cl**2
+    held = np.abs(polar.cl) < ks_min_cl
+    if held.all():
+        raise PolarError(f"{polar.source}: |C_L| < {ks_min_cl} everywhere; k_S (5.17) is undefined")
+    ok = np.flatnonzero(~held)
+    for i in np.flatnonzero(held):
+        ks[i] = ks[ok[np.argmin(np.abs(ok - i))]]
+    return ks, held
+
+
+def lift_weights(polar: Polar) -> np.ndarray:
+    """Relative weights 1/σ² of the weighted fit from the polar's ``cl_std``, the best point 1."""
+    if polar.cl_std is None:
+        raise PolarError(
+            f"{polar.source}: the weighted fit needs each point's uncertainty, a cl_std "
+            "column, and this polar has none; add it or use --fit gcv (or pchip)"
+        )
+    return polar.cl_std.min() ** 2 / polar.cl_std**2
+
+
 def fit_polar(
     polar: Polar,
     lam: float | None = None,
     cd_friction: float | None = None,
     ks_min_cl: float = 0.1,
     fit: str = "gcv",
+    ks_lam: float | None = None,
 ) -> PolarFit:
     """Fit the curves of a polar.
 
@@ -230,6 +284,8 @@ def fit_polar(
         ``cl_std``: a point known to ±0.01 pulls the curve harder than one known to ±0.1) or
         ``pchip`` (shape-preserving cubic through the points; no C″_L,s).  C_D and k_S are
         fitted as for ``gcv`` in every case.
+    ks_lam
+        Smoothing parameter of the k_S spline (``None``: chosen by GCV).
     """
     if fit not in FIT_CHOICES:
         raise ValueError(f"fit must be one of {FIT_CHOICES}, got {fit!r}")
@@ -237,13 +293,7 @@ def fit_polar(
     if fit == "pchip":
         cl_spline, lam_used = PchipCurve(polar).interpolant, float("nan")
     elif fit == "weighted":
-        if polar.cl_std is None:
-            raise PolarError(
-                f"{polar.source}: the weighted fit needs each point's uncertainty, a cl_std "
-                "column, and this polar has none; add it or use --fit gcv (or pchip)"
-            )
-        w = polar.cl_std.min() ** 2 / polar.cl_std**2  # relative weights, the best point 1
-        cl_spline, lam_used = _smooth(a, polar.cl, lam, w)
+        cl_spline, lam_used = _smooth(a, polar.cl, lam, lift_weights(polar))
     else:
         cl_spline, lam_used = _smooth(a, polar.cl, lam)
     cd_spline = make_interp_spline(a, polar.cd, k=1)  # drag enters only through its value
@@ -260,16 +310,8 @@ def fit_polar(
         else:
             cd_friction = float(polar.cd[np.argmin(np.abs(polar.cl))])
             source = "drag at the smallest |C_L| (no zero-lift angle in the polar)"
-    cs = polar.cl * np.tan(a) - (polar.cd - cd_friction)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        ks = 4 * np.pi**2 * cs / polar.cl**2
-    held = np.abs(polar.cl) < ks_min_cl
-    if held.all():
-        raise PolarError(f"{polar.source}: |C_L| < {ks_min_cl} everywhere; k_S (5.17) is undefined")
-    ok = np.flatnonzero(~held)
-    for i in np.flatnonzero(held):
-        ks[i] = ks[ok[np.argmin(np.abs(ok - i))]]
-    ks_spline, _ = _smooth(a, ks, None)
+    ks, held = suction_data(polar, cd_friction, ks_min_cl)
+    ks_spline, _ = _smooth(a, ks, ks_lam)
     return PolarFit(
         polar, cl_spline, cd_spline, ks_spline, float(cd_friction), lam_used, held, source, fit
     )

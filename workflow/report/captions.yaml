@@ -14,7 +14,9 @@ theory:
     caption: >-
       The static C_L, C_D and C_L tan α, the suction force C_S of (5.16) with the skin-friction
       drag C_D,f named in the title, and the suction parameter k_S of (5.17) (right axis;
-      dotted: the potential-flow value 2π).
+      dotted: the potential-flow value 2π). Shaded: the bands of C_L,s and k_S over an ensemble
+      of fits of the polar (`uncertainty` in the config: wild-bootstrapped points, 5–95 % by
+      default).
   fig5b:
     title: "Fig. 5(b): thrust control parameter of plunging"
     caption: >-
@@ -41,7 +43,9 @@ theory:
     title: "Fig. 9(a): lift enhancement and deficiency"
     caption: >-
       The steady lift curve and the mean lift of plunging at the configured k and A_eff
-      predicted by the derived (5.13).
+      predicted by the derived (5.13), with its band over an ensemble of fits of the polar
+      (`uncertainty` in the config: wild-bootstrapped points × the spline fits the series can
+      use).
   fig12:
     title: "Fig. 12: leading-edge suction parameter"
     caption: >-
@@ -54,7 +58,9 @@ urans:
     caption: >-
       The solver's static C_L,s with the averaged mean lift (5.13) evaluated on it and the
       URANS plunging means (OpenFOAM v1912, k-ω SST, NACA 0012, Re 5·10⁵, k = 0.5,
-      A_eff = 5°).
+      A_eff = 5°). Shaded: the theory's band over an ensemble of fits of the URANS polar
+      (wild-bootstrapped points): past stall the scatter of the static points alone moves the
+      predicted mean lift by several tenths.
   fig9b:
     title: "Fig. 9(b): mean-lift change, URANS and theory"
     caption: >-
@@ -62,7 +68,9 @@ urans:
       on the same fitted polar (what the O(ε²) truncation drops) and the quasi-steady mean of
       the static data over α_eff(t) (what the smoothing spline changes), and Øye's engineering
       dynamic-stall model (1991, published lag 3 c/U) on the same spline and on PCHIP through the
-      static points (model_ranking.csv ranks them all).
+      static points (model_ranking.csv ranks them all). Error bars: the bands over an
+      ensemble of fits of the URANS polar (wild-bootstrapped points × fit choices; the theory
+      on splines only, the finite-amplitude models on splines and PCHIP).
   fig10:
     title: "Fig. 10: lift over the last cycle"
     caption: >-
@@ -87,7 +95,8 @@ urans:
     title: "Fig. 14: thrust control parameter, URANS and theory"
     caption: >-
       χ_T of the theory (5.14) + (5.18) and of the ROM at the URANS amplitude against the URANS
-      χ_T by (6.2), with the sign of the erratum (thrust > 0).
+      χ_T by (6.2), with the sign of the erratum (thrust > 0). Shaded: the theory's band over
+      an ensemble of fits of the URANS polar.
   fig15:
     title: "Fig. 15: lift spectrum"
     caption: >-

@@ -262,13 +262,15 @@ rule plunge_validation:
         runtime=5,
         mem_mb=1000,
     params:
-        # the theory's ROM constants and grid, the URANS kinematics of the theory curve, LESP
+        # the theory's ROM constants and grid, the URANS kinematics of the theory curve, LESP,
+        # the ensemble of fits behind the bands
         config=config_subset(
             {
                 "rom": ALL,
                 "alpha_grid": ALL,
                 "cfd": ("k", "a_eff_deg"),
                 "lesp": ("critical",),
+                "uncertainty": ALL,
             }
         ),
     script:

@@ -125,7 +125,12 @@ FIT_KEYS = ("mirror", "fit_range_deg", "smoothing", "cd_friction")
 # prediction table -> the config it reads (alpha_grid: the polar set's own range if it has one,
 # else the global grid where the set's polar carries the oscillation)
 PREDICTION_KEYS = {
-    "plunge": {"kinematics": ("k", "a_eff_deg"), "rom": ALL, "alpha_grid": ALL},
+    "plunge": {
+        "kinematics": ("k", "a_eff_deg"),
+        "rom": ALL,
+        "alpha_grid": ALL,
+        "uncertainty": ALL,
+    },
     "pitch": {
         "kinematics": ("pitch_amplitude_deg", "pitch_k", "pitch_axes_a"),
         "rom": ALL,
@@ -151,7 +156,7 @@ def prediction_params(wildcards):
 # figure -> the files it draws from (fit: the fitted polar; the rest: prediction tables)
 FIGURE_INPUTS = {
     "fig4": ["fit"],
-    "fig5a": ["fit"],
+    "fig5a": ["fit", "plunge"],  # the bands of C_L,s and k_S
     "fig5b": ["fit", "plunge"],
     "fig6": ["fit", "pitch"],
     "fig7": ["fit", "separation"],

@@ -115,6 +115,14 @@ properties:
       critical: {type: number, exclusiveMinimum: 0}
       alpha_star_deg: {type: array, items: {type: number}, minItems: 1}
     required: [critical, alpha_star_deg]
+  uncertainty:
+    type: object
+    additionalProperties: false
+    properties:
+      bootstrap: {type: integer, minimum: 0}
+      level: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+      seed: {type: integer, minimum: 0}
+    required: [bootstrap, level, seed]
   verification:
     type: object
     additionalProperties: false
@@ -161,4 +169,4 @@ properties:
     required: [enabled, level, processes, airfoil, reynolds, static_alpha_deg, iterations,
                urans_time, urans_dt, urans_from_deg, plunge_alpha_star_deg, k, a_eff_deg, steps_per_cycle, cycles,
                max_cycles, plunge_outer_correctors]
-required: [results_dir, polar_sets, active_polar_sets, kinematics, rom, alpha_grid, lesp, verification, cfd]
+required: [results_dir, polar_sets, active_polar_sets, kinematics, rom, alpha_grid, lesp, uncertainty, verification, cfd]

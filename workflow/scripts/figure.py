@@ -17,7 +17,7 @@ with logged(snakemake.log[0]):
     if fig_id == "fig4":
         fig = theory.fig4_curvature(fit)
     elif fig_id == "fig5a":
-        fig = theory.fig5a_static(fit)
+        fig = theory.fig5a_static(fit, pd.read_csv(inp.plunge))
     elif fig_id == "fig5b":
         fig = theory.fig5b_thrust(pd.read_csv(inp.plunge), title)
     elif fig_id == "fig6":

@@ -21,7 +21,7 @@ with logged(snakemake.log[0]):
     plunges = [json.loads(Path(p).read_text()) for p in snakemake.input.plunge]
     statics = [json.loads(Path(p).read_text()) for p in snakemake.input.static]
     formulas = read_derived(snakemake.input.derived)
-    table, fit = plunge_validation(snakemake.input.polar, plunges, cfg, formulas)
+    table, fit, ensemble = plunge_validation(snakemake.input.polar, plunges, cfg, formulas)
     table.to_csv(snakemake.output.table, index=False)
     ranking = model_ranking(table)
     ranking.to_csv(snakemake.output.ranking, index=False)
@@ -35,7 +35,7 @@ with logged(snakemake.log[0]):
     cfd_means = pd.DataFrame(
         {"alpha_deg": table["alpha_star_deg"], "CL_mean": table["CL_mean_cfd"]}
     )
-    theory = cfd_theory_curve(fit, cfg, formulas)
+    theory = cfd_theory_curve(fit, cfg, formulas, ensemble)
     save(fig9a_mean_lift(fit, theory, cfd_means), out["fig9a"])
     save(urans.fig9b_lift_change(table), out["fig9b"])
     save(urans.fig10_cycle(fit, plunges), out["fig10"])

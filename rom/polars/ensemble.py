@@ -1,0 +1,173 @@
+"""An ensemble of admissible fits of one polar, for the uncertainty band of every prediction
+(issue 15 item 5).
+
+A prediction made on a fitted lift curve inherits the fit's uncertainty twice over: from the
+scatter of the points (a URANS polar past stall scatters by 0.1 in C_L) and from the choice of
+fit (a smoothing spline, the same weighted by each point's σ, PCHIP through the points).  The
+ensemble holds both:
+
+* **the points, by a wild bootstrap** of the lift residuals of the central fit: each member's
+  data are c_i + r_i v_i with r_i = c_i − ĉ_i and v_i = ±1 with equal odds (Rademacher), so a
+  point that the curve misses by much moves by much, whatever the cause (the wild bootstrap
+  needs no equal variances, and keeps every angle: a smoothing spline cannot take the repeated
+  angles of a resampling with replacement).  The perturbation goes on the points rather than
+  on the fit ĉ, so that the members centre on the central fit (below).  C_D is taken as measured (it enters only through
+  its value, interpolated linearly), C_D,f is held at the central fit's, k_S follows each
+  member's C_L through (5.17).  Every spline keeps the λ of its fit to the points as they are:
+  a member is then that fit plus the (linear) smoother's response to the perturbation, with
+  no λ chosen anew by GCV on rougher data (which smooths more and would put the whole
+  ensemble off the fit it is the band of);
+* **the fit choices** admissible for the route: ``gcv``, ``weighted`` where the polar carries
+  ``cl_std``, and ``pchip`` only for routes that need no C″_L,s (the finite-amplitude averaging,
+  the reference models); never for the O(ε²) series.
+
+A band is the central ``level`` of the members' predictions (percentiles): a statement about
+the lift curve's uncertainty, not about the model's error.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+from .fits import (
+    FIT_CHOICES,
+    PchipCurve,
+    PolarFit,
+    fit_polar,
+    lift_weights,
+    recovered_smoothing,
+    suction_data,
+)
+from .polar import Polar, PolarError
+
+__all__ = ["FitEnsemble", "fit_ensemble", "admissible_fits", "band_limits"]
+
+
+@dataclass(frozen=True)
+class FitEnsemble:
+    """The members of an ensemble of fits of one polar and how they were drawn."""
+
+    central: PolarFit  # the fit every member perturbs (the polar set's own)
+    members: tuple[PolarFit, ...]
+    choices: tuple[str, ...]  # the fit choices among the members
+    n_bootstrap: int
+    seed: int
+    level: float  # the central fraction a band spans
+
+    def with_curvature(self) -> tuple[PolarFit, ...]:
+        """The members a route that needs C″_L,s can use (all but PCHIP)."""
+        return tuple(m for m in self.members if m.has_curvature)
+
+    def band(self, values) -> tuple[np.ndarray, np.ndarray]:
+        """The band of one prediction over the members: ``values`` has one row per member."""
+        return band_limits(values, self.level)
+
+
+def admissible_fits(polar: Polar, needs_curvature: bool) -> tuple[str, ...]:
+    """The fit choices a route can use on ``polar``: the GCV spline; the weighted spline where
+    the points carry ``cl_std``; PCHIP where the route needs no C″_L,s."""
+    choices = ["gcv"]
+    if polar.cl_std is not None:
+        choices.append("weighted")
+    if not needs_curvature:
+        choices.append("pchip")
+    return tuple(choices)
+
+
+def fit_ensemble(
+    central: PolarFit,
+    n_bootstrap: int,
+    seed: int = 0,
+    level: float = 0.9,
+    needs_curvature: bool = True,
+    choices: tuple[str, ...] | None = None,
+) -> FitEnsemble:
+    """Fits of ``n_bootstrap`` wild-bootstrap copies of ``central``'s polar, each by every
+    admissible fit choice (:func:`admissible_fits`, or ``choices``), each spline choice with
+    the λ of its fit to the points as they are (given, or the one GCV chose there, recovered by
+    :func:`rom.polars.fits.recovered_smoothing`), k_S with ``central``'s λ, C_D,f held.
+
+    ``n_bootstrap = 0`` gives the fit choices on the points as they are; the members then span
+    only the choice of fit.
+    """
+    if n_bootstrap < 0:
+        raise ValueError(f"n_bootstrap must be >= 0, got {n_bootstrap}")
+    if not 0.0 < level < 1.0:
+        raise ValueError(f"the band's level must lie in (0, 1), got {level:g}")
+    polar = central.polar
+    choices = admissible_fits(polar, needs_curvature) if choices is None else tuple(choices)
+    for c in choices:
+        if c not in FIT_CHOICES:
+            raise ValueError(f"fit choice {c!r}: one of {FIT_CHOICES}")
+        if c == "pchip" and needs_curvature:
+            raise PolarError(
+                f"{polar.source}: a route that needs C″_L,s cannot take PCHIP members; "
+                "leave pchip out of the ensemble's choices"
+            )
+    # each spline choice keeps the smoothing of its fit to the points as they are (given, or
+    # the λ that GCV chose there): a member then differs from it by the linear smoother applied
+    # to the perturbation alone, not by a λ that GCV would choose anew on rougher data (which
+    # smooths more, so that the whole ensemble would lie off the fit it is the band of)
+    smoothing = {c: _smoothing_of(central, c) for c in choices if c != "pchip"}
+    ks_data, _ = suction_data(polar, central.cd_friction)
+    ks_lam = recovered_smoothing(polar.alpha, ks_data, central.ks_spline)
+    # the residuals of a smoothing spline (PCHIP passes through the points: it has none)
+    smooth = central if central.has_curvature else fit_polar(polar, cd_friction=central.cd_friction)
+    residual = polar.cl - smooth.cl(polar.alpha)
+    rng = np.random.default_rng(seed)
+    data = [polar.cl] if n_bootstrap == 0 else []
+    for _ in range(n_bootstrap):
+        # on the points, not on the fit: at a fixed λ the smoother is linear, so a member is
+        # the central fit plus the smoother's response to r∘v, centred on the central fit
+        # (around the fit it would be the fit smoothed twice, with less curvature at a peak)
+        data.append(polar.cl + residual * rng.choice((-1.0, 1.0), size=residual.size))
+    members = tuple(
+        m
+        for cl in data
+        for m in _members(replace(polar, cl=cl), choices, smoothing, ks_lam, central.cd_friction)
+    )
+    return FitEnsemble(central, members, choices, n_bootstrap, seed, level)
+
+
+def _smoothing_of(central: PolarFit, choice: str) -> float | None:
+    """The λ of the ``choice`` spline fit of ``central``'s points: ``central``'s own if it is
+    that fit and had λ given, else the one GCV chose (``None``: not recovered, GCV per member)."""
+    polar = central.polar
+    fit = central if central.curve == choice else None
+    if fit is not None and not np.isnan(fit.lam_cl):
+        return float(fit.lam_cl)
+    if fit is None:
+        fit = fit_polar(polar, cd_friction=central.cd_friction, fit=choice)
+    w = lift_weights(polar) if choice == "weighted" else None
+    return recovered_smoothing(polar.alpha, polar.cl, fit.cl_spline, w)
+
+
+def _members(polar: Polar, choices, smoothing, ks_lam, cd_friction: float) -> list[PolarFit]:
+    """The fits of one member's data by each choice.  C_D and k_S are fitted alike for every
+    choice (:func:`fit_polar`), so PCHIP takes a spline member's and only swaps its lift curve."""
+    base = None
+    out = []
+    for c in choices:
+        if c == "pchip":
+            if base is None:
+                base = fit_polar(polar, cd_friction=cd_friction, ks_lam=ks_lam)
+            curve = PchipCurve(polar).interpolant
+            out.append(replace(base, cl_spline=curve, lam_cl=float("nan"), curve="pchip"))
+        else:
+            m = fit_polar(polar, smoothing[c], cd_friction=cd_friction, fit=c, ks_lam=ks_lam)
+            base = m if base is None else base
+            out.append(m)
+    return out
+
+
+def band_limits(values, level: float = 0.9) -> tuple[np.ndarray, np.ndarray]:
+    """Lower and upper limits of the central ``level`` of ``values`` along axis 0 (one row per
+    ensemble member): the (1 − level)/2 and (1 + level)/2 percentiles, linearly interpolated."""
+    v = np.asarray(values, dtype=float)
+    if v.ndim == 0 or v.shape[0] == 0:
+        raise ValueError("a band needs at least one member")
+    tail = 50.0 * (1.0 - level)
+    lo, hi = np.percentile(v, [tail, 100.0 - tail], axis=0)
+    return lo, hi
