@@ -16,6 +16,7 @@ State ``x = [x_c (n), x_v, x_s, α, α̇, ḣ]`` (x_v is absent when τ_v = 0, t
 
 from __future__ import annotations
 
+import copy
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from functools import cached_property
@@ -360,8 +361,13 @@ class NumericROM:
     free: tuple[sp.Symbol, ...] = ()
 
     def __post_init__(self) -> None:
-        args = [*self.rom.states, SYM.u_alpha, SYM.u_h, *self.free]
-        modules = [dict(self.functions), "numpy"]
+        # the curves are arguments of the compiled code, not names baked into it, so that one
+        # compilation serves every polar (:meth:`with_functions`): a parameter named like the
+        # undefined function shadows it in the generated source
+        self._names = tuple(sorted(self.functions))
+        curves = [sp.Symbol(name) for name in self._names]
+        args = [*self.rom.states, SYM.u_alpha, SYM.u_h, *self.free, *curves]
+        modules = "numpy"
         subs = {k: sp.Float(v) for k, v in self.parameters.items()}
         rhs = (self.rom.f + self.rom.g_alpha * SYM.u_alpha + self.rom.g_h * SYM.u_h).subs(subs)
         outs = {name: expr.subs(subs) for name, expr in self.rom.outputs.items()}
@@ -375,9 +381,18 @@ class NumericROM:
             name: sp.lambdify(args, expr, modules=modules, cse=True) for name, expr in outs.items()
         }
 
+    def with_functions(self, functions: Mapping[str, Callable[[np.ndarray], np.ndarray]]):
+        """The same compiled model on other curves (the same names): no new compilation."""
+        if set(functions) != set(self._names):
+            raise ValueError(f"curves {sorted(functions)}: this model takes {list(self._names)}")
+        other = copy.copy(self)  # shares the compiled code; __post_init__ does not run again
+        other.functions = dict(functions)
+        return other
+
     def _args(self, x, u_alpha, u_h, values: Mapping[sp.Symbol, object] | None):
         values = values or {}
-        return (*x, u_alpha, u_h, *(values[p] for p in self.free))
+        curves = (self.functions[name] for name in self._names)
+        return (*x, u_alpha, u_h, *(values[p] for p in self.free), *curves)
 
     def rhs(
         self,

@@ -200,7 +200,6 @@ class _Compiled:
 
     def __post_init__(self) -> None:
         p = self.params
-        self.rom = build_rom(p.options)
         n = p.transfer.order
         a_syms = [sp.Symbol(f"a_{i}", real=True) for i in range(n)]
         b_syms = [sp.Symbol(f"b_{i}", real=True) for i in range(1, n)]
@@ -218,7 +217,15 @@ class _Compiled:
             funcs["k_S"] = p.suction
         else:
             fixed[SYM.k_S] = float(p.suction)
-        self.num = NumericROM(self.rom, funcs, fixed, self.free)
+        # one compilation per structure and constants; the curves are call-time arguments, so
+        # a new polar (an ensemble of fits has dozens) costs no new lambdify
+        key = (p.options, n, tuple((str(k), float(v)) for k, v in fixed.items()), tuple(funcs))
+        template = _TEMPLATES.get(key)
+        if template is None:
+            template = NumericROM(build_rom(p.options), funcs, fixed, self.free)
+            _TEMPLATES[key] = template
+        self.rom = template.rom
+        self.num = template.with_functions(funcs)
         self.aero = [self.rom.index[s] for s in self.rom.aerodynamic_states]
 
     def values(self, U: np.ndarray) -> dict[sp.Symbol, np.ndarray]:
@@ -362,6 +369,7 @@ _KIRCHHOFF_LIFT = sp.lambdify(
     (SYM.alpha, SYM.x_s), kirchhoff_lift(SYM.alpha, SYM.x_s), modules="numpy"
 )
 _CACHE: dict[int, _Compiled] = {}
+_TEMPLATES: dict[tuple, NumericROM] = {}  # compiled models by structure and fixed constants
 
 
 def _compiled(params: ModelParameters) -> _Compiled:

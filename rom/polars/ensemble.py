@@ -10,12 +10,12 @@ ensemble holds both:
   data are c_i + r_i v_i with r_i = c_i − ĉ_i and v_i = ±1 with equal odds (Rademacher), so a
   point that the curve misses by much moves by much, whatever the cause (the wild bootstrap
   needs no equal variances, and keeps every angle: a smoothing spline cannot take the repeated
-  angles of a resampling with replacement).  The perturbation goes on the points rather than
-  on the fit ĉ, so that the members centre on the central fit (below).  C_D is taken as measured (it enters only through
-  its value, interpolated linearly), C_D,f is held at the central fit's, k_S follows each
-  member's C_L through (5.17).  Every spline keeps the λ of its fit to the points as they are:
-  a member is then that fit plus the (linear) smoother's response to the perturbation, with
-  no λ chosen anew by GCV on rougher data (which smooths more and would put the whole
+  angles of a resampling with replacement). The perturbation goes on the points rather than on
+  the fit ĉ, so that the members centre on the central fit (below). C_D is taken as measured (it
+  enters only through its value, interpolated linearly), C_D,f is held at the central fit's, k_S
+  follows each member's C_L through (5.17). Every spline keeps the λ of its fit to the points as
+  they are: a member is then that fit plus the (linear) smoother's response to the perturbation,
+  with no λ chosen anew by GCV on rougher data (which smooths more and would put the whole
   ensemble off the fit it is the band of);
 * **the fit choices** admissible for the route: ``gcv``, ``weighted`` where the polar carries
   ``cl_std``, and ``pchip`` only for routes that need no C″_L,s (the finite-amplitude averaging,
