@@ -15,6 +15,7 @@ polar_sets:
     fit_range_deg: [-30.0, 30.0]
     smoothing: null               # smoothing parameter of the C_L,s spline; null: GCV
     cd_friction: null             # skin-friction drag C_D,f; null: the drag at zero lift
+    fit: gcv                      # gcv | weighted (by the polar's cl_std column)
 
   openfoam_reference:     # this project's URANS polar (cfd_cases/reference/README.md)
     source: file
@@ -25,6 +26,7 @@ polar_sets:
     fit_range_deg: [-30.0, 30.0]
     smoothing: null
     cd_friction: null
+    fit: gcv
     # no alpha_grid of its own: the polar ends at 25 deg, so its α* follow it to 20 deg (A_eff 5)
 
 active_polar_sets: [naca0012_re7e5_sheldahl, openfoam_reference]

@@ -28,6 +28,7 @@ CHANGES: dict[str, object] = {
     f"polar_sets.{POLAR_SET}.fit_range_deg": [-29.0, 29.0],
     f"polar_sets.{POLAR_SET}.smoothing": 1e-4,
     f"polar_sets.{POLAR_SET}.cd_friction": 0.006,
+    f"polar_sets.{POLAR_SET}.fit": "weighted",
     f"polar_sets.{POLAR_SET}.alpha_grid": {"start_deg": 1.0, "stop_deg": 20.0},
     "kinematics.k": 0.3,
     "kinematics.a_eff_deg": 4.0,

@@ -86,6 +86,7 @@ EXPECTED = {
     f"polar_sets.{PS}.fit_range_deg": downstream_of_fit(),
     f"polar_sets.{PS}.smoothing": downstream_of_fit(),
     f"polar_sets.{PS}.cd_friction": downstream_of_fit(),
+    f"polar_sets.{PS}.fit": downstream_of_fit(),
     f"polar_sets.{PS}.alpha_grid": GRID,
     "kinematics.k": downstream_of_tables("plunge", "separation") | LESP_KINEMATICS,
     "kinematics.a_eff_deg": downstream_of_tables("plunge", "separation") | LESP_KINEMATICS,

@@ -323,6 +323,21 @@ def test_the_weighted_fit_trusts_the_certain_points(tmp_path):
     )
 
 
+def test_a_polar_set_chooses_its_fit_and_the_fit_records_it(tmp_path):
+    """``polar_sets.<ps>.fit`` (the workflow's load_fit): absent is the GCV spline, ``weighted``
+    the spline weighted by cl_std, and the fit's metadata names the choice."""
+    from rom.polars.fits import fit_table, load_fit
+
+    path, a_out, _ = _noisy_polar(tmp_path)
+    spec = {"mirror": False, "fit_range_deg": [0.0, 20.0], "smoothing": None, "cd_friction": None}
+    default = load_fit(path, spec)
+    weighted = load_fit(path, {**spec, "fit": "weighted"})
+    assert default.curve == "gcv" and weighted.curve == "weighted"
+    assert fit_table(weighted)[1]["fit"] == "weighted"
+    direct = fit_polar(read_polar(path), fit="weighted")
+    assert float(weighted.cl(a_out)) == pytest.approx(float(direct.cl(a_out)), abs=1e-12)
+
+
 def test_a_weighted_fit_without_uncertainties_says_what_is_missing():
     polar = read_polar("resources/polars/naca0012_re700000_sheldahl1981.csv")
     with pytest.raises(PolarError, match="cl_std column.*--fit gcv"):

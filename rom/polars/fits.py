@@ -507,6 +507,7 @@ def fit_table(fit: PolarFit, step_deg: float = 0.25) -> tuple[pd.DataFrame, dict
         "cd_friction": fit.cd_friction,
         "cd_friction_source": fit.cd_friction_source,
         "smoothing": "GCV" if np.isnan(fit.lam_cl) else fit.lam_cl,
+        "fit": fit.curve,
         **fit.extrema(),
         "curvature_sign_changes_deg": fit.curvature_sign_changes(),
         "not_converged_deg": list(fit.polar.missing_deg),

@@ -120,7 +120,7 @@ def polar_params(wildcards):
     return polar_set_keys(*POLAR_SOURCE_KEYS[spec["source"]])(wildcards)
 
 
-FIT_KEYS = ("mirror", "fit_range_deg", "smoothing", "cd_friction")
+FIT_KEYS = ("mirror", "fit_range_deg", "smoothing", "cd_friction", "fit")
 
 # prediction table -> the config it reads (alpha_grid: the polar set's own range if it has one,
 # else the global grid where the set's polar carries the oscillation)

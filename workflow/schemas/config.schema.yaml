@@ -46,6 +46,10 @@ definitions:
         $ref: "#/definitions/number_or_null"
       cd_friction:
         $ref: "#/definitions/number_or_null"
+      fit:
+        type: string
+        enum: [gcv, weighted]
+        description: the C_L,s spline, by GCV or weighted by the polar's cl_std (the series needs C'', so no pchip)
       alpha_grid:
         type: object
         additionalProperties: false
