@@ -2,6 +2,8 @@
 # (needs `pip install snakemake-executor-plugin-slurm`). Resources per rule below; the rules'
 # own `resources:` give the defaults. The CFD rules take their threads (and OpenFOAM's
 # numberOfSubdomains) from the single config key cfd.processes.
+# A Slurm without an accounting database (a plain Debian slurm-wlm): add
+# `--slurm-status-command squeue --slurm-no-account` (tests/test_slurm.py runs it so).
 executor: slurm
 jobs: 50
 latency-wait: 60
