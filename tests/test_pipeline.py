@@ -123,6 +123,9 @@ def test_the_model_ranking_scores_mean_lift_drag_and_cost_where_a_model_has_them
     assert theory["cpu_ms_per_case"] == 2.5  # the median: one slow case does not set it
     assert oye["rms_CL_mean"] == pytest.approx(0.3, rel=1e-12)
     assert np.isnan(oye["rms_dCD"]) and np.isnan(oye["cpu_ms_per_case"])
+    assert theory["urans_in_band"] == "" and oye["urans_in_band"] == ""  # no bands given
+    banded = table.assign(dCL_theory_lo=urans_dcl - [0.1, 0.0, 0.1, -0.1], dCL_theory_hi=urans_dcl)
+    assert model_ranking(banded).set_index("column").loc["dCL_theory", "urans_in_band"] == "3/4"
     assert list(ranking.index) == ["dCL_theory", "dCL_oye"]
 
 

@@ -242,10 +242,12 @@ def model_ranking(table: pd.DataFrame, small: float = 0.02, small_drag: float = 
     """Every model against the URANS sweep: the RMS and largest error of its mean-lift change
     ΔC̄_L, of C̄_L itself and of its drag change ΔC̄_D, the cases whose sign agrees (cases with
     |ΔC̄_L,URANS| < ``small``, |ΔC̄_D,URANS| < ``small_drag`` left out of the count), and its median
-    CPU time per case.  A model's ΔC̄_L is taken from its own C_L,s(α*), its C̄_L error includes
-    how far its lift curve is off the static point.  Columns a table lacks (a model of lift alone
-    has no drag) are NaN.  No model has a constant fitted to these URANS cases: the ROM's come
-    from the paper, Øye's and HGM's from their publications; all use the URANS static polar."""
+    CPU time per case, and for a model with uncertainty bands (``<column>_lo``/``_hi``) in how
+    many cases the URANS ΔC̄_L lies within its band.  A model's ΔC̄_L is taken from its own
+    C_L,s(α*), its C̄_L error includes how far its lift curve is off the static point.  Columns
+    a table lacks (a model of lift alone has no drag) are NaN.  No model has a constant fitted
+    to these URANS cases: the ROM's come from the paper, Øye's and HGM's from their
+    publications; all use the URANS static polar."""
     urans = table["dCL_cfd"].to_numpy()
     signed = np.abs(urans) >= small
     rows = []
@@ -287,6 +289,12 @@ def model_ranking(table: pd.DataFrame, small: float = 0.02, small_drag: float = 
             }
         if f"cpu_ms_{name}" in table:
             row["cpu_ms_per_case"] = float(table[f"cpu_ms_{name}"].median())
+        # how often the URANS lies within the model's band over the ensemble of fits: whether
+        # the fit's uncertainty alone could account for the error
+        row["urans_in_band"] = ""
+        if f"{col}_lo" in table and f"{col}_hi" in table:
+            inside = (table[f"{col}_lo"] <= urans) & (urans <= table[f"{col}_hi"])
+            row["urans_in_band"] = f"{int(inside.sum())}/{len(err)}"
         rows.append(row)
     return pd.DataFrame(rows).sort_values("rms_dCL", kind="stable").reset_index(drop=True)
 
