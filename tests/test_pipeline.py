@@ -499,3 +499,16 @@ def test_a_convergence_manifest_gives_its_table_and_gci(tmp_path):
     manifest.write_text(json.dumps({"cases": cases, "series": series}))
     with pytest.raises(FileNotFoundError, match="missing.json.*not there"):
         convergence_study(manifest)
+
+
+def test_a_wide_or_long_table_on_the_front_page_is_cut_and_says_where_the_rest_is(tmp_path):
+    from rom.analysis.report_page import _table_html
+
+    wide = pd.DataFrame({f"c{i}": [float(i)] * 3 for i in range(40)})
+    wide.to_csv(tmp_path / "wide.csv", index=False)
+    html = _table_html(tmp_path / "wide.csv", max_rows=2, max_columns=30)
+    assert "<th>c29</th>" in html and "<th>c30</th>" not in html
+    assert "first 2 of 3 rows; first 30 of 40 columns; all in wide.csv" in html
+    small = wide.iloc[:2, :5]
+    small.to_csv(tmp_path / "small.csv", index=False)
+    assert "all in" not in _table_html(tmp_path / "small.csv")

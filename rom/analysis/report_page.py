@@ -162,12 +162,18 @@ def _png(path: Path) -> str:
     return "data:image/png;base64," + base64.b64encode(path.read_bytes()).decode()
 
 
-def _table_html(csv: Path, max_rows: int = 60) -> str:
+def _table_html(csv: Path, max_rows: int = 60, max_columns: int = 30) -> str:
+    """A CSV as an HTML table, cut to its first rows and columns (the CSVs put what a reader
+    looks at first; a note names the file that holds the rest)."""
     frame = pd.read_csv(csv, comment="#")
-    note = ""
+    cut = []
     if len(frame) > max_rows:
-        note = f"<p class='note'>first {max_rows} of {len(frame)} rows; all in {csv.name}</p>"
+        cut.append(f"first {max_rows} of {len(frame)} rows")
         frame = frame.head(max_rows)
+    if frame.shape[1] > max_columns:
+        cut.append(f"first {max_columns} of {frame.shape[1]} columns")
+        frame = frame.iloc[:, :max_columns]
+    note = f"<p class='note'>{'; '.join(cut)}; all in {csv.name}</p>" if cut else ""
     return frame.to_html(index=False, float_format=lambda v: f"{v:.4g}", na_rep="–") + note
 
 
