@@ -268,12 +268,18 @@ def test_an_engine_change_reruns_the_derivation_and_what_uses_its_formulas(built
     assert jobs == uses_formulas | {"report_page"}
 
 
+# the outputs that measure the machine (CPU times per model and case), which no rerun reproduces
+MEASUREMENTS = {"model_cost.csv"}
+
+
 def _outputs(results: Path) -> dict[str, bytes]:
     """Every table, JSON and PNG under ``results`` (the derivation cache and logs aside), with
     the results directory's own path taken out (a fit's note names the file it read)."""
     out = {}
     for p in sorted(results.rglob("*")):
         rel = p.relative_to(results)
+        if p.name in MEASUREMENTS:
+            continue
         if p.suffix in (".csv", ".json", ".png") and "cache" not in rel.parts:
             out[str(rel)] = p.read_bytes().replace(str(results).encode(), b"<results>")
     return out

@@ -92,9 +92,10 @@ def test_the_model_ranking_scores_every_model_on_the_same_cases():
 
 def test_the_model_ranking_scores_mean_lift_drag_and_cost_where_a_model_has_them():
     """model_ranking's C̄_L error (the model's own C_L,s(α*) included), its ΔC̄_D error and drag
-    sign (cases with |ΔC̄_D,URANS| < 0.002 left out) and median CPU per case, from the companion
-    columns of each ranked model; a model of lift alone has no drag columns: NaN, not 0."""
-    from rom.analysis.validation import model_ranking
+    sign (cases with |ΔC̄_D,URANS| < 0.002 left out), from the companion columns of each ranked
+    model; a model of lift alone has no drag columns: NaN, not 0.  CPU times go to model_cost
+    (median and largest per model), and out of the reproducible table."""
+    from rom.analysis.validation import model_cost, model_ranking, reproducible
 
     urans_dcl = np.array([0.01, 0.2, -0.1, 0.4])
     urans_dcd = np.array([-0.008, 0.001, 0.05, 0.13])
@@ -120,9 +121,13 @@ def test_the_model_ranking_scores_mean_lift_drag_and_cost_where_a_model_has_them
     assert theory["rms_dCD"] == pytest.approx(2 * np.sqrt((urans_dcd**2).mean()), rel=1e-12)
     assert theory["max_abs_dCD"] == pytest.approx(0.26, rel=1e-12)
     assert theory["sign_agreement_dCD"] == "0/3"  # 0.001 is below 0.002
-    assert theory["cpu_ms_per_case"] == 2.5  # the median: one slow case does not set it
     assert oye["rms_CL_mean"] == pytest.approx(0.3, rel=1e-12)
-    assert np.isnan(oye["rms_dCD"]) and np.isnan(oye["cpu_ms_per_case"])
+    assert np.isnan(oye["rms_dCD"]) and "cpu_ms_per_case" not in ranking
+    cost = model_cost(table).set_index("column")
+    assert list(cost.index) == ["dCL_theory"]  # Øye has no time in this table
+    assert cost.loc["dCL_theory", "cpu_ms_median"] == 2.5  # one slow case does not set it
+    assert cost.loc["dCL_theory", "cpu_ms_max"] == 50.0
+    assert "cpu_ms_theory" not in reproducible(table) and "dCD_theory" in reproducible(table)
     assert theory["urans_in_band"] == "" and oye["urans_in_band"] == ""  # no bands given
     banded = table.assign(dCL_theory_lo=urans_dcl - [0.1, 0.0, 0.1, -0.1], dCL_theory_hi=urans_dcl)
     assert model_ranking(banded).set_index("column").loc["dCL_theory", "urans_in_band"] == "3/4"

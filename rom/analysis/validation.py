@@ -23,6 +23,8 @@ from .theodorsen import lesp_plunge
 __all__ = [
     "plunge_validation",
     "model_ranking",
+    "model_cost",
+    "reproducible",
     "quasi_steady_lift_change",
     "cycles_to_periodicity",
     "mesh_sensitivity",
@@ -241,8 +243,8 @@ def _model_means(name: str, record: Mapping, cpu_ms: float) -> dict[str, float]:
 def model_ranking(table: pd.DataFrame, small: float = 0.02, small_drag: float = 0.002):
     """Every model against the URANS sweep: the RMS and largest error of its mean-lift change
     ΔC̄_L, of C̄_L itself and of its drag change ΔC̄_D, the cases whose sign agrees (cases with
-    |ΔC̄_L,URANS| < ``small``, |ΔC̄_D,URANS| < ``small_drag`` left out of the count), and its median
-    CPU time per case, and for a model with uncertainty bands (``<column>_lo``/``_hi``) in how
+    |ΔC̄_L,URANS| < ``small``, |ΔC̄_D,URANS| < ``small_drag`` left out of the count), and for a
+    model with uncertainty bands (``<column>_lo``/``_hi``) in how
     many cases the URANS ΔC̄_L lies within its band.  A model's ΔC̄_L is taken from its own
     C_L,s(α*), its C̄_L error includes how far its lift curve is off the static point.  Columns
     a table lacks (a model of lift alone has no drag) are NaN.  No model has a constant fitted
@@ -271,7 +273,6 @@ def model_ranking(table: pd.DataFrame, small: float = 0.02, small_drag: float = 
             "rms_dCD": np.nan,
             "max_abs_dCD": np.nan,
             "sign_agreement_dCD": "",
-            "cpu_ms_per_case": np.nan,
         }
         if f"CL_mean_{name}" in table and "CL_mean_cfd" in table:
             e = (table[f"CL_mean_{name}"] - table["CL_mean_cfd"]).to_numpy()
@@ -287,8 +288,6 @@ def model_ranking(table: pd.DataFrame, small: float = 0.02, small_drag: float = 
                 "max_abs_dCD": float(np.abs(e).max()),
                 "sign_agreement_dCD": f"{int(same.sum())}/{int(signed_drag.sum())}",
             }
-        if f"cpu_ms_{name}" in table:
-            row["cpu_ms_per_case"] = float(table[f"cpu_ms_{name}"].median())
         # how often the URANS lies within the model's band over the ensemble of fits: whether
         # the fit's uncertainty alone could account for the error
         row["urans_in_band"] = ""
@@ -297,6 +296,37 @@ def model_ranking(table: pd.DataFrame, small: float = 0.02, small_drag: float = 
             row["urans_in_band"] = f"{int(inside.sum())}/{len(err)}"
         rows.append(row)
     return pd.DataFrame(rows).sort_values("rms_dCL", kind="stable").reset_index(drop=True)
+
+
+MEASURED = "cpu_ms_"  # columns of plunge_validation that measure this machine, not the models
+
+
+def reproducible(table: pd.DataFrame) -> pd.DataFrame:
+    """:func:`plunge_validation`'s table without its CPU times: what a rerun reproduces to the
+    byte (the times go to :func:`model_cost`)."""
+    return table.drop(columns=[c for c in table if c.startswith(MEASURED)])
+
+
+def model_cost(table: pd.DataFrame) -> pd.DataFrame:
+    """CPU time per case of every ranked model in :func:`plunge_validation` (milliseconds, on the
+    machine that built the table, one case at a time): median and largest over the cases.  A
+    measurement, so apart from the ranking, which a rerun reproduces to the byte."""
+    rows = []
+    for col, model, curve in RANKED:
+        cpu = table.get(f"{MEASURED}{col.removeprefix('dCL_')}")
+        if cpu is None:
+            continue
+        rows.append(
+            {
+                "model": model,
+                "lift_curve": curve,
+                "column": col,
+                "cases": len(cpu),
+                "cpu_ms_median": float(cpu.median()),
+                "cpu_ms_max": float(cpu.max()),
+            }
+        )
+    return pd.DataFrame(rows)
 
 
 def _rms(err: np.ndarray) -> float:

@@ -244,6 +244,11 @@ rule plunge_validation:
             caption="../report/model_ranking.rst",
             category="URANS validation",
         ),
+        model_cost=report(
+            f"{VALIDATION_DIR}/model_cost.csv",
+            caption="../report/model_cost.rst",
+            category="URANS validation",
+        ),
         cost=report(
             f"{VALIDATION_DIR}/campaign_cost.csv",
             caption="../report/campaign_cost.rst",

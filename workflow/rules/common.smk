@@ -388,6 +388,7 @@ def front_page_urans_tables():
     tables = [f for f in cfd_targets() if f.endswith(".csv")]
     more = [
         f"{VALIDATION_DIR}/model_ranking.csv",
+        f"{VALIDATION_DIR}/model_cost.csv",
         f"{VALIDATION_DIR}/campaign_cost.csv",
     ]
     return (

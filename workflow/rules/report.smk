@@ -33,6 +33,7 @@ rule report_page:
                 "plunge_validation",
                 "paper_comparison",
                 "model_ranking",
+                "model_cost",
                 "plunge_convergence",
                 "campaign_cost",
                 "branch_validation",

@@ -11,7 +11,14 @@ from common import logged
 from rom.analysis.claims import paper_comparison
 from rom.analysis.formulas import read_derived
 from rom.analysis.tables import cfd_theory_curve
-from rom.analysis.validation import campaign_cost, cases_lesp, model_ranking, plunge_validation
+from rom.analysis.validation import (
+    campaign_cost,
+    cases_lesp,
+    model_cost,
+    model_ranking,
+    plunge_validation,
+    reproducible,
+)
 from rom.plots import urans
 from rom.plots.common import save
 from rom.plots.theory import fig9a_mean_lift
@@ -22,9 +29,10 @@ with logged(snakemake.log[0]):
     statics = [json.loads(Path(p).read_text()) for p in snakemake.input.static]
     formulas = read_derived(snakemake.input.derived)
     table, fit, ensemble = plunge_validation(snakemake.input.polar, plunges, cfg, formulas)
-    table.to_csv(snakemake.output.table, index=False)
+    reproducible(table).to_csv(snakemake.output.table, index=False)
     ranking = model_ranking(table)
     ranking.to_csv(snakemake.output.ranking, index=False)
+    model_cost(table).to_csv(snakemake.output.model_cost, index=False)  # this machine's times
     lev = None
     for observed in snakemake.input.observations:  # the LEV judged from the snapshots
         lev = {float(a): v for a, v in json.loads(Path(observed).read_text())["lev"].items()}
