@@ -38,6 +38,23 @@ def _positive_int(text: str) -> int:
     return value
 
 
+def _nonnegative_int(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected an integer, got {text!r}") from None
+    if value < 0:
+        raise argparse.ArgumentTypeError(f"must be >= 0, got {value}")
+    return value
+
+
+def _fraction(text: str) -> float:
+    value = _finite(text)
+    if not 0.0 < value < 1.0:
+        raise argparse.ArgumentTypeError(f"must lie strictly between 0 and 1, got {value:g}")
+    return value
+
+
 def _finite(text: str) -> float:
     try:
         value = float(text)
@@ -262,6 +279,21 @@ def build_parser() -> argparse.ArgumentParser:
         "at the actual amplitude, the ROM's periodic response harmonic by harmonic "
         "(default: %(default)s)",
     )
+    a.add_argument(
+        "--bootstrap",
+        type=_nonnegative_int,
+        default=None,
+        help="add the uncertainty band of each mean (keys <key>_lo, <key>_hi) over an ensemble "
+        "of fits: this many wild-bootstrap copies of the polar's points, each fitted by every "
+        "choice the method can use (0: the fit choices alone; default: no bands)",
+    )
+    a.add_argument(
+        "--band-level",
+        type=_fraction,
+        default=0.9,
+        help="central fraction of the ensemble a band spans (default: %(default)s)",
+    )
+    a.add_argument("--seed", type=_nonnegative_int, default=0, help="of the bootstrap's signs")
     sm = sub.add_parser(
         "simulate",
         help="cycle means of the periodic orbit of the ROM for a polar",
@@ -372,7 +404,21 @@ def _cmd_averaged(args: argparse.Namespace) -> int:
 
     kin, settings = _kinematics(args)  # the motion's checks first: they cost nothing
     fit = _load_fit(args)
-    _print_record(averaged(fit, kin, settings, method=args.method), args.json)
+    record = averaged(fit, kin, settings, method=args.method)
+    if args.bootstrap is not None:
+        from .analysis.predict import averaged_bands
+        from .polars.ensemble import fit_ensemble
+
+        ensemble = fit_ensemble(
+            fit,
+            args.bootstrap,
+            seed=args.seed,
+            level=args.band_level,
+            needs_curvature=args.method == "series",
+        )
+        for key, (lo, hi) in averaged_bands(ensemble, kin, settings, method=args.method).items():
+            record[f"{key}_lo"], record[f"{key}_hi"] = lo, hi
+    _print_record(record, args.json)
     return 0
 
 

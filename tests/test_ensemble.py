@@ -134,3 +134,34 @@ def test_the_members_fit_the_same_window_as_the_central_fit():
     np.testing.assert_array_equal(m.polar.alpha_deg, polar.alpha_deg)
     np.testing.assert_array_equal(m.polar.cd, polar.cd)
     assert m.polar.notes == ("kept",) and m.polar.source == polar.source
+
+
+def _averaged(*extra):
+    import subprocess
+    import sys
+
+    cmd = [sys.executable, "-m", "rom.cli", "averaged", "--json", "--mirror", "--alpha-deg", "12"]
+    cmd += ["--polar", str(SHIPPED / "naca0012_re700000_sheldahl1981.csv"), "--plunge-aeff-deg"]
+    return subprocess.run([*cmd, "3", *extra], capture_output=True, text=True, cwd=ROOT)
+
+
+def test_the_command_line_adds_bands_only_when_asked_and_keeps_its_keys():
+    """`rom averaged --bootstrap N` adds <key>_lo/_hi beside today's keys (which keep their
+    values); without it the record is as before; `--bootstrap 0` on the series is its one
+    spline member, the central fit again, so every band closes on its value."""
+    import json
+
+    plain = _averaged()
+    assert plain.returncode == 0, plain.stderr
+    base = json.loads(plain.stdout)
+    assert not any(k.endswith(("_lo", "_hi")) for k in base)
+    banded = json.loads(_averaged("--bootstrap", "3").stdout)
+    assert {k: banded[k] for k in base} == base
+    for key in ("CL_s", "CL_mean", "dCL", "CD_mean", "chi_T", "xs_mean", "k_S"):
+        assert banded[f"{key}_lo"] <= banded[f"{key}_hi"]
+    closed = json.loads(_averaged("--bootstrap", "0").stdout)
+    for key in ("CL_mean", "chi_T", "xs_mean"):
+        assert closed[f"{key}_lo"] == pytest.approx(base[key], rel=1e-5, abs=1e-9)
+        assert closed[f"{key}_hi"] == pytest.approx(base[key], rel=1e-5, abs=1e-9)
+    bad = _averaged("--bootstrap", "3", "--band-level", "1")
+    assert bad.returncode == 2 and "between 0 and 1" in bad.stderr

@@ -25,7 +25,9 @@ __all__ = [
     "Kinematics",
     "ROMSettings",
     "averaged",
+    "averaged_bands",
     "simulated",
+    "BANDED",
 ]
 
 
@@ -206,6 +208,39 @@ def averaged(
         "k_S": out(fit.ks(alpha)),
         "cd_friction": fit.cd_friction,
     }
+
+
+# the keys of :func:`averaged` that get a band over an ensemble of fits (ΔC̄_L = C̄_L − C_L,s
+# per member: the band of the difference, not the difference of the bands)
+BANDED = ("CL_s", "CL_mean", "dCL", "CD_mean", "chi_T", "xs_mean", "k_S")
+
+
+def averaged_bands(
+    ensemble,
+    kin: Kinematics,
+    settings: ROMSettings | None = None,
+    formulas=None,
+    method: str = "series",
+) -> dict[str, tuple[object, object]]:
+    """The band of each of :data:`BANDED` over an ensemble of fits
+    (:class:`rom.polars.ensemble.FitEnsemble`): :func:`averaged` on every member the method can
+    use (the series: the splines; ``finite``: all), then the ensemble's percentiles.  Keys the
+    motion has no value for (χ_T of a pitch) are left out.  ``{key: (lo, hi)}``, each a float
+    or an array over ``kin.alpha_deg``."""
+    members = ensemble.with_curvature() if method == "series" else ensemble.members
+    runs = [averaged(m, kin, settings, formulas, method) for m in members]
+    scalar = np.ndim(kin.alpha_deg) == 0
+    out = {}
+    for key in BANDED:
+        if key == "dCL":
+            values = [np.asarray(r["CL_mean"]) - np.asarray(r["CL_s"]) for r in runs]
+        elif runs[0].get(key) is None:
+            continue
+        else:
+            values = [r[key] for r in runs]
+        lo, hi = ensemble.band(values)
+        out[key] = (float(lo), float(hi)) if scalar else (lo, hi)
+    return out
 
 
 _PARAMETERS: dict[tuple, tuple[object, ModelParameters]] = {}

@@ -16,7 +16,7 @@ from ..config import ConfigError, alpha_grid
 from ..parameters import plunge_amplitude
 from ..polars.ensemble import FitEnsemble, fit_ensemble
 from ..polars.fits import PolarFit
-from .predict import Kinematics, ROMSettings, averaged
+from .predict import Kinematics, ROMSettings, averaged, averaged_bands
 
 __all__ = [
     "plunge_kinematics",
@@ -99,18 +99,11 @@ def plunge_table(
     if ensemble is not None:
         table = table.assign(dCL=table["CL_mean"] - table["CL_s"])
         settings = settings_from_config(config, suction="alpha")
-        runs = [averaged(m, kin, settings, formulas) for m in ensemble.with_curvature()]
-        a = np.radians(grid)
-        members = {
-            "CL_s": [m.cl(a) for m in ensemble.with_curvature()],
-            "k_S": [m.ks(a) for m in ensemble.with_curvature()],
-            "CL_mean": [r["CL_mean"] for r in runs],
-            "dCL": [r["CL_mean"] - r["CL_s"] for r in runs],
-            "xs_mean": [r["xs_mean"] for r in runs],
-            "chi_T_total": [r["chi_T"] for r in runs],
-        }
-        for col, values in members.items():
-            table[f"{col}_lo"], table[f"{col}_hi"] = ensemble.band(values)
+        bands = averaged_bands(ensemble, kin, settings, formulas)
+        for key, col in (("CL_s", "CL_s"), ("k_S", "k_S"), ("CL_mean", "CL_mean"), ("dCL", "dCL")):
+            table[f"{col}_lo"], table[f"{col}_hi"] = bands[key]
+        table["xs_mean_lo"], table["xs_mean_hi"] = bands["xs_mean"]
+        table["chi_T_total_lo"], table["chi_T_total_hi"] = bands["chi_T"]
     table.attrs["H"] = kin.H
     return table
 

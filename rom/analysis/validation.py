@@ -16,7 +16,7 @@ from ..numerics.reference_models import oye_plunge, reference_plunge
 from ..polars import Polar, PolarError, read_polar
 from ..polars.ensemble import FitEnsemble
 from ..polars.fits import PchipCurve, fit_polar
-from .predict import Kinematics, averaged, simulated
+from .predict import Kinematics, averaged, averaged_bands, simulated
 from .tables import prediction_ensemble, settings_from_config
 from .theodorsen import lesp_plunge
 
@@ -143,25 +143,25 @@ def _bands(ensemble: FitEnsemble, plunges: list[dict], config: Mapping, formulas
     alpha = np.array([p["alpha_star_deg"] for p in plunges], dtype=float)
     columns = ("dCL_theory", "chi_T_theory", "dCL_finite_pchip", "dCL_kirchhoff_pchip")
     columns += ("dCL_oye_pchip",)
-    members = {c: np.empty((len(ensemble.members), alpha.size)) for c in columns}
-    curved = np.array([m.has_curvature for m in ensemble.members])
+    bands: dict[str, np.ndarray] = {c: np.empty((2, alpha.size)) for c in columns}
     for (H, k), idx in _by_kinematics(plunges).items():
         kin = Kinematics(alpha[idx], H=H, k=k)
         a_eff = float(np.degrees(np.arctan(H * k)))
-        for i, m in enumerate(ensemble.members):
-            if m.has_curvature:  # the O(ε²) series needs C″_L,s: splines only
-                r = averaged(m, kin, settings, formulas)
-                members["dCL_theory"][i, idx] = r["CL_mean"] - r["CL_s"]
-                members["chi_T_theory"][i, idx] = r["chi_T"]
-            members["dCL_finite_pchip"][i, idx] = _lift(averaged(m, kin, settings, method="finite"))
-            members["dCL_kirchhoff_pchip"][i, idx] = _lift(averaged(m, kin, stall, method="finite"))
-            members["dCL_oye_pchip"][i, idx] = [
-                oye_plunge(m, a, k, a_eff)["dCL"] for a in kin.alpha_deg
-            ]
+        theory = averaged_bands(ensemble, kin, settings, formulas)  # the splines only
+        finite = averaged_bands(ensemble, kin, settings, method="finite")
+        stalled = averaged_bands(ensemble, kin, stall, method="finite")
+        for col, band in (
+            ("dCL_theory", theory["dCL"]),
+            ("chi_T_theory", theory["chi_T"]),
+            ("dCL_finite_pchip", finite["dCL"]),
+            ("dCL_kirchhoff_pchip", stalled["dCL"]),
+        ):
+            bands[col][:, idx] = band
+        oye = [[oye_plunge(m, a, k, a_eff)["dCL"] for a in kin.alpha_deg] for m in ensemble.members]
+        bands["dCL_oye_pchip"][:, idx] = ensemble.band(oye)
     out = {}
-    for col, values in members.items():
-        rows = values[curved] if col in ("dCL_theory", "chi_T_theory") else values
-        out[f"{col}_lo"], out[f"{col}_hi"] = ensemble.band(rows)
+    for col, (lo, hi) in bands.items():
+        out[f"{col}_lo"], out[f"{col}_hi"] = lo, hi
     return pd.DataFrame(out)
 
 
