@@ -100,10 +100,10 @@ def plunge_table(
         table = table.assign(dCL=table["CL_mean"] - table["CL_s"])
         settings = settings_from_config(config, suction="alpha")
         bands = averaged_bands(ensemble, kin, settings, formulas)
-        for key, col in (("CL_s", "CL_s"), ("k_S", "k_S"), ("CL_mean", "CL_mean"), ("dCL", "dCL")):
+        columns = {"CL_s": "CL_s", "k_S": "k_S", "CL_mean": "CL_mean", "dCL": "dCL"}
+        columns |= {"xs_mean": "xs_mean", "chi_T": "chi_T_total"}  # band key -> table column
+        for key, col in columns.items():
             table[f"{col}_lo"], table[f"{col}_hi"] = bands[key]
-        table["xs_mean_lo"], table["xs_mean_hi"] = bands["xs_mean"]
-        table["chi_T_total_lo"], table["chi_T_total_hi"] = bands["chi_T"]
     table.attrs["H"] = kin.H
     return table
 

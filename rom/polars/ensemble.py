@@ -33,7 +33,6 @@ import numpy as np
 
 from .fits import (
     FIT_CHOICES,
-    PchipCurve,
     PolarFit,
     fit_polar,
     lift_weights,
@@ -145,21 +144,12 @@ def _smoothing_of(central: PolarFit, choice: str) -> float | None:
 
 
 def _members(polar: Polar, choices, smoothing, ks_lam, cd_friction: float) -> list[PolarFit]:
-    """The fits of one member's data by each choice.  C_D and k_S are fitted alike for every
-    choice (:func:`fit_polar`), so PCHIP takes a spline member's and only swaps its lift curve."""
-    base = None
-    out = []
-    for c in choices:
-        if c == "pchip":
-            if base is None:
-                base = fit_polar(polar, cd_friction=cd_friction, ks_lam=ks_lam)
-            curve = PchipCurve(polar).interpolant
-            out.append(replace(base, cl_spline=curve, lam_cl=float("nan"), curve="pchip"))
-        else:
-            m = fit_polar(polar, smoothing[c], cd_friction=cd_friction, fit=c, ks_lam=ks_lam)
-            base = m if base is None else base
-            out.append(m)
-    return out
+    """The fits of one member's data by each choice, every spline at its fixed λ and k_S at
+    ``ks_lam`` (no GCV search: a fit then costs milliseconds)."""
+    return [
+        fit_polar(polar, smoothing.get(c), cd_friction=cd_friction, fit=c, ks_lam=ks_lam)
+        for c in choices
+    ]
 
 
 def band_limits(values, level: float = 0.9) -> tuple[np.ndarray, np.ndarray]:
