@@ -51,6 +51,7 @@ rom:
   tau_v_hat: null                 # null: the paper's finite lag; 0: algebraic; > 0: convective
   tau1_hat: 2.0
   tau2_hat: 0.0
+  stall_model: none               # none (the paper's) | kirchhoff | oye: lift through the lagged x_s
 
 # Mean angles of attack of the predictions (degrees).
 alpha_grid:

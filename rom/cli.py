@@ -166,12 +166,11 @@ def _add_motion_args(p: argparse.ArgumentParser) -> None:
     p.add_argument(
         "--stall-model",
         choices=STALL_MODEL_CHOICES,
-        default="none",
+        default=d.stall_model,
         help="none: the circulatory lift of the static curve C_L,s(α_eff), the paper's; "
         "kirchhoff: Kirchhoff's lift (4.15) at the lagged separation x_s (a delayed stall; "
-        "its lag is --tau1-hat; its O(ε²) series is derived too, for the pure motions); oye: "
-        "Øye's x_s C_L,att + (1 - x_s) C_L,fs at that x_s (--method finite and simulate only) "
-        "(default: %(default)s)",
+        "its lag is --tau1-hat); oye: Øye's x_s C_L,att + (1 - x_s) C_L,fs at that x_s; the "
+        "O(ε²) series of both is derived too, for the pure motions (default: %(default)s)",
     )
     p.add_argument(
         "--tau-v-hat",
@@ -253,9 +252,10 @@ def build_parser() -> argparse.ArgumentParser:
         "--stall-model",
         choices=STALL_MODEL_CHOICES,
         default="none",
-        help="none: the paper's ROM; kirchhoff: the lift through the lagged separation x_s "
-        "(its series adds the delayed-stall term, printed too); oye: refused, its series is "
-        "not derived yet (default: %(default)s)",
+        help="none: the paper's ROM; kirchhoff or oye: the lift through the lagged separation "
+        "x_s, Kirchhoff's (4.15) or Øye's form (the series adds the delayed-stall term, "
+        "printed too; pure motions in seconds, the combined one in minutes) "
+        "(default: %(default)s)",
     )
     d.add_argument("--format", choices=("text", "latex", "json"), default="text")
     d.add_argument(
@@ -544,7 +544,7 @@ def _cmd_derive(args: argparse.Namespace) -> int:
         args.stall_model,
     )
     r = derive(opts, use_cache=not args.no_cache)[args.output]
-    # a stall model: what the lag of x_s adds to the paper's result on Kirchhoff's curve
+    # a stall model: what the lag of x_s adds to the paper's result on the model's steady curve
     stall = None
     if args.stall_model != "none":
         from .engine.stall import delayed_stall_terms

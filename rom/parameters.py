@@ -21,6 +21,7 @@ __all__ = [
     "AVERAGING_METHODS",
     "HALF_CHORD",
     "LIFT_DYNAMICS_CHOICES",
+    "STALL_MODEL_CHOICES",
     "ROMConstants",
     "plunge_amplitude",
     "rotational_circulation",
@@ -28,7 +29,11 @@ __all__ = [
 ]
 
 HALF_CHORD = 0.5  # b, in chords
+# the engine's vocabularies (rom.engine.scaling.LIFT_DYNAMICS,
+# rom.engine.model.STALL_MODEL_CHOICES), kept here below it so that the constants need no
+# sympy; tests/test_parameters.py checks that they agree, and with the config schema
 LIFT_DYNAMICS_CHOICES = ("paper", "convective")
+STALL_MODEL_CHOICES = ("none", "kirchhoff", "oye")
 # the window of a polar that is fitted unless a polar set's fit_range_deg or `rom fit
 # --fit-range-deg` says otherwise: the paper's oscillations stay within ±30°, and a table to
 # ±180° (Sheldahl & Klimas) has its bluff-body branch outside it
@@ -91,6 +96,9 @@ class ROMConstants:
         Added-mass lag: see :func:`tau_v_scaling`.
     tau1_hat, tau2_hat
         Goman–Khrabrov lag and delay, τ = τ̂ b/U.
+    stall_model
+        How the circulatory lift sees separation (:data:`rom.engine.model.STALL_MODEL_CHOICES`):
+        ``none``, the paper's C_L,s(α_eff); ``kirchhoff`` or ``oye``, through the lagged x_s.
     """
 
     k_hf: float = 0.5
@@ -101,8 +109,13 @@ class ROMConstants:
     tau_v_hat: float | None = None
     tau1_hat: float = 2.0
     tau2_hat: float = 0.0
+    stall_model: str = "none"
 
     def __post_init__(self) -> None:
+        if self.stall_model not in STALL_MODEL_CHOICES:
+            raise ValueError(
+                f"stall_model must be one of {STALL_MODEL_CHOICES}, got {self.stall_model!r}"
+            )
         if self.lift_dynamics not in LIFT_DYNAMICS_CHOICES:
             raise ValueError(
                 f"lift_dynamics must be one of {LIFT_DYNAMICS_CHOICES}, got {self.lift_dynamics!r}"

@@ -45,6 +45,7 @@ CHANGES: dict[str, object] = {
     "rom.tau_v_hat": 0.5,
     "rom.tau1_hat": 3.0,
     "rom.tau2_hat": 0.1,
+    "rom.stall_model": "kirchhoff",
     "alpha_grid.start_deg": 1.0,
     "alpha_grid.stop_deg": 20.0,
     "alpha_grid.step_deg": 0.5,

@@ -96,7 +96,7 @@ EXPECTED = {
     "kinematics.added_mass_k": downstream_of_tables("added_mass"),
     "kinematics.phase_deg": NOTHING,  # combined motions only; no figure of the workflow
     **{f"rom.{k}": ROM for k in ("k_hf", "lift_dynamics", "hinge_a", "k_alphadot")},
-    **{f"rom.{k}": ROM for k in ("mu_v", "tau_v_hat", "tau1_hat", "tau2_hat")},
+    **{f"rom.{k}": ROM for k in ("mu_v", "tau_v_hat", "tau1_hat", "tau2_hat", "stall_model")},
     # the second set has an alpha_grid range of its own, but not a step
     "alpha_grid.start_deg": GRID | {"plunge_validation"},
     "alpha_grid.stop_deg": GRID | {"plunge_validation"},

@@ -29,6 +29,29 @@ def test_the_shipped_config_and_its_schema_use_the_constants_names_and_defaults(
     assert set(rom["properties"]) == set(rom["required"]) == set(ROMConstants.names())
 
 
+def test_the_vocabularies_are_the_engines_and_the_schemas():
+    """rom.parameters keeps copies of the engine's choice lists (it sits below the engine): the
+    copies, the engine, the config schema and the command line name the same choices."""
+    from rom.engine.model import STALL_MODEL_CHOICES
+    from rom.engine.scaling import LIFT_DYNAMICS
+    from rom.parameters import LIFT_DYNAMICS_CHOICES
+    from rom.parameters import STALL_MODEL_CHOICES as STALL_COPY
+
+    schema = yaml.safe_load((ROOT / "workflow/schemas/config.schema.yaml").read_text())
+    rom = schema["properties"]["rom"]["properties"]
+    assert STALL_COPY == STALL_MODEL_CHOICES == tuple(rom["stall_model"]["enum"])
+    assert LIFT_DYNAMICS_CHOICES == LIFT_DYNAMICS == tuple(rom["lift_dynamics"]["enum"])
+    for command in ("averaged", "simulate"):
+        action = next(
+            a
+            for a in build_parser()._subparsers._group_actions[0].choices[command]._actions
+            if a.dest == "stall_model"
+        )
+        assert tuple(action.choices) == STALL_MODEL_CHOICES and action.default == "none"
+    with pytest.raises(ValueError, match="stall_model must be one of"):
+        ROMConstants(stall_model="beddoes")
+
+
 def test_the_command_line_defaults_are_the_constants_defaults():
     args = build_parser().parse_args(["averaged", "--polar", "p.csv", "--alpha-deg", "5"])
     from rom.cli import _kinematics

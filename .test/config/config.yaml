@@ -28,6 +28,7 @@ rom:
   tau_v_hat: null
   tau1_hat: 2.0
   tau2_hat: 0.0
+  stall_model: none
 alpha_grid:
   start_deg: 0.0
   stop_deg: 24.0

@@ -29,12 +29,12 @@ __all__ = [
 ]
 
 
-_LATEX_NAMES = {"C_Ls": "C_{L,s}", "x_0": "x_0", "k_S": "k_S"}
+_LATEX_NAMES = {"C_Ls": "C_{L,s}", "x_0": "x_0", "k_S": "k_S", "C_Lfs": "C_{L,fs}"}
 
 
 def derivative_symbol(sym: sp.Symbol) -> tuple[str, int] | None:
     """(curve, j) of a symbol standing for the j-th derivative at α* of a polar curve
-    (``C_Ls_2`` → ("C_Ls", 2); curves C_Ls, k_S, x_0), else None."""
+    (``C_Ls_2`` → ("C_Ls", 2); curves C_Ls, k_S, x_0 and Øye's C_Lfs), else None."""
     base, _, order = sym.name.rpartition("_")
     return (base, int(order)) if base in _LATEX_NAMES and order.isdigit() else None
 
@@ -166,7 +166,8 @@ def formulas_html(records: list[dict]) -> str:
         "padding:4px;vertical-align:top}code{white-space:pre-wrap}</style></head><body>"
         "<h2>O(ε²) change of the cycle mean (mean − steady), derived by the engine</h2>"
         "<p>Symbols: C_Ls_j = j-th derivative of C<sub>L,s</sub> at α*, x_0_j and k_S_j "
-        "likewise; A_alpha, H, k, phi the motion (3.1); G_re, G_im the lift transfer function "
+        "likewise, C_Lfs_j of Øye's fully separated lift (a curve of x0); A_alpha, H, k, "
+        "phi the motion (3.1); G_re, G_im the lift transfer function "
         "at the reduced frequency.</p><table><tr><th>case</th><th>correction</th>"
         "<th>LaTeX</th></tr>" + "".join(rows) + "</table></body></html>"
     )

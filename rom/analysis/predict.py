@@ -9,7 +9,6 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..engine.derive import DeriveOptions, derive, thrust_control_parameter
-from ..engine.model import check_stall_model
 from ..numerics.evaluate import evaluate
 from ..numerics.finite_amplitude import finite_amplitude_periodic
 from ..numerics.simulate import (
@@ -72,17 +71,10 @@ class Kinematics:
 class ROMSettings(ROMConstants):
     """The ROM's constants of a prediction (:class:`rom.parameters.ROMConstants`, the paper's
     by default) and how its suction is taken: k_S(α) of the polar (``alpha``) or a constant
-    (``constant``: ``k_S_constant``, or k_S at α* if that is ``None``); ``stall_model``: how
-    the circulatory lift sees separation (:data:`rom.engine.model.STALL_MODEL_CHOICES`;
-    ``none``, the paper's)."""
+    (``constant``: ``k_S_constant``, or k_S at α* if that is ``None``)."""
 
     suction: str = "alpha"
     k_S_constant: float | None = None
-    stall_model: str = "none"
-
-    def __post_init__(self) -> None:
-        super().__post_init__()
-        check_stall_model(self.stall_model)
 
     def lift_transfer(self):
         return jones_wagner(self.k_hf)
@@ -257,7 +249,6 @@ def _model_parameters(fit, settings: ROMSettings, suction) -> ModelParameters:
             lift_curve=fit.cl_spline,
             separation_curve=lambda a: fit.x0(a, strict=False),
             suction=fit.ks_spline if suction == "alpha" else suction,
-            stall_model=settings.stall_model,
         )
         if len(_PARAMETERS) > 64:  # a long-lived process fitting many polars
             _PARAMETERS.clear()

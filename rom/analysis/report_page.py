@@ -40,7 +40,7 @@ OUTPUTS = {
 }
 SUCTION = {"constant": "constant k_S", "alpha": "k_S(α_eff)"}
 
-_BASES = {"C_Ls": ("C", "L,s"), "k_S": ("k", "S"), "x_0": ("x", "0")}
+_BASES = {"C_Ls": ("C", "L,s"), "k_S": ("k", "S"), "x_0": ("x", "0"), "C_Lfs": ("C", "L,fs")}
 # the other symbols of the derived formulas, in the paper's notation
 _NAMED = {
     "alpha_star": "<msup><mi>α</mi><mo>*</mo></msup>",

@@ -50,6 +50,9 @@ def plunge_validation(
     (``dCL_quasi_steady_polar``: what the smoothing spline changes).  Øye's engineering
     dynamic-stall model (1991, its published lag) on the same spline (``dCL_oye``) and on PCHIP
     through the points (``dCL_oye_pchip``) is the reference the theory is ranked against.
+    The stall-aware ROMs enter twice: their own O(ε²) series (``dCL_theory_kirchhoff``,
+    ``dCL_theory_oye_form``: the paper's theory plus the delayed-stall terms the engine derives
+    for them) and their averaging at finite amplitude (``dCL_kirchhoff``, ``dCL_oye_form``).
 
     With an ensemble of fits (``ensemble``, default: the config's ``uncertainty`` block, see
     :func:`rom.analysis.tables.prediction_ensemble`), the bands ``<column>_lo``/``_hi`` of the
@@ -72,7 +75,8 @@ def plunge_validation(
     for p in plunges:
         a = p["alpha_star_deg"]
         kin = Kinematics(a, H=p["H"], k=p["k"])
-        settings = settings_from_config(config, suction="alpha")
+        # the paper's ROM for the paper's rows, whatever rom.stall_model the figures use
+        settings = settings_from_config(config, suction="alpha", stall_model="none")
         stall = replace(settings, stall_model="kirchhoff")
         oye_form = replace(settings, stall_model="oye")
         cl_s = float(np.interp(a, polar.alpha_deg, polar.cl))
@@ -83,6 +87,9 @@ def plunge_validation(
         finite = {"method": "finite"}
         models = {
             "theory": (averaged, (fit, kin, settings, formulas), {}),
+            # the stall-aware ROMs' own O(ε²) series (their delayed-stall terms included)
+            "theory_kirchhoff": (averaged, (fit, kin, stall, formulas), {}),
+            "theory_oye_form": (averaged, (fit, kin, oye_form, formulas), {}),
             "rom": (simulated, (fit, kin, settings), {}),  # the full ROM at the URANS amplitude
             "finite_pchip": (averaged, (on_points, kin, settings), finite),
             # the stall-aware ROM: Kirchhoff's lift at the lagged x_s (the paper's τ̂₁)
@@ -138,7 +145,7 @@ def plunge_validation(
 def _bands(ensemble: FitEnsemble, plunges: list[dict], config: Mapping, formulas) -> pd.DataFrame:
     """The ensemble's bands of the plunging cases ``plunges`` (see :func:`plunge_validation`),
     one row per case in their order.  Cases of one (H, k) are one vectorised call per member."""
-    settings = settings_from_config(config, suction="alpha")
+    settings = settings_from_config(config, suction="alpha", stall_model="none")
     stall = replace(settings, stall_model="kirchhoff")
     alpha = np.array([p["alpha_star_deg"] for p in plunges], dtype=float)
     columns = ("dCL_theory", "chi_T_theory", "dCL_finite_pchip", "dCL_kirchhoff_pchip")
@@ -180,6 +187,16 @@ def _lift(record: Mapping) -> float:
 # the models of the ranking: column of plunge_validation, what it is, the lift curve it uses
 RANKED = (
     ("dCL_theory", "averaged theory O(ε²), (5.13)", "smoothing spline (GCV)"),
+    (
+        "dCL_theory_kirchhoff",
+        "stall-aware ROM: Kirchhoff's lift at the lagged x_s, its averaged theory O(ε²)",
+        "smoothing spline (GCV)",
+    ),
+    (
+        "dCL_theory_oye_form",
+        "stall-aware ROM: Øye's form at the lagged x_s, its averaged theory O(ε²)",
+        "smoothing spline (GCV)",
+    ),
     ("dCL_rom", "full ROM (4.17), periodic orbit at the URANS amplitude", "smoothing spline (GCV)"),
     (
         "dCL_finite_pchip",

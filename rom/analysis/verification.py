@@ -183,9 +183,12 @@ QUICK_STUDY = {  # a small subset of the study (two curves, three motions): CI, 
     "tau_vs": ("zero", "finite"),
     "lifts": ("convective",),
 }
-# the Kirchhoff stall model (issue 15) on the pure motions: its combined-motion series costs
-# minutes to derive (√x_s), the pure motions seconds
-STALL_STUDY = {"motions": (("plunge", 0.0), ("pitch", 0.0)), "stall_models": ("kirchhoff",)}
+# the stall models (issue 15) on the pure motions: their combined-motion series cost minutes
+# to derive (Kirchhoff's √x_s), the pure motions seconds
+STALL_STUDY = {
+    "motions": (("plunge", 0.0), ("pitch", 0.0)),
+    "stall_models": ("kirchhoff", "oye"),
+}
 QUICK_STALL_STUDY = {
     **STALL_STUDY,
     "curves": ("peak", "trough"),
@@ -197,7 +200,7 @@ QUICK_STALL_STUDY = {
 
 def study(quick: bool = False) -> pd.DataFrame:
     """The verification study of ``rom verify`` and the workflow: the paper's ROM in every
-    option set (``quick``: :data:`QUICK_STUDY`) and the Kirchhoff stall model on the pure
+    option set (``quick``: :data:`QUICK_STUDY`) and the stall models on the pure
     motions, in one table."""
     parts = (QUICK_STUDY, QUICK_STALL_STUDY) if quick else ({}, STALL_STUDY)
     return pd.concat([run_study(**p) for p in parts], ignore_index=True)

@@ -95,8 +95,6 @@ class DeriveOptions:
             raise ValueError(f"order must be an integer >= 1, got {self.order!r}")
         if self.route == "orbit" and self.truncation != "second":
             raise ValueError("the periodic-orbit route has no truncation choice")
-        if self.stall_model in SERIES_NOT_DERIVED:
-            raise ValueError(SERIES_NOT_DERIVED[self.stall_model])
 
     @property
     def master(self) -> DeriveOptions:
@@ -113,15 +111,26 @@ class DeriveOptions:
         return "-".join(str(v) for v in values.values())
 
 
+# the stall models' series in the workflow's ``derived.json``: the pure motions, which the
+# prediction tables (``rom.stall_model``) and the URANS validation use; each costs seconds, a
+# combined one minutes (derived on request)
+STALL_SERIES_MOTIONS = ("plunge", "pitch")
+
+
 def all_options(**fixed: object) -> Iterator[DeriveOptions]:
     """Every motion × lift dynamics × τ_v × suction of the paper's ROM (second-order, VOC
-    route): the workflow's ``derived.json``.  A stall model's series are derived on request
-    (``rom derive --stall-model``, the verification study), not for every option set."""
-    for motion in MOTIONS:
-        for ld in LIFT_DYNAMICS:
-            for tv in TAU_V_SCALINGS:
-                for suction in SUCTION_CHOICES:
-                    yield DeriveOptions(motion, ld, tv, suction, **fixed)
+    route), and of each stall model for :data:`STALL_SERIES_MOTIONS`: the workflow's
+    ``derived.json``.  Other stall-model series are derived on request (``rom derive
+    --stall-model``, the verification study)."""
+    for stall_model in STALL_MODEL_CHOICES:
+        motions = MOTIONS if stall_model == "none" else STALL_SERIES_MOTIONS
+        for motion in motions:
+            for ld in LIFT_DYNAMICS:
+                for tv in TAU_V_SCALINGS:
+                    for suction in SUCTION_CHOICES:
+                        yield DeriveOptions(
+                            motion, ld, tv, suction, stall_model=stall_model, **fixed
+                        )
 
 
 def _engine_hash() -> str:
@@ -129,15 +138,6 @@ def _engine_hash() -> str:
     for name in ENGINE_FILES:
         h.update((PACKAGE / name).read_bytes())
     return h.hexdigest()[:16]
-
-
-# stall models whose O(ε²) series the engine does not derive yet, with why and what to use
-SERIES_NOT_DERIVED = {
-    "oye": "the O(ε²) series of Øye's stall model is not derived yet (its fully separated lift "
-    "1/(1 + √x0(α_eff)) makes the engine's real-part step take tens of minutes); use the "
-    "averaging at finite amplitude (--method finite) or the simulation, or --stall-model "
-    "kirchhoff for a series",
-}
 
 
 def cache_dir() -> Path:
@@ -173,7 +173,7 @@ def _compute(opts: DeriveOptions) -> dict[str, MeanResult]:
     if opts.route == "voc":
         from .averaging import voc_average
 
-        return voc_average(
+        results = voc_average(
             opts.motion,
             scaling,
             opts.suction,
@@ -181,11 +181,13 @@ def _compute(opts: DeriveOptions) -> dict[str, MeanResult]:
             truncation=opts.truncation,
             stall_model=opts.stall_model,
         )
-    from .periodic_orbit import orbit_average
+    else:
+        from .periodic_orbit import orbit_average
 
-    return orbit_average(
-        opts.motion, scaling, opts.suction, opts.order, stall_model=opts.stall_model
-    )
+        results = orbit_average(
+            opts.motion, scaling, opts.suction, opts.order, stall_model=opts.stall_model
+        )
+    return results
 
 
 def _cache_file(opts: DeriveOptions, directory: Path) -> Path:

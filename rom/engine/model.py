@@ -19,7 +19,7 @@ from __future__ import annotations
 import copy
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
-from functools import cached_property
+from functools import cached_property, lru_cache
 
 import numpy as np
 import sympy as sp
@@ -34,6 +34,7 @@ __all__ = [
     "NumericROM",
     "kirchhoff_lift",
     "fully_separated_lift",
+    "fully_separated_curve",
     "oye_lift",
     "stall_lift",
 ]
@@ -65,20 +66,41 @@ def fully_separated_lift(alpha: sp.Expr, x0: sp.Expr) -> sp.Expr:
     return 2 * sp.pi * sp.sin(alpha) * (1 + 3 * r) / (4 * (1 + r))
 
 
-def oye_lift(alpha: sp.Expr, x: sp.Expr, x0: sp.Expr) -> sp.Expr:
-    """Øye's lift at separation state x: x 2π sin α + (1 − x) C_L,fs(α), with C_L,fs of
-    :func:`fully_separated_lift` on the static x0 = x0(α); equal to (4.15) where x = x0."""
-    return x * 2 * sp.pi * sp.sin(alpha) + (1 - x) * fully_separated_lift(alpha, x0)
+def oye_lift(alpha: sp.Expr, x: sp.Expr, separated: sp.Expr) -> sp.Expr:
+    """Øye's lift at separation state x: x 2π sin α + (1 − x) C_L,fs(α), with ``separated`` the
+    fully separated lift C_L,fs(α) (:func:`fully_separated_lift` on the static x0(α), where
+    it equals (4.15) at x = x0)."""
+    return x * 2 * sp.pi * sp.sin(alpha) + (1 - x) * separated
 
 
-def stall_lift(stall_model: str, alpha: sp.Expr, x: sp.Expr, x0: sp.Expr) -> sp.Expr:
-    """The circulatory lift curve of a stall model at α and the lagged separation x (x0: the
-    static separation at α, which Øye's fully separated lift depends on)."""
+def stall_lift(stall_model: str, alpha: sp.Expr, x: sp.Expr) -> sp.Expr:
+    """The circulatory lift curve of a stall model at α and the lagged separation x.  Øye's
+    fully separated lift enters as the ROM's own curve C_L,fs(α) (``SYM.C_Lfs``), computed
+    from x0(α) by :func:`fully_separated_lift`: a curve of α alone, as C_L,s is, so the lift is
+    linear in x and the engine's series stay polynomial (the closed form's 1/(1 + √x0) took
+    the real-part step tens of minutes)."""
     if stall_model == "kirchhoff":
         return kirchhoff_lift(alpha, x)
     if stall_model == "oye":
-        return oye_lift(alpha, x, x0)
+        return oye_lift(alpha, x, SYM.C_Lfs(alpha))
     raise ValueError(f"stall_model {stall_model!r} has no lift through x_s")
+
+
+@lru_cache(maxsize=1)
+def _fully_separated_numeric() -> Callable[[np.ndarray, np.ndarray], np.ndarray]:
+    a, x = sp.symbols("a x", real=True)
+    return sp.lambdify((a, x), fully_separated_lift(a, x), modules="numpy")
+
+
+def fully_separated_curve(separation_curve: Callable[[np.ndarray], np.ndarray]):
+    """C_L,fs(α) of :func:`fully_separated_lift` on a numeric separation curve x0(α) (α in
+    radians): the curve the Øye form of the ROM takes beside C_L,s and x0."""
+    closed = _fully_separated_numeric()
+
+    def curve(alpha: np.ndarray) -> np.ndarray:
+        return closed(alpha, separation_curve(alpha))
+
+    return curve
 
 
 def check_stall_model(value: str) -> str:
@@ -134,6 +156,7 @@ class _Symbols:
         self.C_Ls = sp.Function("C_Ls", real=True)  # steady lift curve
         self.x_0 = sp.Function("x_0", real=True)  # steady separation point (Kirchhoff)
         self.k_S_fn = sp.Function("k_S", real=True)  # suction parameter k_S(α_eff)
+        self.C_Lfs = sp.Function("C_Lfs", real=True)  # Øye's fully separated lift C_L,fs(α)
 
     def lift_coefficients(self, n: int) -> tuple[list[sp.Symbol], list[sp.Symbol]]:
         """Denominator a_0..a_{n-1} and numerator b_0..b_{n-1} coefficients of (4.9)."""
@@ -286,7 +309,7 @@ def build_rom(options: ROMOptions | None = None) -> ROM:
     if opts.stall_model == "none":
         lift_curve = s.C_Ls(alpha_eff)
     else:  # the lift through the lagged separation, C_L,s(α_eff) where x_s = x0(α_eff)
-        lift_curve = stall_lift(opts.stall_model, alpha_eff, s.x_s, s.x_0(alpha_eff))
+        lift_curve = stall_lift(opts.stall_model, alpha_eff, s.x_s)
     gamma0 = s.U * s.b * lift_curve + s.b**2 * s.k_ad * q  # (4.16)
     # normal velocity of the mid-chord and its rate (4.6), differentiated along the motion
     v_half = s.U * sp.sin(alpha) + w * sp.cos(alpha) - s.a * s.b * q

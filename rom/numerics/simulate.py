@@ -30,7 +30,7 @@ from ..engine.model import (
     NumericROM,
     ROMOptions,
     build_rom,
-    check_stall_model,
+    fully_separated_curve,
     kirchhoff_lift,
 )
 from ..parameters import ROMConstants
@@ -116,21 +116,18 @@ class ModelParameters(ROMConstants):
     lift_transfer
         Ĝ(p) of (4.9); ``None``: R.T. Jones' Wagner approximation with the high-frequency gain
         ``k_hf``.  Given, its own gain must be ``k_hf``.
-    stall_model
-        How the circulatory lift sees separation (:class:`rom.engine.model.ROMOptions`):
-        ``none`` (the paper's), ``kirchhoff`` or ``oye`` (through the lagged x_s; the ROM is
-        then nonlinear in its states: its periodic orbit is found by Newton shooting).
+
+    With a stall model (``kirchhoff``, ``oye``: the lift through the lagged x_s) the ROM is
+    nonlinear in its states: its periodic orbit is found by Newton shooting.
     """
 
     lift_curve: Curve
     separation_curve: Curve
     suction: float | Curve = 2 * np.pi
     lift_transfer: LiftDynamics | None = None
-    stall_model: str = "none"
 
     def __post_init__(self) -> None:
         super().__post_init__()
-        check_stall_model(self.stall_model)
         if self.lift_transfer is not None and not np.isclose(self.lift_transfer.k_hf, self.k_hf):
             raise ValueError(
                 f"the lift transfer function's high-frequency gain {self.lift_transfer.k_hf:g} "
@@ -213,6 +210,8 @@ class _Compiled:
             SYM.k_hf: p.transfer.k_hf,
         }
         funcs = {"C_Ls": p.lift_curve, "x_0": p.separation_curve}
+        if p.stall_model == "oye":  # Øye's C_L,fs, from x0 as the polar defines it
+            funcs["C_Lfs"] = fully_separated_curve(p.separation_curve)
         if callable(p.suction):
             funcs["k_S"] = p.suction
         else:

@@ -103,7 +103,8 @@ properties:
       tau_v_hat: {type: [number, "null"], minimum: 0}
       tau1_hat: {type: number, exclusiveMinimum: 0}
       tau2_hat: {type: number}
-    required: [k_hf, lift_dynamics, hinge_a, k_alphadot, mu_v, tau_v_hat, tau1_hat, tau2_hat]
+      stall_model: {type: string, enum: [none, kirchhoff, oye]}
+    required: [k_hf, lift_dynamics, hinge_a, k_alphadot, mu_v, tau_v_hat, tau1_hat, tau2_hat, stall_model]
   alpha_grid:
     type: object
     additionalProperties: false
