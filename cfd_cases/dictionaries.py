@@ -7,82 +7,81 @@ from pathlib import Path
 
 import numpy as np
 
-from .foam import Raw, write_foam_file
+from .foam import DimensionSet, digits, words, write_foam_file
 from .mesh import MeshLevel, write_block_mesh
 from .specs import Flow, PlungeCase, StaticCase, mesh_level
 
 
-def _vec(v) -> Raw:
-    return Raw("(" + " ".join(f"{x:.10g}" for x in v) + ")")
+def _vec(v) -> list[float]:
+    return [digits(x, ".10g") for x in v]
 
 
 def _fields(case: Path, flow: Flow, moving: bool) -> None:
     a = math.radians(flow.alpha_deg)
     u_inf = (math.cos(a), math.sin(a), 0.0)
     wall_u = (
-        {"type": "movingWallVelocity", "value": Raw("uniform (0 0 0)")}
-        if moving
-        else {"type": "noSlip"}
+        {"type": "movingWallVelocity", "value": [0.0, 0.0, 0.0]} if moving else {"type": "noSlip"}
     )
     empty = {"type": "empty"}
+    k_inf, omega_inf = digits(flow.k_inf, ".6g"), digits(flow.omega_inf, ".6g")
     specs = {
         "U": (
             "volVectorField",
-            "[0 1 -1 0 0 0 0]",
-            Raw(f"uniform {_vec(u_inf)}"),
+            DimensionSet(length=1, time=-1),
+            _vec(u_inf),
             {
                 "airfoil": wall_u,
                 "farfield": {
                     "type": "freestreamVelocity",
-                    "freestreamValue": Raw(f"uniform {_vec(u_inf)}"),
+                    "freestreamValue": _vec(u_inf),
                 },
             },
         ),
         "p": (
             "volScalarField",
-            "[0 2 -2 0 0 0 0]",
-            Raw("uniform 0"),
+            DimensionSet(length=2, time=-2),
+            0.0,
             {
                 "airfoil": {"type": "zeroGradient"},
-                "farfield": {"type": "freestreamPressure", "freestreamValue": Raw("uniform 0")},
+                "farfield": {"type": "freestreamPressure", "freestreamValue": 0.0},
             },
         ),
         "k": (
             "volScalarField",
-            "[0 2 -2 0 0 0 0]",
-            Raw(f"uniform {flow.k_inf:.6g}"),
+            DimensionSet(length=2, time=-2),
+            k_inf,
             {
-                "airfoil": {"type": "kqRWallFunction", "value": Raw(f"uniform {flow.k_inf:.6g}")},
+                "airfoil": {"type": "kqRWallFunction", "value": k_inf},
                 "farfield": {
                     "type": "inletOutlet",
-                    "inletValue": Raw(f"uniform {flow.k_inf:.6g}"),
-                    "value": Raw(f"uniform {flow.k_inf:.6g}"),
+                    "inletValue": k_inf,
+                    "value": k_inf,
                 },
             },
         ),
         "omega": (
             "volScalarField",
-            "[0 0 -1 0 0 0 0]",
-            Raw(f"uniform {flow.omega_inf:.6g}"),
+            DimensionSet(time=-1),
+            omega_inf,
             {
                 "airfoil": {
                     "type": "omegaWallFunction",
-                    "value": Raw(f"uniform {flow.omega_inf:.6g}"),
+                    "value": omega_inf,
                 },
                 "farfield": {
                     "type": "inletOutlet",
-                    "inletValue": Raw(f"uniform {flow.omega_inf:.6g}"),
-                    "value": Raw(f"uniform {flow.omega_inf:.6g}"),
+                    "inletValue": omega_inf,
+                    "value": omega_inf,
                 },
             },
         ),
         "nut": (
             "volScalarField",
-            "[0 2 -1 0 0 0 0]",
-            Raw("uniform 0"),
+            DimensionSet(length=2, time=-1),
+            0.0,
             {
-                "airfoil": {"type": "nutUSpaldingWallFunction", "value": Raw("uniform 0")},
-                "farfield": {"type": "calculated", "value": Raw("uniform 0")},
+                "airfoil": {"type": "nutUSpaldingWallFunction", "value": 0.0},
+                "farfield": {"type": "calculated", "value": 0.0},
             },
         ),
     }
@@ -90,7 +89,7 @@ def _fields(case: Path, flow: Flow, moving: bool) -> None:
         write_foam_file(
             case / "0" / name,
             {
-                "dimensions": Raw(dims),
+                "dimensions": dims,
                 "internalField": internal,
                 "boundaryField": {**bcs, "frontAndBack": empty},
             },
@@ -103,23 +102,23 @@ def _schemes(case: Path, steady: bool, time_scheme: str = "backward") -> None:
     write_foam_file(
         case / "system" / "fvSchemes",
         {
-            "ddtSchemes": {"default": "steadyState" if steady else Raw(time_scheme)},
+            "ddtSchemes": {"default": "steadyState" if steady else words(time_scheme)},
             "gradSchemes": {
-                "default": Raw("Gauss linear"),
-                "grad(U)": Raw("cellLimited Gauss linear 1"),
+                "default": words("Gauss linear"),
+                "grad(U)": words("cellLimited Gauss linear 1"),
             },
             "divSchemes": {
                 "default": "none",
-                "div(phi,U)": Raw(
+                "div(phi,U)": words(
                     "bounded Gauss linearUpwind grad(U)" if steady else "Gauss linearUpwind grad(U)"
                 ),
-                "div(phi,k)": Raw("bounded Gauss upwind" if steady else "Gauss upwind"),
-                "div(phi,omega)": Raw("bounded Gauss upwind" if steady else "Gauss upwind"),
-                "div((nuEff*dev2(T(grad(U)))))": Raw("Gauss linear"),
+                "div(phi,k)": words("bounded Gauss upwind" if steady else "Gauss upwind"),
+                "div(phi,omega)": words("bounded Gauss upwind" if steady else "Gauss upwind"),
+                "div((nuEff*dev2(T(grad(U)))))": words("Gauss linear"),
             },
-            "laplacianSchemes": {"default": Raw("Gauss linear limited corrected 0.5")},
+            "laplacianSchemes": {"default": words("Gauss linear limited corrected 0.5")},
             "interpolationSchemes": {"default": "linear"},
-            "snGradSchemes": {"default": Raw("limited corrected 0.5")},
+            "snGradSchemes": {"default": words("limited corrected 0.5")},
             "wallDist": {"method": "meshWave"},
         },
         location="system",
@@ -221,17 +220,17 @@ def _control(
             "purgeWrite": purge,
             "writeFormat": "ascii",
             "writePrecision": 10,
-            "writeCompression": "off",
+            "writeCompression": False,
             "timeFormat": "general",
             "timePrecision": 10,
             "runTimeModifiable": False,
             "functions": {
                 "forceCoeffs1": {
                     "type": "forceCoeffs",
-                    "libs": Raw('("libforces.so")'),
+                    "libs": ['"libforces.so"'],
                     "writeControl": "timeStep",
                     "writeInterval": 1,
-                    "patches": Raw("(airfoil)"),
+                    "patches": ["airfoil"],
                     "rho": "rhoInf",
                     "rhoInf": 1,
                     "liftDir": _vec((-math.sin(a), math.cos(a), 0)),
@@ -259,7 +258,7 @@ def _common(case: Path, flow: Flow, level: MeshLevel, processes: int) -> dict:
         case / "constant" / "turbulenceProperties",
         {
             "simulationType": "RAS",
-            "RAS": {"RASModel": "kOmegaSST", "turbulence": "on", "printCoeffs": "on"},
+            "RAS": {"RASModel": "kOmegaSST", "turbulence": True, "printCoeffs": True},
         },
         location="constant",
     )
@@ -323,11 +322,11 @@ def write_dictionaries(spec: StaticCase | PlungeCase, case: Path) -> dict:
         case / "constant" / "dynamicMeshDict",
         {
             "dynamicFvMesh": "dynamicMotionSolverFvMesh",
-            "motionSolverLibs": Raw('("libfvMotionSolvers.so")'),
+            "motionSolverLibs": ['"libfvMotionSolvers.so"'],
             "motionSolver": "solidBody",
             "solidBodyMotionFunction": "tabulated6DoFMotion",
             "CofG": _vec((0.25, 0, 0)),
-            "timeDataFileName": Raw('"<constant>/6DoF.dat"'),
+            "timeDataFileName": '"<constant>/6DoF.dat"',
         },
         location="constant",
     )

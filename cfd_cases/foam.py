@@ -1,34 +1,40 @@
-"""Writing OpenFOAM dictionaries (a small serializer) and the environment to run the tools."""
+"""Writing OpenFOAM dictionaries (through foamlib) and the environment to run the tools."""
 
 from __future__ import annotations
 
 import os
-from collections.abc import Mapping, Sequence
+from collections.abc import Mapping
 from pathlib import Path
 
-__all__ = ["Raw", "format_entries", "write_foam_file", "foam_env", "time_directories"]
+from foamlib import FoamFieldFile, FoamFile
+
+__all__ = ["DimensionSet", "digits", "words", "write_foam_file", "foam_env", "time_directories"]
+
+DimensionSet = FoamFile.DimensionSet
 
 
-class Raw(str):
-    """Text written verbatim (e.g. ``uniform (1 0 0)`` or a ``#include``)."""
+def digits(x: float, fmt: str) -> float | int:
+    """``x`` to the digits the case files have always been written with (``fmt``, e.g.
+    ``.10g``), so that a rerun writes the same case; integral values as integers."""
+    v = float(format(x, fmt))
+    return int(v) if v.is_integer() else v
 
 
-def _value(v: object, indent: int) -> str:
-    pad = "    " * indent
-    if isinstance(v, Raw):
-        return str(v)
-    if isinstance(v, bool):
-        return "true" if v else "false"
-    if isinstance(v, (int, float)):
-        return repr(float(v)) if isinstance(v, float) else str(v)
-    if isinstance(v, str):
-        return v
-    if isinstance(v, Mapping):
-        inner = format_entries(v, indent + 1)
-        return "\n" + pad + "{\n" + inner + pad + "}"
-    if isinstance(v, Sequence):
-        return "(" + " ".join(_value(x, indent) for x in v) + ")"
-    raise TypeError(f"cannot write {type(v).__name__} to an OpenFOAM dictionary")
+def words(text: str):
+    """A multi-word entry (``Gauss linear limited corrected 0.5``) as foamlib's tuple of tokens,
+    numbers as numbers (one word: that word)."""
+
+    def token(w: str):
+        try:
+            return int(w)
+        except ValueError:
+            try:
+                return float(w)
+            except ValueError:
+                return w
+
+    tokens = tuple(token(w) for w in text.split())
+    return tokens[0] if len(tokens) == 1 else tokens
 
 
 def _key(key: str) -> str:
@@ -38,31 +44,29 @@ def _key(key: str) -> str:
     return key
 
 
-def format_entries(entries: Mapping[str, object], indent: int = 0) -> str:
-    pad = "    " * indent
-    out = []
-    for key, v in entries.items():
-        key = _key(key)
-        text = _value(v, indent)
-        if isinstance(v, Mapping):
-            out.append(f"{pad}{key}{text}\n")
-        else:
-            out.append(f"{pad}{key} {text};\n")
-    return "".join(out)
+def _quoted(entries: Mapping[str, object]) -> dict[str, object]:
+    return {_key(k): _quoted(v) if isinstance(v, Mapping) else v for k, v in entries.items()}
 
 
 def write_foam_file(
     path: Path, entries: Mapping[str, object], cls: str = "dictionary", location: str = ""
 ) -> Path:
     """Write a dictionary file with its ``FoamFile`` header (without one OpenFOAM may silently
-    ignore the file, as it does a headerless ``dynamicMeshDict``)."""
+    ignore the file, as it does a headerless ``dynamicMeshDict``), through foamlib's mapping
+    API: a field file (``cls`` ``vol…Field``) as a :class:`foamlib.FoamFieldFile`, so that its
+    values are written as ``uniform …``.  The file is written anew, not edited."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    header = {"version": 2.0, "format": "ascii", "class": cls, "object": path.name}
+    path.unlink(missing_ok=True)
+    header: dict[str, object] = {"version": 2.0, "format": "ascii", "class": cls}
+    header["object"] = path.name
     if location:
         header["location"] = f'"{location}"'
-    text = "FoamFile" + _value(header, 0) + "\n\n" + format_entries(entries)
-    path.write_text(text)
+    kind = FoamFieldFile if cls.endswith("Field") else FoamFile
+    with kind(path) as f:
+        f["FoamFile"] = header
+        for key, value in _quoted(entries).items():
+            f[key] = value
     return path
 
 

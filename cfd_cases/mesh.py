@@ -23,7 +23,7 @@ from pathlib import Path
 import numpy as np
 from scipy.optimize import brentq
 
-from .foam import Raw, write_foam_file
+from .foam import digits, write_foam_file
 from .geometry import naca4
 
 __all__ = ["MeshLevel", "LEVELS", "write_block_mesh", "cell_count"]
@@ -96,14 +96,9 @@ def _arc_length(points: np.ndarray) -> float:
     return float(np.sum(np.hypot(*np.diff(points, axis=0).T)))
 
 
-def _patch_list(patches: list[tuple[str, str, list[list[int]]]]) -> Raw:
-    """blockMesh's ``boundary`` is a list of named dictionaries."""
-    out = ["("]
-    for name, kind, faces in patches:
-        f = " ".join("(" + " ".join(map(str, q)) + ")" for q in faces)
-        out.append(f"    {name}\n    {{\n        type {kind};\n        faces ({f});\n    }}")
-    out.append(")")
-    return Raw("\n".join(out))
+def _patch_list(patches: list[tuple[str, str, list[list[int]]]]) -> list:
+    """blockMesh's ``boundary``: a list of named dictionaries."""
+    return [(name, {"type": kind, "faces": faces}) for name, kind, faces in patches]
 
 
 def write_block_mesh(path: Path, airfoil: str, level: MeshLevel) -> dict[str, float]:
@@ -188,24 +183,22 @@ def write_block_mesh(path: Path, airfoil: str, level: MeshLevel) -> dict[str, fl
         (hexv("TE", "Lo", "FL", "FB"), na, grading(1 / e_aft_l, 1, e_te_b, e_lo)),
         (hexv("OM", "TE", "FB", "OB"), nw, grading(1 / e_wake, 1 / e_far_wake, e_out, e_te_b)),
     ]
-    block_txt = [
-        Raw(
-            f"hex ({' '.join(map(str, q))}) ({n} {nr} 1) edgeGrading "
-            f"({' '.join(f'{g:.8g}' for g in gr)})"
-        )
-        for q, n, gr in blocks
-    ]
+    block_list: list = []
+    for q, n, gr in blocks:
+        block_list += ["hex", list(q), [n, nr, 1], "edgeGrading", [digits(g, ".8g") for g in gr]]
+
+    def point(x, y, z):
+        return [digits(x, ".8f"), digits(y, ".8f"), digits(z, "g")]
 
     def poly(a, b, pts, z):
-        inner = " ".join(f"({x:.8f} {y:.8f} {z:g})" for x, y in pts[1:-1])
-        return Raw(f"polyLine {a} {b} ({inner})")
+        return ["polyLine", a, b, [point(x, y, z) for x, y in pts[1:-1]]]
 
     def arc(a, b, angle, z):
-        return Raw(f"arc {a} {b} ({1.0 + R * np.cos(angle):.8f} {R * np.sin(angle):.8f} {z:g})")
+        return ["arc", a, b, point(1.0 + R * np.cos(angle), R * np.sin(angle), z)]
 
-    edges = []
+    edges: list = []
     for off, z in ((0, 0.0), (12, L)):
-        edges += [
+        for edge in (
             poly(idx["LE"] + off, idx["U"] + off, upper[: iu + 1], z),
             poly(idx["U"] + off, idx["TE"] + off, upper[iu:], z),
             poly(idx["Lo"] + off, idx["LE"] + off, lower[: il + 1][::-1], z),
@@ -214,7 +207,8 @@ def write_block_mesh(path: Path, airfoil: str, level: MeshLevel) -> dict[str, fl
             arc(idx["FU"] + off, idx["FT"] + off, (phi_u + np.pi / 2) / 2, z),
             arc(idx["FL"] + off, idx["F"] + off, -(np.pi + phi_u) / 2, z),
             arc(idx["FB"] + off, idx["FL"] + off, -(phi_u + np.pi / 2) / 2, z),
-        ]
+        ):
+            edges += edge  # blockMesh's edges: one flat list of (kind, start, end, points)
 
     def face(q, which):
         sel = {
@@ -233,8 +227,8 @@ def write_block_mesh(path: Path, airfoil: str, level: MeshLevel) -> dict[str, fl
     fb_faces = [face(b[0], w) for b in blocks for w in ("front", "back")]
     entries = {
         "convertToMeters": 1,
-        "vertices": [Raw("(" + " ".join(f"{c:.10g}" for c in p) + ")") for p in verts],
-        "blocks": block_txt,
+        "vertices": [[digits(c, ".10g") for c in p] for p in verts],
+        "blocks": block_list,
         "edges": edges,
         "boundary": _patch_list(
             [
@@ -245,8 +239,6 @@ def write_block_mesh(path: Path, airfoil: str, level: MeshLevel) -> dict[str, fl
         ),
         "mergePatchPairs": [],
     }
-    # OpenFOAM wants the lists one item per line; the serializer writes ( a b c ) inline,
-    # which blockMesh also accepts
     write_foam_file(Path(path), entries)
     return {
         "cells": cell_count(level),
