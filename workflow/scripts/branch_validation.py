@@ -2,16 +2,14 @@
 branch past stall (issue 16): which flow state the plunging means are nearer, and the model
 ranking on a polar from one flow state."""
 
-import json
-from pathlib import Path
-
 from common import logged
 
+from cfd_cases.results import PlungeResult
 from rom.analysis.formulas import read_derived
 from rom.analysis.validation import branch_validation
 
 with logged(snakemake.log[0]):
-    plunges = [json.loads(Path(p).read_text()) for p in snakemake.input.plunge]
+    plunges = [PlungeResult.from_json(p) for p in snakemake.input.plunge]
     polars = {name: snakemake.input[name] for name in ("campaign", "up", "down")}
     formulas = read_derived(snakemake.input.derived)
     table, ranking = branch_validation(polars, plunges, snakemake.params.config, formulas)

@@ -7,13 +7,14 @@ from pathlib import Path
 from common import logged
 
 from cfd_cases.campaign import branch_order, run_sweep, static_solution
+from cfd_cases.results import StaticResult
 from rom.polars import write_csv
 from rom.polars.sources import branch_polar
 
 with logged(snakemake.log[0]):
     c = snakemake.params.cfd
     direction = snakemake.wildcards.direction
-    start = json.loads(Path(snakemake.input.start).read_text())
+    start = StaticResult.from_json(snakemake.input.start)
     summaries = run_sweep(
         branch_order(snakemake.params.alpha_deg, direction),
         snakemake.params.cases,
@@ -28,7 +29,7 @@ with logged(snakemake.log[0]):
         urans_dt=c["urans_dt"],
         processes=snakemake.threads,
     )
-    campaign = [json.loads(Path(p).read_text()) for p in snakemake.input.campaign]
+    campaign = [StaticResult.from_json(p) for p in snakemake.input.campaign]
     polar, prov = branch_polar(campaign, summaries, direction, start)
     write_csv(polar, Path(snakemake.output.polar))
     Path(snakemake.output.provenance).write_text(json.dumps(prov, indent=1))

@@ -5,10 +5,11 @@ from pathlib import Path
 
 from common import logged
 
+from cfd_cases.results import StaticResult
 from rom.analysis.validation import mesh_sensitivity
 
 with logged(snakemake.log[0]):
-    read = lambda paths: [json.loads(Path(p).read_text()) for p in paths]  # noqa: E731
+    read = lambda paths: [StaticResult.from_json(p) for p in paths]  # noqa: E731
     table, levels = mesh_sensitivity(read(snakemake.input.base), read(snakemake.input.study))
     table.to_csv(snakemake.output.table, index=False)
     Path(snakemake.output.provenance).write_text(json.dumps(levels, indent=1))

@@ -5,10 +5,11 @@ from pathlib import Path
 
 from common import logged
 
+from cfd_cases.results import StaticResult
 from rom.polars import write_csv
 from rom.polars.sources import cfd_polar
 
 with logged(snakemake.log[0]):
-    polar, prov = cfd_polar([json.loads(Path(p).read_text()) for p in snakemake.input.summaries])
+    polar, prov = cfd_polar([StaticResult.from_json(p) for p in snakemake.input.summaries])
     write_csv(polar, Path(snakemake.output.polar))
     Path(snakemake.output.provenance).write_text(json.dumps(prov, indent=1))

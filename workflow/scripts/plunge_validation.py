@@ -8,6 +8,7 @@ import numpy as np
 import pandas as pd
 from common import logged
 
+from cfd_cases.results import PlungeResult, StaticResult
 from rom.analysis.claims import paper_comparison
 from rom.analysis.formulas import read_derived
 from rom.analysis.tables import cfd_theory_curve
@@ -25,8 +26,8 @@ from rom.plots.theory import fig9a_mean_lift
 
 with logged(snakemake.log[0]):
     cfg = snakemake.params.config
-    plunges = [json.loads(Path(p).read_text()) for p in snakemake.input.plunge]
-    statics = [json.loads(Path(p).read_text()) for p in snakemake.input.static]
+    plunges = [PlungeResult.from_json(p) for p in snakemake.input.plunge]
+    statics = [StaticResult.from_json(p) for p in snakemake.input.static]
     formulas = read_derived(snakemake.input.derived)
     table, fit, ensemble = plunge_validation(snakemake.input.polar, plunges, cfg, formulas)
     reproducible(table).to_csv(snakemake.output.table, index=False)

@@ -1,0 +1,173 @@
+"""The result records of the campaign: a static case's and a plunging case's summary.
+
+``cfd_cases.campaign`` writes each summary as JSON; the workflow and ``rom``'s URANS validation
+read them back through :meth:`StaticResult.from_json` / :meth:`PlungeResult.from_json`, which
+check what every reader relies on (the keys, finite numbers, the record's version) and name the
+file, the key and the fix when a summary is not one.  A record is a read-only mapping of the
+summary as written (its keys, in their order), so ``to_dict`` gives the file's content back
+unchanged, and its typed fields are attributes.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from collections.abc import Iterator, Mapping
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, ClassVar
+
+__all__ = ["RESULT_VERSION", "ResultError", "StaticResult", "PlungeResult", "read_result"]
+
+# the summaries written so far carry no version key: they are version 1
+RESULT_VERSION = 1
+
+
+_NUMBER = (int, float)
+_EXPECTED = {int: "an integer", str: "a text", list: "a list", dict: "an object"}
+
+
+class ResultError(ValueError):
+    """A file that is not a campaign summary of the kind asked for."""
+
+
+def _check(data: Mapping, source: str, kind: str, required: Mapping[str, type]) -> None:
+    if not isinstance(data, Mapping):
+        raise ResultError(f"{source}: not a {kind} summary (a JSON object is expected)")
+    version = data.get("version", 1)
+    if not isinstance(version, int) or version > RESULT_VERSION:
+        raise ResultError(
+            f"{source}: {kind} summary version {version!r}; this code reads versions up to "
+            f"{RESULT_VERSION} (update the project, or rewrite the summary with this version)"
+        )
+    for key, kind_of in required.items():
+        if key not in data:
+            raise ResultError(
+                f"{source}: no {key!r} in this {kind} summary; it is not one written by "
+                "cfd_cases (rerun the case, or restore the file from the reference data)"
+            )
+        value = data[key]
+        number = kind_of == _NUMBER
+        ok = isinstance(value, kind_of) and not isinstance(value, bool)
+        if ok and number and not math.isfinite(value):
+            ok = False
+        if not ok:
+            expected = "a finite number" if number else _EXPECTED.get(kind_of, kind_of.__name__)
+            raise ResultError(
+                f"{source}: {key} = {value!r} in this {kind} summary; expected {expected} (a "
+                "diverged or hand-edited case: rerun it)"
+            )
+
+
+@dataclass(frozen=True)
+class _Record(Mapping):
+    data: Mapping[str, Any] = field(repr=False)
+    source: str = ""
+    KIND: ClassVar[str] = ""
+    REQUIRED: ClassVar[dict[str, type | tuple[type, ...]]] = {}
+
+    @classmethod
+    def from_dict(cls, data: Mapping, source: str = "summary"):
+        _check(data, source, cls.KIND, cls.REQUIRED)
+        return cls(dict(data), source)
+
+    @classmethod
+    def from_json(cls, path: Path | str):
+        path = Path(path)
+        try:
+            data = json.loads(path.read_text())
+        except (OSError, ValueError) as e:
+            raise ResultError(f"{path}: cannot read a {cls.KIND} summary ({e})") from e
+        return cls.from_dict(data, str(path))
+
+    def to_dict(self) -> dict[str, Any]:
+        return dict(self.data)
+
+    def to_json(self, path: Path | str) -> Path:
+        from rom.files import write_atomic
+
+        return write_atomic(Path(path), json.dumps(self.to_dict(), indent=1))
+
+    def __getitem__(self, key: str) -> Any:
+        return self.data[key]
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(self.data)
+
+    def __len__(self) -> int:
+        return len(self.data)
+
+
+@dataclass(frozen=True)
+class StaticResult(_Record):
+    """A static case's summary: mean C_L, C_D at α and how they were taken."""
+
+    KIND: ClassVar[str] = "static"
+    REQUIRED: ClassVar[dict] = {
+        "alpha_deg": _NUMBER,
+        "CL": _NUMBER,
+        "CD": _NUMBER,
+        "CL_std": _NUMBER,
+        "CD_std": _NUMBER,
+        "method": str,
+        "window": list,
+        "samples": int,
+        "settling_change": _NUMBER,
+        "provenance": dict,
+    }
+
+    @property
+    def alpha_deg(self) -> float:
+        return float(self.data["alpha_deg"])
+
+    @property
+    def CL(self) -> float:  # noqa: N802 - the coefficient's name
+        return float(self.data["CL"])
+
+    @property
+    def CD(self) -> float:  # noqa: N802
+        return float(self.data["CD"])
+
+
+@dataclass(frozen=True)
+class PlungeResult(_Record):
+    """A plunging case's summary: cycle-mean C_L, C_D of its periodic state, and its motion."""
+
+    KIND: ClassVar[str] = "plunge"
+    REQUIRED: ClassVar[dict] = {
+        "alpha_star_deg": _NUMBER,
+        "k": _NUMBER,
+        "H": _NUMBER,
+        "CL_mean": _NUMBER,
+        "CD_mean": _NUMBER,
+        "cycles_run": int,
+        "periodicity": _NUMBER,
+        "periodicity_tolerance": _NUMBER,
+        "response_period_cycles": int,
+        "cycle_means": dict,
+        "last_cycle": dict,
+        "provenance": dict,
+    }
+
+    @property
+    def alpha_star_deg(self) -> float:
+        return float(self.data["alpha_star_deg"])
+
+    @property
+    def CL_mean(self) -> float:  # noqa: N802
+        return float(self.data["CL_mean"])
+
+    @property
+    def CD_mean(self) -> float:  # noqa: N802
+        return float(self.data["CD_mean"])
+
+
+def read_result(path: Path | str) -> StaticResult | PlungeResult:
+    """The summary at ``path``, a plunging case's if it has a mean angle α*, else a static one's."""
+    path = Path(path)
+    try:
+        data = json.loads(path.read_text())
+    except (OSError, ValueError) as e:
+        raise ResultError(f"{path}: cannot read a campaign summary ({e})") from e
+    kind = PlungeResult if isinstance(data, Mapping) and "alpha_star_deg" in data else StaticResult
+    return kind.from_dict(data, str(path))
