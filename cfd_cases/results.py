@@ -98,35 +98,36 @@ class _Record(Mapping):
         return len(self.data)
 
 
+class _Number:
+    """A typed field of a record: the summary's number under the field's own name."""
+
+    def __set_name__(self, owner: type, name: str) -> None:
+        self.key = name
+
+    def __get__(self, record, owner=None):
+        return self if record is None else float(record.data[self.key])
+
+
+def _required(numbers: str, **others: type) -> dict[str, type | tuple[type, ...]]:
+    """What a reader relies on: the finite numbers ``numbers`` (space-separated), the rest typed."""
+    return {**dict.fromkeys(numbers.split(), _NUMBER), **others}
+
+
 @dataclass(frozen=True)
 class StaticResult(_Record):
     """A static case's summary: mean C_L, C_D at α and how they were taken."""
 
     KIND: ClassVar[str] = "static"
-    REQUIRED: ClassVar[dict] = {
-        "alpha_deg": _NUMBER,
-        "CL": _NUMBER,
-        "CD": _NUMBER,
-        "CL_std": _NUMBER,
-        "CD_std": _NUMBER,
-        "method": str,
-        "window": list,
-        "samples": int,
-        "settling_change": _NUMBER,
-        "provenance": dict,
-    }
-
-    @property
-    def alpha_deg(self) -> float:
-        return float(self.data["alpha_deg"])
-
-    @property
-    def CL(self) -> float:  # noqa: N802 - the coefficient's name
-        return float(self.data["CL"])
-
-    @property
-    def CD(self) -> float:  # noqa: N802
-        return float(self.data["CD"])
+    REQUIRED: ClassVar[dict] = _required(
+        "alpha_deg CL CD CL_std CD_std settling_change",
+        method=str,
+        window=list,
+        samples=int,
+        provenance=dict,
+    )
+    alpha_deg: ClassVar = _Number()
+    CL: ClassVar = _Number()
+    CD: ClassVar = _Number()
 
 
 @dataclass(frozen=True)
@@ -134,32 +135,17 @@ class PlungeResult(_Record):
     """A plunging case's summary: cycle-mean C_L, C_D of its periodic state, and its motion."""
 
     KIND: ClassVar[str] = "plunge"
-    REQUIRED: ClassVar[dict] = {
-        "alpha_star_deg": _NUMBER,
-        "k": _NUMBER,
-        "H": _NUMBER,
-        "CL_mean": _NUMBER,
-        "CD_mean": _NUMBER,
-        "cycles_run": int,
-        "periodicity": _NUMBER,
-        "periodicity_tolerance": _NUMBER,
-        "response_period_cycles": int,
-        "cycle_means": dict,
-        "last_cycle": dict,
-        "provenance": dict,
-    }
-
-    @property
-    def alpha_star_deg(self) -> float:
-        return float(self.data["alpha_star_deg"])
-
-    @property
-    def CL_mean(self) -> float:  # noqa: N802
-        return float(self.data["CL_mean"])
-
-    @property
-    def CD_mean(self) -> float:  # noqa: N802
-        return float(self.data["CD_mean"])
+    REQUIRED: ClassVar[dict] = _required(
+        "alpha_star_deg k H CL_mean CD_mean periodicity periodicity_tolerance",
+        cycles_run=int,
+        response_period_cycles=int,
+        cycle_means=dict,
+        last_cycle=dict,
+        provenance=dict,
+    )
+    alpha_star_deg: ClassVar = _Number()
+    CL_mean: ClassVar = _Number()
+    CD_mean: ClassVar = _Number()
 
 
 def read_result(path: Path | str) -> StaticResult | PlungeResult:
