@@ -436,9 +436,11 @@ def _plunge_summary(cl, cd, steps, cpu):
         "CL_mean": cl,
         "CD_mean": cd,
         "cycles_run": 4,
+        "periodicity": 1e-3,
         "periodicity_tolerance": 5e-3,
         "response_period_cycles": 1,
         "cycle_means": {"CL": [1.5, 1.2, 1.1, 1.1], "CD": [0.3, 0.4, 0.4, 0.4]},
+        "last_cycle": {"t_over_T": [0.0, 0.5], "CL": [cl, cl], "CD": [cd, cd]},
         "provenance": {
             "mesh_level": "coarse",
             "cells": 14300,
@@ -447,6 +449,22 @@ def _plunge_summary(cl, cd, steps, cpu):
             "cpu_time_s": cpu,
         },
         "spec": {"time_scheme": "Euler"},
+    }
+
+
+def _static_summary(cl, cd):
+    """A static summary as cfd_cases.campaign writes it (the keys its record requires)."""
+    return {
+        "alpha_deg": 20.0,
+        "CL": cl,
+        "CD": cd,
+        "CL_std": 0.01,
+        "CD_std": 0.005,
+        "method": "transient pimpleFoam URANS",
+        "window": [60.0, 120.0],
+        "samples": 6000,
+        "settling_change": 1e-4,
+        "provenance": {"mesh_level": "coarse", "cells": 14300},
     }
 
 
@@ -479,7 +497,7 @@ def test_a_convergence_manifest_gives_its_table_and_gci(tmp_path):
     for name, d in {
         "p430": _plunge_summary(1.1, 0.4, 430, 10.0),
         "p860": _plunge_summary(1.0, 0.38, 860, 20.0),
-        "static": {"CL": 0.6, "CD": 0.25},
+        "static": _static_summary(0.6, 0.25),
     }.items():
         (tmp_path / "s" / f"{name}.json").write_text(json.dumps(d))
     manifest = tmp_path / "cases.json"
@@ -517,3 +535,23 @@ def test_a_wide_or_long_table_on_the_front_page_is_cut_and_says_where_the_rest_i
     small = wide.iloc[:2, :5]
     small.to_csv(tmp_path / "small.csv", index=False)
     assert "all in" not in _table_html(tmp_path / "small.csv")
+
+
+def test_a_convergence_manifest_refuses_a_summary_that_is_not_one(tmp_path):
+    """The study reads its summaries through the campaign's result records: a truncated one
+    stops with its file and the missing key, not with a KeyError deep in the table."""
+    import json
+
+    from cfd_cases.results import ResultError
+    from rom.analysis.convergence import convergence_study
+
+    (tmp_path / "s").mkdir()
+    (tmp_path / "s" / "p.json").write_text(json.dumps(_plunge_summary(1.1, 0.4, 430, 10.0)))
+    broken = _static_summary(0.6, 0.25)
+    del broken["CD"]
+    (tmp_path / "s" / "static.json").write_text(json.dumps(broken))
+    manifest = tmp_path / "cases.json"
+    cases = [{"label": "T/430", "plunge": "s/p.json", "static": "s/static.json"}]
+    manifest.write_text(json.dumps({"cases": cases, "series": []}))
+    with pytest.raises(ResultError, match=r"static\.json: no 'CD' in this static summary"):
+        convergence_study(manifest)

@@ -10,6 +10,8 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from cfd_cases.results import PlungeResult, StaticResult
+
 from .validation import cycles_to_periodicity
 
 __all__ = ["plunge_convergence", "grid_convergence_index", "convergence_study"]
@@ -120,7 +122,8 @@ def convergence_study(manifest: Path | str) -> tuple[pd.DataFrame, list[dict]]:
                     f"{manifest}: case {c['label']!r} names {c[key]}, which is not there; fix the "
                     "path or commit the summary"
                 )
-            summaries.append(json.loads(path.read_text()))
+            record = PlungeResult if key == "plunge" else StaticResult
+            summaries.append(record.from_json(path))  # a malformed one: file, key, fix
         cases[c["label"]] = tuple(summaries)
     table = plunge_convergence(cases)
     by_label = table.set_index("case")
