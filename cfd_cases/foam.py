@@ -58,8 +58,7 @@ def write_foam_file(
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     path.unlink(missing_ok=True)
-    header: dict[str, object] = {"version": 2.0, "format": "ascii", "class": cls}
-    header["object"] = path.name
+    header = {"version": 2.0, "format": "ascii", "class": cls, "object": path.name}
     if location:
         header["location"] = f'"{location}"'
     kind = FoamFieldFile if cls.endswith("Field") else FoamFile

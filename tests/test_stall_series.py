@@ -23,9 +23,9 @@ from rom.engine.model import (
 from rom.engine.periodic_orbit import orbit_average
 from rom.engine.scaling import Scaling
 from rom.engine.stall import (
-    composite_lift_derivatives,
     delayed_stall_terms,
     fully_separated_derivatives,
+    steady_lift_derivatives,
 )
 
 s = SYM
@@ -112,7 +112,7 @@ def test_two_routes_agree_for_the_stall_models(model, motion, lift_dynamics, suc
 @pytest.mark.parametrize(
     "closed_form,derivatives",
     [
-        (kirchhoff_lift, composite_lift_derivatives),
+        (kirchhoff_lift, lambda: steady_lift_derivatives("kirchhoff")),
         (fully_separated_lift, fully_separated_derivatives),
     ],
 )

@@ -173,7 +173,7 @@ def _compute(opts: DeriveOptions) -> dict[str, MeanResult]:
     if opts.route == "voc":
         from .averaging import voc_average
 
-        results = voc_average(
+        return voc_average(
             opts.motion,
             scaling,
             opts.suction,
@@ -181,13 +181,11 @@ def _compute(opts: DeriveOptions) -> dict[str, MeanResult]:
             truncation=opts.truncation,
             stall_model=opts.stall_model,
         )
-    else:
-        from .periodic_orbit import orbit_average
+    from .periodic_orbit import orbit_average
 
-        results = orbit_average(
-            opts.motion, scaling, opts.suction, opts.order, stall_model=opts.stall_model
-        )
-    return results
+    return orbit_average(
+        opts.motion, scaling, opts.suction, opts.order, stall_model=opts.stall_model
+    )
 
 
 def _cache_file(opts: DeriveOptions, directory: Path) -> Path:

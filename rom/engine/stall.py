@@ -17,10 +17,9 @@ from functools import lru_cache
 
 import sympy as sp
 
-from .model import SYM, fully_separated_lift, kirchhoff_lift, stall_lift
+from .model import SYM, fully_separated_lift, stall_lift
 
 __all__ = [
-    "composite_lift_derivatives",
     "fully_separated_derivatives",
     "steady_lift_derivatives",
     "delayed_stall_terms",
@@ -48,16 +47,10 @@ def _composite_derivatives(curve, name: str, upto: int) -> dict[sp.Symbol, sp.Ex
     return out
 
 
-def composite_lift_derivatives(upto: int = 4) -> dict[sp.Symbol, sp.Expr]:
-    """C_Ls_j ↦ d^j/dα^j K(α, x0(α)) at α*, written in x_0_0 … x_0_j and α*: the steady
-    lift curve of every stall model (their lifts are (4.15) where x_s = x0(α))."""
-    return _composite_derivatives(kirchhoff_lift, "C_Ls", upto)
-
-
 def steady_lift_derivatives(stall_model: str, upto: int = 4) -> dict[sp.Symbol, sp.Expr]:
-    """C_Ls_j ↦ the derivatives of a stall model's steady lift L(α, x0(α)) in its own curves:
-    Kirchhoff's in x0 (:func:`composite_lift_derivatives`), Øye's in x0 and C_L,fs (x0 2π sin α
-    + (1 − x0) C_L,fs(α), which is K(α, x0(α)) by the definition of C_L,fs)."""
+    """C_Ls_j ↦ d^j/dα^j of a stall model's steady lift L(α, x0(α)) at α*, in its own curves:
+    Kirchhoff's K(α, x0(α)) of (4.15) in x0, Øye's x0 2π sin α + (1 − x0) C_L,fs(α) in x0 and
+    C_L,fs (which is K(α, x0(α)) by the definition of C_L,fs)."""
     return _composite_derivatives(lambda a, x: stall_lift(stall_model, a, x), "C_Ls", upto)
 
 
