@@ -11,6 +11,9 @@ from .foam import DimensionSet, digits, words, write_foam_file
 from .mesh import MeshLevel, write_block_mesh
 from .specs import Flow, PlungeCase, StaticCase, mesh_level
 
+# significant digits of every written field and force coefficient
+WRITE_PRECISION = 10
+
 
 def _vec(v) -> list[float]:
     return [digits(x, ".10g") for x in v]
@@ -219,7 +222,7 @@ def _control(
             "writeInterval": write_interval,
             "purgeWrite": purge,
             "writeFormat": "ascii",
-            "writePrecision": 10,
+            "writePrecision": WRITE_PRECISION,
             "writeCompression": False,
             "timeFormat": "general",
             "timePrecision": 10,

@@ -17,7 +17,14 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, ClassVar
 
-__all__ = ["RESULT_VERSION", "ResultError", "StaticResult", "PlungeResult", "read_result"]
+__all__ = [
+    "RESULT_VERSION",
+    "ResultError",
+    "StaticResult",
+    "PlungeResult",
+    "read_result",
+    "mean_lift_uncertainty",
+]
 
 # the summaries written so far carry no version key: they are version 1
 RESULT_VERSION = 1
@@ -129,6 +136,11 @@ class StaticResult(_Record):
     CL: ClassVar = _Number()
     CD: ClassVar = _Number()
 
+    @property
+    def CL_uncertainty(self) -> float:
+        """The standard uncertainty of the mean C_L (:func:`mean_lift_uncertainty`)."""
+        return mean_lift_uncertainty(self)
+
 
 @dataclass(frozen=True)
 class PlungeResult(_Record):
@@ -146,6 +158,31 @@ class PlungeResult(_Record):
     alpha_star_deg: ClassVar = _Number()
     CL_mean: ClassVar = _Number()
     CD_mean: ClassVar = _Number()
+
+
+def mean_lift_uncertainty(summary: Mapping) -> float:
+    """The standard uncertainty of a static case's mean C_L, the ``cl_std`` of its polar point.
+
+    Two parts, combined in quadrature: the standard error of the time mean, from the lift
+    spectrum a transient summary carries (:func:`cfd_cases.spectra.mean_standard_error` over
+    the averaging window), or for a steady run the wobble of its iterations (``CL_std``); and
+    the settling measure ``settling_change``, the difference of the window's half means, as the
+    scale of what a drift that has not ended may still move.  What neither holds is the mesh's
+    and the model's error, common to neighbouring points.  A record that never moved is known
+    to the resolution of the written coefficients (:data:`~cfd_cases.dictionaries.WRITE_PRECISION`
+    digits of an O(1) value), never exactly.
+    """
+    from .dictionaries import WRITE_PRECISION
+    from .spectra import mean_standard_error
+
+    spectrum = summary.get("spectrum")
+    if spectrum:
+        start, end = summary["window"]
+        sampling = mean_standard_error(spectrum["frequency"], spectrum["amplitude"], end - start)
+    else:
+        sampling = float(summary["CL_std"])
+    resolution = 10.0**-WRITE_PRECISION
+    return float(math.hypot(sampling, float(summary["settling_change"]), resolution))
 
 
 def read_result(path: Path | str) -> StaticResult | PlungeResult:

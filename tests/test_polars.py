@@ -316,11 +316,34 @@ def test_the_weighted_fit_trusts_the_certain_points(tmp_path):
     # the uncertain point has 1/2500 of the weight: the weighted curve passes within a tenth of
     # its 0.3 displacement, at most half as far off as the unweighted one
     assert off_weighted < 0.03 and off_weighted < 0.5 * off_gcv, (off_weighted, off_gcv)
-    # with equal uncertainties the weighted fit is the GCV fit
-    equal = Polar(polar.alpha_deg, polar.cl, polar.cd, cl_std=np.full(polar.cl.size, 0.1))
-    np.testing.assert_allclose(
-        fit_polar(equal, fit="weighted").cl(polar.alpha), fit_polar(equal).cl(polar.alpha)
-    )
+
+
+def test_the_weighted_fit_smooths_each_point_by_its_own_uncertainty():
+    """Points scattered about a smooth curve by their own σ (alternately 0.002 and 0.05): the
+    weighted spline, λ by Reinsch's criterion, leaves residuals as large as the σ (χ² = n, the
+    criterion) and is nearer the curve than the GCV spline, which takes one noise level for all,
+    at the precise points (over 20 draws: within the order of their σ, GCV at a fraction of the
+    others' 0.05)."""
+    from rom.polars.fits import lift_weights
+
+    a = np.arange(0.0, 20.01, 0.5)
+    truth = 1.2 * np.sin(np.radians(a) * 4.5)
+    std = np.where(np.arange(a.size) % 2 == 0, 0.002, 0.05)
+    precise = std == 0.002
+    rng = np.random.default_rng(7)
+    off_weighted, off_gcv = [], []
+    for _ in range(20):
+        cl = truth + std * rng.standard_normal(a.size)
+        polar = Polar(a, cl, 0.01 + 0 * a, cl_std=std)
+        weighted = fit_polar(polar, fit="weighted")
+        g = weighted.cl(polar.alpha)
+        chi2 = float(np.sum(lift_weights(polar) * (cl - g) ** 2))
+        assert chi2 == pytest.approx(a.size, rel=1e-4)
+        off_weighted.append(np.sqrt(np.mean((g - truth)[precise] ** 2)))
+        off_gcv.append(np.sqrt(np.mean((fit_polar(polar).cl(polar.alpha) - truth)[precise] ** 2)))
+    assert np.mean(off_weighted) < 0.5 * np.mean(off_gcv), (off_weighted, off_gcv)
+    # the residuals are of the points' σ (χ² = n), and so, at most, is the error at a point
+    assert np.mean(off_weighted) < 2 * 0.002
 
 
 def test_a_polar_set_chooses_its_fit_and_the_fit_records_it(tmp_path):

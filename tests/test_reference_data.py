@@ -18,6 +18,7 @@ import pytest
 
 from cfd_cases.acceptance import check_step_resolution
 from cfd_cases.campaign import run_static
+from cfd_cases.results import mean_lift_uncertainty
 from rom.polars import read_polar
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -62,11 +63,14 @@ def test_each_static_mean_settled(path):
 
 
 def test_the_polar_is_the_static_summaries():
+    """Its means, and each point's uncertainty (cl_std) as the summary gives it."""
     polar = read_polar(REFERENCE / "polar.csv")
-    means = {d["alpha_deg"]: (d["CL"], d["CD"]) for d in map(_load, STATICS)}
+    means = {
+        d["alpha_deg"]: (d["CL"], d["CD"], mean_lift_uncertainty(d)) for d in map(_load, STATICS)
+    }
     assert len(polar.alpha_deg) == len(means)
-    for a, cl, cd in zip(polar.alpha_deg, polar.cl, polar.cd, strict=True):
-        assert (cl, cd) == pytest.approx(means[round(float(a), 6)], rel=1e-7, abs=1e-9)
+    for a, *point in zip(polar.alpha_deg, polar.cl, polar.cd, polar.cl_std, strict=True):
+        assert tuple(point) == pytest.approx(means[round(float(a), 6)], rel=1e-7, abs=1e-9)
 
 
 def test_the_convergence_study_names_committed_summaries_of_each_case():

@@ -65,6 +65,8 @@ def plunge_validation(
     polar = read_polar(polar_csv, mirror=True)
     fit = fit_polar(polar.window(-30, 30))
     points = PchipCurve(polar.window(-30, 30))
+    # the spline weighted by each point's own uncertainty, where the polar carries it (cl_std)
+    weighted = None if polar.cl_std is None else fit_polar(polar.window(-30, 30), fit="weighted")
     # the ROM on the polar's own points: its lift curve (and with it Kirchhoff's x0) by PCHIP,
     # the spline's k_S; for the finite-amplitude averaging, which needs no C″_L,s
     on_points = replace(fit, cl_spline=points.interpolant)
@@ -104,6 +106,13 @@ def plunge_validation(
             "hgm": (reference_plunge, ("hgm", fit, a, p["k"], a_eff), {}),
             "hgm_pchip": (reference_plunge, ("hgm", points, a, p["k"], a_eff), {}),
         }
+        if weighted is not None:
+            models |= {
+                "theory_weighted": (averaged, (weighted, kin, settings, formulas), {}),
+                "theory_kirchhoff_weighted": (averaged, (weighted, kin, stall, formulas), {}),
+                "kirchhoff_weighted": (averaged, (weighted, kin, stall), finite),
+                "oye_weighted": (oye_plunge, (weighted, a, p["k"], a_eff), {}),
+            }
         means = {}
         for name, (model, args, kwargs) in models.items():
             c0 = time.process_time()
@@ -184,6 +193,7 @@ def _lift(record: Mapping) -> float:
     return record["CL_mean"] - record["CL_s"]
 
 
+WEIGHTED = "spline weighted by each point's uncertainty (Reinsch)"
 # the models of the ranking: column of plunge_validation, what it is, the lift curve it uses
 RANKED = (
     ("dCL_theory", "averaged theory O(ε²), (5.13)", "smoothing spline (GCV)"),
@@ -230,7 +240,19 @@ RANKED = (
         "quasi-steady: static points over α_eff(t)",
         "polar points (linear)",
     ),
+    ("dCL_theory_weighted", "averaged theory O(ε²), (5.13)", WEIGHTED),
+    (
+        "dCL_theory_kirchhoff_weighted",
+        "stall-aware ROM: Kirchhoff's lift at the lagged x_s, its averaged theory O(ε²)",
+        WEIGHTED,
+    ),
+    (
+        "dCL_kirchhoff_weighted",
+        "stall-aware ROM: Kirchhoff's lift at the lagged x_s, averaged at finite amplitude",
+        WEIGHTED,
+    ),
     ("dCL_oye", "Øye (1991), τ = 3 c/U", "smoothing spline (GCV)"),
+    ("dCL_oye_weighted", "Øye (1991), τ = 3 c/U", WEIGHTED),
     ("dCL_oye_pchip", "Øye (1991), τ = 3 c/U", "polar points (PCHIP)"),
     ("dCL_hgm", "Hansen, Gaunaa & Madsen (2004), published constants", "smoothing spline (GCV)"),
     (

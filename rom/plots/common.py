@@ -60,6 +60,23 @@ def draw_band(ax, x, table, column: str, color, label: str | None = None) -> Non
         )
 
 
+def fit_axis_to_values(ax, *values, margin: float = 0.15) -> bool:
+    """Set the y-axis to the range of the plotted central ``values`` (with ``margin`` of it
+    either side), so that a band far wider than every value (the O(ε²) series on a fit that
+    follows the points through the stall drop) does not squash them; return whether any band
+    or bar then reaches past the axes (the caller says so in the title)."""
+    v = np.concatenate([np.ravel(np.asarray(x, dtype=float)) for x in values])
+    v = v[np.isfinite(v)]
+    if v.size == 0:
+        return False
+    lo, hi = float(v.min()), float(v.max())
+    pad = margin * (hi - lo) if hi > lo else max(abs(hi), 1.0) * margin
+    before = ax.get_ylim()
+    ax.set_ylim(lo - pad, hi + pad)
+    after = ax.get_ylim()
+    return before[0] < after[0] - 1e-12 or before[1] > after[1] + 1e-12
+
+
 def band_yerr(table, column: str):
     """Error bars (below, above) of ``column`` from its band, or ``None`` without one; a band
     that does not hold the central value (it is not the members' median) clips to zero."""

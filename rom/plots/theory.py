@@ -6,7 +6,14 @@ import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 
-from .common import angle_grid, band_label, draw_band, has_band, polar_label
+from .common import (
+    angle_grid,
+    band_label,
+    draw_band,
+    fit_axis_to_values,
+    has_band,
+    polar_label,
+)
 
 __all__ = [
     "fig4_curvature",
@@ -203,11 +210,16 @@ def fig9a_mean_lift(fit, table: pd.DataFrame, cfd: pd.DataFrame | None = None) -
         label=r"mean $\bar C_L$, plunging (theory, O($\epsilon^2$))",
     )
     draw_band(ax, table["alpha_deg"], table, "CL_mean", "tab:blue", rf"$\bar C_L$, {band_label()}")
+    shown = [fit.polar.cl[shown], table["CL_mean"]]
     if cfd is not None and len(cfd):
         ax.plot(cfd["alpha_deg"], cfd["CL_mean"], "o", color="tab:red", label="URANS plunging")
+        shown.append(cfd["CL_mean"])
     ax.set_xlabel(r"$\alpha^*$ (deg)")
     ax.set_ylabel(r"$C_L$")
-    ax.set_title(f"Lift enhancement and deficiency, {polar_label(fit)}")
+    title = f"Lift enhancement and deficiency, {polar_label(fit)}"
+    if fit_axis_to_values(ax, *shown):
+        title += "\n(the band is clipped at the axes)"
+    ax.set_title(title)
     ax.legend(fontsize=8)
     ax.grid(alpha=0.3)
     return fig

@@ -7,7 +7,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 
-from .common import band_label, band_yerr, draw_band, has_band
+from .common import band_label, band_yerr, draw_band, fit_axis_to_values, has_band
 
 __all__ = [
     "fig9b_lift_change",
@@ -54,8 +54,9 @@ def fig9b_lift_change(table: pd.DataFrame) -> plt.Figure:
     ax.set_xlabel(r"$\alpha^*$ (deg)")
     ax.set_ylabel(r"$\bar C_L - C_{L,s}(\alpha^*)$")
     title = "Lift enhancement / deficiency due to plunging"
+    clipped = fit_axis_to_values(ax, *(table[c] for c, _ in bars))
     if any(has_band(table, c) for c, _ in bars):
-        title += f"\n(error bars: {band_label()})"
+        title += f"\n(error bars: {band_label()}" + ("; clipped at the axes)" if clipped else ")")
     ax.set_title(title)
     ax.legend(fontsize=7)
     ax.grid(alpha=0.3)
@@ -99,7 +100,11 @@ def fig14_thrust(table: pd.DataFrame) -> plt.Figure:
     ax.axhline(0, color="grey", lw=0.8)
     ax.set_xlabel(r"$\alpha^*$ (deg)")
     ax.set_ylabel(r"$\chi_T$ (> 0: thrust)")
-    ax.set_title("Thrust control parameter of plunging: theory vs URANS")
+    shown = [table[c] for c in ("chi_T_theory", "chi_T_rom", "chi_T_cfd") if c in table]
+    title = "Thrust control parameter of plunging: theory vs URANS"
+    if fit_axis_to_values(ax, *shown):
+        title += "\n(the band is clipped at the axes)"
+    ax.set_title(title)
     ax.legend(fontsize=8)
     ax.grid(alpha=0.3)
     return fig

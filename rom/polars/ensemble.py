@@ -6,9 +6,11 @@ scatter of the points (a URANS polar past stall scatters by 0.1 in C_L) and from
 fit (a smoothing spline, the same weighted by each point's σ, PCHIP through the points).  The
 ensemble holds both:
 
-* **the points, by a wild bootstrap** of the lift residuals of the central fit: each member's
+* **the points, by a wild bootstrap** of the lift residuals of each spline's fit: each member's
   data are c_i + r_i v_i with r_i = c_i − ĉ_i and v_i = ±1 with equal odds (Rademacher), so a
-  point that the curve misses by much moves by much, whatever the cause (the wild bootstrap
+  point that the curve misses by much moves by much, whatever the cause.  The residuals are the
+  GCV spline's for it and for PCHIP, and the weighted spline's own for it (of the points' σ:
+  Reinsch's criterion makes them so), one draw of signs per copy for all choices (the wild bootstrap
   needs no equal variances, and keeps every angle: a smoothing spline cannot take the repeated
   angles of a resampling with replacement). The perturbation goes on the points rather than on
   the fit ĉ, so that the members centre on the central fit (below). C_D is taken as measured (it
@@ -35,7 +37,6 @@ from .fits import (
     FIT_CHOICES,
     PolarFit,
     fit_polar,
-    lift_weights,
     recovered_smoothing,
     suction_data,
 )
@@ -112,44 +113,53 @@ def fit_ensemble(
     smoothing = {c: _smoothing_of(central, c) for c in choices if c != "pchip"}
     ks_data, _ = suction_data(polar, central.cd_friction)
     ks_lam = recovered_smoothing(polar.alpha, ks_data, central.ks_spline)
-    # the residuals of a smoothing spline (PCHIP passes through the points: it has none)
-    smooth = central if central.has_curvature else fit_polar(polar, cd_friction=central.cd_friction)
-    residual = polar.cl - smooth.cl(polar.alpha)
-    rng = np.random.default_rng(seed)
-    data = [polar.cl] if n_bootstrap == 0 else []
-    for _ in range(n_bootstrap):
-        # on the points, not on the fit: at a fixed λ the smoother is linear, so a member is
-        # the central fit plus the smoother's response to r∘v, centred on the central fit
-        # (around the fit it would be the fit smoothed twice, with less curvature at a peak)
-        data.append(polar.cl + residual * rng.choice((-1.0, 1.0), size=residual.size))
-    members = tuple(
-        m
-        for cl in data
-        for m in _members(replace(polar, cl=cl), choices, smoothing, ks_lam, central.cd_friction)
+    # each spline's residuals from its own fit (the weighted spline's are of the points' σ, the
+    # GCV spline's of its one noise level); PCHIP passes through the points and has none: it
+    # takes the GCV spline's
+    smooth = (
+        central if central.curve == "gcv" else fit_polar(polar, cd_friction=central.cd_friction)
     )
+    residual = {c: polar.cl - smooth.cl(polar.alpha) for c in choices}
+    if "weighted" in choices:
+        own = central if central.curve == "weighted" else None
+        own = own or fit_polar(polar, smoothing["weighted"], central.cd_friction, fit="weighted")
+        residual["weighted"] = polar.cl - own.cl(polar.alpha)
+    rng = np.random.default_rng(seed)
+    # one draw of signs per copy, shared by the choices: a copy is one perturbation of the
+    # points, fitted every admissible way
+    signs = [rng.choice((-1.0, 1.0), size=polar.cl.size) for _ in range(n_bootstrap)]
+    members = []
+    for v in signs or [np.zeros(polar.cl.size)]:
+        for c in choices:
+            # on the points, not on the fit: at a fixed λ the smoother is linear, so a member
+            # is the choice's fit plus the smoother's response to r∘v, centred on that fit
+            # (around the fit it would be the fit smoothed twice, less curved at a peak)
+            cl = polar.cl + residual[c] * v
+            members.append(
+                fit_polar(
+                    replace(polar, cl=cl),
+                    smoothing.get(c),
+                    cd_friction=central.cd_friction,
+                    fit=c,
+                    ks_lam=ks_lam,
+                )
+            )
+    members = tuple(members)
     return FitEnsemble(central, members, choices, n_bootstrap, seed, level)
 
 
 def _smoothing_of(central: PolarFit, choice: str) -> float | None:
     """The λ of the ``choice`` spline fit of ``central``'s points: ``central``'s own if it is
-    that fit and had λ given, else the one GCV chose (``None``: not recovered, GCV per member)."""
+    that fit and had λ given, the weighted fit's by Reinsch's criterion, else the one GCV chose
+    (``None``: not recovered, GCV per member)."""
     polar = central.polar
-    fit = central if central.curve == choice else None
-    if fit is not None and not np.isnan(fit.lam_cl):
-        return float(fit.lam_cl)
-    if fit is None:
+    if central.curve == choice:
+        fit = central
+    else:
         fit = fit_polar(polar, cd_friction=central.cd_friction, fit=choice)
-    w = lift_weights(polar) if choice == "weighted" else None
-    return recovered_smoothing(polar.alpha, polar.cl, fit.cl_spline, w)
-
-
-def _members(polar: Polar, choices, smoothing, ks_lam, cd_friction: float) -> list[PolarFit]:
-    """The fits of one member's data by each choice, every spline at its fixed λ and k_S at
-    ``ks_lam`` (no GCV search: a fit then costs milliseconds)."""
-    return [
-        fit_polar(polar, smoothing.get(c), cd_friction=cd_friction, fit=c, ks_lam=ks_lam)
-        for c in choices
-    ]
+    if not np.isnan(fit.lam_cl):  # given, or the weighted fit's own (Reinsch's criterion)
+        return float(fit.lam_cl)
+    return recovered_smoothing(polar.alpha, polar.cl, fit.cl_spline)
 
 
 def band_limits(values, level: float = 0.9) -> tuple[np.ndarray, np.ndarray]:

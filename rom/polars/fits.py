@@ -2,8 +2,11 @@
 
 * C_L,s: a smoothing cubic spline in α (radians), as the paper smooths its URANS curve "by cubic
   splines" (§6.2).  The smoothing parameter is chosen from the data by generalised
-  cross-validation (GCV, ``scipy.interpolate.make_smoothing_spline``) unless given.  Derivatives
-  are per radian.
+  cross-validation (GCV, ``scipy.interpolate.make_smoothing_spline``) unless given.  Where the
+  polar carries each point's standard uncertainty σ (``cl_std``), the ``weighted`` fit weights
+  each point by 1/σ² and, σ being known, chooses λ by Reinsch's criterion (1967) instead: the
+  smoothest spline whose residuals are as large as the points' uncertainties, Σ((C_L − g)/σ)² = n.
+  Derivatives are per radian.
 * C_D,f, the skin-friction drag of (5.16): by default the drag at zero lift (the interpolated C_D
   where C_L,s = 0), so that the suction C_S of (5.16) vanishes with the lift as (5.17) requires;
   overridable.
@@ -42,6 +45,7 @@ __all__ = [
     "recovered_smoothing",
     "suction_data",
     "lift_weights",
+    "reinsch_smoothing",
 ]
 
 # how the static lift curve is fitted (issue 15 item 5): the GCV smoothing spline (the default),
@@ -208,10 +212,8 @@ def _smooth(
     return spl, lam
 
 
-def recovered_smoothing(
-    x: np.ndarray, y: np.ndarray, spline, w: np.ndarray | None = None, rtol: float = 1e-6
-) -> float | None:
-    """The smoothing parameter λ of ``make_smoothing_spline(x, y, w)`` that reproduces
+def recovered_smoothing(x: np.ndarray, y: np.ndarray, spline, rtol: float = 1e-6) -> float | None:
+    """The smoothing parameter λ of ``make_smoothing_spline(x, y)`` that reproduces
     ``spline`` on ``x`` (SciPy chooses λ by GCV and does not return it): the λ whose fit is
     nearest ``spline``, searched on log λ, and ``None`` if none reproduces it to ``rtol`` of
     the data's range.  The fit of a fixed λ is linear in the data, which the bootstrap of an
@@ -222,7 +224,7 @@ def recovered_smoothing(
     scale = float(np.ptp(y)) or 1.0
 
     def misfit(log_lam: float) -> float:
-        fit = make_smoothing_spline(x, y, w=w, lam=10.0**log_lam)
+        fit = make_smoothing_spline(x, y, lam=10.0**log_lam)
         return float(np.max(np.abs(fit(x) - target)))
 
     grid = np.arange(-14.0, 6.01, 1.0)  # a coarse scan first: the misfit need not be unimodal
@@ -249,13 +251,42 @@ def suction_data(polar: Polar, cd_friction: float, ks_min_cl: float = 0.1):
 
 
 def lift_weights(polar: Polar) -> np.ndarray:
-    """Relative weights 1/σ² of the weighted fit from the polar's ``cl_std``, the best point 1."""
+    """The weights 1/σ² of the weighted fit, σ the polar's ``cl_std``."""
     if polar.cl_std is None:
         raise PolarError(
             f"{polar.source}: the weighted fit needs each point's uncertainty, a cl_std "
             "column, and this polar has none; add it or use --fit gcv (or pchip)"
         )
-    return polar.cl_std.min() ** 2 / polar.cl_std**2
+    return 1.0 / polar.cl_std**2
+
+
+def reinsch_smoothing(x: np.ndarray, y: np.ndarray, sigma: np.ndarray) -> float:
+    """The smoothing parameter λ of ``make_smoothing_spline(x, y, w=1/σ²)`` by Reinsch's
+    criterion (Numer. Math. 10, 1967): the weighted residual sum χ²(λ) = Σ((y − g)/σ)² equals
+    the number of points n, its expectation for data scattered by their σ about a smooth curve.
+    GCV, which estimates the noise from the data, is not for points whose noise is known (with
+    uncertainties spanning decades it picks the straight line).  χ² rises with λ from 0 (the
+    interpolating spline): the root is bracketed on log λ and found by Brent's method; if even the
+    straight line fits within the uncertainties, λ is the bracket's top (that line)."""
+    from scipy.optimize import brentq
+
+    w = 1.0 / np.asarray(sigma, float) ** 2
+    n = len(x)
+
+    def excess(log_lam: float) -> float:
+        g = make_smoothing_spline(x, y, w=w, lam=10.0**log_lam)
+        return float(np.log(np.sum(w * (y - g(x)) ** 2) / n + 1e-300))
+
+    lo, hi = -2.0, 2.0  # λ in units of the weights: widen until the sign changes
+    while excess(lo) > 0 and lo > -60:
+        lo -= 4.0
+    while excess(hi) < 0 and hi < 60:
+        hi += 4.0
+    if excess(hi) < 0:
+        return 10.0**hi
+    if excess(lo) > 0:  # pragma: no cover - the interpolating spline has χ² = 0
+        return 10.0**lo
+    return 10.0 ** brentq(excess, lo, hi, xtol=1e-6)
 
 
 def fit_polar(
@@ -280,8 +311,9 @@ def fit_polar(
         Below this |C_L| the suction parameter is held (0/0 in (5.17)).
     fit
         The lift curve: ``gcv`` (smoothing spline, λ by generalised cross-validation unless
-        ``lam``), ``weighted`` (the same, each point weighted by 1/σ² with σ the polar's
-        ``cl_std``: a point known to ±0.01 pulls the curve harder than one known to ±0.1) or
+        ``lam``), ``weighted`` (each point weighted by 1/σ² with σ the polar's ``cl_std``: a
+        point known to ±0.01 pulls the curve harder than one known to ±0.1; λ by Reinsch's
+        criterion, :func:`reinsch_smoothing`, unless ``lam``) or
         ``pchip`` (shape-preserving cubic through the points; no C″_L,s).  C_D and k_S are
         fitted as for ``gcv`` in every case.
     ks_lam
@@ -293,7 +325,9 @@ def fit_polar(
     if fit == "pchip":
         cl_spline, lam_used = PchipCurve(polar).interpolant, float("nan")
     elif fit == "weighted":
-        cl_spline, lam_used = _smooth(a, polar.cl, lam, lift_weights(polar))
+        w = lift_weights(polar)
+        lam = reinsch_smoothing(a, polar.cl, polar.cl_std) if lam is None else lam
+        cl_spline, lam_used = _smooth(a, polar.cl, lam, w)
     else:
         cl_spline, lam_used = _smooth(a, polar.cl, lam)
     cd_spline = make_interp_spline(a, polar.cd, k=1)  # drag enters only through its value

@@ -18,6 +18,8 @@ from pathlib import Path
 
 import numpy as np
 
+from cfd_cases.results import mean_lift_uncertainty
+
 from .polar import MIN_POINTS, Polar, PolarError, read_polar, read_xfoil
 
 __all__ = [
@@ -242,6 +244,8 @@ def cfd_polar(summaries: list[dict]) -> tuple[Polar, dict]:
         a,
         np.array([s["CL"] for s in rows]),
         np.array([s["CD"] for s in rows]),
+        # each point's own uncertainty, for the fit weighted by it (fit: weighted)
+        cl_std=np.array([mean_lift_uncertainty(s) for s in rows]),
         airfoil=prov.get("airfoil", ""),
         reynolds=prov.get("reynolds"),
         source=f"OpenFOAM {prov['solver']}, {prov['turbulence_model']}, "
@@ -254,6 +258,9 @@ def cfd_polar(summaries: list[dict]) -> tuple[Polar, dict]:
         "wall_time_s": {f"{s['alpha_deg']:g}": s["provenance"]["wall_time_s"] for s in rows},
         "methods": {f"{s['alpha_deg']:g}": s["method"] for s in rows},
         "settling_change": {f"{s['alpha_deg']:g}": s["settling_change"] for s in rows},
+        "cl_std": "each point's standard uncertainty of its mean C_L: the standard error of the "
+        "time mean (from its lift spectrum; a steady run's iteration wobble) and the settling "
+        "change, in quadrature (cfd_cases.results.mean_lift_uncertainty)",
     }
     return polar, provenance
 
