@@ -71,8 +71,8 @@ def _plunge(alpha, cl_mean, cd_mean, k=0.5, a_eff=5.0):
 def test_the_model_ranking_scores_every_model_on_the_same_cases():
     """model_ranking: RMS and largest error of each model's ΔC̄_L against the URANS column of
     the same table, the sign count leaving out the cases too small to have one, sorted best
-    first; nothing is fitted to the URANS."""
-    from rom.analysis.validation import RANKED, model_ranking
+    first; nothing is fitted to the URANS but what FITTED names."""
+    from rom.analysis.validation import FITTED, RANKED, model_ranking
 
     urans = np.array([0.0, -0.015, -0.062, 0.44, 0.49])
     table = pd.DataFrame({"dCL_cfd": urans})
@@ -87,7 +87,39 @@ def test_the_model_ranking_scores_every_model_on_the_same_cases():
         assert ranking.loc[col, "max_abs_dCL"] == pytest.approx(err.abs().max(), rel=1e-12)
     assert ranking.loc["dCL_theory", "sign_agreement"] == "0/3"  # 0 and -0.015: below 0.02
     assert list(ranking["rms_dCL"]) == sorted(ranking["rms_dCL"])
-    assert (ranking["fitted_to_urans"] == "nothing").all() and (ranking["cases"] == 5).all()
+    # nothing fitted to the URANS, but the cross-validated lag, which the table names
+    fitted = ranking["fitted_to_urans"] != "nothing"
+    assert set(ranking.index[fitted]) == set(FITTED) and (ranking["cases"] == 5).all()
+    assert all("other half" in ranking.loc[c, "fitted_to_urans"] for c in FITTED)
+
+
+def test_the_cross_validated_lag_of_a_case_is_fitted_on_the_other_fold():
+    """Each case's τ̂₁ is the grid lag that fits the other fold best, whatever fits itself:
+    fold A (alternate cases from the first) is best at the grid's third lag, fold B at its
+    sixth, so A's cases are predicted at the sixth and B's at the third."""
+    from rom.analysis.validation import (
+        CROSS_VALIDATED,
+        SEPARATION_LAG_GRID,
+        _cross_validated_lag,
+        cross_validation_folds,
+    )
+
+    urans = np.array([0.0, -0.02, -0.06, 0.44, 0.51, 0.27])
+    table = pd.DataFrame({"dCL_cfd": urans})
+    fold_a, fold_b = cross_validation_folds(urans.size)
+    best = {**dict.fromkeys(fold_a.tolist(), 2), **dict.fromkeys(fold_b.tolist(), 5)}
+    lagged = [
+        [
+            ({"CL_mean": 1.0 + u + 0.01 * abs(j - best[i]), "CL_s": 1.0, "CD_mean": None}, 1.0)
+            for j in range(len(SEPARATION_LAG_GRID))
+        ]
+        for i, u in enumerate(urans)
+    ]
+    out = _cross_validated_lag(table, lagged)
+    assert list(out["tau1_hat_cv"].iloc[fold_a]) == [SEPARATION_LAG_GRID[5]] * fold_a.size
+    assert list(out["tau1_hat_cv"].iloc[fold_b]) == [SEPARATION_LAG_GRID[2]] * fold_b.size
+    # so every case is scored 0.03 off (three grid steps from its own best)
+    np.testing.assert_allclose(out[f"dCL_{CROSS_VALIDATED}"] - urans, 0.03, atol=1e-12)
 
 
 def test_the_model_ranking_scores_mean_lift_drag_and_cost_where_a_model_has_them():

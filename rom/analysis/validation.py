@@ -72,7 +72,7 @@ def plunge_validation(
     on_points = replace(fit, cl_spline=points.interpolant)
     if ensemble is None:
         ensemble = prediction_ensemble(fit, config, needs_curvature=False)
-    rows = []
+    rows, lagged = [], []
     plunges = sorted(plunges, key=lambda s: s["alpha_star_deg"])
     for p in plunges:
         a = p["alpha_star_deg"]
@@ -118,6 +118,13 @@ def plunge_validation(
             c0 = time.process_time()
             record = model(*args, **kwargs)
             means |= _model_means(name, record, 1e3 * (time.process_time() - c0))
+        # the stall-aware ROM on the points at every separation lag of the grid, for the lag
+        # chosen by cross-validation (:func:`_cross_validated_lag`)
+        lagged.append([])
+        for tau in SEPARATION_LAG_GRID:
+            c0 = time.process_time()
+            record = averaged(on_points, kin, replace(stall, tau1_hat=tau), method="finite")
+            lagged[-1].append((record, 1e3 * (time.process_time() - c0)))
         rows.append(
             {
                 "alpha_star_deg": a,
@@ -146,6 +153,8 @@ def plunge_validation(
             }
         )
     table = pd.DataFrame(rows)
+    if len(rows) >= 2:
+        table = _cross_validated_lag(table, lagged)
     if ensemble is not None:
         table = pd.concat([table, _bands(ensemble, plunges, config, formulas)], axis=1)
     return table, fit, ensemble
@@ -189,6 +198,38 @@ def _by_kinematics(plunges: list[dict]) -> dict[tuple[float, float], np.ndarray]
     return {key: np.array(idx) for key, idx in groups.items()}
 
 
+# separation lags τ̂₁ = Uτ/b the cross-validation chooses from: the paper's 2, Hansen–Gaunaa–
+# Madsen's T_f = 3 (in c/2U), Øye's 3–4 c/U (6–8), and longer, up to 12 c/U, a lag that leaves
+# x_s nearly frozen over a cycle at k = 0.5 (k τ̂₁ = 12)
+SEPARATION_LAG_GRID = (1.0, 2.0, 3.0, 4.0, 6.0, 8.0, 12.0, 16.0, 24.0)
+CROSS_VALIDATED = "kirchhoff_pchip_cv"
+
+
+def cross_validation_folds(n: int) -> list[np.ndarray]:
+    """Two folds of ``n`` cases sorted by α*: alternate cases, so that each fold spans the
+    attached, the stall and the post-stall angles."""
+    return [np.arange(0, n, 2), np.arange(1, n, 2)]
+
+
+def _cross_validated_lag(table: pd.DataFrame, lagged: list[list]) -> pd.DataFrame:
+    """The stall-aware ROM on the points (``kirchhoff_pchip``) with its separation lag τ̂₁
+    fitted, not taken from the paper: each fold's cases are predicted with the τ̂₁ of
+    :data:`SEPARATION_LAG_GRID` that minimises the RMS error of ΔC̄_L over the *other* fold
+    (:func:`cross_validation_folds`), so that no case is scored by a constant fitted to it.
+    ``lagged[i][j]``: case i's (record, CPU ms) at the grid's j-th lag.  Adds the model's
+    columns (suffix :data:`CROSS_VALIDATED`) and ``tau1_hat_cv``, the lag each case used."""
+    urans = table["dCL_cfd"].to_numpy()
+    error = np.array([[_lift(r) for r, _ in case] for case in lagged]) - urans[:, None]
+    chosen = np.empty(len(table), dtype=int)
+    folds = cross_validation_folds(len(table))
+    for fold, other in ((folds[0], folds[1]), (folds[1], folds[0])):
+        chosen[fold] = int(np.argmin(np.sqrt(np.mean(error[other] ** 2, axis=0))))
+    cols = [_model_means(CROSS_VALIDATED, *lagged[i][j]) for i, j in enumerate(chosen)]
+    out = pd.concat([table, pd.DataFrame(cols, index=table.index)], axis=1)
+    out["tau1_hat_cv"] = [SEPARATION_LAG_GRID[j] for j in chosen]
+    return out
+
+
 def _lift(record: Mapping) -> float:
     return record["CL_mean"] - record["CL_s"]
 
@@ -221,6 +262,12 @@ RANKED = (
     (
         "dCL_kirchhoff_pchip",
         "stall-aware ROM: Kirchhoff's lift at the lagged x_s, averaged at finite amplitude",
+        "polar points (PCHIP)",
+    ),
+    (
+        f"dCL_{CROSS_VALIDATED}",
+        "stall-aware ROM: Kirchhoff's lift at the lagged x_s, averaged at finite amplitude, "
+        "τ̂₁ cross-validated",
         "polar points (PCHIP)",
     ),
     (
@@ -263,6 +310,13 @@ RANKED = (
 )
 
 
+# what a ranked model has fitted to the URANS sweep, and how it is kept off the cases it scores
+FITTED = {
+    f"dCL_{CROSS_VALIDATED}": "τ̂₁ on the other half of the cases (2 folds of alternate α*; "
+    "column tau1_hat_cv)",
+}
+
+
 def _model_means(name: str, record: Mapping, cpu_ms: float) -> dict[str, float]:
     """A model's cycle means as columns of :func:`plunge_validation`, suffixed by its name: the
     mean-lift change ΔC̄_L from its own C_L,s(α*), C̄_L itself, the drag change ΔC̄_D (NaN for a
@@ -286,9 +340,10 @@ def model_ranking(table: pd.DataFrame, small: float = 0.02, small_drag: float = 
     model with uncertainty bands (``<column>_lo``/``_hi``) in how
     many cases the URANS ΔC̄_L lies within its band.  A model's ΔC̄_L is taken from its own
     C_L,s(α*), its C̄_L error includes how far its lift curve is off the static point.  Columns
-    a table lacks (a model of lift alone has no drag) are NaN.  No model has a constant fitted
-    to these URANS cases: the ROM's come from the paper, Øye's and HGM's from their
-    publications; all use the URANS static polar."""
+    a table lacks (a model of lift alone has no drag) are NaN.  The constants come from the
+    paper (the ROM's) and the models' publications (Øye's, HGM's); the one model with a constant
+    fitted to these URANS cases fits it on one half and is scored on the other
+    (``fitted_to_urans``, :data:`FITTED`).  All use the URANS static polar."""
     urans = table["dCL_cfd"].to_numpy()
     signed = np.abs(urans) >= small
     rows = []
@@ -302,7 +357,7 @@ def model_ranking(table: pd.DataFrame, small: float = 0.02, small_drag: float = 
             "model": model,
             "lift_curve": curve,
             "column": col,
-            "fitted_to_urans": "nothing",
+            "fitted_to_urans": FITTED.get(col, "nothing"),
             "cases": len(err),
             "rms_dCL": _rms(err),
             "max_abs_dCL": float(np.abs(err).max()),
