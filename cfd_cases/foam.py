@@ -6,7 +6,7 @@ import os
 from collections.abc import Mapping
 from pathlib import Path
 
-from foamlib import FoamFieldFile, FoamFile
+from foamlib import FoamCase, FoamFieldFile, FoamFile
 
 __all__ = ["DimensionSet", "digits", "words", "write_foam_file", "foam_env", "time_directories"]
 
@@ -80,11 +80,6 @@ def foam_env() -> dict[str, str]:
 
 
 def time_directories(case: Path | str) -> list[tuple[float, Path]]:
-    """The time directories of a case (``0``, ``5.5``, ``1e-05`` …) with their times, sorted."""
-    out = []
-    for p in Path(case).iterdir():
-        try:
-            out.append((float(p.name), p))
-        except ValueError:
-            continue
-    return sorted(out)
+    """The time directories of a case (``0``, ``5.5``, ``1e-05`` …) with their times, sorted,
+    as foamlib's :class:`foamlib.FoamCase` finds them."""
+    return [(t.time, t.path) for t in FoamCase(case)]

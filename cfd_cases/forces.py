@@ -21,34 +21,35 @@ class ForceError(ValueError):
 
 
 def _read_one(path: Path) -> pd.DataFrame:
-    header = None
-    rows = []
-    for line in path.read_text().splitlines():
-        if line.startswith("#"):
-            names = line[1:].split()
-            if names and names[0] == "Time":
-                header = names
-            continue
-        if line.strip():
-            rows.append(line.split())
-    if header is None:
-        raise ForceError(f"{path}: no '# Time …' header line; is this a forceCoeffs file?")
+    """One ``coefficient.dat`` as foamlib's table reader parses it (columns named by the last
+    ``#`` line of its head), checked: the required columns, no non-numbers; a last row cut short
+    (a run stopped mid-write) is dropped, any other short row refused."""
+    from foamlib.postprocessing.table_reader import read_dat
+
+    try:
+        df = read_dat(path)
+    except (ValueError, pd.errors.ParserError) as e:  # no data rows, or rows of mixed width
+        raise ForceError(f"{path}: cannot be read as a table ({e})") from e
+    header = [c for c in df.columns if isinstance(c, str)]
+    if "Time" not in header:
+        raise ForceError(
+            f"{path}: no '# Time …' header line naming every column; is this a forceCoeffs file?"
+        )
     missing = [c for c in REQUIRED if c not in header]
     if missing:
         raise ForceError(f"{path}: column(s) {', '.join(missing)} missing (found {header})")
-    if not rows:
+    df = df.apply(pd.to_numeric, errors="coerce")
+    short = df.isna().any(axis=1).to_numpy()
+    if short.size and short[-1]:
+        df, short = df.iloc[:-1], short[:-1]  # a cut last line: a run stopped mid-write
+    if short.any():
+        i = int(short.argmax())
+        raise ForceError(
+            f"{path}: data row {i + 1} has a missing or non-number entry (NaN? a cut line?)"
+        )
+    if df.empty:
         raise ForceError(f"{path}: no data rows")
-    width = len(header)
-    bad = [i for i, r in enumerate(rows) if len(r) != width]
-    if bad:
-        rows = [r for i, r in enumerate(rows) if i not in set(bad)]
-        if bad[0] != len(rows):  # a cut last line is a run stopped mid-write; anything else is not
-            raise ForceError(f"{path}: data row {bad[0] + 1} has the wrong number of columns")
-    df = pd.DataFrame(rows, columns=header).apply(pd.to_numeric, errors="coerce")
-    if df[list(REQUIRED)].isna().any().any():
-        i = int(df[list(REQUIRED)].isna().any(axis=1).to_numpy().argmax())
-        raise ForceError(f"{path}: data row {i + 1} holds a non-number (NaN?) in Time/Cd/Cl")
-    return df
+    return df.reset_index(drop=True)
 
 
 def read_force_coefficients(case: Path | str, name: str = "forceCoeffs1") -> pd.DataFrame:

@@ -130,6 +130,22 @@ def test_force_coefficients_by_header_names_and_restarts(tmp_path):
         read_force_coefficients(tmp_path / "bad")
 
 
+def test_a_force_table_cut_at_its_end_is_read_and_one_cut_inside_is_refused(tmp_path):
+    """A run stopped mid-write leaves its last row short: that row is dropped.  A short or
+    non-number row anywhere else is not a record to trust: refused, naming the file and row."""
+    path = tmp_path / "postProcessing" / "forceCoeffs1" / "0" / "coefficient.dat"
+    t = np.arange(1, 6, dtype=float)
+    _coeff_file(path, ["Time", "Cd", "Cl"], t, [np.full(5, 0.02), np.full(5, 0.5)])
+    path.write_text(path.read_text() + "6\t0.0")  # cut in the middle of its row
+    df = read_force_coefficients(tmp_path)
+    assert list(df["Time"]) == list(t) and (df["Cl"] == 0.5).all()
+    lines = path.read_text().splitlines()
+    lines[4] = "2\t0.02\tnan"  # the second data row
+    path.write_text("\n".join(lines[:-1]) + "\n")
+    with pytest.raises(ForceError, match=r"coefficient.dat: data row 2 .*non-number"):
+        read_force_coefficients(tmp_path)
+
+
 def test_settling_and_periodicity_tests():
     t = np.linspace(0, 100, 2001)
     df = pd.DataFrame({"Time": t, "Cl": 0.5 + 0.1 * np.exp(-t / 5), "Cd": 0.01 + 0 * t})
