@@ -39,13 +39,14 @@ workflow-checks:
 	$(SNAKEMAKE) --cores 2 --quiet rules --configfile .test/config/config.yaml .test/config/cfd.yaml
 
 # External tools the tests run for real: XFOIL (under a virtual display), OpenFOAM v1912,
-# Chromium (the report's screenshot) and Slurm (a one-node cluster for the SLURM profile).
+# Chromium (the report's screenshot) and Slurm (a one-node cluster for the SLURM profile, with
+# and without its accounting database, slurmdbd on MariaDB).
 # Installed from Debian when missing and we are root; otherwise their tests skip with a
 # message (and fail under CI=true).
 system-tools:
-	@if ! command -v xfoil >/dev/null || ! command -v xvfb-run >/dev/null || ! command -v pimpleFoam >/dev/null || ! command -v chromium >/dev/null || ! command -v sbatch >/dev/null; then \
+	@if ! command -v xfoil >/dev/null || ! command -v xvfb-run >/dev/null || ! command -v pimpleFoam >/dev/null || ! command -v chromium >/dev/null || ! command -v sbatch >/dev/null || ! command -v slurmdbd >/dev/null || ! command -v mariadbd >/dev/null; then \
 	  if [ "$$(id -u)" = 0 ]; then \
-	    apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq xfoil xvfb xauth openfoam chromium slurm-wlm munge; \
+	    apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq xfoil xvfb xauth openfoam chromium slurm-wlm munge slurmdbd mariadb-server; \
 	  else echo "note: xfoil/xvfb/openfoam/chromium/slurm missing and not root: their tests will be skipped"; fi; \
 	fi
 

@@ -2,8 +2,10 @@
 # (needs `pip install snakemake-executor-plugin-slurm`). Resources per rule below; the rules'
 # own `resources:` give the defaults. The CFD rules take their threads (and OpenFOAM's
 # numberOfSubdomains) from the single config key cfd.processes.
-# A Slurm without an accounting database (a plain Debian slurm-wlm): add
-# `--slurm-status-command squeue --slurm-no-account` (tests/test_slurm.py runs it so).
+# A Slurm with an accounting database (slurmdbd): give your account, `slurm_account: NAME`
+# under default-resources (the plugin's guess of it fails in 2.8.0). A Slurm without one (a
+# plain Debian slurm-wlm): add `--slurm-status-command squeue --slurm-no-account`.
+# tests/test_slurm.py runs both on a one-node Slurm.
 executor: slurm
 jobs: 50
 latency-wait: 60
