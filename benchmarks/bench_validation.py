@@ -10,7 +10,6 @@ cores the wall time says more about the machine's load than about the code.
 
 from __future__ import annotations
 
-import json
 import resource
 import subprocess
 import sys
@@ -20,6 +19,7 @@ from pathlib import Path
 import numpy as np
 import yaml
 
+from cfd_cases.results import PlungeResult
 from rom.analysis.validation import plunge_validation
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -28,7 +28,7 @@ ROOT = Path(__file__).resolve().parents[1]
 def main() -> None:
     config = yaml.safe_load((ROOT / "config/config.yaml").read_text())
     reference = ROOT / config["cfd"]["reference"]
-    plunges = [json.loads(p.read_text()) for p in sorted((reference / "plunge").glob("a*.json"))]
+    plunges = [PlungeResult.from_json(p) for p in sorted((reference / "plunge").glob("a*.json"))]
     wall, cpu = [], []
     for _ in range(3):
         t0, c0 = time.perf_counter(), time.process_time()

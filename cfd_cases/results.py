@@ -156,8 +156,15 @@ class PlungeResult(_Record):
         provenance=dict,
     )
     alpha_star_deg: ClassVar = _Number()
+    k: ClassVar = _Number()
+    H: ClassVar = _Number()
     CL_mean: ClassVar = _Number()
     CD_mean: ClassVar = _Number()
+
+    @property
+    def a_eff_deg(self) -> float:
+        """The effective amplitude A_eff = atan(H k) of the plunge (degrees)."""
+        return math.degrees(math.atan(self.H * self.k))
 
 
 def mean_lift_uncertainty(summary: Mapping) -> float:

@@ -7,6 +7,7 @@ import pandas as pd
 import pytest
 import yaml
 
+from cfd_cases.results import PlungeResult
 from rom.analysis.tables import plunge_table
 from rom.analysis.theodorsen import lesp_table, theodorsen
 from rom.polars.fits import load_fit
@@ -52,20 +53,24 @@ def test_lesp_oscillates_about_sin_alpha_star(config):
 
 
 def _plunge(alpha, cl_mean, cd_mean, k=0.5, a_eff=5.0):
-    return {
-        "alpha_star_deg": alpha,
-        "H": np.tan(np.radians(a_eff)) / k,
-        "k": k,
-        "CL_mean": cl_mean,
-        "CD_mean": cd_mean,
-        "periodicity": 1e-4,
-        "cycles_run": 8,
-        "cycle_means": {"CL": [cl_mean] * 8, "CD": [cd_mean] * 8},
-        "periodicity_tolerance": 5e-3,
-        "response_period_cycles": 1,
-        "provenance": {"mesh_level": "coarse", "cells": 14300, "steps_per_cycle": 430},
-        "spec": {"time_scheme": "Euler"},
-    }
+    """A plunging case's result record, as the workflow reads it from a summary."""
+    return PlungeResult.from_dict(
+        {
+            "alpha_star_deg": alpha,
+            "H": np.tan(np.radians(a_eff)) / k,
+            "k": k,
+            "CL_mean": cl_mean,
+            "CD_mean": cd_mean,
+            "periodicity": 1e-4,
+            "cycles_run": 8,
+            "cycle_means": {"CL": [cl_mean] * 8, "CD": [cd_mean] * 8},
+            "periodicity_tolerance": 5e-3,
+            "response_period_cycles": 1,
+            "last_cycle": {"t_over_T": [0.0, 1.0], "Cl": [cl_mean, cl_mean]},
+            "provenance": {"mesh_level": "coarse", "cells": 14300, "steps_per_cycle": 430},
+            "spec": {"time_scheme": "Euler"},
+        }
+    )
 
 
 def test_the_model_ranking_scores_every_model_on_the_same_cases():

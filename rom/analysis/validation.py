@@ -12,6 +12,8 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from cfd_cases.results import PlungeResult
+
 from ..numerics.reference_models import oye_plunge, reference_plunge
 from ..polars import Polar, PolarError, read_polar
 from ..polars.ensemble import FitEnsemble
@@ -36,7 +38,7 @@ __all__ = [
 
 def plunge_validation(
     polar_csv: Path | str,
-    plunges: list[dict],
+    plunges: list[PlungeResult],
     config: Mapping,
     formulas=None,
     ensemble: FitEnsemble | None = None,
@@ -73,18 +75,18 @@ def plunge_validation(
     if ensemble is None:
         ensemble = prediction_ensemble(fit, config, needs_curvature=False)
     rows, lagged = [], []
-    plunges = sorted(plunges, key=lambda s: s["alpha_star_deg"])
+    plunges = sorted(plunges, key=lambda s: s.alpha_star_deg)
     for p in plunges:
-        a = p["alpha_star_deg"]
-        kin = Kinematics(a, H=p["H"], k=p["k"])
+        a, k = p.alpha_star_deg, p.k
+        kin = Kinematics(a, H=p.H, k=k)
         # the paper's ROM for the paper's rows, whatever rom.stall_model the figures use
         settings = settings_from_config(config, suction="alpha", stall_model="none")
         stall = replace(settings, stall_model="kirchhoff")
         oye_form = replace(settings, stall_model="oye")
         cl_s = float(np.interp(a, polar.alpha_deg, polar.cl))
         cd_s = float(np.interp(a, polar.alpha_deg, polar.cd))
-        q = p["H"] ** 2 * p["k"] ** 2 / 4
-        a_eff = float(np.degrees(np.arctan(p["H"] * p["k"])))
+        q = p.H**2 * k**2 / 4
+        a_eff = p.a_eff_deg
         # every ranked model, by its column suffix: the call giving its cycle means
         finite = {"method": "finite"}
         models = {
@@ -100,18 +102,18 @@ def plunge_validation(
             # the stall-aware ROM in Øye's form: x_s C_L,att + (1 − x_s) C_L,fs
             "oye_form": (averaged, (fit, kin, oye_form), finite),
             "oye_form_pchip": (averaged, (on_points, kin, oye_form), finite),
-            "quasi_steady_polar": (_quasi_steady_means, (polar, a, p["H"], p["k"]), {}),
-            "oye": (oye_plunge, (fit, a, p["k"], a_eff), {}),
-            "oye_pchip": (oye_plunge, (points, a, p["k"], a_eff), {}),
-            "hgm": (reference_plunge, ("hgm", fit, a, p["k"], a_eff), {}),
-            "hgm_pchip": (reference_plunge, ("hgm", points, a, p["k"], a_eff), {}),
+            "quasi_steady_polar": (_quasi_steady_means, (polar, a, p.H, k), {}),
+            "oye": (oye_plunge, (fit, a, k, a_eff), {}),
+            "oye_pchip": (oye_plunge, (points, a, k, a_eff), {}),
+            "hgm": (reference_plunge, ("hgm", fit, a, k, a_eff), {}),
+            "hgm_pchip": (reference_plunge, ("hgm", points, a, k, a_eff), {}),
         }
         if weighted is not None:
             models |= {
                 "theory_weighted": (averaged, (weighted, kin, settings, formulas), {}),
                 "theory_kirchhoff_weighted": (averaged, (weighted, kin, stall, formulas), {}),
                 "kirchhoff_weighted": (averaged, (weighted, kin, stall), finite),
-                "oye_weighted": (oye_plunge, (weighted, a, p["k"], a_eff), {}),
+                "oye_weighted": (oye_plunge, (weighted, a, k, a_eff), {}),
             }
         means = {}
         for name, (model, args, kwargs) in models.items():
@@ -129,17 +131,15 @@ def plunge_validation(
             {
                 "alpha_star_deg": a,
                 "CL_s_cfd": cl_s,
-                "CL_mean_cfd": p["CL_mean"],
-                "dCL_cfd": p["CL_mean"] - cl_s,
+                "CL_mean_cfd": p.CL_mean,
+                "dCL_cfd": p.CL_mean - cl_s,
                 # a percentage of a lift near zero (α* ≈ 0) means nothing
-                "dCL_cfd_percent": 100 * (p["CL_mean"] - cl_s) / cl_s
-                if abs(cl_s) > 0.05
-                else np.nan,
+                "dCL_cfd_percent": 100 * (p.CL_mean - cl_s) / cl_s if abs(cl_s) > 0.05 else np.nan,
                 **{k: v for k, v in means.items() if k.startswith("dCL_")},
                 "CD_s_cfd": cd_s,
-                "CD_mean_cfd": p["CD_mean"],
-                "dCD_cfd": p["CD_mean"] - cd_s,
-                "chi_T_cfd": -(p["CD_mean"] - cd_s) / q,
+                "CD_mean_cfd": p.CD_mean,
+                "dCD_cfd": p.CD_mean - cd_s,
+                "chi_T_cfd": -(p.CD_mean - cd_s) / q,
                 "chi_T_theory": means.pop("chi_T_theory"),
                 "chi_T_rom": means.pop("chi_T_rom"),
                 "periodicity": p["periodicity"],
@@ -160,12 +160,14 @@ def plunge_validation(
     return table, fit, ensemble
 
 
-def _bands(ensemble: FitEnsemble, plunges: list[dict], config: Mapping, formulas) -> pd.DataFrame:
+def _bands(
+    ensemble: FitEnsemble, plunges: list[PlungeResult], config: Mapping, formulas
+) -> pd.DataFrame:
     """The ensemble's bands of the plunging cases ``plunges`` (see :func:`plunge_validation`),
     one row per case in their order.  Cases of one (H, k) are one vectorised call per member."""
     settings = settings_from_config(config, suction="alpha", stall_model="none")
     stall = replace(settings, stall_model="kirchhoff")
-    alpha = np.array([p["alpha_star_deg"] for p in plunges], dtype=float)
+    alpha = np.array([p.alpha_star_deg for p in plunges], dtype=float)
     columns = ("dCL_theory", "chi_T_theory", "dCL_finite_pchip", "dCL_kirchhoff_pchip")
     columns += ("dCL_oye_pchip",)
     bands: dict[str, np.ndarray] = {c: np.empty((2, alpha.size)) for c in columns}
@@ -190,11 +192,11 @@ def _bands(ensemble: FitEnsemble, plunges: list[dict], config: Mapping, formulas
     return pd.DataFrame(out)
 
 
-def _by_kinematics(plunges: list[dict]) -> dict[tuple[float, float], np.ndarray]:
+def _by_kinematics(plunges: list[PlungeResult]) -> dict[tuple[float, float], np.ndarray]:
     """Indices of the cases of each (H, k)."""
     groups: dict[tuple[float, float], list[int]] = {}
     for i, p in enumerate(plunges):
-        groups.setdefault((float(p["H"]), float(p["k"])), []).append(i)
+        groups.setdefault((p.H, p.k), []).append(i)
     return {key: np.array(idx) for key, idx in groups.items()}
 
 
@@ -428,7 +430,7 @@ def _rms(err: np.ndarray) -> float:
 
 
 def branch_validation(
-    polars: Mapping[str, Path | str], plunges: list[dict], config: Mapping, formulas=None
+    polars: Mapping[str, Path | str], plunges: list[PlungeResult], config: Mapping, formulas=None
 ) -> tuple[pd.DataFrame, pd.DataFrame]:
     """The URANS validation redone on each static branch past stall (issue 16).
 
@@ -544,7 +546,7 @@ def mesh_sensitivity(base: list[dict], study: list[dict]) -> tuple[pd.DataFrame,
     return pd.DataFrame(rows), levels
 
 
-def campaign_cost(statics: list[dict], plunges: list[dict]) -> pd.DataFrame:
+def campaign_cost(statics: list[Mapping], plunges: list[Mapping]) -> pd.DataFrame:
     """Solver CPU and wall time of every case of the URANS campaign (from the summaries'
     provenance: the solver logs summed over restarts and failed attempts), with totals."""
 
@@ -581,17 +583,19 @@ def campaign_cost(statics: list[dict], plunges: list[dict]) -> pd.DataFrame:
     return pd.concat([table, pd.DataFrame(totals)], ignore_index=True)
 
 
-def cases_lesp(plunges: list[dict], alphas=(15.0, 20.0), samples: int = 201) -> pd.DataFrame:
+def cases_lesp(
+    plunges: list[PlungeResult], alphas=(15.0, 20.0), samples: int = 201
+) -> pd.DataFrame:
     """LESP (6.1) over one cycle of the kinematics of the plunging cases at ``alphas`` (the first
     two cases if none is there): Fig. 12 for the URANS cases."""
-    chosen = [p for p in plunges if p["alpha_star_deg"] in alphas] or plunges[:2]
+    chosen = [p for p in plunges if p.alpha_star_deg in alphas] or plunges[:2]
     theta = np.linspace(0, 2 * np.pi, samples)
     rows = [
         pd.DataFrame(
             {
                 "t_over_T": theta / (2 * np.pi),
-                "alpha_star_deg": p["alpha_star_deg"],
-                "lesp": lesp_plunge(theta, np.radians(p["alpha_star_deg"]), p["H"], p["k"]),
+                "alpha_star_deg": p.alpha_star_deg,
+                "lesp": lesp_plunge(theta, np.radians(p.alpha_star_deg), p.H, p.k),
             }
         )
         for p in chosen
