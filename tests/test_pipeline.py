@@ -77,7 +77,7 @@ def test_the_model_ranking_scores_every_model_on_the_same_cases():
     """model_ranking: RMS and largest error of each model's ΔC̄_L against the URANS column of
     the same table, the sign count leaving out the cases too small to have one, sorted best
     first; nothing is fitted to the URANS but what FITTED names."""
-    from rom.analysis.validation import FITTED, RANKED, model_ranking
+    from rom.analysis.ranking import FITTED, RANKED, model_ranking
 
     urans = np.array([0.0, -0.015, -0.062, 0.44, 0.49])
     table = pd.DataFrame({"dCL_cfd": urans})
@@ -98,14 +98,14 @@ def test_the_model_ranking_scores_every_model_on_the_same_cases():
     assert all("other half" in ranking.loc[c, "fitted_to_urans"] for c in FITTED)
 
 
-def test_the_cross_validated_lag_of_a_case_is_fitted_on_the_other_fold():
+def test_thecross_validated_lag_of_a_case_is_fitted_on_the_other_fold():
     """Each case's τ̂₁ is the grid lag that fits the other fold best, whatever fits itself:
     fold A (alternate cases from the first) is best at the grid's third lag, fold B at its
     sixth, so A's cases are predicted at the sixth and B's at the third."""
-    from rom.analysis.validation import (
+    from rom.analysis.ranking import (
         CROSS_VALIDATED,
         SEPARATION_LAG_GRID,
-        _cross_validated_lag,
+        cross_validated_lag,
         cross_validation_folds,
     )
 
@@ -120,7 +120,7 @@ def test_the_cross_validated_lag_of_a_case_is_fitted_on_the_other_fold():
         ]
         for i, u in enumerate(urans)
     ]
-    out = _cross_validated_lag(table, lagged)
+    out = cross_validated_lag(table, lagged)
     assert list(out["tau1_hat_cv"].iloc[fold_a]) == [SEPARATION_LAG_GRID[5]] * fold_a.size
     assert list(out["tau1_hat_cv"].iloc[fold_b]) == [SEPARATION_LAG_GRID[2]] * fold_b.size
     # so every case is scored 0.03 off (three grid steps from its own best)
@@ -132,7 +132,7 @@ def test_the_model_ranking_scores_mean_lift_drag_and_cost_where_a_model_has_them
     sign (cases with |ΔC̄_D,URANS| < 0.002 left out), from the companion columns of each ranked
     model; a model of lift alone has no drag columns: NaN, not 0.  CPU times go to model_cost
     (median and largest per model), and out of the reproducible table."""
-    from rom.analysis.validation import model_cost, model_ranking, reproducible
+    from rom.analysis.ranking import model_cost, model_ranking, reproducible
 
     urans_dcl = np.array([0.01, 0.2, -0.1, 0.4])
     urans_dcd = np.array([-0.008, 0.001, 0.05, 0.13])
@@ -246,7 +246,7 @@ def test_the_quasi_steady_lift_change_of_a_polar():
 
 
 def test_cycles_to_periodicity():
-    from rom.analysis.validation import cycles_to_periodicity
+    from rom.analysis.urans_cases import cycles_to_periodicity
 
     means = {"CL": [1.0, 0.5, 0.51, 0.511, 0.5111], "CD": [0.02] * 5}
     assert cycles_to_periodicity(means, 0.02) == 3  # cycle 3 is within 0.01 of 2, and so on
@@ -289,7 +289,7 @@ def test_a_mesh_study_without_a_comparison_is_a_config_error(config, study, need
 
 
 def test_mesh_sensitivity_pairs_angles_and_refuses_a_missing_base():
-    from rom.analysis.validation import mesh_sensitivity
+    from rom.analysis.urans_cases import mesh_sensitivity
 
     def summary(a, cl, cd, level, cells):
         prov = {"solver": "v", "turbulence_model": "SST", "mesh_level": level, "cells": cells}
@@ -309,7 +309,7 @@ def test_mesh_sensitivity_pairs_angles_and_refuses_a_missing_base():
 
 
 def test_campaign_cost_totals_and_an_unknown_time():
-    from rom.analysis.validation import campaign_cost
+    from rom.analysis.urans_cases import campaign_cost
 
     def prov(cpu, wall):
         return {"cells": 100, "wall_time_s": wall, **({} if cpu is None else {"cpu_time_s": cpu})}

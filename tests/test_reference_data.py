@@ -99,7 +99,7 @@ def test_the_cluster_runtimes_cover_the_measured_case_costs():
     max_cycles, so its limit scales by max_cycles / cycles of the campaign config."""
     import yaml
 
-    from rom.analysis.validation import campaign_cost
+    from rom.analysis.urans_cases import campaign_cost
 
     cost = campaign_cost([_load(p) for p in STATICS], [_load(p) for p in PLUNGES])
     slowest = cost[cost["case"].isin(["static", "plunge"])].groupby("case")["wall_time_s"].max()

@@ -12,7 +12,7 @@ import pandas as pd
 
 from cfd_cases.results import PlungeResult, StaticResult
 
-from .validation import cycles_to_periodicity
+from .urans_cases import cycles_to_periodicity
 
 __all__ = ["plunge_convergence", "grid_convergence_index", "convergence_study"]
 

@@ -172,7 +172,7 @@ def fig_vorticity(snap: dict, title: str, clip: float = 20.0) -> plt.Figure:
 
 def fig12_lesp_cfd(lesp: pd.DataFrame, plunges: list[dict], critical: float) -> plt.Figure:
     """Fig. 12 for the URANS cases: LESP (6.1) of each case's kinematics (``lesp``, from
-    :func:`rom.analysis.validation.cases_lesp`) with the critical value, and the case's C_L over
+    :func:`rom.analysis.urans_cases.cases_lesp`) with the critical value, and the case's C_L over
     its last cycle (does the lift break where LESP passes critical?)."""
     by_alpha = {p["alpha_star_deg"]: p for p in plunges}
     fig, ax = plt.subplots(figsize=(7, 4.2))
@@ -208,7 +208,7 @@ def fig12_lesp_cfd(lesp: pd.DataFrame, plunges: list[dict], critical: float) -> 
 
 def fig_mesh_sensitivity(table: pd.DataFrame, levels: dict) -> plt.Figure:
     """Static C_L and C_D on two mesh levels over the study's angles (top) and the change from
-    the campaign's level in per cent (bottom; ``rom.analysis.validation.mesh_sensitivity``)."""
+    the campaign's level in per cent (bottom; ``rom.analysis.urans_cases.mesh_sensitivity``)."""
     fig, axes = plt.subplots(2, 2, figsize=(10, 6), sharex=True, height_ratios=(2, 1))
     names = {w: f"{v['mesh_level']} ({v['cells']} cells)" for w, v in levels.items()}
     a = table["alpha_deg"]

@@ -6,7 +6,7 @@ from pathlib import Path
 from common import logged
 
 from cfd_cases.results import StaticResult
-from rom.analysis.validation import mesh_sensitivity
+from rom.analysis.urans_cases import mesh_sensitivity
 
 with logged(snakemake.log[0]):
     read = lambda paths: [StaticResult.from_json(p) for p in paths]  # noqa: E731

@@ -11,15 +11,10 @@ from common import logged
 from cfd_cases.results import PlungeResult, StaticResult
 from rom.analysis.claims import paper_comparison
 from rom.analysis.formulas import read_derived
+from rom.analysis.ranking import model_cost, model_ranking, reproducible
 from rom.analysis.tables import cfd_theory_curve
-from rom.analysis.validation import (
-    campaign_cost,
-    cases_lesp,
-    model_cost,
-    model_ranking,
-    plunge_validation,
-    reproducible,
-)
+from rom.analysis.urans_cases import campaign_cost, cases_lesp
+from rom.analysis.validation import plunge_validation
 from rom.plots import urans
 from rom.plots.common import save
 from rom.plots.theory import fig9a_mean_lift
