@@ -8,7 +8,16 @@ from pathlib import Path
 import matplotlib.pyplot as plt
 import numpy as np
 
-__all__ = ["save", "angle_grid", "polar_label", "has_band", "band_label", "draw_band", "band_yerr"]
+__all__ = [
+    "save",
+    "angle_grid",
+    "polar_label",
+    "has_band",
+    "band_label",
+    "draw_band",
+    "band_yerr",
+    "fit_axis_to_values",
+]
 
 
 def save(fig: plt.Figure, stem: Path) -> list[Path]:
