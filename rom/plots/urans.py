@@ -32,6 +32,7 @@ def fig9b_lift_change(table: pd.DataFrame) -> plt.Figure:
     bars += [
         ("dCL_rom", "ROM (4.17) at the URANS amplitude, same polar"),
         ("dCL_kirchhoff_pchip", "stall-aware ROM (Kirchhoff's lift at the lagged x_s), PCHIP"),
+        ("dCL_kirchhoff_pchip_cv", r"the same, $\hat\tau_1$ fitted on the other half of the cases"),
         ("dCL_oye_form_pchip", "stall-aware ROM (Øye's form at the lagged x_s), PCHIP"),
         ("dCL_quasi_steady_polar", r"quasi-steady: static data over $\alpha_{eff}(t)$"),
         ("dCL_oye_pchip", "Øye (1991), PCHIP through the static points"),

@@ -68,9 +68,12 @@ urans:
       on the same fitted polar (what the O(ε²) truncation drops) and the quasi-steady mean of
       the static data over α_eff(t) (what the smoothing spline changes), and Øye's engineering
       dynamic-stall model (1991, published lag 3 c/U) on the same spline and on PCHIP through the
-      static points (model_ranking.csv ranks them all). Error bars: the bands over an
-      ensemble of fits of the URANS polar (wild-bootstrapped points × fit choices; the theory
-      on splines only, the finite-amplitude models on splines and PCHIP).
+      static points, the stall-aware ROMs and Hansen–Gaunaa–Madsen's model on PCHIP, and the
+      stall-aware ROM with its separation lag fitted on the other half of the cases
+      (model_ranking.csv ranks them all and says what each fitted). Error bars: the bands over
+      an ensemble of fits of the URANS polar (wild-bootstrapped points × fit choices; the theory
+      on splines only, the finite-amplitude models on splines and PCHIP), clipped at the axes
+      where the series on the spline weighted by the points' uncertainty leaves them.
   fig10:
     title: "Fig. 10: lift over the last cycle"
     caption: >-
