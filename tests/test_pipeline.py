@@ -98,7 +98,31 @@ def test_the_model_ranking_scores_every_model_on_the_same_cases():
     assert all("other half" in ranking.loc[c, "fitted_to_urans"] for c in FITTED)
 
 
-def test_thecross_validated_lag_of_a_case_is_fitted_on_the_other_fold():
+def test_the_paper_lift_claims_are_set_against_the_most_refined_case():
+    """refined_lift_comparison: per claimed angle, the case with the most cells (then steps)
+    whose static point is on its own mesh; a finer case without one is passed over, an angle
+    without any case is "not run"."""
+    from rom.analysis.claims import refined_lift_comparison
+
+    convergence = pd.DataFrame(
+        {
+            "alpha_star_deg": [15.0, 15.0, 15.0],
+            "cells": [14300, 34000, 102000],
+            "steps_per_cycle": [430, 430, 430],
+            "level": ["coarse", "medium", "fine"],
+            "time_scheme": ["Euler"] * 3,
+            "CL_s": [1.125, 1.247, np.nan],
+            "dCL": [-0.125, -0.044, np.nan],  # the fine case's static point is not in yet
+        }
+    )
+    out = refined_lift_comparison(convergence).set_index("claim")
+    assert out.loc["lift_15", "urans"] == "medium mesh (34000 cells), T/430, Euler"
+    assert out.loc["lift_15", "size_ratio"] == pytest.approx(100 * -0.044 / 1.247 / -5.0)
+    assert out.loc["lift_15", "verdict"] == "agrees in sign"
+    assert out.loc["lift_20", "verdict"] == "not run" and "lift_0" not in out.index
+
+
+def test_the_cross_validated_lag_of_a_case_is_fitted_on_the_other_fold():
     """Each case's τ̂₁ is the grid lag that fits the other fold best, whatever fits itself:
     fold A (alternate cases from the first) is best at the grid's third lag, fold B at its
     sixth, so A's cases are predicted at the sixth and B's at the third."""

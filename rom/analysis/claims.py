@@ -9,7 +9,7 @@ import pandas as pd
 
 from .paper import URANS_CLAIMS
 
-__all__ = ["paper_comparison"]
+__all__ = ["paper_comparison", "refined_lift_comparison"]
 
 
 def paper_comparison(table: pd.DataFrame, lev: Mapping[float, bool] | None = None) -> pd.DataFrame:
@@ -72,6 +72,43 @@ def paper_comparison(table: pd.DataFrame, lev: Mapping[float, bool] | None = Non
                 # ours over the paper's stated value (the lift claims): 1 is the same size
                 "size_ratio": size,
                 # the mesh and step of our numbers
+                "urans": urans,
+            }
+        )
+    return pd.DataFrame(rows)
+
+
+def refined_lift_comparison(convergence: pd.DataFrame) -> pd.DataFrame:
+    """The paper's mean-lift claims (lift_20, lift_15) against the most refined URANS case of
+    the convergence study at each α* (:func:`rom.analysis.convergence.plunge_convergence`'s
+    table): the most cells, then the most steps per cycle, among the cases whose static point
+    is on the same mesh (ΔC̄_L finite).  Columns as :func:`paper_comparison`'s; ``urans``
+    names the case's mesh, step and scheme.  A claim with no such case is "not run"."""
+    rows = []
+    for c in URANS_CLAIMS:
+        if c.percent is None or not c.key.startswith("lift_"):
+            continue
+        a = float(c.key.removeprefix("lift_"))
+        cases = convergence[(convergence["alpha_star_deg"] == a) & np.isfinite(convergence["dCL"])]
+        ours, verdict, size, urans = "not run", "not run", float("nan"), ""
+        if len(cases):
+            best = cases.sort_values(["cells", "steps_per_cycle"]).iloc[-1]
+            percent = 100 * best["dCL"] / best["CL_s"]
+            ours = f"{percent:+.1f} % (ΔC̄_L {best['dCL']:+.3f})"
+            size = percent / c.percent
+            verdict = "agrees in sign" if np.sign(percent) == np.sign(c.percent) else "disagrees"
+            urans = (
+                f"{best['level']} mesh ({best['cells']} cells), T/{best['steps_per_cycle']}, "
+                f"{best['time_scheme']}"
+            )
+        rows.append(
+            {
+                "claim": c.key,
+                "paper": c.statement,
+                "where": c.section,
+                "ours": ours,
+                "verdict": verdict,
+                "size_ratio": size,
                 "urans": urans,
             }
         )

@@ -294,6 +294,8 @@ rule plunge_convergence:
             category="URANS validation",
         ),
         gci=f"{R}/cfd_reference/convergence/gci.json",
+        # the paper's lift claims against the most refined case at each angle
+        comparison=f"{R}/cfd_reference/convergence/paper_comparison_refined.csv",
     log:
         f"{R}/cfd_reference/convergence/logs/plunge_convergence.log",
     conda:

@@ -295,7 +295,10 @@ def convergence_summaries():
 def convergence_targets():
     if not Path(workflow.basedir, CFD_CONVERGENCE or "-", "cases.json").is_file():
         return []
-    return [f"{R}/cfd_reference/convergence/plunge_convergence.csv"]
+    return [
+        f"{R}/cfd_reference/convergence/plunge_convergence.csv",
+        f"{R}/cfd_reference/convergence/paper_comparison_refined.csv",
+    ]
 
 
 def mesh_study_inputs(level):
