@@ -62,20 +62,23 @@ def paper_comparison(table: pd.DataFrame, lev: Mapping[float, bool] | None = Non
                 f"20°: {'LEV' if lev[20.0] else 'no LEV'}; 15°: {'LEV' if lev[15.0] else 'no LEV'}"
             )
             verdict = "agrees" if lev[20.0] and not lev[15.0] else "disagrees"
-        rows.append(
-            {
-                "claim": c.key,
-                "paper": c.statement,
-                "where": c.section,
-                "ours": ours,
-                "verdict": verdict,
-                # ours over the paper's stated value (the lift claims): 1 is the same size
-                "size_ratio": size,
-                # the mesh and step of our numbers
-                "urans": urans,
-            }
-        )
+        rows.append(_row(c, ours, verdict, size, urans))
     return pd.DataFrame(rows)
+
+
+def _row(claim, ours: str, verdict: str, size: float, urans: str) -> dict:
+    """One claim's row of a comparison table."""
+    return {
+        "claim": claim.key,
+        "paper": claim.statement,
+        "where": claim.section,
+        "ours": ours,
+        "verdict": verdict,
+        # ours over the paper's stated value (the lift claims): 1 is the same size
+        "size_ratio": size,
+        # the mesh and step of our numbers
+        "urans": urans,
+    }
 
 
 def refined_lift_comparison(convergence: pd.DataFrame) -> pd.DataFrame:
@@ -101,15 +104,5 @@ def refined_lift_comparison(convergence: pd.DataFrame) -> pd.DataFrame:
                 f"{best['level']} mesh ({best['cells']} cells), T/{best['steps_per_cycle']}, "
                 f"{best['time_scheme']}"
             )
-        rows.append(
-            {
-                "claim": c.key,
-                "paper": c.statement,
-                "where": c.section,
-                "ours": ours,
-                "verdict": verdict,
-                "size_ratio": size,
-                "urans": urans,
-            }
-        )
+        rows.append(_row(c, ours, verdict, size, urans))
     return pd.DataFrame(rows)
