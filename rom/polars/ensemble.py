@@ -106,24 +106,19 @@ def fit_ensemble(
                 f"{polar.source}: a route that needs C″_L,s cannot take PCHIP members; "
                 "leave pchip out of the ensemble's choices"
             )
-    # each spline choice keeps the smoothing of its fit to the points as they are (given, or
-    # the λ that GCV chose there): a member then differs from it by the linear smoother applied
-    # to the perturbation alone, not by a λ that GCV would choose anew on rougher data (which
-    # smooths more, so that the whole ensemble would lie off the fit it is the band of)
-    smoothing = {c: _smoothing_of(central, c) for c in choices if c != "pchip"}
+    # each choice's fit to the points as they are, once: each spline keeps its smoothing (given,
+    # Reinsch's, or the λ that GCV chose there), so that a member differs from it by the linear
+    # smoother applied to the perturbation alone, not by a λ that GCV would choose anew on
+    # rougher data (which smooths more, so that the whole ensemble would lie off the fit it is
+    # the band of)
+    own = {c: _fit_to_points(central, c) for c in {*choices, "gcv"}}
+    smoothing = {c: _smoothing_of(own[c]) for c in choices if c != "pchip"}
     ks_data, _ = suction_data(polar, central.cd_friction)
     ks_lam = recovered_smoothing(polar.alpha, ks_data, central.ks_spline)
     # each spline's residuals from its own fit (the weighted spline's are of the points' σ, the
     # GCV spline's of its one noise level); PCHIP passes through the points and has none: it
     # takes the GCV spline's
-    smooth = (
-        central if central.curve == "gcv" else fit_polar(polar, cd_friction=central.cd_friction)
-    )
-    residual = {c: polar.cl - smooth.cl(polar.alpha) for c in choices}
-    if "weighted" in choices:
-        own = central if central.curve == "weighted" else None
-        own = own or fit_polar(polar, smoothing["weighted"], central.cd_friction, fit="weighted")
-        residual["weighted"] = polar.cl - own.cl(polar.alpha)
+    residual = {c: polar.cl - own["gcv" if c == "pchip" else c].cl(polar.alpha) for c in choices}
     rng = np.random.default_rng(seed)
     # one draw of signs per copy, shared by the choices: a copy is one perturbation of the
     # points, fitted every admissible way
@@ -148,18 +143,21 @@ def fit_ensemble(
     return FitEnsemble(central, members, choices, n_bootstrap, seed, level)
 
 
-def _smoothing_of(central: PolarFit, choice: str) -> float | None:
-    """The λ of the ``choice`` spline fit of ``central``'s points: ``central``'s own if it is
-    that fit and had λ given, the weighted fit's by Reinsch's criterion, else the one GCV chose
-    (``None``: not recovered, GCV per member)."""
-    polar = central.polar
+def _fit_to_points(central: PolarFit, choice: str) -> PolarFit:
+    """The ``choice`` fit of ``central``'s points as they are: ``central`` itself if it is that
+    fit (its λ kept), else the choice with its own λ, C_D,f held at ``central``'s."""
     if central.curve == choice:
-        fit = central
-    else:
-        fit = fit_polar(polar, cd_friction=central.cd_friction, fit=choice)
-    if not np.isnan(fit.lam_cl):  # given, or the weighted fit's own (Reinsch's criterion)
+        return central
+    return fit_polar(central.polar, cd_friction=central.cd_friction, fit=choice)
+
+
+def _smoothing_of(fit: PolarFit) -> float | None:
+    """The λ of a spline fit: its own where it has one (given, or the weighted fit's by
+    Reinsch's criterion), else the one GCV chose, recovered (``None``: not recovered, GCV per
+    member)."""
+    if not np.isnan(fit.lam_cl):
         return float(fit.lam_cl)
-    return recovered_smoothing(polar.alpha, polar.cl, fit.cl_spline)
+    return recovered_smoothing(fit.polar.alpha, fit.polar.cl, fit.cl_spline)
 
 
 def band_limits(values, level: float = 0.9) -> tuple[np.ndarray, np.ndarray]:
