@@ -4,6 +4,7 @@
         [--outer-correctors 2] [--start-from CASE]
     python -m cfd_cases plunge --alpha-deg 15 --static-case DIR --root DIR [--k 0.5] [--a-eff-deg 5]
         [--cycles 8] [--max-cycles 16] [--steps-per-cycle 430] [--time-scheme Euler]
+        [--stationary-tolerance 0.02]
     python -m cfd_cases sweep --alphas-deg 14 15 16 --start CASE --root DIR [--summaries DIR]
         [--level coarse] [--urans-time 120] [--urans-dt 0.01]
     python -m cfd_cases export-reference --from results/cfd/coarse --to cfd_cases/reference/coarse
@@ -101,6 +102,13 @@ def parser() -> argparse.ArgumentParser:
         default="Euler",
         help="Euler (default), backward, or 'CrankNicolson PSI' (off-centred, 0 <= PSI <= 1)",
     )
+    q.add_argument(
+        "--stationary-tolerance",
+        type=float,
+        default=None,
+        help="accept a response with no period once its cycle means are stationary and the "
+        "standard errors of the mean C_L and C_D are at most this (default: refuse it)",
+    )
     q.add_argument("--processes", type=int, default=1)
     e = sub.add_parser("export-reference", help="copy a campaign's small summaries")
     e.add_argument("--from", dest="src", type=Path, required=True)
@@ -156,6 +164,7 @@ def main(argv: list[str] | None = None) -> int:
                 max_cycles=args.max_cycles,
                 outer_correctors=args.outer_correctors,
                 time_scheme=args.time_scheme,
+                stationary_tol=args.stationary_tolerance,
             )
         else:
             out = export_reference(args.src, args.dst)

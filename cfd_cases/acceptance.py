@@ -191,6 +191,70 @@ class PlungeSummary:
     response_period: int = 1  # in cycles: > 1 for a subharmonic (period-m) response
     # extremes of C_L over the averaged cycles: flags a burst that the mean hides
     CL_range: tuple[float, float] = (float("nan"), float("nan"))
+    # "periodic", or "stationary": no period repeats, but the cycle means scatter about a
+    # steady mean, which is then the mean of the cycles from ``averaged_from_cycle`` on, with
+    # the standard errors below (NaN for a periodic response: its means repeat within tol)
+    response: str = "periodic"
+    averaged_from_cycle: int = 0
+    CL_mean_se: float = float("nan")
+    CD_mean_se: float = float("nan")
+
+
+@dataclass
+class StationaryMean:
+    """The mean of a stationary, aperiodic sequence of cycle means (:func:`stationary_mean`)."""
+
+    mean: float
+    standard_error: float
+    first: int  # the first cycle kept (1-based)
+    drift: float  # the fitted linear trend's change over the kept cycles
+    drift_error: float  # its standard error
+
+
+# a mean is refused as drifting when its linear trend is more than this many standard errors
+DRIFT_SIGMAS = 3.0
+
+
+def _correlation_factor(d: np.ndarray) -> float:
+    """√((1 + ρ)/(1 − ρ)): how much the lag-1 autocorrelation ρ of residuals ``d`` inflates the
+    standard error of their mean (AR(1)).  ρ is the sample value plus its small-sample bias
+    (1 + 3ρ)/n (Kendall 1954), taken within [0, 0.9]: a negative one would shrink the error on a
+    few samples' say."""
+    n, dd = len(d), float(d @ d)
+    rho = float(d[1:] @ d[:-1]) / dd if dd > 0 else 0.0
+    rho = min(max(rho + (1 + 3 * rho) / n, 0.0), 0.9)
+    return float(np.sqrt((1 + rho) / (1 - rho)))
+
+
+def start_up_cycles(cycles: int) -> int:
+    """The start-up cycles cut from a response that does not repeat: the first quarter, at
+    least two (the impulsive start from the static state and the cycle that follows).  A fixed
+    share, not one chosen from the data: a cut that minimises the kept scatter (MSER) makes the
+    standard error of the kept mean too small on a dozen cycles (coverage of ±2 SE 0.79 against
+    0.90 on AR(1) sequences with ρ = 0.3)."""
+    return max(2, cycles // 4)
+
+
+def stationary_mean(x: np.ndarray, cut: int) -> StationaryMean:
+    """The steady mean of cycle means ``x`` (cycle 1 first) after the first ``cut`` with its
+    standard error (AR(1)-corrected), and the linear trend of the kept cycles: its change over
+    them and that change's standard error (least squares, AR(1)-corrected residuals)."""
+    kept = np.asarray(x, float)[cut:]
+    n = len(kept)
+    d = kept - kept.mean()
+    c = np.arange(n) - (n - 1) / 2
+    slope = float(c @ d / (c @ c))
+    residual = d - slope * c
+    slope_error = float(
+        np.sqrt(residual @ residual / (n - 2) / (c @ c)) * _correlation_factor(residual)
+    )
+    return StationaryMean(
+        float(kept.mean()),
+        float(np.sqrt(d @ d / (n - 1) / n) * _correlation_factor(d)),
+        cut + 1,
+        slope * (n - 1),
+        slope_error * (n - 1),
+    )
 
 
 def plunge_summary(
@@ -200,6 +264,8 @@ def plunge_summary(
     tol: float = 5e-3,
     case: str = "",
     max_subharmonic: int = 3,
+    stationary_tol: float | None = None,
+    min_stationary_cycles: int = 8,
 ) -> PlungeSummary:
     """Cycle means over the last complete cycles; refuse a non-periodic history.
 
@@ -209,6 +275,15 @@ def plunge_summary(
     to every m-th cycle), whose mean is over whole superperiods.  The mean is over the last
     ``average_cycles`` periods of the response (or the last one, if fewer ran).  A lift that
     jumps at the solver-step scale in the compared cycles is refused (:class:`UnresolvedLift`).
+
+    A response that repeats with no period ≤ ``max_subharmonic`` is refused unless
+    ``stationary_tol`` is given.  Then it is accepted as *stationary* when, after the start-up
+    cycles that :func:`start_up_cycles` cuts, at least ``min_stationary_cycles`` cycles remain,
+    the linear trends of their C_L and C_D are within ``DRIFT_SIGMAS`` standard errors of none
+    (no drift), and the
+    standard errors of both means are ≤ ``stationary_tol``.  Its mean is that of those cycles,
+    with its standard errors (``CL_mean_se``, ``CD_mean_se``): the mean of an aperiodic response
+    is a statistic, and says so.
     """
     t = df["Time"].to_numpy()
     ncyc = int(np.floor(t[-1] / period + 1e-9))
@@ -248,9 +323,14 @@ def plunge_summary(
     a, b = mean(ncyc - 2 * m + 1, ncyc - m), mean(ncyc - m + 1, ncyc)
     change = max(abs(a[0] - b[0]), abs(a[1] - b[1]))
     if change > tol:
-        raise NotPeriodic(
+        why = (
             f"{case}: C_L/C_D means still change by {change:.2e} (> {tol:g}) between the "
             f"last two periods of the response (period in cycles: {m}); run more cycles"
+        )
+        if stationary_tol is None:
+            raise NotPeriodic(why)
+        return _stationary_summary(
+            df, period, cm, change, m, stationary_tol, min_stationary_cycles, why, tol, case
         )
     blocks = min(average_cycles, (ncyc - 1) // m)
     CL, CD = mean(ncyc - blocks * m + 1, ncyc)
@@ -268,4 +348,63 @@ def plunge_summary(
         lc.reset_index(drop=True),
         response_period=m,
         CL_range=(float(averaged.min()), float(averaged.max())),
+    )
+
+
+def _stationary_summary(
+    df: pd.DataFrame,
+    period: float,
+    cm: pd.DataFrame,
+    change: float,
+    m: int,
+    stationary_tol: float,
+    min_kept: int,
+    why: str,
+    tol: float,
+    case: str,
+) -> PlungeSummary:
+    """:func:`plunge_summary` of a response with no period: accepted as stationary or refused
+    with the periodicity test's reason and the stationarity test's."""
+    n = len(cm)
+    cut = start_up_cycles(n)
+    if n - cut < min_kept:
+        raise NotPeriodic(
+            f"{why}; nor is it shown stationary: {n} cycles, and a stationary mean needs "
+            f"{min_kept} after the {cut} start-up cycles"
+        )
+    cl, cd = (stationary_mean(cm[q].to_numpy(), cut) for q in ("CL", "CD"))
+    first = cut + 1
+    for name, s in (("C_L", cl), ("C_D", cd)):
+        if abs(s.drift) > DRIFT_SIGMAS * s.drift_error:
+            raise NotPeriodic(
+                f"{why}; nor is it stationary: the {name} mean of cycles {first}..{n} drifts "
+                f"by {s.drift:+.3g} over them (> {DRIFT_SIGMAS:g} standard errors, "
+                f"{s.drift_error:.2g}); run more cycles"
+            )
+        if s.standard_error > stationary_tol:
+            raise NotPeriodic(
+                f"{why}; as a stationary response its {name} mean over cycles {first}..{n} has "
+                f"a standard error {s.standard_error:.2g} (> {stationary_tol:g}); run more cycles"
+            )
+    t = df["Time"].to_numpy()
+    kept = (t > (first - 1) * period + 1e-12) & (t <= n * period + 1e-12)
+    check_step_resolution(df[kept], tol, case)
+    lc = df[(t > (n - 1) * period + 1e-12) & (t <= n * period + 1e-12)][["Time", "Cl", "Cd"]]
+    lc = lc.copy()
+    lc["t_over_T"] = (lc["Time"] - (n - 1) * period) / period
+    averaged = df["Cl"].to_numpy()[kept]
+    return PlungeSummary(
+        cl.mean,
+        cd.mean,
+        n,
+        n - first + 1,
+        cm,
+        change,
+        lc.reset_index(drop=True),
+        response_period=m,
+        CL_range=(float(averaged.min()), float(averaged.max())),
+        response="stationary",
+        averaged_from_cycle=first,
+        CL_mean_se=cl.standard_error,
+        CD_mean_se=cd.standard_error,
     )

@@ -386,6 +386,7 @@ def run_plunge(
     max_cycles: int | None = None,
     outer_correctors: int = PlungeCase.outer_correctors,
     time_scheme: str = PlungeCase.time_scheme,
+    stationary_tol: float | None = None,
 ) -> dict:
     """Run (or resume) one plunging case from the static solution; return its summary.
 
@@ -393,6 +394,9 @@ def run_plunge(
     take longer to lock in) is run on, by half that number of cycles at a time, up to
     ``max_cycles`` (default: ``cycles``, no run-on) before it is refused.  ``outer_correctors``
     PIMPLE iterations per step (a lift that jumps at the step scale is refused, not run on).
+    With ``stationary_tol`` a response that never repeats is accepted once its cycle means are
+    stationary and their means' standard errors are within it (``plunge_summary``); the
+    summary's ``response`` says which test it passed.
     """
     root = Path(root)
     H = plunge_amplitude(k, a_eff_deg)
@@ -430,7 +434,9 @@ def run_plunge(
         run_case(case)
         df = read_force_coefficients(case)
         try:
-            s = plunge_summary(df, spec.period, tol=tol, case=str(case))
+            s = plunge_summary(
+                df, spec.period, tol=tol, case=str(case), stationary_tol=stationary_tol
+            )
             break
         except NotPeriodic:
             if n >= max_cycles:
@@ -456,6 +462,11 @@ def run_plunge(
         "periodicity": s.periodicity,
         "periodicity_tolerance": tol,
         "response_period_cycles": s.response_period,
+        "response": s.response,
+        "stationary_tolerance": stationary_tol,
+        "averaged_from_cycle": s.averaged_from_cycle or s.cycles_run - s.cycles_averaged + 1,
+        "CL_mean_se": s.CL_mean_se,
+        "CD_mean_se": s.CD_mean_se,
         "CL_range": list(s.CL_range),
         "cycle_means": s.cycle_means.to_dict(orient="list"),
         "last_cycle": s.last_cycle[["t_over_T", "Cl", "Cd"]].to_dict(orient="list"),

@@ -96,6 +96,8 @@ cfd:
   cycles: 8
   max_cycles: 16                  # a response not yet periodic after `cycles` runs on up to this
   plunge_outer_correctors: 10     # PIMPLE iterations per plunging step (4 let spurious bursts through)
+  plunge_stationary_tolerance: null  # a response with no period: refused (null), or its mean
+  #   accepted as stationary once its standard errors are at most this (issue 16)
   # both static branches past stall (null: none): an upward sweep from the campaign's solution
   # at up_from_deg through alpha_deg, each angle from the previous angle's final state, and a
   # downward one from the campaign's solution at the top angle

@@ -69,6 +69,7 @@ CHANGES: dict[str, object] = {
     "cfd.cycles": 6,
     "cfd.max_cycles": 14,
     "cfd.plunge_outer_correctors": 8,
+    "cfd.plunge_stationary_tolerance": 0.05,
     "cfd.processes": 2,
 }
 

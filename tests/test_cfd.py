@@ -382,6 +382,67 @@ def test_a_diverged_steady_angle_starts_from_the_nearest_finished_urans(tmp_path
     assert _nearest_urans(tmp_path / "urans_a25", 24.0) is None
 
 
+def _aperiodic_history(rng, cycles, rho=0.3, spread=0.08, drift=0.0, samples=24):
+    """A plunging C_L, C_D with no period: each cycle's mean is 1.2 (0.4) plus an AR(1)
+    sequence (lag-1 correlation ``rho``, standard deviation ``spread``; C_D's a quarter of
+    C_L's) plus a start-up decay and a ``drift`` per cycle, under the forcing's sine."""
+    T = 2 * math.pi
+    e = np.empty(cycles)
+    e[0] = rng.normal(0, spread)
+    for c in range(1, cycles):
+        e[c] = rho * e[c - 1] + rng.normal(0, spread * math.sqrt(1 - rho**2))
+    c = np.arange(1, cycles + 1)
+    offset = e + 0.3 * 0.4**c + drift * c
+    t = (np.arange(cycles * samples) + 1) * T / samples
+    cycle = np.ceil(t / T - 1e-9).astype(int) - 1
+    cl = 1.2 + offset[cycle] + 0.5 * np.sin(t)
+    cd = 0.4 + offset[cycle] / 4 + 0.1 * np.cos(t) ** 2 - 0.05
+    return pd.DataFrame({"Time": t, "Cl": cl, "Cd": cd}), T
+
+
+def test_a_stationary_response_with_no_period_is_a_mean_with_its_standard_error():
+    """Cycle means that scatter (an AR(1) sequence, ρ = 0.3, σ = 0.08) never repeat within the
+    periodicity tolerance: refused by default, accepted as stationary when asked.
+
+    Over 300 histories of 16 cycles (12 kept): the kept mean's z-score (mean − 1.2)/SE is
+    within 2 in at least 85 % of them, since a t-statistic on 12 samples is within 2 with
+    probability 0.93 and 300 draws put 3 binomial standard deviations (0.05) under it; and a
+    stationary history is refused as drifting in at most 10 % (a 3σ trend test on 12 samples
+    whose AR(1) correction is itself estimated: the conservative error, "run more cycles").
+    A trend of 0.05 a cycle (0.55 over the kept cycles, ≈ 7 of its standard errors) is refused.
+    """
+    rng = np.random.default_rng(7)
+    df, T = _aperiodic_history(rng, 16)
+    with pytest.raises(NotPeriodic, match="still change"):
+        plunge_summary(df, T)
+    s = plunge_summary(df, T, stationary_tol=0.05)
+    assert s.response == "stationary" and s.averaged_from_cycle == 5  # a quarter of 16 cut
+    assert s.cycles_averaged == 12
+    kept = s.cycle_means["CL"].to_numpy()[4:]
+    assert s.CL_mean == pytest.approx(kept.mean(), abs=1e-12)  # cycles of equal length
+    assert s.CL_mean_se <= 0.05 and s.CD_mean_se == pytest.approx(s.CL_mean_se / 4, rel=1e-9)
+    z, refused = [], 0
+    for _ in range(300):
+        df, T = _aperiodic_history(rng, 16)
+        try:
+            s = plunge_summary(df, T, stationary_tol=1.0)
+        except NotPeriodic as why:
+            assert "drifts by" in str(why)
+            refused += 1
+            continue
+        if s.response == "periodic":  # two successive cycles agree within 5e-3 by chance
+            continue
+        z.append((s.CL_mean - 1.2) / s.CL_mean_se)
+    assert np.mean(np.abs(z) <= 2) >= 0.85 and refused <= 30
+    # too few cycles, a standard error over the tolerance, and a drift are each refused
+    with pytest.raises(NotPeriodic, match="needs 8 after the 2 start-up cycles"):
+        plunge_summary(_aperiodic_history(rng, 9)[0], T, stationary_tol=0.05)
+    with pytest.raises(NotPeriodic, match=r"standard error [\d.]+ \(> 0.001\)"):
+        plunge_summary(_aperiodic_history(rng, 16)[0], T, stationary_tol=1e-3)
+    with pytest.raises(NotPeriodic, match="drifts by"):
+        plunge_summary(_aperiodic_history(rng, 16, drift=0.05)[0], T, stationary_tol=0.5)
+
+
 def test_a_plunge_not_yet_periodic_runs_on_up_to_max_cycles(tmp_path, monkeypatch):
     """The run-on loop of ``run_plunge``, with the solver replaced by a force history whose
     cycle means converge geometrically: C_L mean of cycle c is 1 + 0.2·0.6^c, so successive
@@ -427,6 +488,64 @@ def test_a_plunge_not_yet_periodic_runs_on_up_to_max_cycles(tmp_path, monkeypatc
         campaign.run_plunge(12.0, tmp_path, tmp_path / "c", cycles=8, max_cycles=4, **kw)
 
 
+def test_a_stationary_plunge_is_run_on_until_its_mean_is_known_then_summarised(
+    tmp_path, monkeypatch
+):
+    """``run_plunge`` with ``stationary_tol`` runs on (8, 12, 16 cycles) until the summary of
+    the history so far accepts it: at 8 cycles too few remain after the start-up cut (6 of
+    8), and it stops at the first length that ``plunge_summary`` takes as stationary; its
+    summary says so, with the mean over the kept cycles and its standard errors."""
+    from cfd_cases import campaign
+
+    (tmp_path / "1").mkdir()
+    rng = np.random.default_rng(3)
+    history, period = _aperiodic_history(rng, 16)
+    ran = []
+
+    def fake_run(case):
+        text = (case / "system" / "controlDict").read_text()
+        end = float(re.search(r"endTime\s+([\d.eE+-]+);", text).group(1))
+        ran.append(round(end / period))
+        (case / "1").mkdir(exist_ok=True)
+
+    monkeypatch.setattr(campaign, "run_case", fake_run)
+    monkeypatch.setattr(
+        campaign,
+        "read_force_coefficients",
+        lambda case: history[history["Time"] <= ran[-1] * period + 1e-9],
+    )
+    monkeypatch.setattr(campaign, "initialize_from", lambda case, source: 0.0)
+    monkeypatch.setattr(campaign, "mesh_displacement", lambda case: 1.0)
+    monkeypatch.setattr(campaign, "plunge_amplitude", lambda k, a: 2.0 * math.tan(0.1))
+    kw = dict(level="tiny", steps_per_cycle=24, tol=5e-3, k=0.5, a_eff_deg=5.0)
+    with pytest.raises(NotPeriodic, match="still change"):
+        campaign.run_plunge(12.0, tmp_path, tmp_path / "a", cycles=8, max_cycles=16, **kw)
+    ran.clear()
+    out = campaign.run_plunge(
+        12.0, tmp_path, tmp_path / "b", cycles=8, max_cycles=16, stationary_tol=0.05, **kw
+    )
+    accepted = []
+    for n in (8, 12, 16):
+        try:
+            plunge_summary(
+                history[history["Time"] <= n * period + 1e-9], period, tol=5e-3, stationary_tol=0.05
+            )
+            accepted.append(n)
+        except NotPeriodic as why:
+            assert n > 8 or "needs 8 after the 2 start-up cycles" in str(why)
+    n = accepted[0]
+    assert ran == [c for c in (8, 12, 16) if c <= n] and out["cycles_run"] == n
+    first = n // 4 + 1  # the first quarter cut
+    assert (out["response"], out["averaged_from_cycle"], out["cycles_averaged"]) == (
+        "stationary",
+        first,
+        n - first + 1,
+    )
+    means = history.groupby(np.ceil(history["Time"] / period - 1e-9))["Cl"].mean()
+    assert out["CL_mean"] == pytest.approx(means.loc[first:n].mean(), abs=1e-12)
+    assert 0 < out["CL_mean_se"] <= 0.05 and out["stationary_tolerance"] == 0.05
+
+
 def test_the_command_line_passes_every_option_on(monkeypatch, tmp_path):
     """`--urans-time`, `--urans-dt` were once parsed and dropped: each option must reach the run."""
     from cfd_cases import __main__ as cli
@@ -446,6 +565,9 @@ def test_the_command_line_passes_every_option_on(monkeypatch, tmp_path):
     assert seen["kw"]["outer_correctors"] == 6
     assert cli.main([*argv, "--time-scheme", "CrankNicolson 0.9"]) == 0
     assert seen["kw"]["time_scheme"] == "CrankNicolson 0.9"
+    assert seen["kw"]["stationary_tol"] is None  # by default a response with no period is refused
+    assert cli.main([*argv, "--stationary-tolerance", "0.02"]) == 0
+    assert seen["kw"]["stationary_tol"] == 0.02
     monkeypatch.setattr(cli, "run_sweep", lambda *a, **kw: seen.update(a=a, kw=kw) or [])
     argv = ["sweep", "--alphas-deg", "25", "24", "--start", str(tmp_path), "--root", str(tmp_path)]
     assert cli.main([*argv, "--urans-time", "80", "--summaries", str(tmp_path / "s")]) == 0

@@ -7,7 +7,7 @@ import pandas as pd
 import pytest
 import yaml
 
-from cfd_cases.results import PlungeResult
+from cfd_cases.results import PlungeResult, mean_lift_uncertainty
 from rom.analysis.tables import plunge_table
 from rom.analysis.theodorsen import lesp_table, theodorsen
 from rom.polars.fits import load_fit
@@ -534,7 +534,7 @@ def test_plunge_convergence_rows_follow_the_definitions():
     from rom.analysis.convergence import plunge_convergence
 
     plunge = _plunge_summary
-    static = {"CL": 0.6, "CD": 0.25}
+    static = _static_summary(0.6, 0.25)
     t = plunge_convergence(
         {
             "T/430": (plunge(1.1, 0.4, 430, 10.0), static),
@@ -546,6 +546,70 @@ def test_plunge_convergence_rows_follow_the_definitions():
     assert t["chi_T"].tolist() == pytest.approx([-(0.4 - 0.25) / q, -(0.38 - 0.25) / q])
     assert t["dCL"].tolist() == pytest.approx([0.5, 0.4])
     assert t["periodic_from_cycle"].tolist() == [4, 4]  # cycle 4 first repeats the one before
+    # a periodic mean is uncertain by its last change; ΔC̄_L adds the static mean's
+    assert t["CL_mean_u"].tolist() == [1e-3, 1e-3]
+    assert t["dCL_u"].tolist() == pytest.approx([np.hypot(1e-3, mean_lift_uncertainty(static))] * 2)
+    # a stationary response: its standard errors, no period and no cycle it repeats from
+    stationary = plunge(1.2, 0.45, 430, 30.0) | {
+        "response": "stationary",
+        "averaged_from_cycle": 5,
+        "CL_mean_se": 0.02,
+        "CD_mean_se": 0.01,
+    }
+    row = plunge_convergence({"medium": (stationary, static)}).iloc[0]
+    assert (row["response"], row["averaged_from_cycle"]) == ("stationary", 5)
+    assert np.isnan(row["response_period_cycles"]) and np.isnan(row["periodic_from_cycle"])
+    assert (row["CL_mean_u"], row["CD_mean_u"]) == (0.02, 0.01)
+
+
+def test_a_refinement_within_the_noise_and_two_directions_combined(tmp_path):
+    """A mesh pair whose finer solution is a stationary mean (standard error 0.03) moves C̄_L
+    by 0.04: within 2 standard errors, so the GCI is flagged as measuring noise; it moves C̄_D
+    by 0.05 against 0.01, outside. Mesh (order 2, r = 1.5) and time step (order 1, r = 2)
+    combine in quadrature: √(GCI_mesh² + GCI_time²) (ASME V&V 20, independent sources)."""
+    import json
+
+    from rom.analysis.convergence import convergence_study
+
+    (tmp_path / "s").mkdir()
+    medium = _plunge_summary(1.14, 0.45, 430, 30.0) | {
+        "response": "stationary",
+        "averaged_from_cycle": 5,
+        "CL_mean_se": 0.03,
+        "CD_mean_se": 0.01,
+    }
+    for name, d in {
+        "c430": _plunge_summary(1.1, 0.4, 430, 10.0),
+        "c860": _plunge_summary(1.0, 0.38, 860, 20.0),
+        "m430": medium,
+        "static": _static_summary(0.6, 0.25),
+    }.items():
+        (tmp_path / "s" / f"{name}.json").write_text(json.dumps(d))
+    cases = [
+        {"label": label, "plunge": f"s/{label}.json", "static": "s/static.json"}
+        for label in ("c430", "c860", "m430")
+    ]
+    series = [
+        {"name": "step", "labels": ["c430", "c860"], "ratio": 2, "order": 1},
+        {"name": "mesh", "labels": ["c430", "m430"], "ratio": 1.5, "order": 2},
+    ]
+    combined = [{"name": "both", "series": ["mesh", "step"]}]
+    manifest = tmp_path / "cases.json"
+    manifest.write_text(json.dumps({"cases": cases, "series": series, "combined": combined}))
+    _, gcis = convergence_study(manifest)
+    by = {(g["series"], g["quantity"]): g for g in gcis}
+    mesh_cl, mesh_cd = by["mesh", "CL_mean"], by["mesh", "CD_mean"]
+    assert mesh_cl["gci"] == pytest.approx(3 * 0.04 / (1.5**2 - 1) / 1.14)
+    assert mesh_cl["within_noise"] and not mesh_cd["within_noise"]
+    assert mesh_cl["standard_uncertainties"] == [1e-3, 0.03]
+    assert not by["step", "CL_mean"]["within_noise"]  # 0.1 against periodic changes of 1e-3
+    both = by["both", "CL_mean"]
+    assert both["gci"] == pytest.approx(np.hypot(mesh_cl["gci"], by["step", "CL_mean"]["gci"]))
+    assert both["within_noise"]  # a part that measures noise leaves the sum in question
+    series.pop()  # no mesh series: the combination says what it lacks
+    manifest.write_text(json.dumps({"cases": cases, "series": series, "combined": combined}))
+    _, gcis = convergence_study(manifest)
+    assert all("['mesh']" in g["error"] for g in gcis if g["series"] == "both")
 
 
 def test_a_convergence_manifest_gives_its_table_and_gci(tmp_path):

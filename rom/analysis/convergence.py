@@ -10,11 +10,21 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from cfd_cases.results import PlungeResult, StaticResult
+from cfd_cases.results import PlungeResult, StaticResult, mean_lift_uncertainty
 
 from .urans_cases import cycles_to_periodicity
 
-__all__ = ["plunge_convergence", "grid_convergence_index", "convergence_study"]
+__all__ = [
+    "plunge_convergence",
+    "grid_convergence_index",
+    "convergence_study",
+    "combined_uncertainty",
+]
+
+# the standard uncertainty of each quantity of the table, for the statistical check of a series
+STANDARD_UNCERTAINTY = {"CL_mean": "CL_mean_u", "CD_mean": "CD_mean_u", "dCL": "dCL_u"}
+# two solutions whose difference is within this many standard errors of it are not told apart
+NOISE_SIGMAS = 2.0
 
 
 def plunge_convergence(cases: Mapping[str, tuple[dict, dict]]) -> pd.DataFrame:
@@ -24,14 +34,22 @@ def plunge_convergence(cases: Mapping[str, tuple[dict, dict]]) -> pd.DataFrame:
     both as written by ``cfd_cases.campaign``; a static summary ``None`` (not run yet on that
     level) leaves ΔC̄_L and χ_T of the case NaN rather than taking them from another mesh.
     One row each: mesh level, cells, first cell, steps per cycle, the mean step taken, time
-    scheme, C̄_L, C̄_D, ΔC̄_L = C̄_L − C_L,s, χ_T by (6.2), the response period, the cycle from
-    which it is periodic, and the solver CPU time.
+    scheme, C̄_L, C̄_D, ΔC̄_L = C̄_L − C_L,s, χ_T by (6.2), the response (periodic, or
+    stationary with no period), its period, the cycle from which it is periodic or averaged,
+    the standard uncertainties of C̄_L, C̄_D and ΔC̄_L (``*_u``: a stationary response's
+    standard errors, a periodic one's last change of its means; with the static point's) and
+    the solver CPU time.
     """
     rows, nan = [], float("nan")
     for label, (p, s) in cases.items():
         prov, spec = p["provenance"], p.get("spec", {})
         q = p["H"] ** 2 * p["k"] ** 2 / 4
         period = p.get("response_period_cycles", 1)
+        stationary = p.get("response", "periodic") == "stationary"
+        # the standard uncertainty of the means: a stationary response's standard errors, or
+        # for a periodic one the change of its means over the last period (what the
+        # periodicity test allowed, as a static case's settling change)
+        u_cl, u_cd = (p["CL_mean_se"], p["CD_mean_se"]) if stationary else (p["periodicity"],) * 2
         rows.append(
             {
                 "case": label,
@@ -50,11 +68,19 @@ def plunge_convergence(cases: Mapping[str, tuple[dict, dict]]) -> pd.DataFrame:
                 "CD_s": nan if s is None else s["CD"],
                 "dCL": nan if s is None else p["CL_mean"] - s["CL"],
                 "chi_T": nan if s is None else -(p["CD_mean"] - s["CD"]) / q,
-                "response_period_cycles": period,
+                "response": "stationary" if stationary else "periodic",
+                "response_period_cycles": nan if stationary else period,
                 "cycles_run": p["cycles_run"],
-                "periodic_from_cycle": cycles_to_periodicity(
-                    p["cycle_means"], p["periodicity_tolerance"], period
+                "periodic_from_cycle": nan
+                if stationary
+                else cycles_to_periodicity(p["cycle_means"], p["periodicity_tolerance"], period),
+                "averaged_from_cycle": p.get(
+                    "averaged_from_cycle", p["cycles_run"] - p.get("cycles_averaged", 0) + 1
                 ),
+                "CL_mean_u": u_cl,
+                "CD_mean_u": u_cd,
+                # of ΔC̄_L: the plunge's and the static mean's, independent runs
+                "dCL_u": nan if s is None else float(np.hypot(u_cl, mean_lift_uncertainty(s))),
                 "cpu_time_s": prov.get("cpu_time_s", float("nan")),
             }
         )
@@ -103,8 +129,12 @@ def convergence_study(manifest: Path | str) -> tuple[pd.DataFrame, list[dict]]:
     The manifest lists ``cases`` (``label``, ``plunge`` and ``static`` summaries, paths relative
     to the manifest; ``static`` may be null while that level's static case runs) and
     ``series`` (``labels`` coarse → fine, refinement ``ratio`` of mesh size
-    or time step, the scheme's formal ``order`` where only two solutions exist).  Each series
-    gives Roache's GCI of C̄_L, C̄_D and ΔC̄_L of its finest solution.
+    or time step, the scheme's formal ``order`` where only two solutions exist), and optionally
+    ``combined`` (``name``, ``series``: names of series in independent directions).  Each series
+    gives Roache's GCI of C̄_L, C̄_D and ΔC̄_L of its finest solution, with the standard
+    uncertainties of its solutions and whether its last refinement is within their noise
+    (``within_noise``); each ``combined`` entry the GCIs of its series in quadrature
+    (:func:`combined_uncertainty`).
     """
     manifest = Path(manifest)
     spec = json.loads(manifest.read_text())
@@ -151,5 +181,35 @@ def convergence_study(manifest: Path | str) -> tuple[pd.DataFrame, list[dict]]:
                 g = grid_convergence_index(values, s["ratio"], s.get("order"))
             except ValueError as why:  # non-monotone three-level series: said, not hidden
                 g = {"error": str(why)}
+            u = STANDARD_UNCERTAINTY[quantity]
+            se = [float(by_label.loc[label, u]) for label in s["labels"]]
+            # a refinement whose change is within the solutions' sampling noise (a stationary
+            # response's mean is a statistic) measures the noise, not the discretisation error
+            noise = float(np.hypot(se[-1], se[-2]))
+            g["standard_uncertainties"] = se
+            g["within_noise"] = bool(abs(values[-1] - values[-2]) <= NOISE_SIGMAS * noise)
             gcis.append({"series": s["name"], "quantity": quantity, "values": values, **g})
+    for c in spec.get("combined", []):
+        gcis.extend(combined_uncertainty(gcis, c["name"], c["series"]))
     return table, gcis
+
+
+def combined_uncertainty(gcis: list[dict], name: str, series: list[str]) -> list[dict]:
+    """The numerical uncertainty of one solution refined in several independent directions
+    (mesh size, time step): the GCIs of each direction's series combined in quadrature, per
+    quantity (Roache 1998; ASME V&V 20 §2-4, errors of independent sources).  It assumes each
+    direction's relative error does not depend on the other's level (the time-step error
+    measured on the coarse mesh holds on the fine one).  A quantity missing from any series,
+    or with no GCI there, gets an ``error`` instead."""
+    out = []
+    for quantity in STANDARD_UNCERTAINTY:
+        parts = {g["series"]: g for g in gcis if g["quantity"] == quantity}
+        missing = [n for n in series if n not in parts or "gci" not in parts[n]]
+        row = {"series": name, "quantity": quantity, "combined": list(series)}
+        if missing:
+            row["error"] = f"no GCI of {quantity} in {missing}"
+        else:
+            row["gci"] = float(np.sqrt(sum(parts[n]["gci"] ** 2 for n in series)))
+            row["within_noise"] = any(parts[n]["within_noise"] for n in series)
+        out.append(row)
+    return out

@@ -15,6 +15,7 @@ from .theodorsen import lesp_plunge
 
 __all__ = [
     "urans_label",
+    "response_label",
     "cycles_to_periodicity",
     "mesh_sensitivity",
     "campaign_cost",
@@ -30,6 +31,15 @@ def urans_label(plunge: Mapping) -> str:
         f"{prov['mesh_level']} mesh ({prov['cells']} cells), T/{prov['steps_per_cycle']}, "
         f"{spec.get('time_scheme', 'Euler')}"
     )
+
+
+def response_label(plunge: Mapping) -> str:
+    """How a plunging summary's mean was taken: "period m" (its cycle means repeat every m
+    cycles) or "no period: stationary from cycle c" (a statistic over the cycles from c,
+    ``cfd_cases.acceptance.plunge_summary`` with a stationary tolerance)."""
+    if plunge.get("response", "periodic") == "stationary":
+        return f"no period: stationary from cycle {plunge['averaged_from_cycle']}"
+    return f"period {plunge.get('response_period_cycles', 1)}"
 
 
 def cycles_to_periodicity(cycle_means: Mapping, tol: float, period: int = 1) -> int | None:
@@ -105,7 +115,7 @@ def campaign_cost(statics: list[Mapping], plunges: list[Mapping]) -> pd.DataFram
         row(
             "plunge",
             p["alpha_star_deg"],
-            f"{p['cycles_run']} cycles, period {p.get('response_period_cycles', 1)}",
+            f"{p['cycles_run']} cycles, {response_label(p)}",
             p["provenance"],
         )
         for p in sorted(plunges, key=lambda p: p["alpha_star_deg"])

@@ -76,6 +76,8 @@ def fig10_cycle(fit, plunges: list[dict], alphas=(15.0, 20.0)) -> plt.Figure:
         ax.plot(t, fit.cl(a_eff), "--", label=r"quasi-steady $C_{L,s}(\alpha_{eff})$")
         m = p["response_period_cycles"]
         period = "" if m == 1 else f" (period-{m} response: its last {m} cycles)"
+        if p.get("response") == "stationary":
+            period = " (no period: its last cycle)"
         ax.set_title(rf"$\alpha^*$ = {p['alpha_star_deg']:g}°{period}", fontsize=10)
         ax.set_xlabel("t / T")
         ax.set_ylabel(r"$C_L$")

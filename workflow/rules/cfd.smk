@@ -173,6 +173,7 @@ rule cfd_plunge:
             "cycles",
             "max_cycles",
             "plunge_outer_correctors",
+            "plunge_stationary_tolerance",
         ),
         cases=f"{CFD_DIR}/cases",
     script:

@@ -157,6 +157,7 @@ properties:
       cycles: {type: integer, minimum: 3}
       max_cycles: {type: integer, minimum: 3}
       plunge_outer_correctors: {type: integer, minimum: 1}
+      plunge_stationary_tolerance: {type: [number, "null"], exclusiveMinimum: 0}
       branches:
         type: [object, "null"]
         additionalProperties: false
@@ -173,5 +174,5 @@ properties:
         required: [level, alpha_deg]
     required: [enabled, level, processes, airfoil, reynolds, static_alpha_deg, iterations,
                urans_time, urans_dt, urans_from_deg, plunge_alpha_star_deg, k, a_eff_deg, steps_per_cycle, cycles,
-               max_cycles, plunge_outer_correctors]
+               max_cycles, plunge_outer_correctors, plunge_stationary_tolerance]
 required: [results_dir, polar_sets, active_polar_sets, kinematics, rom, alpha_grid, lesp, uncertainty, verification, cfd]

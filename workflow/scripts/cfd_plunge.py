@@ -29,6 +29,7 @@ with logged(snakemake.log[0]):
         snakemake.threads,
         max_cycles=c["max_cycles"],
         outer_correctors=c["plunge_outer_correctors"],
+        stationary_tol=c["plunge_stationary_tolerance"],
     )
     snap = plunge_vorticity(cases, alpha, c["k"], c["a_eff_deg"], c["airfoil"])
     np.savez_compressed(snakemake.output.vorticity, **snap)
