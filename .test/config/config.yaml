@@ -59,6 +59,8 @@ cfd:
   cycles: 8
   max_cycles: 12
   plunge_outer_correctors: 10     # PIMPLE iterations per plunging step (4 let spurious bursts through)
+  plunge_stationary_tolerance: null  # a response with no period: refused (null), or its mean
+  #   accepted as stationary once its standard errors are at most this (issue 16)
   branches:
     alpha_deg: [14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25]
     up_from_deg: 13
