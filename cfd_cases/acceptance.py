@@ -307,25 +307,33 @@ def plunge_summary(
         rows.append({"cycle": c, "CL": m_cl, "CD": m_cd, "samples": int(cycles(c, c).sum())})
     cm = pd.DataFrame(rows)
     # the response period m: the smallest m whose cycle means repeat (every one of the last m
-    # cycles against the cycle m before it) within tol, else the best-repeating m
+    # cycles against the cycle m before it) within tol, else the best-repeating m.  Where a
+    # response with no period may be taken as stationary, the last 2m cycles must repeat: a
+    # chaotic sequence whose cycle means scatter by σ has two successive ones within tol with
+    # probability ≈ tol/σ (0.05 at σ = 0.1), and its mean is then that of two cycles
+    repeats = 1 if stationary_tol is None else 2
     mismatch = {
-        m: float(
-            max(
-                np.abs(cm["CL"].iloc[-m:].to_numpy() - cm["CL"].iloc[-2 * m : -m].to_numpy()).max(),
-                np.abs(cm["CD"].iloc[-m:].to_numpy() - cm["CD"].iloc[-2 * m : -m].to_numpy()).max(),
-            )
+        m: max(
+            float(np.abs(x[-repeats * m :] - x[-(repeats + 1) * m : -m]).max())
+            for x in (cm["CL"].to_numpy(), cm["CD"].to_numpy())
         )
         for m in range(1, max_subharmonic + 1)
-        if 2 * m + 1 <= ncyc  # two periods after the first (start-up) cycle
+        if (repeats + 1) * m + 1 <= ncyc  # the periods compared, after the start-up cycle
     }
+    if not mismatch:
+        raise NotPeriodic(
+            f"{case}: {ncyc} complete cycle(s); need at least {repeats + 2} to compare periods"
+        )
     m = min(mismatch, key=lambda k: (mismatch[k] > tol, mismatch[k] if mismatch[k] > tol else k))
     check_step_resolution(df[cycles(ncyc - 2 * m + 1, ncyc)], tol, case)
     a, b = mean(ncyc - 2 * m + 1, ncyc - m), mean(ncyc - m + 1, ncyc)
     change = max(abs(a[0] - b[0]), abs(a[1] - b[1]))
+    if stationary_tol is not None:
+        change = max(change, mismatch[m])  # every one of the last 2m cycles repeats
     if change > tol:
         why = (
             f"{case}: C_L/C_D means still change by {change:.2e} (> {tol:g}) between the "
-            f"last two periods of the response (period in cycles: {m}); run more cycles"
+            f"last {repeats + 1} periods of the response (period in cycles: {m}); run more cycles"
         )
         if stationary_tol is None:
             raise NotPeriodic(why)

@@ -168,6 +168,9 @@ def test_settling_and_periodicity_tests():
     assert s.CL_mean == pytest.approx(0.5, abs=1e-9) and s.CD_mean == pytest.approx(0.025, abs=1e-9)
     with pytest.raises(NotPeriodic, match="still change"):
         plunge_summary(per.assign(Cl=per["Cl"] + 0.01 * per["Time"]), T)
+    # allowed to be stationary, a periodic response is still periodic, with the same mean
+    s = plunge_summary(per, T, stationary_tol=0.05)
+    assert s.response == "periodic" and s.CL_mean == pytest.approx(0.5, abs=1e-9)
 
 
 def test_means_weight_samples_by_their_time_step():
@@ -421,7 +424,7 @@ def test_a_stationary_response_with_no_period_is_a_mean_with_its_standard_error(
     kept = s.cycle_means["CL"].to_numpy()[4:]
     assert s.CL_mean == pytest.approx(kept.mean(), abs=1e-12)  # cycles of equal length
     assert s.CL_mean_se <= 0.05 and s.CD_mean_se == pytest.approx(s.CL_mean_se / 4, rel=1e-9)
-    z, refused = [], 0
+    z, refused, periodic = [], 0, 0
     for _ in range(300):
         df, T = _aperiodic_history(rng, 16)
         try:
@@ -430,10 +433,15 @@ def test_a_stationary_response_with_no_period_is_a_mean_with_its_standard_error(
             assert "drifts by" in str(why)
             refused += 1
             continue
-        if s.response == "periodic":  # two successive cycles agree within 5e-3 by chance
+        if s.response == "periodic":  # three successive cycles agree within 5e-3 by chance
+            periodic += 1
             continue
         z.append((s.CL_mean - 1.2) / s.CL_mean_se)
     assert np.mean(np.abs(z) <= 2) >= 0.85 and refused <= 30
+    # two successive cycle means within 5e-3 happen with probability ≈ 0.04 (their difference
+    # has σ ≈ 0.095), three in a row ≈ 0.002, for each of the periods 1, 2, 3 tried: ≈ 2 of 300
+    # expected, and more than 6 has Poisson probability < 0.001 (with one repeat: ≈ 25 of 300)
+    assert periodic <= 6
     # too few cycles, a standard error over the tolerance, and a drift are each refused
     with pytest.raises(NotPeriodic, match="needs 8 after the 2 start-up cycles"):
         plunge_summary(_aperiodic_history(rng, 9)[0], T, stationary_tol=0.05)
