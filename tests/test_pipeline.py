@@ -120,6 +120,13 @@ def test_the_paper_lift_claims_are_set_against_the_most_refined_case():
     assert out.loc["lift_15", "size_ratio"] == pytest.approx(100 * -0.044 / 1.247 / -5.0)
     assert out.loc["lift_15", "verdict"] == "agrees in sign"
     assert out.loc["lift_20", "verdict"] == "not run" and "lift_0" not in out.index
+    # with the table's uncertainties and a stationary case: ± its standard uncertainty, named
+    convergence["dCL_u"] = [0.017, 0.005, np.nan]
+    convergence["response"] = ["periodic", "stationary", "periodic"]
+    convergence["averaged_from_cycle"] = [7, 5, 7]
+    out = refined_lift_comparison(convergence).set_index("claim")
+    assert out.loc["lift_15", "ours"] == "-3.5 % (ΔC̄_L -0.044 ± 0.005)"
+    assert out.loc["lift_15", "urans"].endswith("no period: a stationary mean from cycle 5")
 
 
 def test_the_cross_validated_lag_of_a_case_is_fitted_on_the_other_fold():

@@ -86,7 +86,9 @@ def refined_lift_comparison(convergence: pd.DataFrame) -> pd.DataFrame:
     the convergence study at each α* (:func:`rom.analysis.convergence.plunge_convergence`'s
     table): the most cells, then the most steps per cycle, among the cases whose static point
     is on the same mesh (ΔC̄_L finite).  Columns as :func:`paper_comparison`'s; ``urans``
-    names the case's mesh, step and scheme.  A claim with no such case is "not run"."""
+    names the case's mesh, step and scheme (and says when its mean is a stationary response's);
+    ``ours`` gives ΔC̄_L with its standard uncertainty.  A claim with no such case is "not
+    run"."""
     rows = []
     for c in URANS_CLAIMS:
         if c.percent is None or not c.key.startswith("lift_"):
@@ -97,12 +99,16 @@ def refined_lift_comparison(convergence: pd.DataFrame) -> pd.DataFrame:
         if len(cases):
             best = cases.sort_values(["cells", "steps_per_cycle"]).iloc[-1]
             percent = 100 * best["dCL"] / best["CL_s"]
-            ours = f"{percent:+.1f} % (ΔC̄_L {best['dCL']:+.3f})"
+            # ± the standard uncertainty of the sampling (the means' own), not the mesh's
+            u = f" ± {best['dCL_u']:.3f}" if np.isfinite(best.get("dCL_u", np.nan)) else ""
+            ours = f"{percent:+.1f} % (ΔC̄_L {best['dCL']:+.3f}{u})"
             size = percent / c.percent
             verdict = "agrees in sign" if np.sign(percent) == np.sign(c.percent) else "disagrees"
             urans = (
                 f"{best['level']} mesh ({best['cells']} cells), T/{best['steps_per_cycle']}, "
                 f"{best['time_scheme']}"
             )
+            if best.get("response") == "stationary":
+                urans += f", no period: a stationary mean from cycle {best['averaged_from_cycle']}"
         rows.append(_row(c, ours, verdict, size, urans))
     return pd.DataFrame(rows)
