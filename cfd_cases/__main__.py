@@ -7,6 +7,7 @@
         [--stationary-tolerance 0.02]
     python -m cfd_cases sweep --alphas-deg 14 15 16 --start CASE --root DIR [--summaries DIR]
         [--level coarse] [--urans-time 120] [--urans-dt 0.01]
+    python -m cfd_cases y-plus --case DIR [--time T] [--patch airfoil]
     python -m cfd_cases export-reference --from results/cfd/coarse --to cfd_cases/reference/coarse
 
 Each run resumes an interrupted case and prints its summary as JSON; a diverged or unsettled
@@ -31,6 +32,7 @@ from .campaign import (
     to_jsonable,
 )
 from .specs import PlungeCase, StaticCase
+from .wall import wall_y_plus
 
 
 def parser() -> argparse.ArgumentParser:
@@ -110,6 +112,10 @@ def parser() -> argparse.ArgumentParser:
         "standard errors of the mean C_L and C_D are at most this (default: refuse it)",
     )
     q.add_argument("--processes", type=int, default=1)
+    y = sub.add_parser("y-plus", help="y+ of the wall cells of a written time (not changed)")
+    y.add_argument("--case", type=Path, required=True)
+    y.add_argument("--time", type=float, default=None, help="default: the latest complete one")
+    y.add_argument("--patch", default="airfoil")
     e = sub.add_parser("export-reference", help="copy a campaign's small summaries")
     e.add_argument("--from", dest="src", type=Path, required=True)
     e.add_argument("--to", dest="dst", type=Path, required=True)
@@ -166,6 +172,8 @@ def main(argv: list[str] | None = None) -> int:
                 time_scheme=args.time_scheme,
                 stationary_tol=args.stationary_tolerance,
             )
+        elif args.cmd == "y-plus":
+            out = wall_y_plus(args.case, args.time, args.patch).to_dict()
         else:
             out = export_reference(args.src, args.dst)
     except (ValueError, RuntimeError) as err:

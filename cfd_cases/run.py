@@ -32,6 +32,7 @@ __all__ = [
     "run_case",
     "check_log",
     "openfoam_available",
+    "complete_time",
 ]
 
 _NUM = solver_log.NUM
@@ -220,7 +221,7 @@ _FOOTER = b"// *****************************************************************
 _WRITTEN = ("U", "p", "phi", "k", "omega", "nut", "uniform/time")
 
 
-def _complete(time_dir: Path) -> bool:
+def complete_time(time_dir: Path) -> bool:
     """Whether OpenFOAM finished writing ``time_dir``: its fields are all there and every file
     in it ends with OpenFOAM's closing line."""
     if not all((time_dir / name).is_file() for name in _WRITTEN):
@@ -239,7 +240,7 @@ def set_aside_incomplete_times(case: Path) -> list[Path]:
     deleted. Returns the new names."""
     moved = []
     for t, d in reversed(time_directories(case)):
-        if t == 0 or _complete(d):
+        if t == 0 or complete_time(d):
             break
         target = d.with_name(d.name + ".incomplete")
         n = 1

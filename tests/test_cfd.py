@@ -30,6 +30,7 @@ from cfd_cases.geometry import GeometryError, naca4
 from cfd_cases.mesh import LEVELS, cell_count
 from cfd_cases.run import CaseDiverged, CaseInterrupted, openfoam_available, run_case
 from cfd_cases.specs import CaseError, Flow, PlungeCase, StaticCase
+from cfd_cases.wall import WallResolution, wall_y_plus
 
 HAVE_OF = openfoam_available()
 if not HAVE_OF and os.environ.get("CI") == "true":
@@ -230,6 +231,18 @@ def test_openfoam_smoke_static_and_plunging(tmp_path):
     df = read_force_coefficients(static)
     assert np.isfinite(df[["Cl", "Cd"]].to_numpy()).all()
     assert 0.2 < df["Cl"].iloc[-1] < 0.8  # 2π sin 5° = 0.55: attached flow, coarse mesh
+    # the wall resolution, on a copy: y⁺ ≈ (Δy/2) Re √(C_f/2) with the turbulent flat plate's
+    # mean C_f = 0.074 Re^-0.2 (Schlichting); an airfoil's average over a stagnation point
+    # (y⁺ → 0), a suction peak and 60 iterations from uniform flow: within a factor of 5
+    before = sorted(p.name for p in (static / "60").iterdir())
+    y = wall_y_plus(static)
+    assert y.time == 60 and 0 < y.min <= y.average <= y.max
+    re_c = flow.reynolds
+    flat_plate = LEVELS["tiny"].first_cell / 2 * re_c * math.sqrt(0.074 * re_c**-0.2 / 2)
+    assert flat_plate / 5 < y.average < 5 * flat_plate
+    assert sorted(p.name for p in (static / "60").iterdir()) == before  # nothing written
+    with pytest.raises(ValueError, match="no time 61"):
+        wall_y_plus(static, time=61)
     spec = PlungeCase(
         flow, k=0.5, H=math.tan(math.radians(5)) / 0.5, mesh="tiny", steps_per_cycle=40, cycles=1
     )
@@ -581,6 +594,11 @@ def test_the_command_line_passes_every_option_on(monkeypatch, tmp_path):
     assert cli.main([*argv, "--urans-time", "80", "--summaries", str(tmp_path / "s")]) == 0
     assert seen["a"][0] == [25.0, 24.0] and seen["kw"]["urans_time"] == 80.0
     assert seen["kw"]["summaries"] == tmp_path / "s"
+    monkeypatch.setattr(
+        cli, "wall_y_plus", lambda *a: seen.update(a=a) or WallResolution(*a, 1, 2, 3)
+    )
+    argv = ["y-plus", "--case", str(tmp_path), "--time", "60", "--patch", "wing"]
+    assert cli.main(argv) == 0 and seen["a"] == (tmp_path, 60.0, "wing")
 
 
 def _shedding_record(t, level, rng, segment=5.0, spread=0.01):

@@ -113,3 +113,15 @@ def test_the_cluster_runtimes_cover_the_measured_case_costs():
     # a static branch is one job of all its angles, one after another
     n_branch = len(cfd["branches"]["alpha_deg"])
     assert limits["cfd_branch"]["runtime"] >= 1.5 * n_branch * slowest["static"] / 60
+
+
+def test_the_wall_resolution_names_each_mesh_level_as_the_code_builds_it():
+    """The committed y⁺ measurements (issue 16) are of the mesh levels that ``cfd_cases.mesh``
+    builds today: the first-cell heights they name are the levels' own."""
+    from cfd_cases.mesh import LEVELS
+
+    data = json.loads((CONVERGENCE / "wall_resolution.json").read_text())
+    assert data["cases"], "no measurement"
+    for row in data["cases"]:
+        assert row["first_cell"] == LEVELS[row["level"]].first_cell, row["case"]
+        assert 0 < row["y_plus_min"] <= row["y_plus_average"] <= row["y_plus_max"], row["case"]
