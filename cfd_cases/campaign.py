@@ -161,10 +161,12 @@ def run_static(
 
 def _urans_retrying(flow, level, root, urans_time, urans_dt, processes, tol, outer, start, ran):
     """The static URANS of an angle, retried as the campaign's policy says: Euler where
-    backward diverges, the plunging cases' PIMPLE iterations where the lift jumps at the step
-    scale (unconverged iterations).  Appends every attempted case to ``ran`` (a failed attempt
-    costs CPU too); returns the case, its record, its settled mean, the time scheme and notes
-    on the PIMPLE iterations."""
+    backward diverges; the plunging cases' PIMPLE iterations where the lift jumps at the step
+    scale (unconverged iterations), or where Euler diverges too (unconverged iterations that
+    grow into a divergence: the up branch's 16°, started from the attached 15° state), then
+    backward again and Euler.  Appends every attempted case to ``ran`` (a failed attempt costs
+    CPU too); returns the case, its record, its settled mean, the time scheme and notes on the
+    PIMPLE iterations."""
     scheme, asked, retried = "backward", outer, []
     while True:
         ran.append(_urans_dir(root, flow.alpha_deg, scheme, outer))
@@ -174,9 +176,13 @@ def _urans_retrying(flow, level, root, urans_time, urans_dt, processes, tol, out
             )
             break
         except CaseDiverged:
-            if scheme == "Euler":
+            if scheme == "backward":
+                scheme = "Euler"
+            elif outer < PlungeCase.outer_correctors:
+                retried.append(f"{outer} PIMPLE iterations: backward and Euler diverged")
+                scheme, outer = "backward", PlungeCase.outer_correctors
+            else:
                 raise
-            scheme = "Euler"
         except UnresolvedLift:
             if outer >= PlungeCase.outer_correctors:
                 raise

@@ -742,6 +742,48 @@ def test_an_unresolved_static_urans_is_rerun_with_more_pimple_iterations(tmp_pat
     assert not (fresh / "urans_a18").exists() and out["provenance"]["cpu_time_s"] == 2.0
 
 
+def test_a_static_urans_that_diverges_in_both_schemes_is_rerun_with_more_iterations(
+    tmp_path, monkeypatch
+):
+    """The solver replaced by one that diverges with 2 PIMPLE iterations whatever the scheme
+    (the up branch's 16° from the attached 15° state) and sheds with 10: backward, then Euler,
+    then backward at 10 iterations, each a case of its own; the method says why. Diverging at
+    10 iterations too, the angle is refused with the solver's reason."""
+    from cfd_cases import campaign
+
+    def outer(case):
+        m = re.search(r"nOuterCorrectors\s+(\d+);", (case / "system" / "fvSolution").read_text())
+        return int(m.group(1)) if m else 1
+
+    t = np.arange(0.0, 120.0, 0.01) + 0.01
+    shedding = 0.9 + 0.06 * np.sin(2 * np.pi * 0.5 * t)
+    limit = {"outer": 2}
+
+    def fake_run(case):
+        (case / "1").mkdir(exist_ok=True)
+        if outer(case) <= limit["outer"]:
+            raise CaseDiverged(f"{case}: force coefficient 53.5 beyond ±50 near t = 22.2")
+
+    monkeypatch.setattr(campaign, "run_case", fake_run)
+    monkeypatch.setattr(campaign, "read_force_coefficients", lambda case: _frame(t, shedding))
+    monkeypatch.setattr(campaign, "initialize_from", lambda case, source: 0.0)
+    monkeypatch.setattr(campaign, "solver_times", lambda case: (1.0, 1.0))
+    out = campaign.run_static(16.0, tmp_path, "tiny", urans=True, urans_time=120.0, urans_dt=0.01)
+    assert out["CL"] == pytest.approx(0.9, abs=1e-3) and out["case"] == "urans_it10_a16"
+    assert (
+        "10 PIMPLE iterations (2 PIMPLE iterations: backward and Euler diverged)" in out["method"]
+    )
+    assert {p.name for p in tmp_path.iterdir() if p.name.startswith("urans")} == {
+        "urans_a16",
+        "urans_euler_a16",
+        "urans_it10_a16",
+    }
+    assert out["provenance"]["cpu_time_s"] == 4.0  # steady + the three URANS attempts
+    limit["outer"] = 10
+    with pytest.raises(CaseDiverged, match="beyond ±50"):
+        campaign.run_static(16.0, tmp_path / "b", "tiny", urans=True, urans_time=120.0)
+
+
 def test_a_plunge_without_its_static_solution_is_refused_before_anything_is_written(tmp_path):
     """A static summary can outlive its case directory (copied reference data): the plunge must
     say which static case is missing and how to get it, not fail inside a file copy."""

@@ -130,6 +130,7 @@ EXPECTED = {
             "cycles",
             "max_cycles",
             "plunge_outer_correctors",
+            "plunge_stationary_tolerance",
             "processes",
             "branches.up_from_deg",  # the campaign's; no committed branches yet
         )

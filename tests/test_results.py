@@ -18,7 +18,8 @@ REFERENCE = Path(__file__).resolve().parents[1] / "cfd_cases" / "reference"
 SUMMARIES = sorted(
     p
     for p in REFERENCE.rglob("*.json")
-    if p.name not in ("cases.json", "observations.json") and "provenance" not in p.name
+    if p.name not in ("cases.json", "observations.json", "wall_resolution.json")
+    and "provenance" not in p.name
 )
 
 
