@@ -195,7 +195,7 @@ class PlungeSummary:
     # steady mean, which is then the mean of the cycles from ``averaged_from_cycle`` on, with
     # the standard errors below (NaN for a periodic response: its means repeat within tol)
     response: str = "periodic"
-    averaged_from_cycle: int = 0
+    averaged_from_cycle: int = 0  # the first cycle of the mean (1-based)
     CL_mean_se: float = float("nan")
     CD_mean_se: float = float("nan")
 
@@ -206,7 +206,6 @@ class StationaryMean:
 
     mean: float
     standard_error: float
-    first: int  # the first cycle kept (1-based)
     drift: float  # the fitted linear trend's change over the kept cycles
     drift_error: float  # its standard error
 
@@ -251,7 +250,6 @@ def stationary_mean(x: np.ndarray, cut: int) -> StationaryMean:
     return StationaryMean(
         float(kept.mean()),
         float(np.sqrt(d @ d / (n - 1) / n) * _correlation_factor(d)),
-        cut + 1,
         slope * (n - 1),
         slope_error * (n - 1),
     )
@@ -280,10 +278,9 @@ def plunge_summary(
     ``stationary_tol`` is given.  Then it is accepted as *stationary* when, after the start-up
     cycles that :func:`start_up_cycles` cuts, at least ``min_stationary_cycles`` cycles remain,
     the linear trends of their C_L and C_D are within ``DRIFT_SIGMAS`` standard errors of none
-    (no drift), and the
-    standard errors of both means are ≤ ``stationary_tol``.  Its mean is that of those cycles,
-    with its standard errors (``CL_mean_se``, ``CD_mean_se``): the mean of an aperiodic response
-    is a statistic, and says so.
+    (no drift), and the standard errors of both means are ≤ ``stationary_tol``.  Its mean is
+    that of those cycles, with its standard errors (``CL_mean_se``, ``CD_mean_se``): the mean of
+    an aperiodic response is a statistic, and says so.
     """
     t = df["Time"].to_numpy()
     ncyc = int(np.floor(t[-1] / period + 1e-9))
@@ -337,42 +334,42 @@ def plunge_summary(
         )
         if stationary_tol is None:
             raise NotPeriodic(why)
-        return _stationary_summary(
-            df, period, cm, change, m, stationary_tol, min_stationary_cycles, why, tol, case
-        )
-    blocks = min(average_cycles, (ncyc - 1) // m)
-    CL, CD = mean(ncyc - blocks * m + 1, ncyc)
-    averaged = cl[cycles(ncyc - blocks * m + 1, ncyc)]
-    start = (ncyc - m) * period
-    lc = df[cycles(ncyc - m + 1, ncyc)][["Time", "Cl", "Cd"]].copy()
-    lc["t_over_T"] = (lc["Time"] - start) / period
+        cut, means = _stationary_means(cm, stationary_tol, min_stationary_cycles, why)
+        first, shown = cut + 1, 1  # the mean of the kept cycles; the last one drawn
+        check_step_resolution(df[cycles(first, ncyc)], tol, case)
+        CL, CD = (x.mean for x in means)
+        se, response = tuple(x.standard_error for x in means), "stationary"
+    else:
+        blocks = min(average_cycles, (ncyc - 1) // m)
+        first, shown = ncyc - blocks * m + 1, m  # whole periods of the response
+        CL, CD = mean(first, ncyc)
+        se, response = (float("nan"),) * 2, "periodic"
+    averaged = cl[cycles(first, ncyc)]
+    lc = df[cycles(ncyc - shown + 1, ncyc)][["Time", "Cl", "Cd"]].copy()
+    lc["t_over_T"] = (lc["Time"] - (ncyc - shown) * period) / period
     return PlungeSummary(
         CL,
         CD,
         ncyc,
-        blocks * m,
+        ncyc - first + 1,
         cm,
         change,
         lc.reset_index(drop=True),
         response_period=m,
         CL_range=(float(averaged.min()), float(averaged.max())),
+        response=response,
+        averaged_from_cycle=first,
+        CL_mean_se=se[0],
+        CD_mean_se=se[1],
     )
 
 
-def _stationary_summary(
-    df: pd.DataFrame,
-    period: float,
-    cm: pd.DataFrame,
-    change: float,
-    m: int,
-    stationary_tol: float,
-    min_kept: int,
-    why: str,
-    tol: float,
-    case: str,
-) -> PlungeSummary:
-    """:func:`plunge_summary` of a response with no period: accepted as stationary or refused
-    with the periodicity test's reason and the stationarity test's."""
+def _stationary_means(
+    cm: pd.DataFrame, stationary_tol: float, min_kept: int, why: str
+) -> tuple[int, tuple[StationaryMean, StationaryMean]]:
+    """The start-up cut and the stationary means of C_L and C_D of cycle means ``cm`` that do
+    not repeat (:func:`plunge_summary`), or :class:`NotPeriodic` with the periodicity test's
+    reason ``why`` and the stationarity test's."""
     n = len(cm)
     cut = start_up_cycles(n)
     if n - cut < min_kept:
@@ -380,39 +377,18 @@ def _stationary_summary(
             f"{why}; nor is it shown stationary: {n} cycles, and a stationary mean needs "
             f"{min_kept} after the {cut} start-up cycles"
         )
-    cl, cd = (stationary_mean(cm[q].to_numpy(), cut) for q in ("CL", "CD"))
+    means = tuple(stationary_mean(cm[q].to_numpy(), cut) for q in ("CL", "CD"))
     first = cut + 1
-    for name, s in (("C_L", cl), ("C_D", cd)):
-        if abs(s.drift) > DRIFT_SIGMAS * s.drift_error:
+    for name, x in zip(("C_L", "C_D"), means, strict=True):
+        if abs(x.drift) > DRIFT_SIGMAS * x.drift_error:
             raise NotPeriodic(
                 f"{why}; nor is it stationary: the {name} mean of cycles {first}..{n} drifts "
-                f"by {s.drift:+.3g} over them (> {DRIFT_SIGMAS:g} standard errors, "
-                f"{s.drift_error:.2g}); run more cycles"
+                f"by {x.drift:+.3g} over them (> {DRIFT_SIGMAS:g} standard errors, "
+                f"{x.drift_error:.2g}); run more cycles"
             )
-        if s.standard_error > stationary_tol:
+        if x.standard_error > stationary_tol:
             raise NotPeriodic(
                 f"{why}; as a stationary response its {name} mean over cycles {first}..{n} has "
-                f"a standard error {s.standard_error:.2g} (> {stationary_tol:g}); run more cycles"
+                f"a standard error {x.standard_error:.2g} (> {stationary_tol:g}); run more cycles"
             )
-    t = df["Time"].to_numpy()
-    kept = (t > (first - 1) * period + 1e-12) & (t <= n * period + 1e-12)
-    check_step_resolution(df[kept], tol, case)
-    lc = df[(t > (n - 1) * period + 1e-12) & (t <= n * period + 1e-12)][["Time", "Cl", "Cd"]]
-    lc = lc.copy()
-    lc["t_over_T"] = (lc["Time"] - (n - 1) * period) / period
-    averaged = df["Cl"].to_numpy()[kept]
-    return PlungeSummary(
-        cl.mean,
-        cd.mean,
-        n,
-        n - first + 1,
-        cm,
-        change,
-        lc.reset_index(drop=True),
-        response_period=m,
-        CL_range=(float(averaged.min()), float(averaged.max())),
-        response="stationary",
-        averaged_from_cycle=first,
-        CL_mean_se=cl.standard_error,
-        CD_mean_se=cd.standard_error,
-    )
+    return cut, means

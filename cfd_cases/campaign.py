@@ -470,7 +470,7 @@ def run_plunge(
         "response_period_cycles": s.response_period,
         "response": s.response,
         "stationary_tolerance": stationary_tol,
-        "averaged_from_cycle": s.averaged_from_cycle or s.cycles_run - s.cycles_averaged + 1,
+        "averaged_from_cycle": s.averaged_from_cycle,
         "CL_mean_se": s.CL_mean_se,
         "CD_mean_se": s.CD_mean_se,
         "CL_range": list(s.CL_range),

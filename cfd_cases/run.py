@@ -33,6 +33,7 @@ __all__ = [
     "check_log",
     "openfoam_available",
     "complete_time",
+    "solver_application",
 ]
 
 _NUM = solver_log.NUM
@@ -221,6 +222,14 @@ _FOOTER = b"// *****************************************************************
 _WRITTEN = ("U", "p", "phi", "k", "omega", "nut", "uniform/time")
 
 
+def solver_application(manifest: dict) -> str:
+    """The solver of a case, from its manifest (``directories.MANIFEST``): pimpleFoam for a
+    plunging or transient static case, simpleFoam for a steady one."""
+    if manifest["kind"] == "plunge" or not manifest.get("steady", True):
+        return "pimpleFoam"
+    return "simpleFoam"
+
+
 def complete_time(time_dir: Path) -> bool:
     """Whether OpenFOAM finished writing ``time_dir``: its fields are all there and every file
     in it ends with OpenFOAM's closing line."""
@@ -302,11 +311,7 @@ def run_case(
         failed = [f for f in re.findall(r"\*\*\*(.+)", text) if "aspect ratio" not in f]
         if p.returncode != 0 or failed or "End" not in text:
             raise CaseDiverged(f"{case}: checkMesh failed: {'; '.join(failed) or 'see log'}")
-    application = (
-        "pimpleFoam"
-        if manifest["kind"] == "plunge" or not manifest.get("steady", True)
-        else "simpleFoam"
-    )
+    application = solver_application(manifest)
     nproc = processes or manifest.get("processes", 1)
     log = logs / f"{application}.log"
     for aside in set_aside_incomplete_times(case):

@@ -6,6 +6,7 @@ where each of our mesh levels stands (issue 16)."""
 
 from __future__ import annotations
 
+import json
 import re
 import shutil
 import subprocess
@@ -14,8 +15,9 @@ from dataclasses import asdict, dataclass
 from pathlib import Path
 
 from . import solver_log
+from .directories import MANIFEST
 from .foam import foam_env, time_directories
-from .run import complete_time
+from .run import complete_time, solver_application
 
 __all__ = ["WallResolution", "wall_y_plus"]
 
@@ -40,20 +42,12 @@ class WallResolution:
         return asdict(self)
 
 
-def _application(case: Path) -> str:
-    text = (case / "system" / "controlDict").read_text()
-    found = re.search(r"^\s*application\s+(\w+)\s*;", text, re.MULTILINE)
-    if not found:
-        raise ValueError(f"{case}/system/controlDict: no application entry")
-    return found.group(1)
-
-
 def wall_y_plus(
     case: Path | str, time: float | None = None, patch: str = "airfoil"
 ) -> WallResolution:
     """y⁺ over ``patch`` at the written ``time`` of ``case`` (default: its latest complete one).
 
-    The case's own solver evaluates it (``<application> -postProcess -func yPlus``), so the
+    The case's own solver evaluates it (``<solver> -postProcess -func yPlus``), so the
     turbulence model and wall functions are the run's; it runs in a temporary copy of
     ``constant/``, ``system/`` and that time (with a moved mesh's points), so a case that is
     still running, or a committed one, is not written to.
@@ -66,7 +60,7 @@ def wall_y_plus(
         when = "any complete written time after 0" if time is None else f"time {time:g}"
         raise ValueError(f"{case}: no {when}; fix: run the case, or name a written time")
     t, source = times[-1]
-    application = _application(case)
+    application = solver_application(json.loads((case / MANIFEST).read_text()))
     with tempfile.TemporaryDirectory(prefix="yplus_") as tmp:
         work = Path(tmp)
         for name in ("constant", "system"):

@@ -8,6 +8,7 @@ import numpy as np
 import pandas as pd
 
 from .paper import URANS_CLAIMS
+from .urans_cases import response_label
 
 __all__ = ["paper_comparison", "refined_lift_comparison"]
 
@@ -109,6 +110,6 @@ def refined_lift_comparison(convergence: pd.DataFrame) -> pd.DataFrame:
                 f"{best['time_scheme']}"
             )
             if best.get("response") == "stationary":
-                urans += f", no period: a stationary mean from cycle {best['averaged_from_cycle']}"
+                urans += f", {response_label(best)}"
         rows.append(_row(c, ours, verdict, size, urans))
     return pd.DataFrame(rows)
