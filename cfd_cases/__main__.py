@@ -8,10 +8,13 @@
     python -m cfd_cases sweep --alphas-deg 14 15 16 --start CASE --root DIR [--summaries DIR]
         [--level coarse] [--urans-time 120] [--urans-dt 0.01]
     python -m cfd_cases y-plus --case DIR [--time T] [--patch airfoil]
+    python -m cfd_cases assess --case DIR [--tolerance T] [--stationary-tolerance 0.02]
     python -m cfd_cases export-reference --from results/cfd/coarse --to cfd_cases/reference/coarse
 
 Each run resumes an interrupted case and prints its summary as JSON; a diverged or unsettled
 case, or one that is not periodic, stops with exit status 2 and one line saying why.
+`assess` runs nothing: it prints what the acceptance test says of a case's record so far (a
+running case's too), with exit status 0 if it would be accepted now and 1 if not.
 """
 
 from __future__ import annotations
@@ -26,6 +29,7 @@ from .campaign import (
     STEADY_ITERATIONS,
     URANS_DT,
     URANS_TIME,
+    assess_case,
     run_plunge,
     run_static,
     run_sweep,
@@ -116,6 +120,20 @@ def parser() -> argparse.ArgumentParser:
     y.add_argument("--case", type=Path, required=True)
     y.add_argument("--time", type=float, default=None, help="default: the latest complete one")
     y.add_argument("--patch", default="airfoil")
+    a = sub.add_parser("assess", help="would a case's record so far be accepted? (runs nothing)")
+    a.add_argument("--case", type=Path, required=True)
+    a.add_argument(
+        "--tolerance",
+        type=float,
+        default=None,
+        help="the periodicity or settling tolerance (default: the run's, 5e-3 or 2e-3)",
+    )
+    a.add_argument(
+        "--stationary-tolerance",
+        type=float,
+        default=None,
+        help="a plunge's stationary tolerance, as the run's (default: none)",
+    )
     e = sub.add_parser("export-reference", help="copy a campaign's small summaries")
     e.add_argument("--from", dest="src", type=Path, required=True)
     e.add_argument("--to", dest="dst", type=Path, required=True)
@@ -174,6 +192,10 @@ def main(argv: list[str] | None = None) -> int:
             )
         elif args.cmd == "y-plus":
             out = wall_y_plus(args.case, args.time, args.patch).to_dict()
+        elif args.cmd == "assess":
+            out = assess_case(args.case, args.tolerance, args.stationary_tolerance)
+            print(json.dumps(to_jsonable(out)))
+            return 0 if out["accepted"] else 1
         else:
             out = export_reference(args.src, args.dst)
     except (ValueError, RuntimeError) as err:

@@ -255,6 +255,37 @@ def stationary_mean(x: np.ndarray, cut: int) -> StationaryMean:
     )
 
 
+def _cycle_windows(df: pd.DataFrame, period: float):
+    """The samples of cycles first..last (1-based) of a plunging record, and their step-weighted
+    mean C_L and C_D (the steps adapt to a Courant limit, so samples are not equally long)."""
+    t = df["Time"].to_numpy()
+    cl, cd = df["Cl"].to_numpy(), df["Cd"].to_numpy()
+    w = _steps(t)
+
+    def cycles(first: int, last: int) -> np.ndarray:
+        return (t > (first - 1) * period + 1e-12) & (t <= last * period + 1e-12)
+
+    def mean(first: int, last: int) -> tuple[float, float]:
+        m = cycles(first, last)
+        return float(np.sum(w[m] * cl[m]) / np.sum(w[m])), float(
+            np.sum(w[m] * cd[m]) / np.sum(w[m])
+        )
+
+    return cycles, mean
+
+
+def cycle_means(df: pd.DataFrame, period: float) -> pd.DataFrame:
+    """Mean C_L and C_D of each complete cycle of a plunging record (columns ``cycle`` from 1,
+    ``CL``, ``CD``, ``samples``): what the periodicity and stationarity tests compare."""
+    t = df["Time"].to_numpy()
+    cycles, mean = _cycle_windows(df, period)
+    rows, complete = [], int(np.floor(t[-1] / period + 1e-9)) if len(t) else 0
+    for c in range(1, complete + 1):
+        m_cl, m_cd = mean(c, c)
+        rows.append({"cycle": c, "CL": m_cl, "CD": m_cd, "samples": int(cycles(c, c).sum())})
+    return pd.DataFrame(rows, columns=["cycle", "CL", "CD", "samples"])
+
+
 def plunge_summary(
     df: pd.DataFrame,
     period: float,
@@ -286,23 +317,8 @@ def plunge_summary(
     ncyc = int(np.floor(t[-1] / period + 1e-9))
     if ncyc < average_cycles + 1:
         raise NotPeriodic(f"{case}: {ncyc} complete cycle(s); need at least {average_cycles + 1}")
-    rows = []
-    cl, cd = df["Cl"].to_numpy(), df["Cd"].to_numpy()
-    w = _steps(t)
-
-    def cycles(first: int, last: int) -> np.ndarray:  # samples of cycles first..last, 1-based
-        return (t > (first - 1) * period + 1e-12) & (t <= last * period + 1e-12)
-
-    def mean(first: int, last: int) -> tuple[float, float]:
-        m = cycles(first, last)
-        return float(np.sum(w[m] * cl[m]) / np.sum(w[m])), float(
-            np.sum(w[m] * cd[m]) / np.sum(w[m])
-        )
-
-    for c in range(1, ncyc + 1):
-        m_cl, m_cd = mean(c, c)
-        rows.append({"cycle": c, "CL": m_cl, "CD": m_cd, "samples": int(cycles(c, c).sum())})
-    cm = pd.DataFrame(rows)
+    cycles, mean = _cycle_windows(df, period)
+    cm = cycle_means(df, period)
     # the response period m: the smallest m whose cycle means repeat (every one of the last m
     # cycles against the cycle m before it) within tol, else the best-repeating m.  Where a
     # response with no period may be taken as stationary, the last 2m cycles must repeat: a
@@ -344,7 +360,7 @@ def plunge_summary(
         first, shown = ncyc - blocks * m + 1, m  # whole periods of the response
         CL, CD = mean(first, ncyc)
         se, response = (float("nan"),) * 2, "periodic"
-    averaged = cl[cycles(first, ncyc)]
+    averaged = df["Cl"].to_numpy()[cycles(first, ncyc)]
     lc = df[cycles(ncyc - shown + 1, ncyc)][["Time", "Cl", "Cd"]].copy()
     lc["t_over_T"] = (lc["Time"] - (ncyc - shown) * period) / period
     return PlungeSummary(

@@ -12,16 +12,25 @@ import inspect
 import json
 import math
 import platform
+import sys
 from dataclasses import asdict
 from datetime import date
 from pathlib import Path
 
 import numpy as np
+import pandas as pd
 
 from rom.files import write_atomic
 from rom.parameters import HALF_CHORD, plunge_amplitude
 
-from .acceptance import NotPeriodic, NotSettled, UnresolvedLift, plunge_summary, static_summary
+from .acceptance import (
+    NotPeriodic,
+    NotSettled,
+    UnresolvedLift,
+    cycle_means,
+    plunge_summary,
+    static_summary,
+)
 from .directories import initialize_from, write_case
 from .fields import vorticity_snapshots
 from .foam import time_directories
@@ -36,6 +45,7 @@ __all__ = [
     "run_sweep",
     "branch_order",
     "run_plunge",
+    "assess_case",
     "static_solution",
     "plunge_case_dir",
     "plunge_vorticity",
@@ -167,7 +177,7 @@ def _urans_retrying(flow, level, root, urans_time, urans_dt, processes, tol, out
     backward again and Euler.  Appends every attempted case to ``ran`` (a failed attempt costs
     CPU too); returns the case, its record, its settled mean, the time scheme and notes on the
     PIMPLE iterations."""
-    scheme, asked, retried = "backward", outer, []
+    scheme, asked, retried, diverged = "backward", outer, [], []
     while True:
         ran.append(_urans_dir(root, flow.alpha_deg, scheme, outer))
         try:
@@ -175,7 +185,11 @@ def _urans_retrying(flow, level, root, urans_time, urans_dt, processes, tol, out
                 flow, level, root, urans_time, urans_dt, processes, tol, scheme, outer, start
             )
             break
-        except CaseDiverged:
+        except CaseDiverged as why:
+            # what stopped it, without the case path and the advice: "force coefficient 56.2
+            # beyond ±50 near t = 19.8" (the summary keeps it; the log says it at once)
+            reason = str(why).split(": ", 1)[-1].split(";")[0]
+            diverged.append(f"{scheme}, {outer} PIMPLE iterations, diverged: {reason}")
             if scheme == "backward":
                 scheme = "Euler"
             elif outer < PlungeCase.outer_correctors:
@@ -183,12 +197,13 @@ def _urans_retrying(flow, level, root, urans_time, urans_dt, processes, tol, out
                 scheme, outer = "backward", PlungeCase.outer_correctors
             else:
                 raise
+            print(f"{why}\n  retrying with {scheme}, {outer} PIMPLE iterations", file=sys.stderr)
         except UnresolvedLift:
             if outer >= PlungeCase.outer_correctors:
                 raise
             retried.append(f"{outer} PIMPLE iterations: lift not resolved")
             outer = PlungeCase.outer_correctors
-    notes = []
+    notes = list(diverged)
     if retried:
         notes.append(f"{outer} PIMPLE iterations ({'; '.join(retried)})")
     elif asked != StaticCase.outer_correctors:
@@ -345,12 +360,57 @@ def _static_urans(flow, level, root, urans_time, urans_dt, processes, tol, schem
         run_case(case)
         df = read_force_coefficients(case)
         try:
-            s = static_summary(df, window_fraction=0.5, tol=tol, case=str(case), oscillating=True)
-            return case, df, s
+            return case, df, urans_static_summary(df, tol, str(case))
         except NotSettled:
             if end >= 2 * urans_time - 1e-9:
                 raise
             end = min(1.5 * end, 2 * urans_time)
+
+
+def urans_static_summary(df, tol: float = 2e-3, case: str = ""):
+    """The settled mean of a static URANS record: over its last half, whole periods of its
+    dominant oscillation, with the noise allowance (:func:`static_summary`, ``oscillating``)."""
+    return static_summary(df, window_fraction=0.5, tol=tol, case=case, oscillating=True)
+
+
+def assess_case(
+    case: Path | str, tol: float | None = None, stationary_tol: float | None = None
+) -> dict:
+    """What the acceptance tests say of a case's record so far, without running it: for a case
+    still running (or stopped), whether its summary would be taken now, and if not, why.
+
+    A plunging case gets the periodicity test (and with ``stationary_tol`` the stationarity
+    test) of :func:`run_plunge`, with its cycle means; a static one the settling test of
+    :func:`run_static` (steady, or URANS past stall).  ``tol`` defaults to those tests' own.
+    Returns ``accepted``, ``reason`` (why not, else None), ``summary`` (the means the run would
+    report, else None), the record's last ``time`` and, for a plunge, ``cycle_means``.
+    """
+    case = Path(case)
+    manifest = case / "case.json"
+    if not manifest.is_file():
+        raise ValueError(
+            f"{case}: no case.json; not a case written by cfd_cases (fix: give the case "
+            "directory itself, e.g. results/cfd/coarse/plunge/plunge_a20_k0.5_aeff5)"
+        )
+    spec = json.loads(manifest.read_text())
+    df = read_force_coefficients(case, to_latest_time=False)  # a running record lags its writes
+    given = {} if tol is None else {"tol": tol}
+    out = {"case": str(case), "kind": spec["kind"], "time": float(df["Time"].iloc[-1])}
+    try:
+        if spec["kind"] == "plunge":
+            period = float(spec["facts"]["period"])
+            cm = cycle_means(df, period)
+            out["cycles_complete"] = len(cm)
+            out["cycle_means"] = cm.to_dict(orient="list")
+            s = plunge_summary(df, period, case=str(case), stationary_tol=stationary_tol, **given)
+        elif spec.get("steady", True):
+            s = static_summary(df, case=str(case), **given)
+        else:
+            s = urans_static_summary(df, case=str(case), **given)
+    except (NotPeriodic, NotSettled, UnresolvedLift) as why:
+        return {**out, "accepted": False, "reason": str(why), "summary": None}
+    summary = {k: v for k, v in asdict(s).items() if not isinstance(v, pd.DataFrame)}
+    return {**out, "accepted": True, "reason": None, "summary": summary}
 
 
 def _written(case: Path, key: str, default: float) -> float:

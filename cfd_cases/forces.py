@@ -52,21 +52,49 @@ def _read_one(path: Path) -> pd.DataFrame:
     return df.reset_index(drop=True)
 
 
-def read_force_coefficients(case: Path | str, name: str = "forceCoeffs1") -> pd.DataFrame:
-    """All ``coefficient.dat`` of a case, merged over restarts, sorted by time."""
-    base = Path(case) / "postProcessing" / name
-    files = sorted(base.glob("*/coefficient.dat"), key=lambda p: float(p.parent.name))
+def coefficient_files(base: Path) -> list[Path]:
+    """The ``coefficient*.dat`` of a forceCoeffs directory in the order their runs wrote them.
+
+    A run writes ``<start time>/coefficient.dat``; a run restarted from a time whose folder
+    already holds one (a case killed twice before its next write) writes
+    ``coefficient_<start time>.dat`` beside it instead, and a third such run overwrites that.
+    So within one start time the plain name is the older run.
+    """
+    files = [*base.glob("*/coefficient.dat"), *base.glob("*/coefficient_*.dat")]
+    return sorted(files, key=lambda p: (float(p.parent.name), p.name != "coefficient.dat"))
+
+
+def read_force_coefficients(
+    case: Path | str, name: str = "forceCoeffs1", to_latest_time: bool = True
+) -> pd.DataFrame:
+    """All ``coefficient*.dat`` of a case, merged over restarts (a later run replaces everything
+    the earlier ones recorded after its start time), sorted by time.
+
+    With ``to_latest_time`` (a finished run) the record must reach the latest solution the case
+    has written: one that stops short has lost a restart's file, and its means would be those
+    of part of the run.  A running case's record may lag its last write (``False``).
+    """
+    case = Path(case)
+    base = case / "postProcessing" / name
+    files = coefficient_files(base)
     if not files:
         raise ForceError(f"{base}: no coefficient.dat; did the case run with forceCoeffs?")
     parts = []
     for f in files:
         df = _read_one(f)
-        if parts:  # a restart from time t0 replaces everything after t0
-            t0 = float(f.parent.name)
-            parts = [p[p["Time"] <= t0 + 1e-12] for p in parts]
+        t0 = float(f.parent.name)
+        parts = [p[p["Time"] <= t0 + 1e-12] for p in parts]  # a restart from t0 replaces the rest
         parts.append(df)
     out = pd.concat(parts, ignore_index=True).drop_duplicates("Time", keep="last")
-    return out.sort_values("Time").reset_index(drop=True)
+    out = out.sort_values("Time").reset_index(drop=True)
+    written = [t for t, _ in time_directories(case)]
+    if to_latest_time and written and out["Time"].iloc[-1] < written[-1] * (1 - 1e-9) - 1e-9:
+        raise ForceError(
+            f"{base}: the force record ends at t = {out['Time'].iloc[-1]:.6g}, before the "
+            f"case's latest solution at t = {written[-1]:.6g}: a run's coefficient file is "
+            "missing; fix: restore it, or delete the case so that it reruns"
+        )
+    return out
 
 
 def mesh_displacement(case: Path | str) -> float:

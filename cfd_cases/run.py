@@ -271,7 +271,7 @@ def _check_forces(case: Path, limit: float) -> None:
     from .forces import ForceError, read_force_coefficients
 
     try:
-        df = read_force_coefficients(case)
+        df = read_force_coefficients(case, to_latest_time=False)  # its forces, however far
     except ForceError:
         return
     big = df[(df["Cl"].abs() > limit) | (df["Cd"].abs() > limit)]

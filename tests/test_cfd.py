@@ -131,6 +131,89 @@ def test_force_coefficients_by_header_names_and_restarts(tmp_path):
         read_force_coefficients(tmp_path / "bad")
 
 
+def test_a_second_run_from_the_same_time_is_read_and_a_record_short_of_the_solution_refused(
+    tmp_path,
+):
+    """A case killed twice before its next write restarts twice from the same time: OpenFOAM
+    writes the second run's forces to ``coefficient_<time>.dat`` beside the first's
+    ``coefficient.dat``.  Reading only the plain name once averaged 250 of 2500 iterations (the
+    medium static 0°).  The later run must win after its start time, and a record that ends
+    before the latest solution the case wrote must be refused, not averaged."""
+    base = tmp_path / "postProcessing" / "forceCoeffs1"
+    cols = ["Time", "Cd", "Cl"]
+    t = np.arange(1, 6, dtype=float)
+    _coeff_file(base / "0" / "coefficient.dat", cols, t, [np.full(5, 0.01), np.full(5, 0.1)])
+    t = np.arange(6, 10, dtype=float)  # first run from 5, killed at 9 before writing 10
+    _coeff_file(base / "5" / "coefficient.dat", cols, t, [np.full(4, 0.02), np.full(4, 0.2)])
+    (tmp_path / "5").mkdir()
+    (tmp_path / "15").mkdir()  # the second run from 5 went on to 15 and wrote it
+    with pytest.raises(ForceError, match=r"ends at t = 9, before .* latest solution at t = 15"):
+        read_force_coefficients(tmp_path)
+    t = np.arange(6, 16, dtype=float)
+    _coeff_file(base / "5" / "coefficient_5.dat", cols, t, [np.full(10, 0.03), np.full(10, 0.3)])
+    df = read_force_coefficients(tmp_path)
+    assert list(df["Time"]) == list(np.arange(1, 16, dtype=float))
+    assert list(df["Cl"]) == [0.1] * 5 + [0.3] * 10  # the first run's 6..9 replaced
+    # a running case's record may lag its last written time: read as far as it goes
+    shutil.rmtree(base / "5")
+    assert read_force_coefficients(tmp_path, to_latest_time=False)["Time"].iloc[-1] == 5
+
+
+def test_assess_says_whether_a_running_case_would_be_accepted_and_why_not(tmp_path, capsys):
+    """``python -m cfd_cases assess`` runs nothing: it applies the run's own acceptance test to
+    the record so far.  An aperiodic plunge of 9 cycles is refused (too few after the start-up
+    cut) and one of 16 accepted as stationary, with the summary ``plunge_summary`` gives; a
+    settled steady record is accepted; a directory that is not a case is an error."""
+    from cfd_cases import __main__ as cli
+
+    rng = np.random.default_rng(11)
+    history, period = _aperiodic_history(rng, 16)
+    case = tmp_path / "plunge_a20"
+    case.mkdir()
+    (case / "case.json").write_text(json.dumps({"kind": "plunge", "facts": {"period": period}}))
+
+    def record(cycles):
+        d = history[history["Time"] <= cycles * period + 1e-9]
+        _coeff_file(
+            case / "postProcessing" / "forceCoeffs1" / "0" / "coefficient.dat",
+            ["Time", "Cd", "Cl"],
+            d["Time"],
+            [d["Cd"], d["Cl"]],
+        )
+
+    argv = ["assess", "--case", str(case), "--stationary-tolerance", "0.05"]
+    record(9)
+    assert cli.main(argv) == 1
+    out = json.loads(capsys.readouterr().out)
+    assert out["accepted"] is False and out["summary"] is None
+    assert "needs 8 after the 2 start-up cycles" in out["reason"]
+    assert out["cycles_complete"] == 9 and len(out["cycle_means"]["CL"]) == 9
+    record(16)
+    assert cli.main(argv) == 0
+    out = json.loads(capsys.readouterr().out)
+    s = plunge_summary(read_force_coefficients(case), period, stationary_tol=0.05)
+    assert out["accepted"] and out["summary"]["response"] == "stationary"
+    assert out["summary"]["CL_mean"] == s.CL_mean and out["summary"]["CL_mean_se"] == s.CL_mean_se
+    assert out["summary"]["averaged_from_cycle"] == s.averaged_from_cycle == 5
+    assert cli.main(argv[:3]) == 1  # without a stationary tolerance it is refused, as the run's
+    assert "still change" in json.loads(capsys.readouterr().out)["reason"]
+    steady = tmp_path / "steady_a5"
+    steady.mkdir()
+    (steady / "case.json").write_text(json.dumps({"kind": "static", "steady": True}))
+    n = np.arange(1, 401, dtype=float)
+    _coeff_file(
+        steady / "postProcessing" / "forceCoeffs1" / "0" / "coefficient.dat",
+        ["Time", "Cd", "Cl"],
+        n,
+        [0.014 + 0.01 * np.exp(-n / 20), 0.5 - 0.2 * np.exp(-n / 20)],
+    )
+    assert cli.main(["assess", "--case", str(steady)]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["summary"]["CL"] == pytest.approx(0.5, abs=1e-6)  # the settled last quarter
+    assert cli.main(["assess", "--case", str(tmp_path)]) == 2
+    assert "no case.json" in capsys.readouterr().err
+
+
 def test_a_force_table_cut_at_its_end_is_read_and_one_cut_inside_is_refused(tmp_path):
     """A run stopped mid-write leaves its last row short: that row is dropped.  A short or
     non-number row anywhere else is not a record to trust: refused, naming the file and row."""
@@ -773,6 +856,12 @@ def test_a_static_urans_that_diverges_in_both_schemes_is_rerun_with_more_iterati
     assert (
         "10 PIMPLE iterations (2 PIMPLE iterations: backward and Euler diverged)" in out["method"]
     )
+    # what stopped each failed attempt is kept in the summary, not only in the lost stderr
+    for scheme in ("backward", "Euler"):
+        assert (
+            f"{scheme}, 2 PIMPLE iterations, diverged: force coefficient 53.5 beyond ±50 "
+            "near t = 22.2" in out["method"]
+        )
     assert {p.name for p in tmp_path.iterdir() if p.name.startswith("urans")} == {
         "urans_a16",
         "urans_euler_a16",
