@@ -17,7 +17,7 @@ import signal
 import subprocess
 import threading
 import time
-from dataclasses import dataclass
+from dataclasses import asdict, dataclass
 from pathlib import Path
 
 from . import solver_log
@@ -41,6 +41,37 @@ _NUM = solver_log.NUM
 
 class CaseDiverged(RuntimeError):
     """A run that failed or diverged, naming the case, the time and what went wrong."""
+
+
+class CaseTimedOut(CaseDiverged):
+    """A run stopped for running past its time limit: refused as a failed run, but not
+    recorded as diverged (another attempt, given more time, may finish)."""
+
+
+# A solver run that diverged leaves this record in its case; a rerun with the same guards
+# refuses at once with the recorded reason instead of spending the CPU to diverge again from
+# the last written time (the solver is deterministic: it would, at the same time).
+DIVERGED = "diverged.json"
+
+
+def case_guards(manifest: dict, max_courant: float = 200.0, max_coefficient: float = 50.0):
+    """The live divergence guards of a case's solver run (:class:`Guards`): a transient run's
+    step may not fall below 1/100 of its nominal one."""
+    nominal = manifest.get("facts", {}).get("delta_t") or manifest.get("delta_t") or 0.0
+    steady = solver_application(manifest) == "simpleFoam"
+    return Guards(max_courant, 0.0 if steady else nominal / 100, max_coefficient)
+
+
+def _recorded_divergence(case: Path, guards: dict) -> None:
+    """Raise the divergence a previous run of ``case`` with the same ``guards`` recorded."""
+    record = case / DIVERGED
+    if record.is_file():
+        previous = json.loads(record.read_text())
+        if previous.get("guards") == guards:
+            raise CaseDiverged(
+                f"{previous['message']} [recorded by an earlier run in {record}: delete it "
+                "to run the case again]"
+            )
 
 
 class CaseInterrupted(RuntimeError):
@@ -153,7 +184,7 @@ def _watch(proc, cmd, case, log, timeout, guards, poll, start, progress=None):
         if timeout is not None and time.perf_counter() - t0 > timeout:
             proc.kill()
             proc.wait()
-            raise CaseDiverged(f"{case}: {cmd[0]} ran past {timeout:g} s; see {log}")
+            raise CaseTimedOut(f"{case}: {cmd[0]} ran past {timeout:g} s; see {log}")
         if guards is not None:
             with open(log) as g:
                 g.seek(seen)
@@ -328,30 +359,34 @@ def run_case(
     else:
         cmd = [application]
     before = log.read_text() if log.exists() else ""
-    nominal = manifest.get("facts", {}).get("delta_t") or manifest.get("delta_t") or 0.0
-    guards = Guards(
-        max_courant, 0.0 if application == "simpleFoam" else nominal / 100, max_coefficient
-    )
+    guards = case_guards(manifest, max_courant, max_coefficient)
+    _recorded_divergence(case, asdict(guards))
     progress = Progress(
         case, application, start, end_time(case), manifest.get("facts", {}).get("period")
     )
-    p = _run(cmd, case, log, timeout, guards=guards, progress=progress)
-    if p.returncode < 0:  # killed by a signal: the run was stopped, it did not fail
-        raise CaseInterrupted(
-            f"{case}: {application} was stopped by signal {-p.returncode} (started at "
-            f"t = {start:g}); rerun the same command to resume from its last written time"
-        )
-    text = log.read_text()[len(before) :]
-    facts = check_log(text, case, max_courant=max_courant)
-    if p.returncode != 0:
-        raise CaseDiverged(
-            f"{case}: {application} stopped with exit status {p.returncode} "
-            f"(started at t = {start:g}); see {log}"
-        )
+    try:
+        p = _run(cmd, case, log, timeout, guards=guards, progress=progress)
+        if p.returncode < 0:  # killed by a signal: the run was stopped, it did not fail
+            raise CaseInterrupted(
+                f"{case}: {application} was stopped by signal {-p.returncode} (started at "
+                f"t = {start:g}); rerun the same command to resume from its last written time"
+            )
+        text = log.read_text()[len(before) :]
+        facts = check_log(text, case, max_courant=max_courant)
+        if p.returncode != 0:
+            raise CaseDiverged(
+                f"{case}: {application} stopped with exit status {p.returncode} "
+                f"(started at t = {start:g}); see {log}"
+            )
+        _check_forces(case, max_coefficient)
+    except CaseDiverged as why:
+        if not isinstance(why, CaseTimedOut):
+            record = {"message": str(why), "guards": asdict(guards), "started_at": start}
+            (case / DIVERGED).write_text(json.dumps(record, indent=1))
+        raise
     if nproc > 1:
         # every new time, not only the latest: the moving mesh and the snapshots are read from them
         _run(["reconstructPar", "-newTimes"], case, logs / "reconstructPar.log", timeout)
-    _check_forces(case, max_coefficient)
     return RunResult(
         case, application, time.perf_counter() - t0, facts["end_time"], facts["courant_max"], log
     )

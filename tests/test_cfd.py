@@ -351,6 +351,18 @@ def test_openfoam_smoke_static_and_plunging(tmp_path):
     initialize_from(strict, static)
     with pytest.raises(CaseDiverged, match="Courant number"):
         run_case(strict, max_courant=1e-3)
+    # the divergence is recorded: a rerun with the same guards refuses at once, with the same
+    # reason, instead of running from the last written time to diverge there again
+    log = strict / "logs" / "pimpleFoam.log"
+    size = log.stat().st_size
+    with pytest.raises(CaseDiverged, match=r"Courant number .*recorded by an earlier run"):
+        run_case(strict, max_courant=1e-3)
+    assert log.stat().st_size == size  # the solver did not start
+    from cfd_cases.run import DIVERGED, _recorded_divergence
+
+    record = json.loads((strict / DIVERGED).read_text())
+    assert record["guards"]["max_courant"] == 1e-3
+    _recorded_divergence(strict, {**record["guards"], "max_courant": 200.0})  # other guards: run
 
 
 def _kill_solver_in(case, after_writes: int, timeout: float = 300.0) -> threading.Thread:
