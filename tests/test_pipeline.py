@@ -613,6 +613,15 @@ def test_a_refinement_within_the_noise_and_two_directions_combined(tmp_path):
     both = by["both", "CL_mean"]
     assert both["gci"] == pytest.approx(np.hypot(mesh_cl["gci"], by["step", "CL_mean"]["gci"]))
     assert both["within_noise"]  # a part that measures noise leaves the sum in question
+    # the medium case is at T/430, the coarser step of the step series: its step error is the
+    # T/430 one, r^p = 2 times the T/860 one, relative to the T/430 value (Richardson)
+    combined.append({"name": "m430", "series": ["mesh", {"name": "step", "solution": "coarser"}]})
+    manifest.write_text(json.dumps({"cases": cases, "series": series, "combined": combined}))
+    _, gcis = convergence_study(manifest)
+    by = {(g["series"], g["quantity"]): g for g in gcis}
+    step_430 = 3 * abs(1.0 - 1.1) * 2 / (2 - 1) / 1.1
+    assert by["m430", "CL_mean"]["gci"] == pytest.approx(np.hypot(mesh_cl["gci"], step_430))
+    combined.pop()
     series.pop()  # no mesh series: the combination says what it lacks
     manifest.write_text(json.dumps({"cases": cases, "series": series, "combined": combined}))
     _, gcis = convergence_study(manifest)

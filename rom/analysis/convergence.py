@@ -96,7 +96,10 @@ def grid_convergence_index(
     With three solutions and no ``order`` the observed order p = ln(ε₃₂/ε₂₁)/ln r is used
     with the safety factor 1.25; with two, the formal ``order`` must be given and the factor
     is 3.  Returns ``order``, ``observed`` (1.0 if p was observed), the Richardson-extrapolated
-    value, the fine solution's estimated error and ``gci`` = factor × |error| / |fine|.
+    value, the fine solution's estimated error, ``gci`` = factor × |error| / |fine|, and
+    ``gci_coarser``, the same for the next-coarser solution (its error r^p times the fine
+    one's, from the same extrapolation): the uncertainty of a solution at that level, e.g. the
+    step of a case on another mesh.
     """
     f = [float(v) for v in values]
     if len(f) not in (2, 3) or ratio <= 1:
@@ -120,6 +123,7 @@ def grid_convergence_index(
         "extrapolated": f[-1] + error,
         "error_fine": error,
         "gci": safety * abs(error) / abs(f[-1]),
+        "gci_coarser": safety * abs(error * ratio**order) / abs(f[-2]),
     }
 
 
@@ -130,7 +134,9 @@ def convergence_study(manifest: Path | str) -> tuple[pd.DataFrame, list[dict]]:
     to the manifest; ``static`` may be null while that level's static case runs) and
     ``series`` (``labels`` coarse → fine, refinement ``ratio`` of mesh size
     or time step, the scheme's formal ``order`` where only two solutions exist), and optionally
-    ``combined`` (``name``, ``series``: names of series in independent directions).  Each series
+    ``combined`` (``name``, ``series``: the series in independent directions, each by its name
+    (the GCI of its finest solution) or as ``{"name": …, "solution": "coarser"}`` (the GCI at
+    its next-coarser level: a step error measured at T/430 → T/860 taken at T/430)).  Each series
     gives Roache's GCI of C̄_L, C̄_D and ΔC̄_L of its finest solution, with the standard
     uncertainties of its solutions and whether its last refinement is within their noise
     (``within_noise``); each ``combined`` entry the GCIs of its series in quadrature
@@ -201,15 +207,24 @@ def combined_uncertainty(gcis: list[dict], name: str, series: list[str]) -> list
     direction's relative error does not depend on the other's level (the time-step error
     measured on the coarse mesh holds on the fine one).  A quantity missing from any series,
     or with no GCI there, gets an ``error`` instead."""
+    # each series by name (its finest solution's GCI) or {"name", "solution": "coarser"}
+    refs = [
+        (r, "gci") if isinstance(r, str) else (r["name"], _GCI_AT[r.get("solution", "finest")])
+        for r in series
+    ]
     out = []
     for quantity in STANDARD_UNCERTAINTY:
         parts = {g["series"]: g for g in gcis if g["quantity"] == quantity}
-        missing = [n for n in series if n not in parts or "gci" not in parts[n]]
+        missing = [n for n, key in refs if n not in parts or key not in parts[n]]
         row = {"series": name, "quantity": quantity, "combined": list(series)}
         if missing:
             row["error"] = f"no GCI of {quantity} in {missing}"
         else:
-            row["gci"] = float(np.sqrt(sum(parts[n]["gci"] ** 2 for n in series)))
-            row["within_noise"] = any(parts[n]["within_noise"] for n in series)
+            row["gci"] = float(np.sqrt(sum(parts[n][key] ** 2 for n, key in refs)))
+            row["within_noise"] = any(parts[n]["within_noise"] for n, _ in refs)
         out.append(row)
     return out
+
+
+# which GCI of a series a ``combined`` entry takes, by the solution it names
+_GCI_AT = {"finest": "gci", "coarser": "gci_coarser"}
