@@ -279,8 +279,8 @@ def cycle_means(df: pd.DataFrame, period: float) -> pd.DataFrame:
     ``CL``, ``CD``, ``samples``): what the periodicity and stationarity tests compare."""
     t = df["Time"].to_numpy()
     cycles, mean = _cycle_windows(df, period)
-    rows, complete = [], int(np.floor(t[-1] / period + 1e-9)) if len(t) else 0
-    for c in range(1, complete + 1):
+    rows = []
+    for c in range(1, int(np.floor(t[-1] / period + 1e-9)) + 1):
         m_cl, m_cd = mean(c, c)
         rows.append({"cycle": c, "CL": m_cl, "CD": m_cd, "samples": int(cycles(c, c).sum())})
     return pd.DataFrame(rows, columns=["cycle", "CL", "CD", "samples"])

@@ -31,7 +31,7 @@ from .acceptance import (
     plunge_summary,
     static_summary,
 )
-from .directories import initialize_from, write_case
+from .directories import MANIFEST, initialize_from, write_case
 from .fields import vorticity_snapshots
 from .foam import time_directories
 from .forces import mesh_displacement, read_force_coefficients, solver_times
@@ -386,7 +386,7 @@ def assess_case(
     report, else None), the record's last ``time`` and, for a plunge, ``cycle_means``.
     """
     case = Path(case)
-    manifest = case / "case.json"
+    manifest = case / MANIFEST
     if not manifest.is_file():
         raise ValueError(
             f"{case}: no case.json; not a case written by cfd_cases (fix: give the case "
@@ -416,7 +416,7 @@ def assess_case(
 def _written(case: Path, key: str, default: float) -> float:
     """A length (``cycles``, ``end_time``) an existing case was last set to run, else
     ``default``: resuming must not shorten a run-on, since a run may grow but never shrink."""
-    manifest = case / "case.json"
+    manifest = case / MANIFEST
     if not manifest.exists():
         return default
     return json.loads(manifest.read_text()).get(key, default)
