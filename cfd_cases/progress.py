@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import sys
 import time
+import warnings
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -26,7 +27,9 @@ STATUS_FILE = "status.txt"
 def end_time(case: Path) -> float | None:
     """``endTime`` of the case's controlDict (the run-on of a plunging case raises it)."""
     try:
-        return float(FoamFile(case / "system" / "controlDict")["endTime"])
+        with warnings.catch_warnings():  # a leg's controlDict repeats endTime: the last counts
+            warnings.simplefilter("ignore", UserWarning)
+            return float(FoamFile(case / "system" / "controlDict")["endTime"])
     except Exception:  # progress is a courtesy: an unreadable controlDict must not stop a run
         return None
 

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import json
 import math
+import os
 import re
 import shutil
 import signal
@@ -19,6 +20,8 @@ import threading
 import time
 from dataclasses import asdict, dataclass
 from pathlib import Path
+
+from foamlib import FoamFile
 
 from . import solver_log
 from .directories import MANIFEST
@@ -34,6 +37,7 @@ __all__ = [
     "openfoam_available",
     "complete_time",
     "solver_application",
+    "save_case",
 ]
 
 _NUM = solver_log.NUM
@@ -74,6 +78,37 @@ def _recorded_divergence(case: Path, guards: dict) -> None:
             )
 
 
+# The solver's own signal handling (OpenFOAM optimisation switches, given on its command line):
+# SIGUSR1 makes it write its state at the end of the step and run on (:func:`save_case`); the
+# stop signal makes it write and stop. A run stopped that way resumes from where it stopped,
+# not from its last scheduled write (up to 5 c/U earlier for a static URANS: tens of minutes on
+# the medium mesh). The stop signal of a serial solver is SIGTERM, how a scheduler, Snakemake
+# or ``kill`` stops a job; a parallel one's is SIGUSR2, which mpirun passes on to every rank
+# (a SIGTERM to mpirun kills the ranks a second later, before they could write). SIGKILL (a
+# power cut, the out-of-memory killer) still loses what was run since the last write.
+WRITE_NOW = signal.SIGUSR1
+
+
+def stop_signal(processes: int) -> signal.Signals:
+    """The signal that makes a solver run on ``processes`` processes write and stop."""
+    return signal.SIGTERM if processes <= 1 else signal.SIGUSR2
+
+
+def _signal_switches(processes: int) -> list[str]:
+    return [
+        *("-opt-switch", f"writeNowSignal={int(WRITE_NOW)}"),
+        *("-opt-switch", f"stopAtWriteNowSignal={int(stop_signal(processes))}"),
+    ]
+
+
+# what the solver prints when its stop signal reached it (its exit status is then 0)
+_STOPPED_WRITING = "sigStopAtWriteNow : setting up write and stop"
+# how long a solver asked to write and stop gets to finish its step and write, before SIGKILL:
+# a step of the medium mesh at 10 PIMPLE iterations takes ~3 s (a scheduler's own grace before
+# its SIGKILL, e.g. Slurm's KillWait, is 30 s by default)
+STOP_GRACE = 25.0
+
+
 class CaseInterrupted(RuntimeError):
     """A solver stopped from outside (a signal: kill, a scheduler, a shut-down machine).
 
@@ -104,12 +139,16 @@ def _run(
     guards: Guards | None = None,
     poll: float = 5.0,
     progress: Progress | None = None,
+    stop: tuple[signal.Signals, float] | None = None,
 ) -> subprocess.CompletedProcess:
     """Run one OpenFOAM tool with its output appended to ``log``.
 
     With ``guards``, the log is watched while the solver runs and the run is stopped as soon as
     it diverges (a diverging run can otherwise go on for hours); with ``progress``, what it
-    reads there is reported as the run goes (:mod:`cfd_cases.progress`).
+    reads there is reported as the run goes (:mod:`cfd_cases.progress`).  If the watcher is
+    stopped (SIGTERM, Ctrl-C) while the tool runs, a solver started with the signal switches is
+    sent ``stop`` = (its stop signal, a grace in seconds) to write its state and stop, and is
+    killed if it has not stopped by then; any other tool is killed at once.
     """
     log.parent.mkdir(parents=True, exist_ok=True)
     env = {**foam_env(), "PWD": str(case.resolve())}  # OpenFOAM checks PWD == cwd
@@ -122,6 +161,12 @@ def _run(
         try:
             return _watch(proc, cmd, case, log, timeout, guards, poll, start, progress)
         finally:  # an interrupted watcher (Ctrl-C, a stopped job) takes the solver with it
+            if proc.poll() is None and stop is not None:
+                proc.send_signal(stop[0])  # write the state it has reached, then stop
+                try:
+                    proc.wait(timeout=stop[1])
+                except subprocess.TimeoutExpired:
+                    pass
             if proc.poll() is None:
                 proc.kill()
                 proc.wait()
@@ -194,7 +239,7 @@ def _watch(proc, cmd, case, log, timeout, guards, poll, start, progress=None):
                 progress.update(new)
             why = guards.check(new)
             if why:
-                proc.terminate()
+                proc.kill()  # not SIGTERM: that would write the diverging state to resume from
                 proc.wait()
                 stopped = solver_log.times(new)
                 when = f" near t = {stopped[-1]}" if stopped else ""
@@ -292,6 +337,53 @@ def set_aside_incomplete_times(case: Path) -> list[Path]:
     return moved
 
 
+def _written_by(case: Path, processes: int) -> Path:
+    """Where a run on ``processes`` processes writes its times (a parallel one: per process,
+    until reconstructPar)."""
+    return case if processes <= 1 else case / "processor0"
+
+
+# A time written on a signal (save_case, a stop) is off the write schedule, and OpenFOAM counts
+# the scheduled writes from the time it starts at: resumed from there, the case would write at
+# shifted times (a plunge's snapshots off their phases) and not at its end time. So a run
+# resumed there first runs a leg to the next scheduled time, with a controlDict whose write
+# interval and end time end it there; the leg's lines follow this marker and are removed after
+# it (a later entry of an OpenFOAM dictionary replaces an earlier one).
+_LEG_MARKER = "// cfd_cases: a leg back onto the write schedule (removed after it)"
+
+
+def _control(case: Path) -> FoamFile:
+    return FoamFile(case / "system" / "controlDict")
+
+
+def next_scheduled_write(case: Path | str, time_: float) -> float | None:
+    """The first scheduled write time of ``case`` after ``time_``, if ``time_`` itself is not
+    one (a time written on a signal), else None.  Only a run-time write control has a schedule
+    in time: one by steps (a steady case) is left as is."""
+    d = _control(Path(case))
+    if d["writeControl"] not in ("runTime", "adjustableRunTime"):
+        return None
+    base, interval = float(d.get("startTime", 0)), float(d["writeInterval"])
+    n = (time_ - base) / interval
+    if abs(n - round(n)) < 1e-6 or time_ >= float(d["endTime"]):  # written to 10 digits
+        return None
+    return min(base + math.ceil(n) * interval, float(d["endTime"]))
+
+
+def _begin_leg(case: Path, start: float, to: float) -> None:
+    path = case / "system" / "controlDict"
+    text = path.read_text()
+    leg = f"{_LEG_MARKER}\nwriteInterval {to - start!r};\nendTime {to!r};\n"
+    path.write_text(text + ("" if text.endswith("\n") else "\n") + leg)
+
+
+def _end_leg(case: Path) -> None:
+    path = case / "system" / "controlDict"
+    text = path.read_text() if path.exists() else ""
+    if _LEG_MARKER in text:
+        path.write_text(text[: text.index(_LEG_MARKER)])
+
+
 def _latest_time(case: Path) -> float:
     times = time_directories(case)
     return times[-1][0] if times else 0.0
@@ -348,7 +440,6 @@ def run_case(
     for aside in set_aside_incomplete_times(case):
         with open(log, "a") as f:
             f.write(f"\n# {aside.name}: written only in part by an interrupted run; set aside\n")
-    start = _latest_time(case)
     t0 = time.perf_counter()
     if nproc > 1:
         if not (case / "processor0").exists():
@@ -358,35 +449,127 @@ def run_case(
         cmd = ["mpirun", "-np", str(nproc), application, "-parallel"]
     else:
         cmd = [application]
-    before = log.read_text() if log.exists() else ""
+    cmd += _signal_switches(nproc)
     guards = case_guards(manifest, max_courant, max_coefficient)
     _recorded_divergence(case, asdict(guards))
-    progress = Progress(
-        case, application, start, end_time(case), manifest.get("facts", {}).get("period")
-    )
-    try:
-        p = _run(cmd, case, log, timeout, guards=guards, progress=progress)
-        if p.returncode < 0:  # killed by a signal: the run was stopped, it did not fail
-            raise CaseInterrupted(
-                f"{case}: {application} was stopped by signal {-p.returncode} (started at "
-                f"t = {start:g}); rerun the same command to resume from its last written time"
-            )
-        text = log.read_text()[len(before) :]
-        facts = check_log(text, case, max_courant=max_courant)
-        if p.returncode != 0:
-            raise CaseDiverged(
-                f"{case}: {application} stopped with exit status {p.returncode} "
-                f"(started at t = {start:g}); see {log}"
-            )
-        _check_forces(case, max_coefficient)
-    except CaseDiverged as why:
-        if not isinstance(why, CaseTimedOut):
-            record = {"message": str(why), "guards": asdict(guards), "started_at": start}
-            (case / DIVERGED).write_text(json.dumps(record, indent=1))
-        raise
+    stop = (stop_signal(nproc), STOP_GRACE)
+
+    def solve() -> dict:
+        """One solver run from the latest written time; its log's facts."""
+        start = _latest_time(_written_by(case, nproc))
+        before = log.read_text() if log.exists() else ""
+        progress = Progress(
+            case, application, start, end_time(case), manifest.get("facts", {}).get("period")
+        )
+        try:
+            p = _run(cmd, case, log, timeout, guards, progress=progress, stop=stop)
+            if p.returncode < 0:  # killed by a signal: the run was stopped, it did not fail
+                raise CaseInterrupted(
+                    f"{case}: {application} was stopped by signal {-p.returncode} (started at "
+                    f"t = {start:g}); rerun the same command to resume from its last written time"
+                )
+            text = log.read_text()[len(before) :]
+            if _STOPPED_WRITING in text:  # asked to stop: it wrote its state and exited with 0
+                raise CaseInterrupted(
+                    f"{case}: {application} was stopped by signal {int(stop[0])} at "
+                    f"t = {_latest_time(_written_by(case, nproc)):g}, its state written there "
+                    f"(started at t = {start:g}); rerun the same command to resume from there"
+                )
+            facts = check_log(text, case, max_courant=max_courant)
+            if p.returncode != 0:
+                raise CaseDiverged(
+                    f"{case}: {application} stopped with exit status {p.returncode} "
+                    f"(started at t = {start:g}); see {log}"
+                )
+            _check_forces(case, max_coefficient)
+        except CaseDiverged as why:
+            if not isinstance(why, CaseTimedOut):
+                record = {"message": str(why), "guards": asdict(guards), "started_at": start}
+                (case / DIVERGED).write_text(json.dumps(record, indent=1))
+            raise
+        return facts
+
+    _end_leg(case)  # a leg cut short by a kill
+    latest = _latest_time(_written_by(case, nproc))
+    leg_to = next_scheduled_write(case, latest)
+    if leg_to is not None:  # resuming from a time written on a signal: back onto the schedule
+        with open(log, "a") as f:
+            f.write(f"\n# from t = {latest:g}, off the write schedule, a leg to t = {leg_to:g}\n")
+        _begin_leg(case, latest, leg_to)
+        try:
+            facts = solve()
+        finally:
+            _end_leg(case)
+    if leg_to is None or leg_to < float(_control(case)["endTime"]):
+        facts = solve()
     if nproc > 1:
         # every new time, not only the latest: the moving mesh and the snapshots are read from them
         _run(["reconstructPar", "-newTimes"], case, logs / "reconstructPar.log", timeout)
     return RunResult(
         case, application, time.perf_counter() - t0, facts["end_time"], facts["courant_max"], log
+    )
+
+
+def solver_processes(case: Path | str) -> list[int]:
+    """The process ids of the OpenFOAM solvers running in ``case`` (their working directory:
+    how :func:`run_case` starts them), from ``/proc``."""
+    case = Path(case).resolve()
+    pids = []
+    for pid in filter(str.isdigit, os.listdir("/proc")):
+        try:
+            comm = Path(f"/proc/{pid}/comm").read_text().strip()
+            cwd = os.readlink(f"/proc/{pid}/cwd")
+        except OSError:  # gone, or not ours to read
+            continue
+        if comm in ("pimpleFoam", "simpleFoam") and cwd == str(case):
+            pids.append(int(pid))
+    return sorted(pids)
+
+
+def save_case(case: Path | str, timeout: float = 600.0, poll: float = 0.5) -> dict:
+    """Make the solver running in ``case`` write its state now and run on (``WRITE_NOW``), e.g.
+    before a planned shut-down: a run stopped after that resumes from there.  Waits until the
+    new time is written whole and returns ``case``, ``pid``, ``time`` (the time written) and
+    ``before`` (the latest time written until then).
+
+    Raises ``ValueError`` if no solver runs there, if it runs in parallel (send ``WRITE_NOW``
+    to its mpirun, which passes it to every rank), or if it was started without the signal
+    switches (by a version of cfd_cases before them: the signal would kill it); ``CaseDiverged``
+    if the solver stops or no new time appears within ``timeout`` seconds.
+    """
+    case = Path(case)
+    pids = solver_processes(case)
+    if not pids:
+        raise ValueError(
+            f"{case}: no OpenFOAM solver is running in it, so there is nothing to save; its "
+            f"latest written time is {_latest_time(case):g} (a rerun resumes from there)"
+        )
+    if len(pids) > 1:
+        raise ValueError(
+            f"{case}: {len(pids)} solver processes (a parallel run); fix: send signal "
+            f"{int(WRITE_NOW)} to its mpirun (kill -{WRITE_NOW.name[3:]} PID), which passes it "
+            "on to every rank"
+        )
+    pid = pids[0]
+    argv = Path(f"/proc/{pid}/cmdline").read_bytes().decode().split("\0")
+    if f"writeNowSignal={int(WRITE_NOW)}" not in argv:
+        raise ValueError(
+            f"{case}: its solver (pid {pid}) was started without the write-now switch (by an "
+            f"earlier cfd_cases), and signal {int(WRITE_NOW)} would kill it; fix: let it reach "
+            "its next scheduled write, or stop it and lose the time run since the last one"
+        )
+    before = _latest_time(case)
+    os.kill(pid, WRITE_NOW)
+    t0, seen = time.monotonic(), None
+    while time.monotonic() - t0 < timeout:
+        new = [t for t, d in time_directories(case) if t > before and complete_time(d)]
+        if new and new[0] == seen:  # whole on two looks: no file of it still being written
+            return {"case": str(case), "pid": pid, "time": seen, "before": before}
+        seen = new[0] if new else None
+        if not Path(f"/proc/{pid}").exists():
+            raise CaseDiverged(f"{case}: its solver (pid {pid}) stopped before it wrote a time")
+        time.sleep(poll)
+    raise CaseDiverged(
+        f"{case}: no new time written within {timeout:g} s of signal {int(WRITE_NOW)} to pid "
+        f"{pid}; see {case / 'logs'}"
     )

@@ -428,6 +428,92 @@ def test_a_killed_case_resumes_from_its_last_complete_time_with_the_same_result(
         assert np.abs(a[c].to_numpy() - b[c].to_numpy()).max() < 1e-5, c
 
 
+def _solver_in(case: Path, after_writes: int, timeout: float = 300.0) -> int:
+    """The pid of the solver running in ``case`` once it has written ``after_writes`` times."""
+    from cfd_cases.run import solver_processes
+
+    t0 = time.monotonic()
+    while time.monotonic() - t0 < timeout:
+        pids = solver_processes(case)
+        if pids and len([t for t, _ in time_directories(case) if t > 0]) >= after_writes:
+            return pids[0]
+        time.sleep(0.02)
+    raise AssertionError(f"no solver in {case} wrote {after_writes} times")
+
+
+@needs_of
+def test_a_stopped_solver_writes_where_it_stopped_and_resumes_onto_the_schedule(tmp_path):
+    """Issue 16: ``save`` makes a running solver write its state and run on; SIGTERM (a
+    scheduler, Snakemake, ``kill``) makes it write and stop.  Resumed from a time written on a
+    signal, off the write schedule, the case writes at its scheduled times again (a plunge's
+    snapshots at their phases, its end time) and ends with the forces of a run never stopped."""
+    from cfd_cases.run import next_scheduled_write, save_case
+
+    flow = Flow(alpha_deg=5.0)
+    static = write_case(StaticCase(flow, mesh="tiny", iterations=60), tmp_path / "static")
+    run_case(static)
+    spec = PlungeCase(
+        flow, k=0.5, H=math.tan(math.radians(5)) / 0.5, mesh="tiny", steps_per_cycle=40, cycles=2
+    )
+    whole = write_case(spec, tmp_path / "whole")
+    initialize_from(whole, static)
+    run_case(whole)
+    scheduled = [t for t, _ in time_directories(whole)]  # every 5 of the 40 steps of a cycle
+    cut = write_case(spec, tmp_path / "cut")
+    initialize_from(cut, static)
+    saved, seen = [], {}
+
+    def save_then_stop():
+        _solver_in(cut, after_writes=2)
+        # a save lands on a scheduled write 1 time in 5: save until one does not
+        while not saved or next_scheduled_write(cut, saved[-1]["time"]) is None:
+            assert len(saved) < 8, "every save landed on a scheduled write"
+            saved.append(save_case(cut, timeout=60, poll=0.02))
+        seen["latest"] = max(t for t, _ in time_directories(cut))
+        os.kill(_solver_in(cut, after_writes=1), signal.SIGTERM)
+
+    thread = threading.Thread(target=save_then_stop, daemon=True)
+    thread.start()
+    with pytest.raises(CaseInterrupted, match=r"signal 15 at t = (\S+), its state written") as e:
+        run_case(cut)
+    thread.join()
+    log = (cut / "logs" / "pimpleFoam.log").read_text()
+    # saved: a new whole time each, the run going on past them
+    assert log.count("sigWriteNow : setting up write") == len(saved)
+    assert all(s["before"] < s["time"] in [t for t, _ in time_directories(cut)] for s in saved)
+    # stopped: its last time is where it stopped, after the last one written before the signal
+    latest = max(t for t, _ in time_directories(cut))
+    stop_at = float(re.search(r"t = (\S+), its state", str(e.value)).group(1))
+    assert stop_at == pytest.approx(latest, rel=1e-5)  # to the 6 digits it is printed with
+    assert latest > seen["latest"] and "sigStopAtWriteNow : setting up write and stop" in log
+    # killed right after the last save (a power cut): resumed from that time, off the schedule
+    resume = saved[-1]["time"]
+    for t, d in time_directories(cut):
+        if t > resume:
+            shutil.rmtree(d)
+    run_case(cut)  # a leg back onto the schedule, then the rest
+    written = [t for t, _ in time_directories(cut) if t > resume]
+    assert all(next_scheduled_write(cut, t) is None for t in written)  # each on the schedule
+    kept = [t for t in scheduled if t > resume]  # the runs keep their latest 9 (purgeWrite)
+    assert np.allclose(written[-len(kept) :], kept, rtol=0, atol=1e-9)  # to the end time
+    assert "off the write schedule, a leg to" in (cut / "logs" / "pimpleFoam.log").read_text()
+    assert "cfd_cases: a leg" not in (cut / "system" / "controlDict").read_text()  # removed
+    a, b = read_force_coefficients(whole), read_force_coefficients(cut)
+    assert np.allclose(a["Time"], b["Time"], rtol=0, atol=1e-9)
+    # the bound of a resume from a scheduled time (the test above): both runs go through
+    # states equal to the 10 digits a time is written with
+    for c in ("Cl", "Cd"):
+        assert np.abs(a[c].to_numpy() - b[c].to_numpy()).max() < 1e-5, c
+
+
+def test_save_refuses_a_case_with_no_solver_running(tmp_path):
+    from cfd_cases.run import save_case
+
+    case = write_case(StaticCase(Flow(alpha_deg=5.0), mesh="tiny", iterations=20), tmp_path / "c")
+    with pytest.raises(ValueError, match=r"no OpenFOAM solver is running in it.*latest written"):
+        save_case(case)
+
+
 @needs_of
 def test_a_broken_case_is_refused(tmp_path):
     case = write_case(StaticCase(Flow(alpha_deg=5.0), mesh="tiny", iterations=20), tmp_path / "c")
