@@ -356,24 +356,38 @@ def _control(case: Path) -> FoamFile:
     return FoamFile(case / "system" / "controlDict")
 
 
+def _write_schedule(d: FoamFile) -> tuple[float, float, bool] | None:
+    """(first time, interval in time, whether counted in steps) of a controlDict's scheduled
+    writes; None where they are not fixed in time (by clock or CPU time, an adaptive step)."""
+    base = float(d.get("startTime", 0))
+    if d["writeControl"] in ("runTime", "adjustableRunTime"):
+        return base, float(d["writeInterval"]), False
+    if d["writeControl"] == "timeStep" and not d.get("adjustTimeStep", False):
+        return base, float(d["writeInterval"]) * float(d["deltaT"]), True  # a steady case
+    return None
+
+
 def next_scheduled_write(case: Path | str, time_: float) -> float | None:
     """The first scheduled write time of ``case`` after ``time_``, if ``time_`` itself is not
-    one (a time written on a signal), else None.  Only a run-time write control has a schedule
-    in time: one by steps (a steady case) is left as is."""
+    one (a time written on a signal), else None."""
     d = _control(Path(case))
-    if d["writeControl"] not in ("runTime", "adjustableRunTime"):
+    schedule, end = _write_schedule(d), float(d["endTime"])
+    if schedule is None or time_ >= end:
         return None
-    base, interval = float(d.get("startTime", 0)), float(d["writeInterval"])
+    base, interval, _ = schedule
     n = (time_ - base) / interval
-    if abs(n - round(n)) < 1e-6 or time_ >= float(d["endTime"]):  # written to 10 digits
+    if abs(n - round(n)) < 1e-6:  # on it, to the 10 digits a time is written with
         return None
-    return min(base + math.ceil(n) * interval, float(d["endTime"]))
+    return min(base + math.ceil(n) * interval, end)
 
 
 def _begin_leg(case: Path, start: float, to: float) -> None:
     path = case / "system" / "controlDict"
+    d = _control(case)
+    _, _, in_steps = _write_schedule(d)
+    interval = round((to - start) / float(d["deltaT"])) if in_steps else to - start
     text = path.read_text()
-    leg = f"{_LEG_MARKER}\nwriteInterval {to - start!r};\nendTime {to!r};\n"
+    leg = f"{_LEG_MARKER}\nwriteInterval {interval!r};\nendTime {to!r};\n"
     path.write_text(text + ("" if text.endswith("\n") else "\n") + leg)
 
 

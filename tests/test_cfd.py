@@ -506,6 +506,39 @@ def test_a_stopped_solver_writes_where_it_stopped_and_resumes_onto_the_schedule(
         assert np.abs(a[c].to_numpy() - b[c].to_numpy()).max() < 1e-5, c
 
 
+def test_a_leg_back_onto_the_write_schedule_of_a_steady_and_a_plunging_case(tmp_path):
+    """The next scheduled write after a time written on a signal: in iterations for a steady
+    case (every 625 of 2500), in time for a plunge (every T/8); the leg's controlDict ends
+    there and is undone to the byte."""
+    import warnings
+
+    from foamlib import FoamFile
+
+    from cfd_cases.run import _begin_leg, _end_leg, next_scheduled_write
+
+    flow = Flow(alpha_deg=5.0)
+    steady = write_case(StaticCase(flow, mesh="tiny", iterations=2500), tmp_path / "steady")
+    assert next_scheduled_write(steady, 1234) == 1250
+    assert next_scheduled_write(steady, 1250) is None and next_scheduled_write(steady, 2500) is None
+    spec = PlungeCase(flow, k=0.5, H=0.2, mesh="tiny", steps_per_cycle=40, cycles=2)
+    plunge = write_case(spec, tmp_path / "plunge")
+    T = spec.period
+    assert next_scheduled_write(plunge, 0.3 * T) == pytest.approx(3 * T / 8, rel=1e-12)
+    assert next_scheduled_write(plunge, 3 * T / 8) is None
+    assert next_scheduled_write(plunge, 1.99 * T) == pytest.approx(2 * T, rel=1e-12)  # the end
+    for case, start, to, interval in ((steady, 1234, 1250, 16), (plunge, 0.3 * T, 3 * T / 8, None)):
+        path = case / "system" / "controlDict"
+        before = path.read_bytes()
+        _begin_leg(case, start, to)
+        with warnings.catch_warnings():  # foamlib notes the repeated entries: the last counts
+            warnings.simplefilter("ignore", UserWarning)
+            d = FoamFile(path)
+            assert float(d["endTime"]) == pytest.approx(to, rel=1e-12)
+            assert float(d["writeInterval"]) == pytest.approx(interval or to - start, rel=1e-12)
+        _end_leg(case)
+        assert path.read_bytes() == before
+
+
 def test_save_refuses_a_case_with_no_solver_running(tmp_path):
     from cfd_cases.run import save_case
 
