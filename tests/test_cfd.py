@@ -365,24 +365,25 @@ def test_openfoam_smoke_static_and_plunging(tmp_path):
     _recorded_divergence(strict, {**record["guards"], "max_courant": 200.0})  # other guards: run
 
 
+def _solver_in(case: Path, after_writes: int, timeout: float = 300.0) -> int:
+    """The pid of the solver running in ``case`` once it has written ``after_writes`` times."""
+    from cfd_cases.run import solver_processes
+
+    t0 = time.monotonic()
+    while time.monotonic() - t0 < timeout:
+        pids = solver_processes(case)
+        if pids and len([t for t, _ in time_directories(case) if t > 0]) >= after_writes:
+            return pids[0]
+        time.sleep(0.02)
+    raise AssertionError(f"no solver in {case} wrote {after_writes} times")
+
+
 def _kill_solver_in(case, after_writes: int, timeout: float = 300.0) -> threading.Thread:
     """A thread that SIGKILLs the solver running in ``case`` once it has written
     ``after_writes`` times (as a power cut or an out-of-memory kill would stop it)."""
 
     def watch():
-        t0 = time.monotonic()
-        while time.monotonic() - t0 < timeout:
-            if len([t for t, _ in time_directories(case) if t > 0]) >= after_writes:
-                for pid in filter(str.isdigit, os.listdir("/proc")):
-                    try:
-                        cwd = os.readlink(f"/proc/{pid}/cwd")
-                        comm = open(f"/proc/{pid}/comm").read().strip()
-                    except OSError:
-                        continue
-                    if comm == "pimpleFoam" and cwd == str(case.resolve()):
-                        os.kill(int(pid), signal.SIGKILL)
-                        return
-            time.sleep(0.02)
+        os.kill(_solver_in(case, after_writes, timeout), signal.SIGKILL)
 
     thread = threading.Thread(target=watch, daemon=True)
     thread.start()
@@ -426,19 +427,6 @@ def test_a_killed_case_resumes_from_its_last_complete_time_with_the_same_result(
     # solution in a coefficient. A resume from a wrong time or a lost field is off by > 1e-3.
     for c in ("Cl", "Cd"):
         assert np.abs(a[c].to_numpy() - b[c].to_numpy()).max() < 1e-5, c
-
-
-def _solver_in(case: Path, after_writes: int, timeout: float = 300.0) -> int:
-    """The pid of the solver running in ``case`` once it has written ``after_writes`` times."""
-    from cfd_cases.run import solver_processes
-
-    t0 = time.monotonic()
-    while time.monotonic() - t0 < timeout:
-        pids = solver_processes(case)
-        if pids and len([t for t, _ in time_directories(case) if t > 0]) >= after_writes:
-            return pids[0]
-        time.sleep(0.02)
-    raise AssertionError(f"no solver in {case} wrote {after_writes} times")
 
 
 @needs_of
