@@ -343,12 +343,13 @@ def _written_by(case: Path, processes: int) -> Path:
     return case if processes <= 1 else case / "processor0"
 
 
-# A time written on a signal (save_case, a stop) is off the write schedule, and OpenFOAM counts
-# the scheduled writes from the time it starts at: resumed from there, the case would write at
-# shifted times (a plunge's snapshots off their phases) and not at its end time. So a run
-# resumed there first runs a leg to the next scheduled time, with a controlDict whose write
-# interval and end time end it there; the leg's lines follow this marker and are removed after
-# it (a later entry of an OpenFOAM dictionary replaces an earlier one).
+# A time written on a signal (save_case, a stop; docs/decisions.md D13) is off the write
+# schedule, and OpenFOAM counts the scheduled writes from the time it starts at: resumed from
+# there, the case would write at shifted times (a plunge's snapshots off their phases) and not
+# at its end time. So a run resumed there first runs a leg to the next scheduled time, with a
+# controlDict whose write interval and end time end it there; the leg's lines follow this
+# marker and are removed after it (a later entry of an OpenFOAM dictionary replaces an earlier
+# one).
 _LEG_MARKER = "// cfd_cases: a leg back onto the write schedule (removed after it)"
 
 
