@@ -165,7 +165,7 @@ def _run(
                 proc.send_signal(stop[0])  # write the state it has reached, then stop
                 try:
                     proc.wait(timeout=stop[1])
-                except subprocess.TimeoutExpired:
+                except (subprocess.TimeoutExpired, KeyboardInterrupt):  # a second stop: now
                     pass
             if proc.poll() is None:
                 proc.kill()

@@ -28,7 +28,13 @@ from cfd_cases.foam import time_directories
 from cfd_cases.forces import ForceError, mesh_displacement, read_force_coefficients, solver_times
 from cfd_cases.geometry import GeometryError, naca4
 from cfd_cases.mesh import LEVELS, cell_count
-from cfd_cases.run import CaseDiverged, CaseInterrupted, openfoam_available, run_case
+from cfd_cases.run import (
+    CaseDiverged,
+    CaseInterrupted,
+    complete_time,
+    openfoam_available,
+    run_case,
+)
 from cfd_cases.specs import CaseError, Flow, PlungeCase, StaticCase
 from cfd_cases.wall import WallResolution, wall_y_plus
 
@@ -492,6 +498,41 @@ def test_a_stopped_solver_writes_where_it_stopped_and_resumes_onto_the_schedule(
     # states equal to the 10 digits a time is written with
     for c in ("Cl", "Cd"):
         assert np.abs(a[c].to_numpy() - b[c].to_numpy()).max() < 1e-5, c
+
+
+@needs_of
+def test_a_stopped_job_has_its_solver_write_before_it_stops(tmp_path):
+    """Snakemake or a scheduler stops a job with SIGTERM to the job's process (the run_case
+    watcher): the solver is asked to write and stop, and does, with nothing left running."""
+    import subprocess
+    import sys
+
+    from cfd_cases.run import solver_processes
+
+    flow = Flow(alpha_deg=5.0)
+    static = write_case(StaticCase(flow, mesh="tiny", iterations=60), tmp_path / "static")
+    run_case(static)
+    spec = PlungeCase(
+        flow, k=0.5, H=math.tan(math.radians(5)) / 0.5, mesh="tiny", steps_per_cycle=40, cycles=4
+    )
+    case = write_case(spec, tmp_path / "job")
+    initialize_from(case, static)
+    job = subprocess.Popen(
+        [sys.executable, "-c", f"from cfd_cases.run import run_case; run_case({str(case)!r})"],
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    _solver_in(case, after_writes=2)
+    before = max(t for t, _ in time_directories(case))
+    job.send_signal(signal.SIGTERM)  # to the job's process only, as a scheduler's first signal
+    _, err = job.communicate(timeout=120)
+    assert job.returncode != 0 and "KeyboardInterrupt" in err  # the job stopped, not finished
+    assert solver_processes(case) == []  # no orphan solver
+    log = (case / "logs" / "pimpleFoam.log").read_text()
+    assert "sigStopAtWriteNow : setting up write and stop" in log
+    latest, d = time_directories(case)[-1]
+    assert latest > before and complete_time(d)  # it wrote where it had got to
+    assert latest < spec.cycles * spec.period - 1e-9  # stopped before its end
 
 
 def test_a_leg_back_onto_the_write_schedule_of_a_steady_and_a_plunging_case(tmp_path):
