@@ -9,7 +9,7 @@
         [--level coarse] [--urans-time 120] [--urans-dt 0.01]
     python -m cfd_cases y-plus --case DIR [--time T] [--patch airfoil]
     python -m cfd_cases assess --case DIR [--tolerance T] [--stationary-tolerance 0.02]
-    python -m cfd_cases save --case DIR [--timeout 600]
+    python -m cfd_cases save (--case DIR | --under DIR) [--timeout 600]
     python -m cfd_cases export-reference --from results/cfd/coarse --to cfd_cases/reference/coarse
 
 Each run resumes an interrupted case and prints its summary as JSON; a diverged or unsettled
@@ -17,7 +17,9 @@ case, or one that is not periodic, stops with exit status 2 and one line saying 
 `assess` runs nothing: it prints what the acceptance test says of a case's record so far (a
 running case's too), with exit status 0 if it would be accepted now and 1 if not.
 `save` makes the solver running in a case write its state now and run on (before a planned
-shut-down: a run stopped after it resumes from there); it prints the time written. A solver
+shut-down: a run stopped after it resumes from there); it prints the time written. With
+`--under`, every case under a directory with a solver running (exit status 1 if one of them
+could not be saved: each is listed with the reason). A solver
 stopped with SIGTERM (kill, a scheduler, Snakemake) writes its state before it stops.
 """
 
@@ -39,7 +41,7 @@ from .campaign import (
     run_sweep,
     to_jsonable,
 )
-from .run import save_case
+from .run import save_case, save_cases
 from .specs import PlungeCase, StaticCase
 from .wall import wall_y_plus
 
@@ -140,7 +142,9 @@ def parser() -> argparse.ArgumentParser:
         help="a plunge's stationary tolerance, as the run's (default: none)",
     )
     v = sub.add_parser("save", help="make a running case write its state now, and run on")
-    v.add_argument("--case", type=Path, required=True)
+    which = v.add_mutually_exclusive_group(required=True)
+    which.add_argument("--case", type=Path, help="the case directory")
+    which.add_argument("--under", type=Path, help="every running case under this directory")
     v.add_argument(
         "--timeout", type=float, default=600.0, help="seconds to wait for the write (default 600)"
     )
@@ -206,6 +210,10 @@ def main(argv: list[str] | None = None) -> int:
             out = assess_case(args.case, args.tolerance, args.stationary_tolerance)
             print(json.dumps(to_jsonable(out)))
             return 0 if out["accepted"] else 1
+        elif args.cmd == "save" and args.under is not None:
+            out = save_cases(args.under, args.timeout)
+            print(json.dumps(to_jsonable(out)))
+            return 1 if out["not_saved"] else 0
         elif args.cmd == "save":
             out = save_case(args.case, args.timeout)
         else:

@@ -38,6 +38,7 @@ __all__ = [
     "complete_time",
     "solver_application",
     "save_case",
+    "save_cases",
 ]
 
 _NUM = solver_log.NUM
@@ -525,20 +526,44 @@ def run_case(
     )
 
 
-def solver_processes(case: Path | str) -> list[int]:
-    """The process ids of the OpenFOAM solvers running in ``case`` (their working directory:
-    how :func:`run_case` starts them), from ``/proc``."""
-    case = Path(case).resolve()
-    pids = []
+def _solvers() -> list[tuple[int, Path]]:
+    """(pid, working directory) of every OpenFOAM solver running on the machine, from
+    ``/proc``; :func:`run_case` starts each in its case directory."""
+    found = []
     for pid in filter(str.isdigit, os.listdir("/proc")):
         try:
             comm = Path(f"/proc/{pid}/comm").read_text().strip()
             cwd = os.readlink(f"/proc/{pid}/cwd")
         except OSError:  # gone, or not ours to read
             continue
-        if comm in ("pimpleFoam", "simpleFoam") and cwd == str(case):
-            pids.append(int(pid))
-    return sorted(pids)
+        if comm in ("pimpleFoam", "simpleFoam"):
+            found.append((int(pid), Path(cwd)))
+    return sorted(found)
+
+
+def solver_processes(case: Path | str) -> list[int]:
+    """The process ids of the OpenFOAM solvers running in ``case``."""
+    case = Path(case).resolve()
+    return [pid for pid, cwd in _solvers() if cwd == case]
+
+
+def running_cases(root: Path | str) -> list[Path]:
+    """The case directories under ``root`` with a solver running in them."""
+    root = Path(root).resolve()
+    return sorted({cwd for _, cwd in _solvers() if cwd == root or root in cwd.parents})
+
+
+def save_cases(root: Path | str, timeout: float = 600.0) -> dict:
+    """:func:`save_case` for every case under ``root`` with a solver running (before a planned
+    shut-down of a campaign): ``saved``, what each wrote, and ``not_saved``, each case with
+    the reason (started without the switches, a parallel run, stopped meanwhile)."""
+    saved, not_saved = [], []
+    for case in running_cases(root):
+        try:
+            saved.append(save_case(case, timeout))
+        except (ValueError, CaseDiverged) as why:
+            not_saved.append({"case": str(case), "reason": str(why)})
+    return {"root": str(root), "saved": saved, "not_saved": not_saved}
 
 
 def save_case(case: Path | str, timeout: float = 600.0, poll: float = 0.5) -> dict:

@@ -441,7 +441,7 @@ def test_a_stopped_solver_writes_where_it_stopped_and_resumes_onto_the_schedule(
     scheduler, Snakemake, ``kill``) makes it write and stop.  Resumed from a time written on a
     signal, off the write schedule, the case writes at its scheduled times again (a plunge's
     snapshots at their phases, its end time) and ends with the forces of a run never stopped."""
-    from cfd_cases.run import next_scheduled_write, save_case
+    from cfd_cases.run import next_scheduled_write, running_cases, save_case
 
     flow = Flow(alpha_deg=5.0)
     static = write_case(StaticCase(flow, mesh="tiny", iterations=60), tmp_path / "static")
@@ -459,6 +459,7 @@ def test_a_stopped_solver_writes_where_it_stopped_and_resumes_onto_the_schedule(
 
     def save_then_stop():
         _solver_in(cut, after_writes=2)
+        seen["running"] = running_cases(tmp_path)  # this one only: not the static case beside it
         # a save lands on a scheduled write 1 time in 5: save until one does not
         while not saved or next_scheduled_write(cut, saved[-1]["time"]) is None:
             assert len(saved) < 8, "every save landed on a scheduled write"
@@ -471,6 +472,7 @@ def test_a_stopped_solver_writes_where_it_stopped_and_resumes_onto_the_schedule(
     with pytest.raises(CaseInterrupted, match=r"signal 15 at t = (\S+), its state written") as e:
         run_case(cut)
     thread.join()
+    assert seen["running"] == [cut.resolve()]
     log = (cut / "logs" / "pimpleFoam.log").read_text()
     # saved: a new whole time each, the run going on past them
     assert log.count("sigWriteNow : setting up write") == len(saved)
@@ -569,11 +571,13 @@ def test_a_leg_back_onto_the_write_schedule_of_a_steady_and_a_plunging_case(tmp_
 
 
 def test_save_refuses_a_case_with_no_solver_running(tmp_path):
-    from cfd_cases.run import save_case
+    from cfd_cases.run import save_case, save_cases
 
     case = write_case(StaticCase(Flow(alpha_deg=5.0), mesh="tiny", iterations=20), tmp_path / "c")
     with pytest.raises(ValueError, match=r"no OpenFOAM solver is running in it.*latest written"):
         save_case(case)
+    # under a directory: nothing running there, nothing to save (and no other run touched)
+    assert save_cases(tmp_path) == {"root": str(tmp_path), "saved": [], "not_saved": []}
 
 
 @needs_of
