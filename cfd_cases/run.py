@@ -4,7 +4,8 @@ refusal of diverged runs.
 Divergence is any of: the solver's exit status, NaN/inf in its output, an initial residual above
 ``max_residual`` after the first steps, a Courant number above ``max_courant``, and (watched live,
 see :class:`Guards`) an adaptive step collapsing or force coefficients out of range.  A refused
-case raises :class:`CaseDiverged`; its log stays under ``<case>/logs/``.
+case raises :class:`CaseDiverged`; its log stays under ``<case>/logs/``.  A stopped solver
+writes its state first, and a running one writes it on demand (:func:`save_case`).
 """
 
 from __future__ import annotations
@@ -432,7 +433,10 @@ def run_case(
 ) -> RunResult:
     """Mesh (once), check and run a case written by :func:`cfd_cases.directories.write_case`.
 
-    Resumes from the latest written time if the case ran before (``startFrom latestTime``).
+    Resumes from the latest written time if the case ran before (``startFrom latestTime``);
+    from a time written on a signal, off the write schedule, through a leg back onto it.  The
+    solver writes its state on SIGUSR1 (:func:`save_case`) and writes and stops on its stop
+    signal (:func:`stop_signal`; a stop raises :class:`CaseInterrupted`).
     """
     case = Path(case)
     manifest = json.loads((case / MANIFEST).read_text())
