@@ -565,7 +565,7 @@ def save_cases(root: Path | str, timeout: float = 600.0) -> dict:
     for case in running_cases(root):
         try:
             saved.append(save_case(case, timeout))
-        except (ValueError, CaseDiverged) as why:
+        except (ValueError, RuntimeError) as why:
             not_saved.append({"case": str(case), "reason": str(why)})
     return {"root": str(root), "saved": saved, "not_saved": not_saved}
 
@@ -578,7 +578,7 @@ def save_case(case: Path | str, timeout: float = 600.0, poll: float = 0.5) -> di
 
     Raises ``ValueError`` if no solver runs there, if it runs in parallel (send ``WRITE_NOW``
     to its mpirun, which passes it to every rank), or if it was started without the signal
-    switches (by a version of cfd_cases before them: the signal would kill it); ``CaseDiverged``
+    switches (by a version of cfd_cases before them: the signal would kill it); ``RuntimeError``
     if the solver stops or no new time appears within ``timeout`` seconds.
     """
     case = Path(case)
@@ -610,10 +610,10 @@ def save_case(case: Path | str, timeout: float = 600.0, poll: float = 0.5) -> di
         if new and new[0] == seen:  # whole on two looks: no file of it still being written
             return {"case": str(case), "pid": pid, "time": seen, "before": before}
         seen = new[0] if new else None
-        if not Path(f"/proc/{pid}").exists():
-            raise CaseDiverged(f"{case}: its solver (pid {pid}) stopped before it wrote a time")
+        if not new and not Path(f"/proc/{pid}").exists():  # ended (its run done) or killed
+            raise RuntimeError(f"{case}: its solver (pid {pid}) stopped before it wrote a time")
         time.sleep(poll)
-    raise CaseDiverged(
+    raise RuntimeError(
         f"{case}: no new time written within {timeout:g} s of signal {int(WRITE_NOW)} to pid "
         f"{pid}; see {case / 'logs'}"
     )
