@@ -10,6 +10,7 @@ from __future__ import annotations
 import sys
 import time
 import warnings
+from collections import deque
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -41,7 +42,9 @@ def _clock(seconds: float) -> str:
 
 @dataclass
 class Progress:
-    """What a solver's log says of its progress; ``period`` (c/U) counts cycles."""
+    """What a solver's log says of its progress; ``period`` (c/U) counts cycles.  Its speed
+    (seconds a step, the ETA) is that of the last ``window`` seconds of wall time: the run's
+    average would carry a pause (a stopped job, a machine shared for a while) for hours."""
 
     case: Path
     application: str
@@ -49,7 +52,9 @@ class Progress:
     end: float | None
     period: float | None = None
     every: float = 60.0  # seconds between lines on standard error
+    window: float = 600.0
     _wall0: float = field(default_factory=time.monotonic)
+    _marks: deque = field(default_factory=deque)  # (wall, time, steps) at each update
     _said: float = 0.0
     _time: float | None = None
     _courant: float | None = None
@@ -66,9 +71,15 @@ class Progress:
         co, dts = solver_log.courant_max(text), solver_log.time_steps(text)
         self._courant = co[-1] if co else self._courant
         self._dt = dts[-1] if dts else self._dt
+        now = time.monotonic()
+        if not self._marks:
+            self._marks.append((self._wall0, self.start, 0))
+        self._marks.append((now, self._time, self._steps))
+        # keep the last mark at or before the window's start: the speed is over the window
+        while len(self._marks) > 2 and self._marks[1][0] <= now - self.window:
+            self._marks.popleft()
         line = self.line()
         write_atomic(self.case / STATUS_FILE, line + "\n")
-        now = time.monotonic()
         if now - self._said >= self.every:
             self._said = now
             print(f"{self.case.name}: {line}", file=sys.stderr, flush=True)
@@ -87,10 +98,11 @@ class Progress:
             parts.append(f"Courant max {self._courant:.3g}")
         if self._dt is not None:
             parts.append(f"Δt {self._dt:.3g}")
-        elapsed = time.monotonic() - self._wall0
-        if self._steps and elapsed > 0:
-            parts.append(f"{elapsed / self._steps:.2f} s/step")
-        rate = (t - self.start) / elapsed if elapsed > 0 else 0.0
+        (wall0, t0, steps0), (wall, _, steps) = self._marks[0], self._marks[-1]
+        elapsed = wall - wall0
+        if steps > steps0 and elapsed > 0:
+            parts.append(f"{elapsed / (steps - steps0):.2f} s/step")
+        rate = (t - t0) / elapsed if elapsed > 0 else 0.0
         if self.end and rate > 0:
             eta = (self.end - t) / rate
             finish = time.strftime("%H:%M UTC", time.gmtime(time.time() + eta))

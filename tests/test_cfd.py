@@ -1161,6 +1161,31 @@ def test_a_running_case_reports_time_cycle_courant_and_an_eta(tmp_path, capsys):
     assert "t = 6.283 of 12.57 (50 %)" in resumed.update(log)
 
 
+def test_the_eta_follows_the_last_ten_minutes_not_a_pause(tmp_path, monkeypatch):
+    """A job paused for 1000 s (SIGSTOP, a shared machine) and resumed at its old speed: ten
+    minutes later its speed and ETA are those of the run again, not of an average that carries
+    the pause."""
+    from cfd_cases import progress as mod
+
+    clock = [0.0]
+    monkeypatch.setattr(mod.time, "monotonic", lambda: clock[0])
+    run = mod.Progress(tmp_path, "pimpleFoam", 0.0, 100.0, every=1e9)
+    run._wall0 = 0.0  # started at the fake clock's 0
+
+    def steps(t0, t1):  # one c/U a step, 10 s a step: 0.1 c/U a second
+        for t in range(t0, t1):
+            clock[0] += 10.0
+            line = run.update(f"deltaT = 1\nTime = {t + 1}\n")
+        return line
+
+    assert "10.00 s/step, ETA 15m" in steps(0, 10)  # 90 c/U left at 0.1 c/U a second
+    clock[0] += 1000.0  # paused
+    line = steps(10, 11)
+    assert "1010.00 s/step" in line  # just resumed: the window holds the pause and one step
+    line = steps(11, 80)  # 690 s later
+    assert "10.00 s/step, ETA 3m" in line  # 20 c/U left at 0.1 c/U a second: 200 s
+
+
 def test_a_stopped_steady_run_is_not_taken_for_a_diverged_one(tmp_path, monkeypatch):
     """A steady solver killed from outside (a scheduler, a shut-down machine) once fell back to a
     transient URANS from uniform flow, as a diverged steady run does: the kill must stop the
