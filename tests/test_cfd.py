@@ -396,22 +396,47 @@ def _kill_solver_in(case, after_writes: int, timeout: float = 300.0) -> threadin
     return thread
 
 
+def _tiny_plunge(tmp_path: Path, cycles: int, *names: str):
+    """Plunging cases on the tiny mesh (k = 0.5, a 5° plunge-induced angle, 40 steps a cycle,
+    written every 5), one under ``tmp_path / name`` for each name, all started from the same
+    steady 5° case.  Returns the spec and the cases."""
+    flow = Flow(alpha_deg=5.0)
+    static = write_case(StaticCase(flow, mesh="tiny", iterations=60), tmp_path / "static")
+    run_case(static)
+    spec = PlungeCase(
+        flow,
+        k=0.5,
+        H=math.tan(math.radians(5)) / 0.5,
+        mesh="tiny",
+        steps_per_cycle=40,
+        cycles=cycles,
+    )
+    cases = [write_case(spec, tmp_path / name) for name in names]
+    for case in cases:
+        initialize_from(case, static)
+    return spec, cases
+
+
+def _same_forces_as(whole: Path, cut: Path) -> None:
+    """Assert that a run stopped and resumed ends with the forces of a run never stopped.
+
+    Both runs go through states equal to the 10 digits a time is written with; from there the
+    linear solvers (p to 1e-7, U, k, ω to 1e-8) leave each within ~1e-6 of the exact discrete
+    solution in a coefficient.  A resume from a wrong time or a lost field is off by > 1e-3.
+    """
+    a, b = read_force_coefficients(whole), read_force_coefficients(cut)
+    assert np.allclose(a["Time"], b["Time"], rtol=0, atol=1e-9)
+    for c in ("Cl", "Cd"):
+        assert np.abs(a[c].to_numpy() - b[c].to_numpy()).max() < 1e-5, c
+
+
 @needs_of
 def test_a_killed_case_resumes_from_its_last_complete_time_with_the_same_result(tmp_path):
     """Issue 16: a plunging case killed mid-way (SIGKILL, and a time directory left half-written)
     resumes from its last complete written time and ends with the forces of a run that was
     never stopped."""
-    flow = Flow(alpha_deg=5.0)
-    static = write_case(StaticCase(flow, mesh="tiny", iterations=60), tmp_path / "static")
-    run_case(static)
-    spec = PlungeCase(
-        flow, k=0.5, H=math.tan(math.radians(5)) / 0.5, mesh="tiny", steps_per_cycle=40, cycles=1
-    )
-    whole = write_case(spec, tmp_path / "whole")
-    initialize_from(whole, static)
+    _, (whole, cut) = _tiny_plunge(tmp_path, 1, "whole", "cut")
     run_case(whole)
-    cut = write_case(spec, tmp_path / "cut")
-    initialize_from(cut, static)
     killer = _kill_solver_in(cut, after_writes=4)  # written every 5 of the 40 steps
     with pytest.raises(CaseInterrupted, match="stopped by signal 9.*rerun the same command"):
         run_case(cut)
@@ -426,13 +451,7 @@ def test_a_killed_case_resumes_from_its_last_complete_time_with_the_same_result(
     run_case(cut)  # resumes
     assert (cut / f"{written[-1].name}.incomplete").is_dir()  # set aside, not deleted
     assert "set aside" in (cut / "logs/pimpleFoam.log").read_text()
-    a, b = read_force_coefficients(whole), read_force_coefficients(cut)
-    assert np.allclose(a["Time"], b["Time"], rtol=0, atol=1e-9)
-    # Both runs go through states equal to the 10 digits a time is written with; from there the
-    # linear solvers (p to 1e-7, U, k, ω to 1e-8) leave each within ~1e-6 of the exact discrete
-    # solution in a coefficient. A resume from a wrong time or a lost field is off by > 1e-3.
-    for c in ("Cl", "Cd"):
-        assert np.abs(a[c].to_numpy() - b[c].to_numpy()).max() < 1e-5, c
+    _same_forces_as(whole, cut)
 
 
 @needs_of
@@ -443,18 +462,9 @@ def test_a_stopped_solver_writes_where_it_stopped_and_resumes_onto_the_schedule(
     snapshots at their phases, its end time) and ends with the forces of a run never stopped."""
     from cfd_cases.run import next_scheduled_write, running_cases, save_case
 
-    flow = Flow(alpha_deg=5.0)
-    static = write_case(StaticCase(flow, mesh="tiny", iterations=60), tmp_path / "static")
-    run_case(static)
-    spec = PlungeCase(
-        flow, k=0.5, H=math.tan(math.radians(5)) / 0.5, mesh="tiny", steps_per_cycle=40, cycles=2
-    )
-    whole = write_case(spec, tmp_path / "whole")
-    initialize_from(whole, static)
+    _, (whole, cut) = _tiny_plunge(tmp_path, 2, "whole", "cut")
     run_case(whole)
     scheduled = [t for t, _ in time_directories(whole)]  # every 5 of the 40 steps of a cycle
-    cut = write_case(spec, tmp_path / "cut")
-    initialize_from(cut, static)
     saved, seen = [], {}
 
     def save_then_stop():
@@ -494,12 +504,7 @@ def test_a_stopped_solver_writes_where_it_stopped_and_resumes_onto_the_schedule(
     assert np.allclose(written[-len(kept) :], kept, rtol=0, atol=1e-9)  # to the end time
     assert "off the write schedule, a leg to" in (cut / "logs" / "pimpleFoam.log").read_text()
     assert "cfd_cases: a leg" not in (cut / "system" / "controlDict").read_text()  # removed
-    a, b = read_force_coefficients(whole), read_force_coefficients(cut)
-    assert np.allclose(a["Time"], b["Time"], rtol=0, atol=1e-9)
-    # the bound of a resume from a scheduled time (the test above): both runs go through
-    # states equal to the 10 digits a time is written with
-    for c in ("Cl", "Cd"):
-        assert np.abs(a[c].to_numpy() - b[c].to_numpy()).max() < 1e-5, c
+    _same_forces_as(whole, cut)
 
 
 @needs_of
@@ -511,14 +516,7 @@ def test_a_stopped_job_has_its_solver_write_before_it_stops(tmp_path):
 
     from cfd_cases.run import solver_processes
 
-    flow = Flow(alpha_deg=5.0)
-    static = write_case(StaticCase(flow, mesh="tiny", iterations=60), tmp_path / "static")
-    run_case(static)
-    spec = PlungeCase(
-        flow, k=0.5, H=math.tan(math.radians(5)) / 0.5, mesh="tiny", steps_per_cycle=40, cycles=4
-    )
-    case = write_case(spec, tmp_path / "job")
-    initialize_from(case, static)
+    spec, (case,) = _tiny_plunge(tmp_path, 4, "job")
     job = subprocess.Popen(
         [sys.executable, "-c", f"from cfd_cases.run import run_case; run_case({str(case)!r})"],
         stderr=subprocess.PIPE,
