@@ -11,6 +11,8 @@
     python -m cfd_cases assess --case DIR [--tolerance T] [--stationary-tolerance 0.02]
     python -m cfd_cases save (--case DIR | --under DIR) [--timeout 600]
     python -m cfd_cases export-reference --from results/cfd/coarse --to cfd_cases/reference/coarse
+    python -m cfd_cases branch-polar --direction up --alphas-deg 14 15 16 --summaries DIR
+        --campaign DIR --to DIR [--start SUMMARY]
 
 Each run resumes an interrupted case and prints its summary as JSON; a diverged or unsettled
 case, or one that is not periodic, stops with exit status 2 and one line saying why.
@@ -21,6 +23,8 @@ shut-down: a run stopped after it resumes from there); it prints the time writte
 `--under`, every case under a directory with a solver running (exit status 1 if one of them
 could not be saved: each is listed with the reason). A solver
 stopped with SIGTERM (kill, a scheduler, Snakemake) writes its state before it stops.
+`branch-polar` writes a finished branch's polar_{up,down}.csv and its provenance from the
+sweep's per-angle summaries and the campaign's static summaries below the branch.
 """
 
 from __future__ import annotations
@@ -36,11 +40,13 @@ from .campaign import (
     URANS_DT,
     URANS_TIME,
     assess_case,
+    branch_summaries,
     run_plunge,
     run_static,
     run_sweep,
     to_jsonable,
 )
+from .results import StaticResult
 from .run import save_case, save_cases
 from .specs import PlungeCase, StaticCase
 from .wall import wall_y_plus
@@ -148,6 +154,32 @@ def parser() -> argparse.ArgumentParser:
     v.add_argument(
         "--timeout", type=float, default=600.0, help="seconds to wait for the write (default 600)"
     )
+    b = sub.add_parser("branch-polar", help="the polar of a finished static branch")
+    b.add_argument("--direction", choices=("up", "down"), required=True)
+    b.add_argument(
+        "--alphas-deg",
+        type=float,
+        nargs="+",
+        required=True,
+        help="the branch's angles in the order its sweep ran them (as given to `sweep`)",
+    )
+    b.add_argument(
+        "--summaries", type=Path, required=True, help="the sweep's --summaries directory"
+    )
+    b.add_argument(
+        "--campaign",
+        type=Path,
+        required=True,
+        help="the campaign's static summaries (a*.json): the polar below the branch",
+    )
+    b.add_argument(
+        "--start",
+        type=Path,
+        default=None,
+        help="the summary of the state the sweep started from (required going down: it is the "
+        "branch's top angle)",
+    )
+    b.add_argument("--to", dest="dst", type=Path, required=True, help="where polar_*.csv goes")
     e = sub.add_parser("export-reference", help="copy a campaign's small summaries")
     e.add_argument("--from", dest="src", type=Path, required=True)
     e.add_argument("--to", dest="dst", type=Path, required=True)
@@ -216,6 +248,10 @@ def main(argv: list[str] | None = None) -> int:
             return 1 if out["not_saved"] else 0
         elif args.cmd == "save":
             out = save_case(args.case, args.timeout)
+        elif args.cmd == "branch-polar":
+            out = branch_polar_files(
+                args.direction, args.alphas_deg, args.summaries, args.campaign, args.dst, args.start
+            )
         else:
             out = export_reference(args.src, args.dst)
     except (ValueError, RuntimeError) as err:
@@ -240,6 +276,42 @@ def _static_options(p: argparse.ArgumentParser) -> None:
         default=StaticCase.outer_correctors,
         help="PIMPLE iterations per URANS time step (an unresolved lift reruns with 10)",
     )
+
+
+def branch_polar_files(
+    direction: str,
+    alphas_deg: list[float],
+    summaries: Path,
+    campaign: Path,
+    dst: Path,
+    start: Path | None = None,
+) -> dict:
+    """Write ``polar_{direction}.csv`` and its provenance in ``dst`` from a finished branch
+    (:func:`cfd_cases.campaign.branch_summaries`) and the campaign's summaries below it."""
+    from rom.polars.sources import write_branch_polar
+
+    order = sorted(alphas_deg, reverse=direction == "down")
+    if list(alphas_deg) != order or len(set(alphas_deg)) != len(alphas_deg):
+        raise ValueError(
+            f"--alphas-deg {' '.join(f'{a:g}' for a in alphas_deg)}: a {direction}ward branch "
+            f"runs its angles {'falling' if direction == 'down' else 'rising'}; give them in "
+            "the order the sweep ran them"
+        )
+    first = StaticResult.from_json(start) if start is not None else None
+    branch = branch_summaries(summaries, alphas_deg, first)
+    statics = sorted(campaign.glob("a*.json"))
+    if not statics:
+        raise ValueError(f"{campaign}: no static summaries (a*.json); give the campaign's")
+    polar, prov = dst / f"polar_{direction}.csv", dst / f"polar_{direction}_provenance.json"
+    written = write_branch_polar(
+        polar, prov, [StaticResult.from_json(p) for p in statics], branch, direction, first
+    )
+    return {
+        "polar": str(polar),
+        "provenance": str(prov),
+        "branch": direction,
+        "angles_deg": written["angles_deg"],
+    }
 
 
 def export_reference(src: Path, dst: Path) -> dict:

@@ -36,6 +36,7 @@ from .fields import vorticity_snapshots
 from .foam import time_directories
 from .forces import mesh_displacement, read_force_coefficients, solver_times
 from .mesh import LEVELS, cell_count
+from .results import StaticResult
 from .run import CaseDiverged, run_case
 from .specs import OPENFOAM_VERSION, Flow, PlungeCase, StaticCase
 from .spectra import lift_spectrum
@@ -285,6 +286,39 @@ def run_sweep(
         done.append(summary)
         prev = root / summary["case"]
     return done
+
+
+def branch_summaries(
+    directory: Path | str, alphas_deg: list[float], start: dict | None = None
+) -> list[StaticResult]:
+    """The summaries of a finished static branch, as :func:`run_sweep` writes them
+    (``a{α}.json`` in ``directory``), for the angles in sweep order.
+
+    Refused (``ValueError`` naming the file and the fix) if an angle has no summary (the branch
+    is not finished: a partial branch is not a polar), a summary is not one, or the summaries
+    are not one branch: each angle must have started from the final state of the one before
+    (the first, with ``start``, from the case of that summary).
+    """
+    d = Path(directory)
+    missing = [a for a in alphas_deg if not (d / f"a{a:g}.json").is_file()]
+    if missing:
+        raise ValueError(
+            f"{d}: no summary of {', '.join(f'{a:g}' for a in missing)} deg; the branch is "
+            "not finished (fix: rerun its `python -m cfd_cases sweep` command, which resumes "
+            "at its first unfinished angle)"
+        )
+    rows = [StaticResult.from_json(d / f"a{a:g}.json") for a in alphas_deg]
+    before_each = rows[:-1] if start is None else [start, *rows[:-1]]
+    for before, s in zip(before_each, rows[len(rows) - len(before_each) :], strict=True):
+        started = Path(s.get("sweep", {}).get("start", "")).name
+        if started != before["case"]:
+            raise ValueError(
+                f"{s.source}: started from {started or 'no recorded state'}, not from the final "
+                f"state of the {before['alpha_deg']:g} deg case before it ({before['case']}): "
+                "these summaries are not one branch (fix: give the angles in the order the "
+                "sweep ran them, or rerun the branch)"
+            )
+    return rows
 
 
 def branch_order(alpha_deg: list[float], direction: str) -> list[float]:

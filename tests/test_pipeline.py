@@ -6,8 +6,9 @@ import numpy as np
 import pandas as pd
 import pytest
 import yaml
+from records import plunge_record
 
-from cfd_cases.results import PlungeResult, mean_lift_uncertainty
+from cfd_cases.results import mean_lift_uncertainty
 from rom.analysis.tables import plunge_table
 from rom.analysis.theodorsen import lesp_table, theodorsen
 from rom.polars.fits import load_fit
@@ -50,27 +51,6 @@ def test_lesp_oscillates_about_sin_alpha_star(config):
         H = np.tan(np.radians(config["kinematics"]["a_eff_deg"])) / k
         amp = 0.5 * (lesp.max() - lesp.min())
         assert amp == pytest.approx(H * k * abs(theodorsen(k)), rel=1e-3)
-
-
-def _plunge(alpha, cl_mean, cd_mean, k=0.5, a_eff=5.0):
-    """A plunging case's result record, as the workflow reads it from a summary."""
-    return PlungeResult.from_dict(
-        {
-            "alpha_star_deg": alpha,
-            "H": np.tan(np.radians(a_eff)) / k,
-            "k": k,
-            "CL_mean": cl_mean,
-            "CD_mean": cd_mean,
-            "periodicity": 1e-4,
-            "cycles_run": 8,
-            "cycle_means": {"CL": [cl_mean] * 8, "CD": [cd_mean] * 8},
-            "periodicity_tolerance": 5e-3,
-            "response_period_cycles": 1,
-            "last_cycle": {"t_over_T": [0.0, 1.0], "Cl": [cl_mean, cl_mean]},
-            "provenance": {"mesh_level": "coarse", "cells": 14300, "steps_per_cycle": 430},
-            "spec": {"time_scheme": "Euler"},
-        }
-    )
 
 
 def test_the_model_ranking_scores_every_model_on_the_same_cases():
@@ -223,7 +203,7 @@ def test_urans_validation_signs_and_the_paper_comparison(config):
     cases += [(17, 0.0, 5 * q), (18, 0.01, 2 * q), (20, 0.3, 2 * q)]
     for a, dcl, dcd in cases:
         cl, cd = static(a)
-        plunges.append(_plunge(float(a), cl + dcl, cd + dcd))
+        plunges.append(plunge_record(float(a), cl + dcl, cd + dcd))
     no_bands = {k: v for k, v in config.items() if k != "uncertainty"}  # not what is tested here
     table, _, _ = plunge_validation(path, plunges, no_bands)
     t = table.set_index("alpha_star_deg")

@@ -6,6 +6,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from records import static_record
 
 from rom.polars.fits import fit_polar
 from rom.polars.sources import SourceError, neuralfoil_polar, parse_naca, xfoil_polar
@@ -78,46 +79,23 @@ def test_a_file_polar_takes_its_airfoil_and_reynolds_from_the_polar_set(tmp_path
     assert any("the file gives airfoil NACA 0015" in n for n in polar.notes)
 
 
-def _static(alpha, cl, method="transient pimpleFoam URANS, backward"):
-    """A static summary as cfd_cases.campaign.run_static writes it (the keys a polar reads)."""
-    prov = {
-        "solver": "v1912",
-        "turbulence_model": "k-omega SST",
-        "mesh_level": "coarse",
-        "cells": 14300,
-        "airfoil": "NACA 0012",
-        "reynolds": 500000,
-        "wall_time_s": 1.0,
-    }
-    return {
-        "alpha_deg": alpha,
-        "CL": cl,
-        "CD": 0.1,
-        "CL_std": 0.01,
-        "method": method,
-        "window": [60.0, 120.0],
-        "settling_change": 1e-4,
-        "provenance": prov,
-    }
-
-
 def test_a_branch_polar_holds_one_flow_state():
     """Issue 16: below the branch the campaign's angles, on it the branch's own (never the
     campaign's value at a branch angle), and going down the campaign's top angle it began at."""
     from cfd_cases.campaign import branch_order
     from rom.polars.sources import branch_polar
 
-    campaign = [_static(a, 1.0 + a / 100, "steady simpleFoam") for a in (12, 13)]
-    campaign += [_static(a, 0.5) for a in (14, 15, 15.5, 16)]  # low-lift, each afresh
+    campaign = [static_record(a, 1.0 + a / 100, "steady simpleFoam") for a in (12, 13)]
+    campaign += [static_record(a, 0.5) for a in (14, 15, 15.5, 16)]  # low-lift, each afresh
     assert branch_order([16, 14, 15], "up") == [14.0, 15.0, 16.0]
     assert branch_order([16, 14, 15], "down") == [15.0, 14.0]  # 16: the campaign's, the start
-    up = [_static(a, 0.9) for a in (14, 15, 16)]
+    up = [static_record(a, 0.9) for a in (14, 15, 16)]
     polar, prov = branch_polar(campaign, up, "up", campaign[1])
     assert polar.alpha_deg.tolist() == [12, 13, 14, 15, 16]  # 15.5 is not on the branch
     assert polar.cl.tolist() == [1.12, 1.13, 0.9, 0.9, 0.9]
     assert prov["branch"] == "up" and prov["branch_angles_deg"] == [14, 15, 16]
     assert "upward static branch" in polar.source
-    down = [_static(a, 0.7) for a in (15, 14)]
+    down = [static_record(a, 0.7) for a in (15, 14)]
     polar, prov = branch_polar(campaign, down, "down", campaign[-1])
     assert polar.alpha_deg.tolist() == [12, 13, 14, 15, 16]
     assert polar.cl.tolist() == [1.12, 1.13, 0.7, 0.7, 0.5]  # 16: the campaign's start

@@ -9,6 +9,7 @@ its ``analysis_confidence`` per angle.
 
 from __future__ import annotations
 
+import json
 import re
 import shutil
 import subprocess
@@ -20,7 +21,8 @@ import numpy as np
 
 from cfd_cases.results import mean_lift_uncertainty
 
-from .polar import MIN_POINTS, Polar, PolarError, read_polar, read_xfoil
+from ..files import write_atomic
+from .polar import MIN_POINTS, Polar, PolarError, read_polar, read_xfoil, write_csv
 
 __all__ = [
     "parse_naca",
@@ -29,6 +31,7 @@ __all__ = [
     "make_polar",
     "cfd_polar",
     "branch_polar",
+    "write_branch_polar",
     "SourceError",
 ]
 
@@ -266,7 +269,7 @@ def cfd_polar(summaries: list[dict]) -> tuple[Polar, dict]:
 
 
 def branch_polar(
-    campaign: list[dict], branch: list[dict], direction: str, start: dict
+    campaign: list[dict], branch: list[dict], direction: str, start: dict | None = None
 ) -> tuple[Polar, dict]:
     """The static URANS polar of one flow state past stall (issue 16): the campaign's angles
     below the branch, the branch's own angles (``cfd_cases.campaign.run_sweep``, each started
@@ -277,6 +280,11 @@ def branch_polar(
     keep = [s for s in campaign if s["alpha_deg"] < lo]
     if direction == "down":
         top = max(s["alpha_deg"] for s in branch)
+        if start is None:
+            raise SourceError(
+                f"the downward branch {top:g}..{lo:g} deg needs the summary of the state it "
+                "started from (the campaign's solution at its top angle)"
+            )
         if start["alpha_deg"] <= top:
             raise SourceError(
                 f"the downward branch {top:g}..{lo:g} deg starts at {start['alpha_deg']:g} deg, "
@@ -287,3 +295,19 @@ def branch_polar(
     polar = replace(polar, source=f"{polar.source}; {direction}ward static branch")
     branch_angles = sorted(s["alpha_deg"] for s in branch)
     return polar, {**prov, "branch": direction, "branch_angles_deg": branch_angles}
+
+
+def write_branch_polar(
+    polar_path: Path | str,
+    provenance_path: Path | str,
+    campaign: list[dict],
+    branch: list[dict],
+    direction: str,
+    start: dict | None = None,
+) -> dict:
+    """Write one static branch's polar (:func:`branch_polar`) as CSV and its provenance as
+    JSON, each whole or not at all; returns the provenance."""
+    polar, prov = branch_polar(campaign, branch, direction, start)
+    write_csv(polar, polar_path)
+    write_atomic(Path(provenance_path), json.dumps(prov, indent=1))
+    return prov

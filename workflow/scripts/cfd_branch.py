@@ -2,14 +2,12 @@
 previous angle's final state, and its polar with provenance (issue 16)."""
 
 import json
-from pathlib import Path
 
 from common import logged
 
 from cfd_cases.campaign import branch_order, run_sweep, static_solution
 from cfd_cases.results import StaticResult
-from rom.polars import write_csv
-from rom.polars.sources import branch_polar
+from rom.polars.sources import write_branch_polar
 
 with logged(snakemake.log[0]):
     c = snakemake.params.cfd
@@ -30,7 +28,12 @@ with logged(snakemake.log[0]):
         processes=snakemake.threads,
     )
     campaign = [StaticResult.from_json(p) for p in snakemake.input.campaign]
-    polar, prov = branch_polar(campaign, summaries, direction, start)
-    write_csv(polar, Path(snakemake.output.polar))
-    Path(snakemake.output.provenance).write_text(json.dumps(prov, indent=1))
+    prov = write_branch_polar(
+        snakemake.output.polar,
+        snakemake.output.provenance,
+        campaign,
+        summaries,
+        direction,
+        start,
+    )
     print(json.dumps({"branch": direction, "angles_deg": prov["branch_angles_deg"]}))
