@@ -28,6 +28,7 @@ PLUNGES = sorted((REFERENCE / "plunge").glob("a*.json"))
 CONVERGENCE = ROOT / "cfd_cases" / "reference" / "convergence"
 REFINED = sorted(CONVERGENCE.glob("*/plunge_a*.json"))
 STATICS = sorted((REFERENCE / "static").glob("a*.json"))
+BRANCH_ANGLES = sorted((REFERENCE / "branches").glob("*/a*.json"))  # issue 16, as they finish
 SETTLING_TOL = inspect.signature(run_static).parameters["tol"].default  # the campaign's own
 
 
@@ -110,9 +111,13 @@ def test_the_cluster_runtimes_cover_the_measured_case_costs():
     run_on = cfd["max_cycles"] / cfd["cycles"]
     assert limits["cfd_static"]["runtime"] >= 1.5 * slowest["static"] / 60
     assert limits["cfd_plunge"]["runtime"] >= 1.5 * run_on * slowest["plunge"] / 60
-    # a static branch is one job of all its angles, one after another
+    # a static branch is one job of all its angles, one after another, each at the slowest
+    # angle measured afresh or on a branch (started from a neighbour's shedding state, a
+    # branch angle can need the 10-iteration retry the campaign's fresh start did not)
+    on_branches = [_load(p)["provenance"]["wall_time_s"] for p in BRANCH_ANGLES]
+    slowest_angle = max([slowest["static"], *on_branches])
     n_branch = len(cfd["branches"]["alpha_deg"])
-    assert limits["cfd_branch"]["runtime"] >= 1.5 * n_branch * slowest["static"] / 60
+    assert limits["cfd_branch"]["runtime"] >= 1.5 * n_branch * slowest_angle / 60
 
 
 def test_the_wall_resolution_names_each_mesh_level_as_the_code_builds_it():

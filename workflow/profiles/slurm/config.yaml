@@ -30,6 +30,14 @@ set-resources:
   cfd_plunge:
     runtime: 180
     mem_mb: 3000
-  cfd_branch:  # one job of all the branch's angles (cfd.branches.alpha_deg: 12) in turn
-    runtime: 2160
+  # one job of all the branch's angles (cfd.branches.alpha_deg: 12) in turn. Started from
+  # its neighbour's shedding state, an angle past 15 deg can need the 10-iteration retry: the
+  # up branch's 16 deg took 169 min of wall time (cfd_cases/reference/coarse/branches/), so 12
+  # such angles with the margin of 1.5 need 51 h; 72 h, tested. Where the cluster allows less,
+  # a serial job (cfd.processes: 1) stopped at its limit has its solver write first (SLURM's
+  # SIGTERM), and the rerun resumes at the first angle without a summary, from where that one
+  # stopped; under mpirun the ranks die with mpirun, and the angle resumes from its last
+  # scheduled write (5 c/U back at most).
+  cfd_branch:
+    runtime: 4320
     mem_mb: 3000
