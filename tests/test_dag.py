@@ -259,6 +259,58 @@ def test_a_changed_convergence_study_reruns_its_table_only(built):
         os.utime(manifest, ns=(stat.st_atime_ns, stat.st_mtime_ns))
 
 
+CSV_AND_PROVENANCE = (".csv", "_provenance.json")
+
+
+def test_committed_branch_polars_add_their_two_jobs_which_run(built):
+    """Issue 16: both branches' polars committed beside the reference add the hysteresis figure
+    and the validation on each branch (and the front page, which shows them), and these run;
+    taken away again (or the committed ones put back), the workflow is as it was."""
+    import pandas as pd
+
+    from cfd_cases.results import StaticResult
+    from rom.polars.sources import write_branch_polar
+
+    project, results = built["project"], Path(built["config"]["results_dir"])
+    reference = project / "cfd_cases/reference/coarse"
+    campaign = [StaticResult.from_json(p) for p in sorted(reference.glob("static/a*.json"))]
+    up = [StaticResult.from_json(p) for p in sorted(reference.glob("branches/up/a*.json"))]
+    assert up, "the committed upward branch has angles"  # the first ones, as they finish
+    # made up for this test where the branches have not run: the campaign's angles, to 25°
+    # (a polar must span the plunging cases' α* ± A_eff)
+    top = max(s["alpha_deg"] for s in up)
+    up += [s for s in campaign if top < s["alpha_deg"] <= 25 and s["alpha_deg"] % 1 == 0]
+    down = [s for s in campaign if 14 <= s["alpha_deg"] < 25 and s["alpha_deg"] % 1 == 0]
+    down = down[::-1]
+    start = next(s for s in campaign if s["alpha_deg"] == 25)
+    branches = reference / "branches"
+    files = [branches / f"polar_{d}{end}" for d in ("up", "down") for end in CSV_AND_PROVENANCE]
+    kept = {f: (f.read_bytes(), f.stat()) for f in files if f.exists()}  # once committed
+    try:
+        for name, branch, first in (("up", up, None), ("down", down, start)):
+            polar, prov = (branches / f"polar_{name}{end}" for end in CSV_AND_PROVENANCE)
+            write_branch_polar(polar, prov, campaign, branch, name, first)
+        jobs = planned(built["path"], project)
+        assert jobs == {"static_hysteresis_figure", "branch_validation", "report_page"}
+        proc = build(built["path"], project=project)
+        assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
+        validation = results / "cfd_reference/coarse"
+        table = pd.read_csv(validation / "branches/branch_validation.csv")
+        assert set(table["polar"]) == {"campaign", "up", "down"}
+        assert (validation / "figures/static_hysteresis.png").stat().st_size > 0
+        page = (results / "report/index.html").read_text()
+        assert "id='urans-static_hysteresis'" in page and "id='branch_validation'" in page
+    finally:
+        for f in files:
+            f.unlink(missing_ok=True)
+            if f in kept:
+                f.write_bytes(kept[f][0])
+                os.utime(f, ns=(kept[f][1].st_atime_ns, kept[f][1].st_mtime_ns))
+    proc = build(built["path"], project=project)  # the front page as it was
+    assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
+    assert planned(built["path"], project) == set()
+
+
 def test_an_engine_change_reruns_the_derivation_and_what_uses_its_formulas(built):
     project = built["project"]
     jobs = edited(project / "rom/engine/lie.py", lambda: planned(built["path"], project))
