@@ -272,6 +272,7 @@ def test_committed_branch_polars_add_their_two_jobs_which_run(built):
     from rom.polars.sources import write_branch_polar
 
     project, results = built["project"], Path(built["config"]["results_dir"])
+    validation = results / "cfd_reference/coarse"
     reference = project / "cfd_cases/reference/coarse"
     campaign = [StaticResult.from_json(p) for p in sorted(reference.glob("static/a*.json"))]
     up = [StaticResult.from_json(p) for p in sorted(reference.glob("branches/up/a*.json"))]
@@ -294,15 +295,14 @@ def test_committed_branch_polars_add_their_two_jobs_which_run(built):
         assert jobs == {"static_hysteresis_figure", "branch_validation", "report_page"}
         proc = build(built["path"], project=project)
         assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
-        validation = results / "cfd_reference/coarse"
         table = pd.read_csv(validation / "branches/branch_validation.csv")
         assert set(table["polar"]) == {"campaign", "up", "down"}
         assert (validation / "figures/static_hysteresis.png").stat().st_size > 0
         page = (results / "report/index.html").read_text()
         assert "id='urans-static_hysteresis'" in page and "id='branch_validation'" in page
     finally:
-        for f in files:
-            f.unlink(missing_ok=True)
+        for f in [*files, validation / "figures/static_hysteresis.png"]:
+            f.unlink(missing_ok=True)  # (a figure left behind would be an extra figure)
             if f in kept:
                 f.write_bytes(kept[f][0])
                 os.utime(f, ns=(kept[f][1].st_atime_ns, kept[f][1].st_mtime_ns))
@@ -381,6 +381,36 @@ def test_a_killed_run_resumes_to_the_outputs_of_a_clean_run(built, tmp_path):
     assert resumed.keys() == clean.keys()
     differ = [name for name in clean if resumed[name] != clean[name]]
     assert not differ, differ
+
+
+def test_a_process_with_no_arguments_beside_a_stale_lock_is_not_a_snakemake_run(project):
+    """The runner looks for a Snakemake process in the project before it clears a killed run's
+    lock. A process beside it whose command line is short or empty (a job of the killed run
+    as it exits) is not one, and must not stop the runner (bash's ``set -u`` did: "args[0]:
+    unbound variable")."""
+    locks = project / ".snakemake/locks"
+    locks.mkdir(parents=True, exist_ok=True)
+    stale = locks / "0.input.lock"
+    stale.write_text("left by a killed run\n")
+    # a program with argv [''] (cat waits on its open stdin)
+    bare = subprocess.Popen(["bash", "-c", "exec -a '' cat"], cwd=project, stdin=subprocess.PIPE)
+    try:
+        time.sleep(0.5)
+        assert Path(f"/proc/{bare.pid}/cmdline").read_bytes() == b"\0"
+        proc = subprocess.run(
+            [RUNNER, "--version"],  # the real Snakemake, with nothing to run
+            cwd=project,
+            env=environment(project),
+            capture_output=True,
+            text=True,
+            timeout=120,
+        )
+    finally:
+        bare.kill()
+        bare.communicate()
+        stale.unlink(missing_ok=True)
+    assert proc.returncode == 0, proc.stderr
+    assert "clearing the lock of an interrupted run" in proc.stdout
 
 
 def test_a_second_run_at_once_is_refused_with_a_message(project):

@@ -26,7 +26,10 @@ snakemake_running_here() {
     [ "${d#/proc/}" = "$$" ] && continue
     [ "$(readlink "$d/cwd" 2>/dev/null)" = "$here" ] || continue
     mapfile -d '' -t args < "$d/cmdline" 2>/dev/null || continue
-    case " ${args[0]##*/} ${args[1]##*/} ${args[2]:-} " in
+    # a process that is exiting (a killed run's job) has an empty command line
+    [ "${#args[@]}" -gt 0 ] || continue
+    args+=("" "")  # the program alone: no arguments to look at
+    case " ${args[0]##*/} ${args[1]##*/} ${args[2]} " in
       " snakemake "* | *" python"*" snakemake "* | *" -m snakemake ") return 0 ;;
     esac
   done
