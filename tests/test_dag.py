@@ -301,8 +301,10 @@ def test_committed_branch_polars_add_their_two_jobs_which_run(built):
         page = (results / "report/index.html").read_text()
         assert "id='urans-static_hysteresis'" in page and "id='branch_validation'" in page
     finally:
+        # the two jobs' outputs too: the tests after this one compare the built outputs
+        shutil.rmtree(validation / "branches", ignore_errors=True)
         for f in [*files, validation / "figures/static_hysteresis.png"]:
-            f.unlink(missing_ok=True)  # (a figure left behind would be an extra figure)
+            f.unlink(missing_ok=True)
             if f in kept:
                 f.write_bytes(kept[f][0])
                 os.utime(f, ns=(kept[f][1].st_atime_ns, kept[f][1].st_mtime_ns))
