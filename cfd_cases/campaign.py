@@ -240,6 +240,12 @@ def _static_record(alpha_deg, s, method, source, level, reynolds, airfoil, ran, 
     return out
 
 
+def branch_summary_path(directory: Path | str, alpha_deg: float) -> Path:
+    """Where :func:`run_sweep` keeps the summary of one angle of a branch (``a{α}.json``),
+    and where :func:`branch_summaries` reads it."""
+    return Path(directory) / f"a{alpha_deg:g}.json"
+
+
 def run_sweep(
     alphas_deg: list[float],
     root: Path | str,
@@ -269,7 +275,7 @@ def run_sweep(
     asked = {"level": level, **{k: static_kw.get(k, defaults[k].default) for k in keys}}
     done = []
     for a in alphas_deg:
-        path = out_dir / f"a{a:g}.json" if out_dir is not None else None
+        path = branch_summary_path(out_dir, a) if out_dir is not None else None
         made = {"start": str(prev), **asked}
         if path is not None and path.exists():
             summary = json.loads(path.read_text())
@@ -300,16 +306,20 @@ def branch_summaries(
     (the first, with ``start``, from the case of that summary).
     """
     d = Path(directory)
-    missing = [a for a in alphas_deg if not (d / f"a{a:g}.json").is_file()]
+    missing = [a for a in alphas_deg if not branch_summary_path(d, a).is_file()]
     if missing:
         raise ValueError(
             f"{d}: no summary of {', '.join(f'{a:g}' for a in missing)} deg; the branch is "
             "not finished (fix: rerun its `python -m cfd_cases sweep` command, which resumes "
             "at its first unfinished angle)"
         )
-    rows = [StaticResult.from_json(d / f"a{a:g}.json") for a in alphas_deg]
-    before_each = rows[:-1] if start is None else [start, *rows[:-1]]
-    for before, s in zip(before_each, rows[len(rows) - len(before_each) :], strict=True):
+    rows = [StaticResult.from_json(branch_summary_path(d, a)) for a in alphas_deg]
+    # each angle with the one it must have started from (the first: the start, if given)
+    if start is not None:
+        pairs = zip([start, *rows[:-1]], rows, strict=True)
+    else:
+        pairs = zip(rows[:-1], rows[1:], strict=True)
+    for before, s in pairs:
         started = Path(s.get("sweep", {}).get("start", "")).name
         if started != before["case"]:
             raise ValueError(
