@@ -44,7 +44,8 @@ def _clock(seconds: float) -> str:
 class Progress:
     """What a solver's log says of its progress; ``period`` (c/U) counts cycles.  Its speed
     (seconds a step, the ETA) is that of the last ``window`` seconds of wall time: the run's
-    average would carry a pause (a stopped job, a machine shared for a while) for hours."""
+    average would carry a pause (a stopped job, a machine shared for a while) for hours, and
+    after a pause (:meth:`_paused`) the speed is measured again from the first step after it."""
 
     case: Path
     application: str
@@ -74,6 +75,9 @@ class Progress:
         now = time.monotonic()
         if not self._marks:
             self._marks.append((self._wall0, self.start, 0))
+        elif self._paused(now, len(times)):
+            # the speed is the run's after the pause: one that spans it says nothing of the run
+            self._marks.clear()
         self._marks.append((now, self._time, self._steps))
         # keep the last mark at or before the window's start: the speed is over the window
         while len(self._marks) > 2 and self._marks[1][0] <= now - self.window:
@@ -84,6 +88,15 @@ class Progress:
             self._said = now
             print(f"{self.case.name}: {line}", file=sys.stderr, flush=True)
         return line
+
+    def _paused(self, now: float, new_steps: int) -> bool:
+        """Whether the steps just read came after a pause (a stopped job): longer than the
+        window and 20 times the run's seconds a step before it, so a slow run is not one."""
+        (wall0, _, steps0), (wall, _, steps) = self._marks[0], self._marks[-1]
+        if steps <= steps0:
+            return False
+        gap = (now - wall) / new_steps
+        return now - wall > self.window and gap > 20 * (wall - wall0) / (steps - steps0)
 
     def line(self) -> str:
         t = self._time

@@ -1160,9 +1160,9 @@ def test_a_running_case_reports_time_cycle_courant_and_an_eta(tmp_path, capsys):
 
 
 def test_the_eta_follows_the_last_ten_minutes_not_a_pause(tmp_path, monkeypatch):
-    """A job paused for 1000 s (SIGSTOP, a shared machine) and resumed at its old speed: ten
-    minutes later its speed and ETA are those of the run again, not of an average that carries
-    the pause."""
+    """A job paused for 1000 s (SIGSTOP, a shared machine) and resumed at its old speed: from
+    its second step after the pause its speed and ETA are those of the run again, not of an
+    average that carries the pause (which once gave an ETA of 10084 h for ten minutes)."""
     from cfd_cases import progress as mod
 
     clock = [0.0]
@@ -1179,9 +1179,24 @@ def test_the_eta_follows_the_last_ten_minutes_not_a_pause(tmp_path, monkeypatch)
     assert "10.00 s/step, ETA 15m" in steps(0, 10)  # 90 c/U left at 0.1 c/U a second
     clock[0] += 1000.0  # paused
     line = steps(10, 11)
-    assert "1010.00 s/step" in line  # just resumed: the window holds the pause and one step
-    line = steps(11, 80)  # 690 s later
+    assert "t = 11 of 100" in line and "s/step" not in line and "ETA" not in line  # not known
+    assert "10.00 s/step, ETA 15m" in steps(11, 12)  # 88 c/U left at 0.1 c/U a second
+    line = steps(12, 80)  # 680 s later
     assert "10.00 s/step, ETA 3m" in line  # 20 c/U left at 0.1 c/U a second: 200 s
+
+
+def test_a_slow_run_is_not_taken_for_a_paused_one(tmp_path, monkeypatch):
+    """Steps longer than the window (a big case on one core) are the run's speed, not pauses."""
+    from cfd_cases import progress as mod
+
+    clock = [0.0]
+    monkeypatch.setattr(mod.time, "monotonic", lambda: clock[0])
+    run = mod.Progress(tmp_path, "pimpleFoam", 0.0, 10.0, every=1e9)
+    run._wall0 = 0.0
+    for t in range(1, 4):  # 700 s a step, one c/U each
+        clock[0] += 700.0
+        line = run.update(f"Time = {t}\n")
+    assert "700.00 s/step, ETA 1h22m" in line  # 7 c/U left at 700 s each: 4900 s
 
 
 def test_a_stopped_steady_run_is_not_taken_for_a_diverged_one(tmp_path, monkeypatch):
