@@ -440,6 +440,10 @@ def run_case(
     """
     case = Path(case)
     manifest = json.loads((case / MANIFEST).read_text())
+    # a divergence recorded with these guards refuses at once, before anything in the case is
+    # touched (a time the killed run left half-written stays as it is, for a look)
+    guards = case_guards(manifest, max_courant, max_coefficient)
+    _recorded_divergence(case, asdict(guards))
     logs = case / "logs"
     if not (case / "constant" / "polyMesh" / "points").exists():
         p = _run(["blockMesh"], case, logs / "blockMesh.log", timeout)
@@ -470,8 +474,6 @@ def run_case(
     else:
         cmd = [application]
     cmd += _signal_switches(nproc)
-    guards = case_guards(manifest, max_courant, max_coefficient)
-    _recorded_divergence(case, asdict(guards))
     stop = (stop_signal(nproc), STOP_GRACE)
 
     def solve() -> dict:

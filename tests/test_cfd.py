@@ -359,11 +359,15 @@ def test_openfoam_smoke_static_and_plunging(tmp_path):
         run_case(strict, max_courant=1e-3)
     # the divergence is recorded: a rerun with the same guards refuses at once, with the same
     # reason, instead of running from the last written time to diverge there again
+    # (and touches nothing: a time the killed run may have left half-written stays for a look;
+    # setting it aside once wrote to the log here when the guard's kill caught a write)
     log = strict / "logs" / "pimpleFoam.log"
     size = log.stat().st_size
+    (strict / "7").mkdir()  # half-written, as a kill during a write leaves one
     with pytest.raises(CaseDiverged, match=r"Courant number .*recorded by an earlier run"):
         run_case(strict, max_courant=1e-3)
     assert log.stat().st_size == size  # the solver did not start
+    assert (strict / "7").is_dir() and not list(strict.glob("*.incomplete*"))
     from cfd_cases.run import DIVERGED, _recorded_divergence
 
     record = json.loads((strict / DIVERGED).read_text())
