@@ -10,6 +10,7 @@
     python -m cfd_cases y-plus --case DIR [--time T] [--patch airfoil]
     python -m cfd_cases assess --case DIR [--tolerance T] [--stationary-tolerance 0.02]
     python -m cfd_cases save (--case DIR | --under DIR) [--timeout 600]
+    python -m cfd_cases status --under DIR
     python -m cfd_cases export-reference --from results/cfd/coarse --to cfd_cases/reference/coarse
     python -m cfd_cases branch-polar --direction up --alphas-deg 14 15 16 --summaries DIR
         --campaign DIR --to DIR [--start SUMMARY]
@@ -23,6 +24,8 @@ shut-down: a run stopped after it resumes from there); it prints the time writte
 `--under`, every case under a directory with a solver running (exit status 1 if one of them
 could not be saved: each is listed with the reason). A solver
 stopped with SIGTERM (kill, a scheduler, Snakemake) writes its state before it stops.
+`status` lists every case under a directory with a solver running: its process, whether that
+is stopped (SIGSTOP; exit status 1 if one is: `kill -CONT PID` runs it on) and its status line.
 `branch-polar` writes a finished branch's polar_{up,down}.csv and its provenance from the
 sweep's per-angle summaries and the campaign's static summaries below the branch.
 """
@@ -47,7 +50,7 @@ from .campaign import (
     to_jsonable,
 )
 from .results import StaticResult
-from .run import save_case, save_cases
+from .run import running_status, save_case, save_cases
 from .specs import PlungeCase, StaticCase
 from .wall import wall_y_plus
 
@@ -154,6 +157,8 @@ def parser() -> argparse.ArgumentParser:
     v.add_argument(
         "--timeout", type=float, default=600.0, help="seconds to wait for the write (default 600)"
     )
+    st = sub.add_parser("status", help="the running cases under a directory, and how far")
+    st.add_argument("--under", type=Path, required=True, help="where to look for running cases")
     b = sub.add_parser("branch-polar", help="the polar of a finished static branch")
     b.add_argument("--direction", choices=("up", "down"), required=True)
     b.add_argument(
@@ -248,6 +253,10 @@ def main(argv: list[str] | None = None) -> int:
             return 1 if out["not_saved"] else 0
         elif args.cmd == "save":
             out = save_case(args.case, args.timeout)
+        elif args.cmd == "status":
+            out = running_status(args.under)
+            print(json.dumps(to_jsonable(out)))
+            return 1 if any(c["stopped"] for c in out["running"]) else 0
         elif args.cmd == "branch-polar":
             out = branch_polar_files(
                 args.direction, args.alphas_deg, args.summaries, args.campaign, args.dst, args.start

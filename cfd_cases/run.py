@@ -27,7 +27,7 @@ from foamlib import FoamFile
 from . import solver_log
 from .directories import MANIFEST
 from .foam import foam_env, time_directories
-from .progress import Progress, end_time
+from .progress import STATUS_FILE, Progress, end_time
 
 __all__ = [
     "CaseDiverged",
@@ -557,6 +557,30 @@ def running_cases(root: Path | str) -> list[Path]:
     """The case directories under ``root`` with a solver running in them."""
     root = Path(root).resolve()
     return sorted({cwd for _, cwd in _solvers() if cwd == root or root in cwd.parents})
+
+
+def _stopped(pid: int) -> bool:
+    """Whether a process is stopped (SIGSTOP, a shell's Ctrl-Z): it runs on only after
+    ``kill -CONT``. From its state in ``/proc/<pid>/stat`` (after the command's parenthesis)."""
+    try:
+        state = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0]
+    except (OSError, IndexError):  # gone meanwhile
+        return False
+    return state in ("T", "t")
+
+
+def running_status(root: Path | str) -> dict:
+    """Every case under ``root`` with a solver running: its process, whether that is stopped
+    (a job paused with SIGSTOP and not continued makes no progress and says nothing of it) and
+    the case's status line (:mod:`cfd_cases.progress`; null before its first step)."""
+    root = Path(root).resolve()
+    running = []
+    for pid, cwd in _solvers():
+        if cwd == root or root in cwd.parents:
+            status = cwd / STATUS_FILE
+            line = status.read_text().strip() if status.is_file() else None
+            running.append({"case": str(cwd), "pid": pid, "stopped": _stopped(pid), "status": line})
+    return {"root": str(root), "running": running}
 
 
 def save_cases(root: Path | str, timeout: float = 600.0) -> dict:

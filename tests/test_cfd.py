@@ -582,6 +582,53 @@ def test_save_refuses_a_case_with_no_solver_running(tmp_path):
     assert save_cases(tmp_path) == {"root": str(tmp_path), "saved": [], "not_saved": []}
 
 
+def test_status_lists_the_running_cases_under_a_directory_and_a_stopped_one(
+    tmp_path, monkeypatch, capsys
+):
+    """`status --under`: each running case's status line, and a solver stopped with SIGSTOP (a
+    pause for a CI run, never continued) flagged with exit status 1. The processes are real
+    (``sleep``, stopped and continued); which one counts as a case's solver is patched."""
+    import subprocess
+
+    from cfd_cases import run
+    from cfd_cases.__main__ import main
+    from cfd_cases.progress import STATUS_FILE
+
+    inside, outside = tmp_path / "under" / "a" / "urans_a19", tmp_path / "elsewhere"
+    for d in (inside, outside):
+        d.mkdir(parents=True)
+    (inside / STATUS_FILE).write_text("pimpleFoam t = 11.8 of 120 (10 %)\n")
+    solver = subprocess.Popen(["sleep", "60"])
+    other = subprocess.Popen(["sleep", "60"])
+    monkeypatch.setattr(run, "_solvers", lambda: [(solver.pid, inside), (other.pid, outside)])
+    try:
+        assert main(["status", "--under", str(tmp_path / "under")]) == 0
+        listed = json.loads(capsys.readouterr().out)["running"]
+        assert listed == [
+            {"case": str(inside), "pid": solver.pid, "stopped": False,
+             "status": "pimpleFoam t = 11.8 of 120 (10 %)"}
+        ]  # fmt: skip
+        solver.send_signal(signal.SIGSTOP)
+        for _ in range(100):  # the state changes when the kernel has stopped it
+            if run.running_status(tmp_path / "under")["running"][0]["stopped"]:
+                break
+            time.sleep(0.05)
+        assert main(["status", "--under", str(tmp_path / "under")]) == 1
+        assert json.loads(capsys.readouterr().out)["running"][0]["stopped"] is True
+        solver.send_signal(signal.SIGCONT)
+        for _ in range(100):
+            if not run.running_status(tmp_path / "under")["running"][0]["stopped"]:
+                break
+            time.sleep(0.05)
+        assert main(["status", "--under", str(tmp_path / "under")]) == 0
+        (inside / STATUS_FILE).unlink()  # before its first step: no line yet
+        assert run.running_status(tmp_path / "under")["running"][0]["status"] is None
+    finally:
+        for p in (solver, other):
+            p.kill()
+            p.wait()
+
+
 @needs_of
 def test_a_broken_case_is_refused(tmp_path):
     case = write_case(StaticCase(Flow(alpha_deg=5.0), mesh="tiny", iterations=20), tmp_path / "c")
