@@ -39,7 +39,7 @@ from .mesh import LEVELS, cell_count
 from .results import StaticResult
 from .run import CaseDiverged, run_case
 from .specs import OPENFOAM_VERSION, Flow, PlungeCase, StaticCase
-from .spectra import lift_spectrum
+from .spectra import lift_spectrum, shedding_frequency
 
 __all__ = [
     "run_static",
@@ -234,8 +234,7 @@ def _static_record(alpha_deg, s, method, source, level, reynolds, airfoil, ran, 
         ),
     }
     if spectrum is not None:
-        peak = spectrum.iloc[1:]["amplitude"].idxmax()
-        out["shedding_frequency"] = float(spectrum["frequency"][peak])
+        out["shedding_frequency"] = shedding_frequency(spectrum)
         out["spectrum"] = spectrum.iloc[:200].to_dict(orient="list")
     return out
 

@@ -39,6 +39,29 @@ def lift_spectrum(df: pd.DataFrame, start: float = 0.0) -> pd.DataFrame:
     return pd.DataFrame({"frequency": f, "amplitude": amp})
 
 
+# A record of length T resolves an oscillation as one only if it holds a few of its periods:
+# below SHEDDING_MIN_PERIODS / T a bin carries the record's slow wander (a mean still drifting
+# across the window), not a shedding cycle.
+SHEDDING_MIN_PERIODS = 4
+
+
+def shedding_frequency(spectrum: pd.DataFrame, min_periods: int = SHEDDING_MIN_PERIODS) -> float:
+    """The frequency of the highest bin of a :func:`lift_spectrum` among those of which its
+    record holds at least ``min_periods`` periods (bin index ≥ ``min_periods``).
+
+    The lowest bins are left out because a URANS record past stall can wander over its whole
+    length: the downward branch's 25° start (2026-12-19) had 0.089 in its lowest bin (1/90 c/U)
+    against 0.082 at its shedding frequency, 0.400 c/U, so the highest bin of all named the
+    record length, not the shedding."""
+    f = spectrum["frequency"].to_numpy()
+    amp = spectrum["amplitude"].to_numpy()
+    if f.size <= min_periods:
+        raise ForceError(
+            f"a spectrum of {f.size} bins cannot hold {min_periods} periods of any frequency"
+        )
+    return float(f[min_periods:][np.argmax(amp[min_periods:])])
+
+
 # The band of the spectrum whose mean power estimates its value at f = 0: up to f = c/τ with τ
 # the record's integrated correlation time.  A first-order (Lorentzian) spectrum is down by
 # 1/(1 + (2πf τ)²) there, so its band mean is low by at most (2πc)²/3 ≈ 13 % in power, 7 % in

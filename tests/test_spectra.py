@@ -10,8 +10,14 @@ import pandas as pd
 import pytest
 from scipy.signal import lfilter
 
+from cfd_cases.forces import ForceError
 from cfd_cases.results import StaticResult, mean_lift_uncertainty
-from cfd_cases.spectra import lift_spectrum, mean_standard_error
+from cfd_cases.spectra import (
+    SHEDDING_MIN_PERIODS,
+    lift_spectrum,
+    mean_standard_error,
+    shedding_frequency,
+)
 
 DT, LENGTH, KEPT = 0.02, 120.0, 200  # c/U; the summaries keep the spectrum's lowest 200 bins
 
@@ -88,3 +94,18 @@ def test_a_point_is_as_uncertain_as_its_sampling_and_its_settling():
 def test_a_spectrum_too_short_is_refused():
     with pytest.raises(ValueError, match="two bins"):
         mean_standard_error([0.0, 0.1], [0.0, 0.01], 10.0)
+
+
+def test_the_shedding_frequency_is_not_the_record_wandering_over_its_length():
+    """A record past stall whose mean still wanders across the window (one slow swing over its
+    90 c/U, larger than the shedding) sheds at 0.4 U/c: the shedding frequency is that, within
+    the spectrum's resolution, while the highest bin of all is the record's lowest."""
+    t = np.arange(90.0, 180.0, 0.01)
+    cl = 1.0 + 0.12 * np.sin(2 * np.pi * t / 90.0 + 0.3) + 0.08 * np.sin(2 * np.pi * 0.4 * t)
+    spectrum = lift_spectrum(pd.DataFrame({"Time": t, "Cl": cl}), start=90.0)
+    resolution = spectrum["frequency"][1]  # 1/T of the record
+    assert spectrum["amplitude"][1:].idxmax() == 1  # what the highest bin of all would name
+    assert abs(shedding_frequency(spectrum) - 0.4) <= resolution / 2
+    # a shedding cycle the record holds only a few periods of is not one it can name
+    with pytest.raises(ForceError, match="cannot hold"):
+        shedding_frequency(spectrum.iloc[:SHEDDING_MIN_PERIODS])
