@@ -14,6 +14,8 @@
     python -m cfd_cases export-reference --from results/cfd/coarse --to cfd_cases/reference/coarse
     python -m cfd_cases branch-polar --direction up --alphas-deg 14 15 16 --summaries DIR
         --campaign DIR --to DIR [--start SUMMARY]
+    python -m cfd_cases checkpoint --to FILE.tar.xz PATH... [--base DIR]
+    python -m cfd_cases restore FILE.tar.xz [--into DIR]
 
 Each run resumes an interrupted case and prints its summary as JSON; a diverged or unsettled
 case, or one that is not periodic, stops with exit status 2 and one line saying why.
@@ -28,6 +30,10 @@ stopped with SIGTERM (kill, a scheduler, Snakemake) writes its state before it s
 is stopped (SIGSTOP; exit status 1 if one is: `kill -CONT PID` runs it on) and its status line.
 `branch-polar` writes a finished branch's polar_{up,down}.csv and its provenance from the
 sweep's per-angle summaries and the campaign's static summaries below the branch.
+`checkpoint` packs cases (each as what its resume needs: no mesh, only its latest complete
+time, its solver logs as digests) and any other files into one .tar.xz, named relative to
+`--base` (default: here); `restore` unpacks one under `--into`, refusing to overwrite a file.
+A long run carried to another machine that way resumes as if it had never stopped.
 """
 
 from __future__ import annotations
@@ -49,6 +55,7 @@ from .campaign import (
     run_sweep,
     to_jsonable,
 )
+from .checkpoint import pack, restore
 from .results import StaticResult
 from .run import running_status, save_case, save_cases
 from .specs import PlungeCase, StaticCase
@@ -188,6 +195,13 @@ def parser() -> argparse.ArgumentParser:
     e = sub.add_parser("export-reference", help="copy a campaign's small summaries")
     e.add_argument("--from", dest="src", type=Path, required=True)
     e.add_argument("--to", dest="dst", type=Path, required=True)
+    c = sub.add_parser("checkpoint", help="pack cases' resumable state and files in one file")
+    c.add_argument("paths", type=Path, nargs="+", help="case directories, summaries, files")
+    c.add_argument("--to", type=Path, required=True, help="the .tar.xz to write")
+    c.add_argument("--base", type=Path, default=Path("."), help="names are relative to it")
+    r = sub.add_parser("restore", help="unpack a checkpoint, overwriting nothing")
+    r.add_argument("archive", type=Path)
+    r.add_argument("--into", type=Path, default=Path("."), help="where (default: here)")
     return p
 
 
@@ -261,6 +275,10 @@ def main(argv: list[str] | None = None) -> int:
             out = branch_polar_files(
                 args.direction, args.alphas_deg, args.summaries, args.campaign, args.dst, args.start
             )
+        elif args.cmd == "checkpoint":
+            out = pack(args.paths, args.to, args.base)
+        elif args.cmd == "restore":
+            out = restore(args.archive, args.into)
         else:
             out = export_reference(args.src, args.dst)
     except (ValueError, RuntimeError) as err:

@@ -37,7 +37,7 @@ from .foam import time_directories
 from .forces import mesh_displacement, read_force_coefficients, solver_times
 from .mesh import LEVELS, cell_count
 from .results import StaticResult
-from .run import CaseDiverged, run_case
+from .run import DIVERGED, CaseDiverged, run_case
 from .specs import OPENFOAM_VERSION, Flow, PlungeCase, StaticCase
 from .spectra import lift_spectrum, shedding_frequency
 
@@ -398,7 +398,9 @@ def _static_urans(flow, level, root, urans_time, urans_dt, processes, tol, schem
             ),
             case_dir,
         )
-        if not _has_solution(case) and start is not None:
+        # a case that diverged is refused by run_case at once: nothing to start it from (a
+        # restored checkpoint keeps no fields of it, cfd_cases.checkpoint)
+        if not _has_solution(case) and start is not None and not (case / DIVERGED).exists():
             initialize_from(case, start)
         run_case(case)
         df = read_force_coefficients(case)

@@ -112,22 +112,34 @@ def mesh_displacement(case: Path | str) -> float:
     return moved
 
 
-def solver_times(case: Path | str) -> tuple[float, float]:
-    """CPU and wall time (s) of every solver run of a case, restarts included, from its logs.
+def solver_runs(log_text: str) -> list[tuple[str, str]]:
+    """The runs in a solver log (``logs/<solver>.log``): each run appends after a
+    ``# <command>`` line; returns (command, the last ``ExecutionTime = … s  ClockTime = … s``
+    line of its run) for each run that reported one (its total: the report is a running one)."""
+    import re
 
-    Each run appends to ``logs/<solver>.log`` after a ``# <command>`` line and reports a running
-    ``ExecutionTime = … s  ClockTime = … s``; the last report of each run is its total. A run
-    under ``mpirun -np N`` reports the CPU time of one process: it counts N times.
+    report = re.compile(r"^.*ExecutionTime = [\d.eE+-]+ s\s+ClockTime = [\d.eE+-]+ s.*$", re.M)
+    out = []
+    parts = re.split(r"^# (.*)$", log_text, flags=re.M)  # text, command, run, ...
+    for command, run in zip(["", *parts[1::2]], parts[::2], strict=True):
+        found = report.findall(run)
+        if found:
+            out.append((command, found[-1]))
+    return out
+
+
+def solver_times(case: Path | str) -> tuple[float, float]:
+    """CPU and wall time (s) of every solver run of a case, restarts included, from its logs
+    (:func:`solver_runs`). A run under ``mpirun -np N`` reports the CPU time of one process: it
+    counts N times.
     """
     import re
 
     cpu = wall = 0.0
     for log in sorted((Path(case) / "logs").glob("*Foam.log")):
-        parts = re.split(r"^# (.*)$", log.read_text(), flags=re.M)  # text, command, run, ...
-        for command, run in zip(["", *parts[1::2]], parts[::2], strict=True):
-            found = re.findall(r"ExecutionTime = ([\d.eE+-]+) s\s+ClockTime = ([\d.eE+-]+) s", run)
-            if found:
-                np_ = re.search(r"mpirun\s+-np\s+(\d+)", command)
-                cpu += float(found[-1][0]) * (int(np_.group(1)) if np_ else 1)
-                wall += float(found[-1][1])
+        for command, report in solver_runs(log.read_text()):
+            t = re.search(r"ExecutionTime = ([\d.eE+-]+) s\s+ClockTime = ([\d.eE+-]+) s", report)
+            np_ = re.search(r"mpirun\s+-np\s+(\d+)", command)
+            cpu += float(t.group(1)) * (int(np_.group(1)) if np_ else 1)
+            wall += float(t.group(2))
     return cpu, wall

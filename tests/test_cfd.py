@@ -459,6 +459,93 @@ def test_a_killed_case_resumes_from_its_last_complete_time_with_the_same_result(
 
 
 @needs_of
+def test_a_case_packed_mid_way_resumes_on_another_machine_with_the_same_result(tmp_path, capsys):
+    """Issue 16: a branch runs for days, a machine is replaced between sessions.  A case killed
+    mid-way, packed with ``checkpoint`` (no mesh, its latest complete time only, its logs as
+    digests) and restored under another directory, remeshes, resumes from that time and ends
+    with the forces of a run never stopped; the CPU time of its runs before is carried over.
+    A second restore onto it is refused: it would overwrite the newer state."""
+    from cfd_cases.__main__ import main
+    from cfd_cases.progress import end_time
+
+    _, (whole, cut) = _tiny_plunge(tmp_path, 1, "whole", "cut")
+    run_case(whole)
+    killer = _kill_solver_in(cut, after_writes=4)  # written every 5 of the 40 steps
+    with pytest.raises(CaseInterrupted):
+        run_case(cut)
+    killer.join()
+    latest = [t for t, d in time_directories(cut) if complete_time(d)][-1]
+    assert 0 < latest < end_time(cut), "killed mid-way"
+    before = solver_times(cut)
+    (tmp_path / "branch").mkdir()
+    (tmp_path / "branch" / "a5.json").write_text('{"alpha_deg": 5}')
+    archive = tmp_path / "carried" / "state.tar.xz"
+    argv = ["checkpoint", "--to", str(archive), "--base", str(tmp_path), str(cut)]
+    assert main([*argv, str(tmp_path / "branch")]) == 0
+    packed = json.loads(capsys.readouterr().out)
+    assert packed["cases"] == [{"case": "cut", "time": latest}]
+    machine = tmp_path / "next_machine"
+    assert main(["restore", str(archive), "--into", str(machine)]) == 0
+    moved = machine / "cut"
+    assert not (moved / "constant" / "polyMesh").exists()  # blockMesh makes it again
+    assert [t for t, _ in time_directories(moved)] == [latest]  # what a resume reads
+    assert solver_times(moved) == before  # the digest keeps each run's closing report
+    assert (machine / "branch" / "a5.json").read_text() == '{"alpha_deg": 5}'
+    run_case(moved)  # resumes from the packed time
+    assert min(t for t in read_force_coefficients(moved)["Time"]) < latest  # its record kept
+    _same_forces_as(whole, moved)
+    assert solver_times(moved)[0] > before[0]
+    capsys.readouterr()
+    assert main(["restore", str(archive), "--into", str(machine)]) == 2
+    err = capsys.readouterr().err
+    assert "exists" in err and "move those aside" in err
+
+
+def test_a_checkpoint_packs_what_a_resume_reads_and_refuses_what_it_would_lose(tmp_path):
+    """What ``checkpoint`` keeps of a case: a diverged attempt keeps no fields (its record
+    refuses a rerun at once, and nothing starts it), a solver log keeps each run's command and
+    closing report (the CPU time of the result), a decomposed case and a path outside the base
+    are refused rather than packed in part."""
+    import tarfile
+
+    from cfd_cases.checkpoint import pack
+
+    case = tmp_path / "urans_a16"
+    for d in ("0", "5", "system", "logs"):
+        (case / d).mkdir(parents=True)
+    (case / "case.json").write_text("{}")
+    (case / "diverged.json").write_text('{"message": "force coefficient 53.5 beyond 50"}')
+    (case / "0" / "U").write_text("fields")
+    (case / "system" / "controlDict").write_text("endTime 120;")
+    log = "\n# pimpleFoam\nTime = 1\nExecutionTime = 1 s  ClockTime = 2 s\n"
+    log += "Time = 2\nExecutionTime = 9.5 s  ClockTime = 10 s\n\n# mpirun -np 2 pimpleFoam\n"
+    log += "ExecutionTime = 3 s  ClockTime = 3 s\n"
+    (case / "logs" / "pimpleFoam.log").write_text(log)
+    (case / "logs" / "blockMesh.log").write_text("made again with the mesh")
+    before = solver_times(case)
+    out = pack([case], tmp_path / "c.tar.xz", base=tmp_path)
+    with tarfile.open(tmp_path / "c.tar.xz") as tar:
+        names = set(tar.getnames())
+        digest = tar.extractfile("urans_a16/logs/pimpleFoam.log").read().decode()
+        tar.extractall(tmp_path / "back", filter="data")
+    assert names == {
+        "urans_a16/case.json",
+        "urans_a16/diverged.json",
+        "urans_a16/system/controlDict",
+        "urans_a16/logs/pimpleFoam.log",
+    }
+    assert out["cases"] == [{"case": "urans_a16", "time": 0.0}]
+    assert "\nTime = 1\n" not in digest and "# mpirun -np 2 pimpleFoam" in digest
+    assert solver_times(tmp_path / "back" / "urans_a16") == before == (9.5 + 2 * 3, 10 + 3)
+    with pytest.raises(ValueError, match="not under"):
+        pack([case], tmp_path / "c2.tar.xz", base=case / "system")
+    (case / "processor0").mkdir()
+    with pytest.raises(CaseError, match="reconstructPar"):
+        pack([case], tmp_path / "c3.tar.xz", base=tmp_path)
+    assert not (tmp_path / "c3.tar.xz").exists() and not (tmp_path / "c3.tar.xz.part").exists()
+
+
+@needs_of
 def test_a_stopped_solver_writes_where_it_stopped_and_resumes_onto_the_schedule(tmp_path):
     """Issue 16: ``save`` makes a running solver write its state and run on; SIGTERM (a
     scheduler, Snakemake, ``kill``) makes it write and stop.  Resumed from a time written on a
