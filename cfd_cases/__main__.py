@@ -14,7 +14,7 @@
     python -m cfd_cases export-reference --from results/cfd/coarse --to cfd_cases/reference/coarse
     python -m cfd_cases branch-polar --direction up --alphas-deg 14 15 16 --summaries DIR
         --campaign DIR --to DIR [--start SUMMARY]
-    python -m cfd_cases checkpoint --to FILE.tar.xz PATH... [--base DIR]
+    python -m cfd_cases checkpoint --to FILE.tar.xz PATH... [--base DIR] [--start-state CASE...]
     python -m cfd_cases restore FILE.tar.xz [--into DIR]
 
 Each run resumes an interrupted case and prints its summary as JSON; a diverged or unsettled
@@ -31,9 +31,10 @@ is stopped (SIGSTOP; exit status 1 if one is: `kill -CONT PID` runs it on) and i
 `branch-polar` writes a finished branch's polar_{up,down}.csv and its provenance from the
 sweep's per-angle summaries and the campaign's static summaries below the branch.
 `checkpoint` packs cases (each as what its resume needs: no mesh, only its latest complete
-time, its solver logs as digests) and any other files into one .tar.xz, named relative to
-`--base` (default: here); `restore` unpacks one under `--into`, refusing to overwrite a file.
-A long run carried to another machine that way resumes as if it had never stopped.
+time, its solver logs as digests; with `--start-state`, only the fields a next case starts
+from) and any other files into one .tar.xz, named relative to `--base` (default: here);
+`restore` unpacks one under `--into`, refusing to overwrite a file. A long run carried to
+another machine that way resumes as if it had never stopped.
 """
 
 from __future__ import annotations
@@ -199,6 +200,13 @@ def parser() -> argparse.ArgumentParser:
     c.add_argument("paths", type=Path, nargs="+", help="case directories, summaries, files")
     c.add_argument("--to", type=Path, required=True, help="the .tar.xz to write")
     c.add_argument("--base", type=Path, default=Path("."), help="names are relative to it")
+    c.add_argument(
+        "--start-state",
+        type=Path,
+        action="append",
+        default=[],
+        help="a finished case packed only as the fields a next case starts from (repeatable)",
+    )
     r = sub.add_parser("restore", help="unpack a checkpoint, overwriting nothing")
     r.add_argument("archive", type=Path)
     r.add_argument("--into", type=Path, default=Path("."), help="where (default: here)")
@@ -276,7 +284,7 @@ def main(argv: list[str] | None = None) -> int:
                 args.direction, args.alphas_deg, args.summaries, args.campaign, args.dst, args.start
             )
         elif args.cmd == "checkpoint":
-            out = pack(args.paths, args.to, args.base)
+            out = pack(args.paths, args.to, args.base, args.start_state)
         elif args.cmd == "restore":
             out = restore(args.archive, args.into)
         else:

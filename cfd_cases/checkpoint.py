@@ -8,7 +8,10 @@ stopped; 0 where it has not begun; none where it diverged), its force records an
 its solver logs (each run's command and closing time report, which a result's CPU time is
 summed from); summaries and other files as they are.  Not packed: the mesh (``run_case`` makes
 it again with blockMesh, the same mesh to the last digit), the earlier written times, the full
-logs (hundreds of MB).  :func:`restore` unpacks it under another directory, overwriting nothing.
+logs (hundreds of MB).  A case packed as a *start state* keeps only its manifest and the fields
+another case starts from (:func:`cfd_cases.directories.initialize_from`): a finished angle of a
+branch, which the next angle starts from and nothing resumes.  :func:`restore` unpacks a
+checkpoint under another directory, overwriting nothing.
 """
 
 from __future__ import annotations
@@ -17,7 +20,7 @@ import io
 import tarfile
 from pathlib import Path, PurePosixPath
 
-from .directories import MANIFEST
+from .directories import MANIFEST, START_FIELDS
 from .foam import time_directories
 from .forces import solver_runs
 from .run import DIVERGED, complete_time
@@ -33,8 +36,9 @@ def log_digest(text: str) -> str:
     return DIGEST_HEADER + "\n" + runs
 
 
-def _case_members(case: Path) -> list[tuple[Path, str | None]]:
-    """(file, replacement text or None) of what a case's resume needs (module docstring)."""
+def _case_members(case: Path, start_state: bool = False) -> list[tuple[Path, str | None]]:
+    """(file, replacement text or None) of what a case's resume needs, or with ``start_state``
+    what a case started from it reads (module docstring)."""
     if any(case.glob("processor*")):
         raise CaseError(
             f"{case}: decomposed (processor* directories): its latest times may be there only; "
@@ -44,6 +48,10 @@ def _case_members(case: Path) -> list[tuple[Path, str | None]]:
     # the latest complete time (0 where the run has not begun) is all a resume reads; a case
     # that diverged keeps none: its record refuses a rerun at once (run_case)
     times = complete[-1:] if not (case / DIVERGED).exists() else []
+    if start_state:
+        if not times or times[0].name == "0":
+            raise CaseError(f"{case}: no solution beyond time 0 to start another case from")
+        return [(case / MANIFEST, None), *((times[0] / n, None) for n in START_FIELDS)]
     members: list[tuple[Path, str | None]] = []
     for f in sorted(p for p in case.iterdir() if p.is_file()):
         members.append((f, None))
@@ -57,23 +65,38 @@ def _case_members(case: Path) -> list[tuple[Path, str | None]]:
     return members
 
 
-def pack(paths: list[Path | str], archive: Path | str, base: Path | str = ".") -> dict:
-    """Write ``archive`` (``.tar.xz``) with ``paths`` named relative to ``base``: a case
-    directory (one with a ``case.json``) as its resumable state, any other file or directory as
-    it is.  The archive appears whole or not at all.  Returns what it holds."""
+def pack(
+    paths: list[Path | str],
+    archive: Path | str,
+    base: Path | str = ".",
+    start_states: list[Path | str] = (),
+) -> dict:
+    """Write ``archive`` (``.tar.xz``) with ``paths`` and ``start_states`` named relative to
+    ``base``: a case directory (one with a ``case.json``) among ``paths`` as its resumable
+    state, one among ``start_states`` as the state another case starts from, any other file or
+    directory as it is.  The archive appears whole or not at all.  Returns what it holds."""
     base, archive = Path(base).resolve(), Path(archive)
     entries: list[tuple[Path, str | None]] = []
     cases = []
-    for given in map(Path, paths):
+    starts = {Path(p).resolve() for p in start_states}
+    for given in [*map(Path, paths), *map(Path, start_states)]:
         p = given.resolve()
         if not p.exists():
             raise ValueError(f"{given}: no such file or case to pack")
         if not p.is_relative_to(base):
             raise ValueError(f"{given}: not under {base}; fix: pack from a directory above it")
+        if p in starts and not (p / MANIFEST).is_file():
+            raise ValueError(f"{given}: not a case directory (no {MANIFEST}) to start from")
         if (p / MANIFEST).is_file():
-            members = _case_members(p)
+            members = _case_members(p, start_state=p in starts)
             kept = [t for t, d in time_directories(p) if any(f.parent == d for f, _ in members)]
-            cases.append({"case": str(p.relative_to(base)), "time": max(kept, default=0.0)})
+            cases.append(
+                {
+                    "case": str(p.relative_to(base)),
+                    "time": max(kept, default=0.0),
+                    "as": "start state" if p in starts else "resumable",
+                }
+            )
             entries += members
         elif p.is_dir():
             entries += [(f, None) for f in sorted(p.rglob("*")) if f.is_file()]

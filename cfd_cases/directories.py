@@ -87,9 +87,13 @@ def write_case(spec: StaticCase | PlungeCase, case: Path | str) -> Path:
     return case
 
 
+# the fields a case started from another takes from it (their internal fields)
+START_FIELDS = ("U", "p", "k", "omega", "nut")
+
+
 def initialize_from(case: Path | str, source: Path | str) -> float:
     """Start ``case`` from the latest solution of ``source`` (same mesh): copy the internal fields
-    of U, p, k, omega, nut into ``case/0`` keeping ``case``'s boundary conditions.  Returns the
+    of :data:`START_FIELDS` into ``case/0`` keeping ``case``'s boundary conditions.  Returns the
     source time used."""
     from foamlib import FoamFieldFile
 
@@ -97,7 +101,7 @@ def initialize_from(case: Path | str, source: Path | str) -> float:
     t, latest = time_directories(source)[-1]
     if t == 0:
         raise CaseError(f"{source} has no solution beyond time 0; run it first")
-    for name in ("U", "p", "k", "omega", "nut"):
+    for name in START_FIELDS:
         src = FoamFieldFile(latest / name)
         dst = FoamFieldFile(case / "0" / name)
         dst.internal_field = src.internal_field

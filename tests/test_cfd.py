@@ -23,7 +23,7 @@ from cfd_cases.acceptance import (
     plunge_summary,
     static_summary,
 )
-from cfd_cases.directories import initialize_from, write_case
+from cfd_cases.directories import START_FIELDS, initialize_from, write_case
 from cfd_cases.foam import time_directories
 from cfd_cases.forces import ForceError, mesh_displacement, read_force_coefficients, solver_times
 from cfd_cases.geometry import GeometryError, naca4
@@ -481,9 +481,13 @@ def test_a_case_packed_mid_way_resumes_on_another_machine_with_the_same_result(t
     (tmp_path / "branch" / "a5.json").write_text('{"alpha_deg": 5}')
     archive = tmp_path / "carried" / "state.tar.xz"
     argv = ["checkpoint", "--to", str(archive), "--base", str(tmp_path), str(cut)]
-    assert main([*argv, str(tmp_path / "branch")]) == 0
+    argv += [str(tmp_path / "branch"), "--start-state", str(whole)]  # finished: a next start
+    assert main(argv) == 0
     packed = json.loads(capsys.readouterr().out)
-    assert packed["cases"] == [{"case": "cut", "time": latest}]
+    assert packed["cases"] == [
+        {"case": "cut", "time": latest, "as": "resumable"},
+        {"case": "whole", "time": end_time(whole), "as": "start state"},
+    ]
     machine = tmp_path / "next_machine"
     assert main(["restore", str(archive), "--into", str(machine)]) == 0
     moved = machine / "cut"
@@ -491,6 +495,13 @@ def test_a_case_packed_mid_way_resumes_on_another_machine_with_the_same_result(t
     assert [t for t, _ in time_directories(moved)] == [latest]  # what a resume reads
     assert solver_times(moved) == before  # the digest keeps each run's closing report
     assert (machine / "branch" / "a5.json").read_text() == '{"alpha_deg": 5}'
+    # the finished case: what a case started from it reads, and nothing else
+    started = machine / "whole"
+    assert [t for t, _ in time_directories(started)] == [end_time(whole)]
+    assert sorted(p.name for p in time_directories(started)[0][1].iterdir()) == sorted(START_FIELDS)
+    for name in START_FIELDS:
+        here, there = (time_directories(c)[-1][1] / name for c in (whole, started))
+        assert here.read_bytes() == there.read_bytes()
     run_case(moved)  # resumes from the packed time
     assert min(t for t in read_force_coefficients(moved)["Time"]) < latest  # its record kept
     _same_forces_as(whole, moved)
@@ -534,7 +545,7 @@ def test_a_checkpoint_packs_what_a_resume_reads_and_refuses_what_it_would_lose(t
         "urans_a16/system/controlDict",
         "urans_a16/logs/pimpleFoam.log",
     }
-    assert out["cases"] == [{"case": "urans_a16", "time": 0.0}]
+    assert out["cases"] == [{"case": "urans_a16", "time": 0.0, "as": "resumable"}]
     assert "\nTime = 1\n" not in digest and "# mpirun -np 2 pimpleFoam" in digest
     assert solver_times(tmp_path / "back" / "urans_a16") == before == (9.5 + 2 * 3, 10 + 3)
     with pytest.raises(ValueError, match="not under"):
