@@ -10,7 +10,9 @@ summed from); summaries and other files as they are.  Not packed: the mesh (``ru
 it again with blockMesh, the same mesh to the last digit), the earlier written times, the full
 logs (hundreds of MB).  A case packed as a *start state* keeps only its manifest and the fields
 another case starts from (:func:`cfd_cases.directories.initialize_from`): a finished angle of a
-branch, which the next angle starts from and nothing resumes.  :func:`restore` unpacks a
+branch, which the next angle starts from and nothing resumes.  A parallel run is packed from
+its case directory once its latest time is reconstructed there (``reconstructPar
+-latestTime``); the resume decomposes it again.  :func:`restore` unpacks a
 checkpoint under another directory, overwriting nothing.
 """
 
@@ -39,15 +41,19 @@ def log_digest(text: str) -> str:
 def _case_members(case: Path, start_state: bool = False) -> list[tuple[Path, str | None]]:
     """(file, replacement text or None) of what a case's resume needs, or with ``start_state``
     what a case started from it reads (module docstring)."""
-    if any(case.glob("processor*")):
-        raise CaseError(
-            f"{case}: decomposed (processor* directories): its latest times may be there only; "
-            "fix: run reconstructPar -newTimes in it (or let the run finish) before packing"
-        )
-    complete = [d for t, d in time_directories(case) if t == 0 or complete_time(d)]
+    complete = [(t, d) for t, d in time_directories(case) if t == 0 or complete_time(d)]
+    # a parallel run writes its times per process: packed from the case directory, which a
+    # resume on a new machine decomposes again (run_case), once its latest time is there too
+    if (case / "processor0").is_dir():
+        ahead = time_directories(case / "processor0")[-1:]
+        if ahead and (not complete or ahead[0][0] > complete[-1][0]):
+            raise CaseError(
+                f"{case}: decomposed, its latest time ({ahead[0][0]:g}) in processor* only; "
+                "fix: run reconstructPar -latestTime in it before packing"
+            )
     # the latest complete time (0 where the run has not begun) is all a resume reads; a case
     # that diverged keeps none: its record refuses a rerun at once (run_case)
-    times = complete[-1:] if not (case / DIVERGED).exists() else []
+    times = [d for _, d in complete[-1:]] if not (case / DIVERGED).exists() else []
     if start_state:
         if not times or times[0].name == "0":
             raise CaseError(f"{case}: no solution beyond time 0 to start another case from")

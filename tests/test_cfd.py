@@ -520,6 +520,7 @@ def test_a_checkpoint_packs_what_a_resume_reads_and_refuses_what_it_would_lose(t
     import tarfile
 
     from cfd_cases.checkpoint import pack
+    from cfd_cases.run import _FOOTER, _WRITTEN
 
     case = tmp_path / "urans_a16"
     for d in ("0", "5", "system", "logs"):
@@ -550,10 +551,22 @@ def test_a_checkpoint_packs_what_a_resume_reads_and_refuses_what_it_would_lose(t
     assert solver_times(tmp_path / "back" / "urans_a16") == before == (9.5 + 2 * 3, 10 + 3)
     with pytest.raises(ValueError, match="not under"):
         pack([case], tmp_path / "c2.tar.xz", base=case / "system")
-    (case / "processor0").mkdir()
-    with pytest.raises(CaseError, match="reconstructPar"):
-        pack([case], tmp_path / "c3.tar.xz", base=tmp_path)
+    # a parallel run: packed once its latest time is reconstructed, refused before
+    running = tmp_path / "urans_a17"
+    for d in ("0", "processor0/0", "processor0/3", "processor1/3"):
+        (running / d).mkdir(parents=True)
+    (running / "case.json").write_text("{}")
+    with pytest.raises(CaseError, match=r"latest time \(3\) in processor\* only.*reconstructPar"):
+        pack([running], tmp_path / "c3.tar.xz", base=tmp_path)
     assert not (tmp_path / "c3.tar.xz").exists() and not (tmp_path / "c3.tar.xz.part").exists()
+    (running / "3").mkdir()
+    for name in _WRITTEN:  # reconstructed: the time complete in the case directory
+        (running / "3" / name).parent.mkdir(exist_ok=True)
+        (running / "3" / name).write_text("FoamFile {}\n" + _FOOTER.decode() + "\n")
+    out = pack([running], tmp_path / "c3.tar.xz", base=tmp_path)
+    assert out["cases"] == [{"case": "urans_a17", "time": 3.0, "as": "resumable"}]
+    with tarfile.open(tmp_path / "c3.tar.xz") as tar:
+        assert not [n for n in tar.getnames() if "processor" in n]  # decomposed again there
 
 
 @needs_of
