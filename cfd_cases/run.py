@@ -321,14 +321,34 @@ def complete_time(time_dir: Path) -> bool:
     return True
 
 
+def _record_end(case: Path) -> float:
+    """The last time in a case's force record (infinite where it has none to go by)."""
+    from .forces import ForceError, read_force_coefficients
+
+    try:
+        return float(read_force_coefficients(case, to_latest_time=False)["Time"].iloc[-1])
+    except ForceError:
+        return math.inf
+
+
 def set_aside_incomplete_times(case: Path) -> list[Path]:
     """Rename the latest written times that a killed run left half-written (``5.5`` →
     ``5.5.incomplete``), so that the resumed run starts from the last complete one; kept, not
-    deleted. Returns the new names."""
+    deleted. Returns the new names.
+
+    Half-written too: a time beyond the force record.  The solver writes a step's fields before
+    its function objects record that step's forces (at the top of the next step), so a kill in
+    between leaves a complete time the record does not reach; resumed from it, the record would
+    lack that step."""
     moved = []
+    recorded = None
     for t, d in reversed(time_directories(case)):
-        if t == 0 or complete_time(d):
+        if t == 0:
             break
+        if complete_time(d):
+            recorded = _record_end(case) if recorded is None else recorded
+            if t <= recorded * (1 + 1e-9) + 1e-9:
+                break
         target = d.with_name(d.name + ".incomplete")
         n = 1
         while target.exists():
@@ -463,7 +483,10 @@ def run_case(
     log = logs / f"{application}.log"
     for aside in set_aside_incomplete_times(case):
         with open(log, "a") as f:
-            f.write(f"\n# {aside.name}: written only in part by an interrupted run; set aside\n")
+            f.write(
+                f"\n# {aside.name}: written only in part by an interrupted run (its fields, or "
+                "its step of the force record); set aside\n"
+            )
     t0 = time.perf_counter()
     if nproc > 1:
         if not (case / "processor0").exists():

@@ -434,6 +434,27 @@ def _same_forces_as(whole: Path, cut: Path) -> None:
         assert np.abs(a[c].to_numpy() - b[c].to_numpy()).max() < 1e-5, c
 
 
+def test_a_time_the_force_record_does_not_reach_is_set_aside_for_the_resume(tmp_path):
+    """A solver writes a step's fields before it records the step's forces (at the top of the
+    next step): killed in between, it leaves a complete time beyond the record.  Resumed from
+    there, the merged record would lack that step (a record of 39 steps against 40); the time is
+    set aside (kept), and the resume starts from the last time the record reaches."""
+    from cfd_cases.run import _FOOTER, _WRITTEN, set_aside_incomplete_times
+
+    for t in ("0", "1", "2"):
+        for name in _WRITTEN:
+            (tmp_path / t / name).parent.mkdir(parents=True, exist_ok=True)
+            (tmp_path / t / name).write_text("FoamFile {}\n" + _FOOTER.decode() + "\n")
+    record = tmp_path / "postProcessing" / "forceCoeffs1" / "0" / "coefficient.dat"
+    steps = np.arange(1, 8) * 0.25  # to t = 1.75: time 2's step was not recorded
+    _coeff_file(record, ["Time", "Cd", "Cl"], steps, [0.1 + 0 * steps, 0.5 + 0 * steps])
+    assert set_aside_incomplete_times(tmp_path) == [tmp_path / "2.incomplete"]
+    assert [t for t, _ in time_directories(tmp_path)] == [0, 1]
+    _coeff_file(record, ["Time", "Cd", "Cl"], [*steps, 2.0], [[0.1] * 8, [0.5] * 8])
+    (tmp_path / "2.incomplete").rename(tmp_path / "2")
+    assert set_aside_incomplete_times(tmp_path) == []  # recorded to its latest time: kept
+
+
 @needs_of
 def test_a_killed_case_resumes_from_its_last_complete_time_with_the_same_result(tmp_path):
     """Issue 16: a plunging case killed mid-way (SIGKILL, and a time directory left half-written)
