@@ -308,10 +308,10 @@ def solver_application(manifest: dict) -> str:
     return "simpleFoam"
 
 
-def complete_time(time_dir: Path) -> bool:
-    """Whether OpenFOAM finished writing ``time_dir``: its fields are all there and every file
-    in it ends with OpenFOAM's closing line."""
-    if not all((time_dir / name).is_file() for name in _WRITTEN):
+def complete_time(time_dir: Path, fields: tuple[str, ...] = _WRITTEN) -> bool:
+    """Whether OpenFOAM finished writing ``time_dir``: its ``fields`` (by default all a resume
+    reads) are there and every file in it ends with OpenFOAM's closing line."""
+    if not all((time_dir / name).is_file() for name in fields):
         return False
     for f in (p for p in time_dir.rglob("*") if p.is_file()):
         with open(f, "rb") as fh:

@@ -537,7 +537,7 @@ def test_a_checkpoint_packs_what_a_resume_reads_and_refuses_what_it_would_lose(t
     """What ``checkpoint`` keeps of a case: a diverged attempt keeps no fields (its record
     refuses a rerun at once, and nothing starts it), a solver log keeps each run's command and
     closing report (the CPU time of the result), a decomposed case and a path outside the base
-    are refused rather than packed in part."""
+    are refused rather than packed in part; a restored start state packs again."""
     import tarfile
 
     from cfd_cases.checkpoint import pack
@@ -588,6 +588,15 @@ def test_a_checkpoint_packs_what_a_resume_reads_and_refuses_what_it_would_lose(t
     assert out["cases"] == [{"case": "urans_a17", "time": 3.0, "as": "resumable"}]
     with tarfile.open(tmp_path / "c3.tar.xz") as tar:
         assert not [n for n in tar.getnames() if "processor" in n]  # decomposed again there
+    # a start state restored from a checkpoint holds only the fields a next case reads: packed
+    # again as one (its branch carried on to a third machine), not refused for lacking the rest
+    start = tmp_path / "urans_it10_a16"
+    (start / "120").mkdir(parents=True)
+    (start / "case.json").write_text("{}")
+    for name in START_FIELDS:
+        (start / "120" / name).write_text("FoamFile {}\n" + _FOOTER.decode() + "\n")
+    out = pack([], tmp_path / "c4.tar.xz", base=tmp_path, start_states=[start])
+    assert out["cases"] == [{"case": "urans_it10_a16", "time": 120.0, "as": "start state"}]
 
 
 @needs_of
