@@ -25,7 +25,7 @@ from pathlib import Path, PurePosixPath
 from .directories import MANIFEST, START_FIELDS
 from .foam import time_directories
 from .forces import solver_runs
-from .run import _WRITTEN, DIVERGED, complete_time
+from .run import DIVERGED, RESUME_FIELDS, complete_time
 from .specs import CaseError
 
 # the first line of a packed solver log (not "# ...": that line is a run's command)
@@ -43,7 +43,7 @@ def _case_members(case: Path, start_state: bool = False) -> list[tuple[Path, str
     what a case started from it reads (module docstring)."""
     # a start state is judged by the fields a next case reads: one restored from a checkpoint
     # holds only those, and is packed again as one when its branch moves to the next machine
-    fields = START_FIELDS if start_state else _WRITTEN
+    fields = START_FIELDS if start_state else RESUME_FIELDS
     complete = [(t, d) for t, d in time_directories(case) if t == 0 or complete_time(d, fields)]
     # a parallel run writes its times per process: packed from the case directory, which a
     # resume on a new machine decomposes again (run_case), once its latest time is there too

@@ -37,6 +37,7 @@ __all__ = [
     "check_log",
     "openfoam_available",
     "complete_time",
+    "RESUME_FIELDS",
     "solver_application",
     "save_case",
     "save_cases",
@@ -296,8 +297,9 @@ def check_log(
 
 # OpenFOAM ends every file it writes with this line: a file without it was cut short
 _FOOTER = b"// ************************************************************************* //"
-# what every written time of the project's cases holds (a moving mesh adds polyMesh/points)
-_WRITTEN = ("U", "p", "phi", "k", "omega", "nut", "uniform/time")
+# what every written time of the project's cases holds, and so what a resume reads of one (a
+# moving mesh adds polyMesh/points); a checkpoint packs these (cfd_cases.checkpoint)
+RESUME_FIELDS = ("U", "p", "phi", "k", "omega", "nut", "uniform/time")
 
 
 def solver_application(manifest: dict) -> str:
@@ -308,7 +310,7 @@ def solver_application(manifest: dict) -> str:
     return "simpleFoam"
 
 
-def complete_time(time_dir: Path, fields: tuple[str, ...] = _WRITTEN) -> bool:
+def complete_time(time_dir: Path, fields: tuple[str, ...] = RESUME_FIELDS) -> bool:
     """Whether OpenFOAM finished writing ``time_dir``: its ``fields`` (by default all a resume
     reads) are there and every file in it ends with OpenFOAM's closing line."""
     if not all((time_dir / name).is_file() for name in fields):

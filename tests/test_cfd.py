@@ -439,10 +439,10 @@ def test_a_time_the_force_record_does_not_reach_is_set_aside_for_the_resume(tmp_
     next step): killed in between, it leaves a complete time beyond the record.  Resumed from
     there, the merged record would lack that step (a record of 39 steps against 40); the time is
     set aside (kept), and the resume starts from the last time the record reaches."""
-    from cfd_cases.run import _FOOTER, _WRITTEN, set_aside_incomplete_times
+    from cfd_cases.run import _FOOTER, RESUME_FIELDS, set_aside_incomplete_times
 
     for t in ("0", "1", "2"):
-        for name in _WRITTEN:
+        for name in RESUME_FIELDS:
             (tmp_path / t / name).parent.mkdir(parents=True, exist_ok=True)
             (tmp_path / t / name).write_text("FoamFile {}\n" + _FOOTER.decode() + "\n")
     record = tmp_path / "postProcessing" / "forceCoeffs1" / "0" / "coefficient.dat"
@@ -541,7 +541,7 @@ def test_a_checkpoint_packs_what_a_resume_reads_and_refuses_what_it_would_lose(t
     import tarfile
 
     from cfd_cases.checkpoint import pack
-    from cfd_cases.run import _FOOTER, _WRITTEN
+    from cfd_cases.run import _FOOTER, RESUME_FIELDS
 
     case = tmp_path / "urans_a16"
     for d in ("0", "5", "system", "logs"):
@@ -581,7 +581,7 @@ def test_a_checkpoint_packs_what_a_resume_reads_and_refuses_what_it_would_lose(t
         pack([running], tmp_path / "c3.tar.xz", base=tmp_path)
     assert not (tmp_path / "c3.tar.xz").exists() and not (tmp_path / "c3.tar.xz.part").exists()
     (running / "3").mkdir()
-    for name in _WRITTEN:  # reconstructed: the time complete in the case directory
+    for name in RESUME_FIELDS:  # reconstructed: the time complete in the case directory
         (running / "3" / name).parent.mkdir(exist_ok=True)
         (running / "3" / name).write_text("FoamFile {}\n" + _FOOTER.decode() + "\n")
     out = pack([running], tmp_path / "c3.tar.xz", base=tmp_path)
