@@ -134,7 +134,7 @@ def averaged(
     scalar = np.ndim(kin.alpha_deg) == 0
     alpha = np.atleast_1d(np.radians(np.asarray(kin.alpha_deg, dtype=float)))
     lo, hi = float(np.min(alpha)) - kin.a_eff, float(np.max(alpha)) + kin.a_eff
-    fit.check_range(lo, hi, what="the oscillation α* ± A_eff spans")
+    fit.check_range(lo, hi, what="the oscillation α* ± A_eff")
     opts = DeriveOptions(
         kin.motion,
         settings.lift_dynamics,
@@ -260,9 +260,7 @@ def _periodic_model(fit, kin: Kinematics, settings: ROMSettings, alphas, eps: fl
     """The ROM (4.17) on a fitted polar and one motion per mean angle: the model numbers and
     the cases (U = 1/ε, b = 1), after refusing an oscillation off the polar or its x0."""
     for alpha in alphas:
-        fit.check_range(
-            alpha - kin.a_eff, alpha + kin.a_eff, what="the oscillation α* ± A_eff spans"
-        )
+        fit.check_range(alpha - kin.a_eff, alpha + kin.a_eff, what="the oscillation α* ± A_eff")
         fit.x0(np.linspace(alpha - kin.a_eff, alpha + kin.a_eff, 41))  # an undefined x0: now
     suction = (
         "alpha"

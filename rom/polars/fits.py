@@ -72,8 +72,8 @@ class _OnThePolar:
         """Refuse angles outside the data (no silent extrapolation); radians."""
         if lo < self.alpha_min - 1e-12 or hi > self.alpha_max + 1e-12:
             raise PolarError(
-                f"{self.polar.source}: {what} {np.degrees(lo):.3g}..{np.degrees(hi):.3g} deg "
-                f"lie outside the polar's range {np.degrees(self.alpha_min):.3g}.."
+                f"{self.polar.source}: {what} ({np.degrees(lo):.3g}..{np.degrees(hi):.3g} deg) "
+                f"reach outside the polar's range {np.degrees(self.alpha_min):.3g}.."
                 f"{np.degrees(self.alpha_max):.3g} deg; use a polar that covers them (or "
                 "--mirror for a symmetric airfoil), or reduce the amplitude"
             )
