@@ -98,6 +98,16 @@ def test_case_directories_are_never_reused_across_runs(tmp_path):
         write_case(StaticCase(flow, mesh="tiny"), tmp_path / "b")
 
 
+def _written_time(time_dir: Path, fields=None) -> None:
+    """A time directory as OpenFOAM leaves one it finished writing: each of ``fields`` (by
+    default every field a resume reads) ending with OpenFOAM's closing line."""
+    from cfd_cases.run import _FOOTER, RESUME_FIELDS
+
+    for name in RESUME_FIELDS if fields is None else fields:
+        (time_dir / name).parent.mkdir(parents=True, exist_ok=True)
+        (time_dir / name).write_text("FoamFile {}\n" + _FOOTER.decode() + "\n")
+
+
 def _coeff_file(path, cols, times, values):
     path.parent.mkdir(parents=True, exist_ok=True)
     lines = ["# Force coefficients", "#", "# " + "\t".join(cols)]
@@ -439,12 +449,10 @@ def test_a_time_the_force_record_does_not_reach_is_set_aside_for_the_resume(tmp_
     next step): killed in between, it leaves a complete time beyond the record.  Resumed from
     there, the merged record would lack that step (a record of 39 steps against 40); the time is
     set aside (kept), and the resume starts from the last time the record reaches."""
-    from cfd_cases.run import _FOOTER, RESUME_FIELDS, set_aside_incomplete_times
+    from cfd_cases.run import set_aside_incomplete_times
 
     for t in ("0", "1", "2"):
-        for name in RESUME_FIELDS:
-            (tmp_path / t / name).parent.mkdir(parents=True, exist_ok=True)
-            (tmp_path / t / name).write_text("FoamFile {}\n" + _FOOTER.decode() + "\n")
+        _written_time(tmp_path / t)
     record = tmp_path / "postProcessing" / "forceCoeffs1" / "0" / "coefficient.dat"
     steps = np.arange(1, 8) * 0.25  # to t = 1.75: time 2's step was not recorded
     _coeff_file(record, ["Time", "Cd", "Cl"], steps, [0.1 + 0 * steps, 0.5 + 0 * steps])
@@ -541,7 +549,6 @@ def test_a_checkpoint_packs_what_a_resume_reads_and_refuses_what_it_would_lose(t
     import tarfile
 
     from cfd_cases.checkpoint import pack
-    from cfd_cases.run import _FOOTER, RESUME_FIELDS
 
     case = tmp_path / "urans_a16"
     for d in ("0", "5", "system", "logs"):
@@ -580,10 +587,7 @@ def test_a_checkpoint_packs_what_a_resume_reads_and_refuses_what_it_would_lose(t
     with pytest.raises(CaseError, match=r"latest time \(3\) in processor\* only.*reconstructPar"):
         pack([running], tmp_path / "c3.tar.xz", base=tmp_path)
     assert not (tmp_path / "c3.tar.xz").exists() and not (tmp_path / "c3.tar.xz.part").exists()
-    (running / "3").mkdir()
-    for name in RESUME_FIELDS:  # reconstructed: the time complete in the case directory
-        (running / "3" / name).parent.mkdir(exist_ok=True)
-        (running / "3" / name).write_text("FoamFile {}\n" + _FOOTER.decode() + "\n")
+    _written_time(running / "3")  # reconstructed: the time complete in the case directory
     out = pack([running], tmp_path / "c3.tar.xz", base=tmp_path)
     assert out["cases"] == [{"case": "urans_a17", "time": 3.0, "as": "resumable"}]
     with tarfile.open(tmp_path / "c3.tar.xz") as tar:
@@ -591,10 +595,8 @@ def test_a_checkpoint_packs_what_a_resume_reads_and_refuses_what_it_would_lose(t
     # a start state restored from a checkpoint holds only the fields a next case reads: packed
     # again as one (its branch carried on to a third machine), not refused for lacking the rest
     start = tmp_path / "urans_it10_a16"
-    (start / "120").mkdir(parents=True)
+    _written_time(start / "120", START_FIELDS)
     (start / "case.json").write_text("{}")
-    for name in START_FIELDS:
-        (start / "120" / name).write_text("FoamFile {}\n" + _FOOTER.decode() + "\n")
     out = pack([], tmp_path / "c4.tar.xz", base=tmp_path, start_states=[start])
     assert out["cases"] == [{"case": "urans_it10_a16", "time": 120.0, "as": "start state"}]
 
