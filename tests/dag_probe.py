@@ -4,11 +4,11 @@ note).  A job is ``rule`` or ``rule[wildcard values]``."""
 
 from __future__ import annotations
 
+import json
 import re
 import shutil
 import subprocess
 import sys
-from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 import yaml
@@ -121,24 +121,12 @@ def build(config: Path, cores: int = 2, project: Path = ROOT) -> subprocess.Comp
 
 
 _JOB = re.compile(r"^(?:local)?rule (\w+):\n((?:[ \t]+.*\n)*)", re.M)
+DRY_RUNS = Path(__file__).with_name("dry_runs.py")
 
 
-def planned(config: Path, project: Path = ROOT) -> set[str]:
-    """The jobs a dry run of ``config`` plans (``--configfiles`` replaces the default file) in
-    ``project`` (the checkout, or a copy of it: tests/project_copy.py)."""
-    proc = subprocess.run(
-        [SNAKEMAKE, "-n", "--nolock", "--cores", "1", "--configfiles", str(config)],
-        cwd=project,
-        env=environment(project),
-        capture_output=True,
-        text=True,
-    )
-    if proc.returncode != 0:
-        raise RuntimeError(
-            f"dry run of {config} failed:\n{proc.stdout[-3000:]}{proc.stderr[-3000:]}"
-        )
+def _jobs(dry_run_output: str) -> set[str]:
     jobs = set()
-    for m in _JOB.finditer(proc.stdout + "\n"):
+    for m in _JOB.finditer(dry_run_output + "\n"):
         rule, body = m.groups()
         if rule == "all":
             continue
@@ -147,19 +135,45 @@ def planned(config: Path, project: Path = ROOT) -> set[str]:
     return jobs
 
 
+def planned_each(configs: list[Path], project: Path = ROOT, workers: int = 3) -> list[set[str]]:
+    """The jobs a dry run of each of ``configs`` plans (``--configfiles`` replaces the default
+    file) in ``project`` (the checkout, or a copy of it: tests/project_copy.py); the dry runs
+    are forks of one process that imported Snakemake once (tests/dry_runs.py)."""
+    proc = subprocess.run(
+        [sys.executable, str(DRY_RUNS), str(workers), *map(str, configs)],
+        cwd=project,
+        env=environment(project),
+        capture_output=True,
+        text=True,
+    )
+    if proc.returncode != 0:
+        raise RuntimeError(f"the dry runs did not run:\n{proc.stdout[-3000:]}{proc.stderr[-3000:]}")
+    status = json.loads(proc.stdout.splitlines()[-1])
+    plans = []
+    for config in configs:
+        out, err = (Path(f"{config}{suffix}").read_text() for suffix in (".out", ".err"))
+        if status[str(config)] != 0:
+            raise RuntimeError(f"dry run of {config} failed:\n{out[-3000:]}{err[-3000:]}")
+        plans.append(_jobs(out))
+    return plans
+
+
+def planned(config: Path, project: Path = ROOT) -> set[str]:
+    """The jobs a dry run of ``config`` plans in ``project`` (see :func:`planned_each`)."""
+    return planned_each([config], project)[0]
+
+
 def plans(
     base: dict, workdir: Path, changes: dict[str, object], workers: int = 3, project: Path = ROOT
 ) -> dict[str, set[str]]:
     """Key -> planned jobs after changing that key alone in ``base`` (a built config)."""
     import copy
 
-    def one(key):
+    configs = []
+    for key in changes:
         cfg = set_key(copy.deepcopy(base), key, changes[key])
-        path = workdir / f"{key.replace('.', '_')}.yaml"
-        return key, planned(write_config(cfg, path), project)
-
-    with ThreadPoolExecutor(workers) as pool:
-        return dict(pool.map(one, changes))
+        configs.append(write_config(cfg, workdir / f"{key.replace('.', '_')}.yaml"))
+    return dict(zip(changes, planned_each(configs, project, workers), strict=True))
 
 
 def main() -> int:
