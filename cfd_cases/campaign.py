@@ -199,11 +199,13 @@ def _urans_retrying(flow, level, root, urans_time, urans_dt, processes, tol, out
             else:
                 raise
             print(f"{why}\n  retrying with {scheme}, {outer} PIMPLE iterations", file=sys.stderr)
-        except UnresolvedLift:
+        except UnresolvedLift as why:
             if outer >= PlungeCase.outer_correctors:
                 raise
             retried.append(f"{outer} PIMPLE iterations: lift not resolved")
             outer = PlungeCase.outer_correctors
+            # the log says why the angle runs again, as it does for a divergence
+            print(f"{why}\n  retrying with {scheme}, {outer} PIMPLE iterations", file=sys.stderr)
     notes = list(diverged)
     if retried:
         notes.append(f"{outer} PIMPLE iterations ({'; '.join(retried)})")

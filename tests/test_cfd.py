@@ -1136,7 +1136,9 @@ def test_a_lift_that_jumps_at_the_solver_step_scale_is_refused():
         plunge_summary(_frame(tp, clp), T)
 
 
-def test_an_unresolved_static_urans_is_rerun_with_more_pimple_iterations(tmp_path, monkeypatch):
+def test_an_unresolved_static_urans_is_rerun_with_more_pimple_iterations(
+    tmp_path, monkeypatch, capsys
+):
     """The solver replaced by records that depend on the iterations the case was written with:
     bursts with 2 PIMPLE iterations, a resolved shedding with 10. The angle is rerun in a case of
     its own, the method says why, and both attempts count in the CPU time."""
@@ -1164,6 +1166,9 @@ def test_an_unresolved_static_urans_is_rerun_with_more_pimple_iterations(tmp_pat
     out = campaign.run_static(18.0, tmp_path, "tiny", urans=True, urans_time=120.0, urans_dt=0.01)
     assert out["CL"] == pytest.approx(0.9, abs=1e-3)
     assert "10 PIMPLE iterations (2 PIMPLE iterations: lift not resolved)" in out["method"]
+    log = capsys.readouterr().err  # the log says why the angle ran again, and how
+    assert "urans_a18: the lift jumps" in log
+    assert "retrying with backward, 10 PIMPLE iterations" in log
     assert outer(tmp_path / "urans_a18") == 2 and outer(tmp_path / "urans_it10_a18") == 10
     assert out["provenance"]["cpu_time_s"] == 3.0  # steady + both URANS attempts
     # a plunge at 18° starts from the case the mean came from; older summaries name none
