@@ -149,13 +149,13 @@ def planned_each(configs: list[Path], project: Path = ROOT, workers: int = 3) ->
     if proc.returncode != 0:
         raise RuntimeError(f"the dry runs did not run:\n{proc.stdout[-3000:]}{proc.stderr[-3000:]}")
     status = json.loads(proc.stdout.splitlines()[-1])
-    plans = []
+    each = []
     for config in configs:
         out, err = (Path(f"{config}{suffix}").read_text() for suffix in (".out", ".err"))
         if status[str(config)] != 0:
             raise RuntimeError(f"dry run of {config} failed:\n{out[-3000:]}{err[-3000:]}")
-        plans.append(_jobs(out))
-    return plans
+        each.append(_jobs(out))
+    return each
 
 
 def planned(config: Path, project: Path = ROOT) -> set[str]:

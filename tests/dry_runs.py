@@ -5,7 +5,7 @@
 this process, at most ``WORKERS`` at a time. A fork shares nothing with the other runs (each
 parses the Snakefile and imports the project's code itself); it only skips the second or so of
 importing Snakemake and its plugins that a new interpreter spends before the workflow is even
-read, which is most of a dry run's cost (tests/dag_probe.py runs about fifty of them).
+read, about half of a dry run's CPU (tests/dag_probe.py runs about fifty of them).
 
 Each run's standard output and error go to ``CONFIG.out`` and ``CONFIG.err``; the last line
 printed here is a JSON object, config -> exit status.
