@@ -28,6 +28,7 @@ import sympy as sp
 
 from .corrections import OUTPUTS, MeanResult, from_means
 from .harmonics import EXACT, SeriesEvaluator, TrigSeries, constant
+from .identities import is_zero
 from .lie import lie_bracket
 from .model import ROM, SYM, ROMOptions, build_rom
 from .scaling import (
@@ -55,8 +56,7 @@ def voc_pullback(rom: ROM) -> tuple[sp.Matrix, sp.Matrix]:
     """
     x = rom.states
     g = {"alpha": rom.g_alpha, "h": rom.g_h}
-    comm = sp.simplify(lie_bracket(g["alpha"], g["h"], x))
-    if comm != sp.zeros(*comm.shape):
+    if not is_zero(lie_bracket(g["alpha"], g["h"], x)):
         raise NotImplementedError(
             "input fields do not commute: the Lévy-area term of (5.8) would be needed"
         )
@@ -203,7 +203,8 @@ def voc_average(
     else:
         # r_c = B γ: the lift block sees the scalar γ; C x_c = (G(ink) − D) γ harmonic by harmonic
         gamma = sp.cancel(r[n - 1] / B[n - 1])
-        if sp.simplify(r - B * gamma) != sp.zeros(n, 1):
+        # r ∥ B, cross-multiplied (B's last entry is nonzero, it divides above): no fractions
+        if not is_zero(B[n - 1] * r - r[n - 1] * B):
             raise ValueError("lift-block forcing is not along B")
         dc = sp.simplify((-C * A.inv() * B)[0, 0])  # = 1 − D by the unit DC gain
         gser = ev(gamma)

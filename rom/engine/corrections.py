@@ -8,6 +8,7 @@ from dataclasses import dataclass
 import sympy as sp
 
 from .harmonics import TrigSeries, to_sympy
+from .identities import is_zero
 from .model import SYM
 
 __all__ = ["OUTPUTS", "MeanResult", "normalize", "mean_result", "realify"]
@@ -45,7 +46,7 @@ def realify(expr: sp.Expr) -> sp.Expr:
     e = sp.expand(sp.expand_complex(e.subs(x00, x00_pos)))
     re, im = e.as_real_imag()
     re, im = re.subs(x00_pos, x00), im.subs(x00_pos, x00)
-    if sp.simplify(im) != 0:
+    if not is_zero(im):
         raise ArithmeticError(f"cycle mean is not real: imaginary part {im}")
     out = sp.expand(re)
     stray = out.free_symbols & {SYM.b, SYM.rho, SYM.U, SYM.eps}
@@ -61,7 +62,7 @@ def mean_result(name: str, series: TrigSeries) -> MeanResult:
         raise ArithmeticError(f"{name}: series known only to ε^{s.order}; raise the working order")
     m = s.mean()
     for p, c in m.items():
-        if p < 0 and sp.simplify(realify(c)) != 0:
+        if p < 0 and not is_zero(realify(c)):
             raise ArithmeticError(f"{name}: unbounded cycle mean at ε^{p}")
     if 1 in m and realify(m[1]) != 0:
         raise ArithmeticError(f"{name}: unexpected O(ε) mean correction {m[1]}")

@@ -21,6 +21,8 @@ from math import factorial
 import symengine as se
 import sympy as sp
 
+from .identities import is_zero
+
 __all__ = [
     "TrigSeries",
     "SeriesEvaluator",
@@ -318,7 +320,7 @@ class SeriesEvaluator:
 
     def _undefined(self, name: str, m: int, arg: TrigSeries) -> TrigSeries:
         a0, _ = arg.split_constant()
-        if sp.simplify(a0 - self.op) != 0:
+        if not is_zero(a0 - self.op):
             raise ValueError(f"{name} must be expanded about {self.op}, got {a0}")
         return taylor_compose(lambda k: self.derivative_symbol(name, m + k), arg, self.order)
 
