@@ -6,8 +6,9 @@ zero, but on the expressions of a stall model it takes seconds each.  ``expand``
 ``cancel`` are exact rewritings (polynomial arithmetic over the expression's generators) that
 show most of these zeros in a fraction of that time; trigonometric functions written as
 exponentials show the rest (sin² φ + cos² φ = 1 becomes polynomial arithmetic in e^{iφ}).
-Where they all leave something nonzero, ``simplify`` still decides, so a check refuses
-exactly what it refused before.
+Where they all leave something nonzero, ``simplify`` decides as before.  So a check accepts
+only what is zero (a rewriting is exact) or what ``simplify`` accepted, and refuses only
+what ``simplify`` refuses.
 """
 
 from __future__ import annotations
