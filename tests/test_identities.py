@@ -34,11 +34,17 @@ def test_zeros_are_zero_as_simplify_says(name):
 def test_each_rewriting_is_needed_for_its_example():
     # the examples reach the stage they name: expand alone leaves the rational one, and
     # cancel leaves the trigonometric ones, so each stage of is_zero is exercised
+    def exponential(e):
+        return sp.cancel(sp.expand(e.rewrite(sp.exp)))
+
     assert sp.expand(ZEROS["expand"]) == 0
-    assert sp.cancel(sp.expand(ZEROS["cancel"])) == 0 != sp.expand(ZEROS["cancel"])
+    assert sp.expand(ZEROS["cancel"]) != 0
+    assert sp.cancel(sp.expand(ZEROS["cancel"])) == 0
     for name in ("exponential", "exponential, tan", "simplify only"):
         assert sp.cancel(sp.expand(ZEROS[name])) != 0, name
-    assert sp.cancel(sp.expand(ZEROS["simplify only"].rewrite(sp.exp))) != 0
+    for name in ("exponential", "exponential, tan"):
+        assert exponential(sp.cancel(sp.expand(ZEROS[name]))) == 0, name
+    assert exponential(sp.cancel(sp.expand(ZEROS["simplify only"]))) != 0
 
 
 @pytest.mark.parametrize("name", NONZEROS)
