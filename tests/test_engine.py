@@ -6,6 +6,7 @@ import pytest
 import sympy as sp
 
 from rom.engine.averaging import voc_average
+from rom.engine.corrections import realify, substituted
 from rom.engine.derive import DeriveOptions, derive, specialize, thrust_control_parameter
 from rom.engine.model import SYM
 from rom.engine.periodic_orbit import orbit_average
@@ -162,3 +163,33 @@ def test_derived_json_holds_the_engine_formulas_exactly(tmp_path):
             assert got[name].correction == want[name].correction
     with pytest.raises(KeyError, match="derived.json.*route='orbit'"):
         formulas(DeriveOptions("plunge", route="orbit"))
+
+
+def test_realify_takes_real_parts_through_the_harmonic_gains():
+    """The mean of a first-order lag's response to H cos(θ+φ) times cos θ: by hand,
+    Re[H e^{iφ} / (1 + i k τ)] / 2 = H (cos φ + k τ sin φ) / (2 (1 + k² τ²))."""
+    tau = s.tau_1_hat
+    e = sp.exp(sp.I * phi)
+    coefficient = H / 4 * (e / (1 + sp.I * k * tau) + (1 / e) / (1 - sp.I * k * tau))
+    expected = H * (sp.cos(phi) + k * tau * sp.sin(phi)) / (2 * (1 + k**2 * tau**2))
+    got = realify(coefficient)
+    assert not got.has(sp.I, sp.re, sp.im, sp.exp)
+    assert same(got, expected)
+
+
+def test_realify_knows_the_steady_separation_point_is_positive():
+    x00 = s.derivative("x_0", 0)
+    got = realify(sp.sqrt(x00) * (sp.exp(sp.I * phi) + sp.exp(-sp.I * phi)))
+    assert not got.has(sp.re, sp.im) and same(got, 2 * sp.sqrt(x00) * sp.cos(phi))
+
+
+def test_realify_refuses_a_complex_mean():
+    with pytest.raises(ArithmeticError, match="not real"):
+        realify(H * sp.exp(sp.I * phi))
+
+
+def test_substituted_is_expand_of_subs():
+    res = derive(DeriveOptions())["drag"].correction
+    subs = {A: 0, s.derivative("k_S", 1): 0}
+    got = substituted(res, subs)
+    assert same(got, res.subs(subs)) and not got.has(A)

@@ -5,13 +5,14 @@ from __future__ import annotations
 from collections.abc import Mapping
 from dataclasses import dataclass
 
+import symengine as se
 import sympy as sp
 
-from .harmonics import TrigSeries, to_sympy
+from .harmonics import TrigSeries, _to_se, to_sympy
 from .identities import is_zero
 from .model import SYM
 
-__all__ = ["OUTPUTS", "MeanResult", "normalize", "mean_result", "realify"]
+__all__ = ["OUTPUTS", "MeanResult", "normalize", "mean_result", "realify", "substituted"]
 
 OUTPUTS = ("lift", "drag", "separation")
 
@@ -38,21 +39,77 @@ def normalize(name: str, series: TrigSeries) -> TrigSeries:
 
 def realify(expr: sp.Expr) -> sp.Expr:
     """Write a cycle-mean coefficient with real trigonometric functions of φ; check it is real."""
-    e = sp.expand(to_sympy(expr))
-    # the steady separation point x0(α*) is positive (a stall model expands √x_s about it):
-    # say so while taking real parts, then give the symbol back
-    x00 = SYM.derivative("x_0", 0)
-    x00_pos = sp.Symbol(x00.name, positive=True)
-    e = sp.expand(sp.expand_complex(e.subs(x00, x00_pos)))
-    re, im = e.as_real_imag()
-    re, im = re.subs(x00_pos, x00), im.subs(x00_pos, x00)
+    re, im = _real_imag(_to_se(expr))
     if not is_zero(im):
         raise ArithmeticError(f"cycle mean is not real: imaginary part {im}")
-    out = sp.expand(re)
+    out = re
     stray = out.free_symbols & {SYM.b, SYM.rho, SYM.U, SYM.eps}
     if stray:
         raise ArithmeticError(f"non-dimensional result still depends on {sorted(map(str, stray))}")
     return out
+
+
+def _real_imag(e: se.Basic) -> tuple[sp.Expr, sp.Expr]:
+    """Real and imaginary parts of a coefficient (sympy), all its symbols real.
+
+    Its hundreds of terms share a few complex factors (I, e^{±iφ}, the harmonic gains of the
+    lags): each term of the expanded sum is split into its real factors and its complex ones,
+    sympy takes the real and imaginary parts of each distinct complex product once, and
+    symengine multiplies them back in (the hot path of a derivation).
+    """
+    # the steady separation point x0(α*) is positive (a stall model expands √x_s about it):
+    # say so while taking real parts, then give the symbol back
+    x00 = SYM.derivative("x_0", 0)
+    x00_pos = sp.Symbol(x00.name, positive=True)
+
+    def sympy_form(f: se.Basic) -> sp.Expr:
+        return to_sympy(f).xreplace({x00: x00_pos})
+
+    complex_factor: dict[se.Basic, bool] = {}
+    groups: dict[se.Basic, list[se.Basic]] = {}
+    for term in se.expand(e).args if isinstance(e, se.Add) else (se.expand(e),):
+        real, cplx = [], []
+        for f in term.args if isinstance(term, se.Mul) else (term,):
+            if f not in complex_factor:
+                g = sympy_form(f)
+                complex_factor[f] = g.has(sp.I) or not g.is_extended_real
+            (cplx if complex_factor[f] else real).append(f)
+        groups.setdefault(se.Mul(*cplx), []).append(se.Mul(*real))
+    re, im = [], []
+    for c, reals in groups.items():
+        parts = sp.expand(sp.expand_complex(sympy_form(c))).as_real_imag()
+        c_re, c_im = (_to_se(p.xreplace({x00_pos: x00})) for p in parts)
+        r = se.Add(*reals)
+        re.append(r * c_re)
+        im.append(r * c_im)
+    return _expanded(se.Add(*re)), _expanded(se.Add(*im))
+
+
+def substituted(expr: sp.Expr, subs: Mapping[sp.Symbol, sp.Expr]) -> sp.Expr:
+    """``expr.subs(subs)`` expanded, in symengine (a specialisation of a derived result)."""
+    return _expanded(_to_se(expr).subs({_to_se(k): _to_se(v) for k, v in subs.items()}))
+
+
+def _expanded(e: se.Basic) -> sp.Expr:
+    """``sympy.expand`` of a sum, done in symengine: numerators multiplied out and each term's
+    denominator expanded into one polynomial (so that terms over equal denominators combine)."""
+    denominators: dict[se.Basic, se.Basic] = {}
+    terms = []
+    for term in (e := se.expand(e)).args if isinstance(e, se.Add) else (e,):
+        num, den = [], []
+        for f in term.args if isinstance(term, se.Mul) else (term,):
+            if isinstance(f, se.Pow) and f.args[1].is_Number and f.args[1] < 0:
+                den.append(f.args[0] ** -f.args[1])
+            else:
+                num.append(f)
+        if not den:
+            terms.append(term)
+            continue
+        d = se.Mul(*den)
+        if d not in denominators:
+            denominators[d] = se.expand(d)
+        terms.append(se.Mul(*num) / denominators[d])
+    return to_sympy(se.Add(*terms))
 
 
 def mean_result(name: str, series: TrigSeries) -> MeanResult:

@@ -25,7 +25,7 @@ import sympy as sp
 
 from ..files import write_atomic
 from ..layers import ENGINE_FILES, PACKAGE
-from .corrections import OUTPUTS, MeanResult
+from .corrections import OUTPUTS, MeanResult, substituted
 from .model import STALL_MODEL_CHOICES, SUCTION_CHOICES, SYM
 from .scaling import LIFT_DYNAMICS, MOTIONS, TAU_V_SCALINGS, Scaling
 
@@ -163,7 +163,7 @@ def specialize(results: dict[str, MeanResult], opts: DeriveOptions) -> dict[str,
     if not subs:
         return results
     return {
-        name: MeanResult(name, sp.expand(r.steady.subs(subs)), sp.expand(r.correction.subs(subs)))
+        name: MeanResult(name, substituted(r.steady, subs), substituted(r.correction, subs))
         for name, r in results.items()
     }
 
@@ -265,19 +265,32 @@ def derive(
     return results
 
 
+def _family(master: DeriveOptions, members: list[DeriveOptions]) -> dict[DeriveOptions, dict]:
+    """A general case and its specialisations, derived in one worker process."""
+    general = _compute(master)
+    return {master: general} | {o: specialize(general, o) for o in members if o != master}
+
+
 def derive_all(
     options: list[DeriveOptions] | None = None, workers: int = 2, directory: Path | None = None
 ) -> dict[DeriveOptions, dict[str, MeanResult]]:
-    """Derive many option sets, the general cases in parallel processes."""
+    """Derive many option sets: each general case not yet cached, with its specialisations, in
+    parallel processes; the rest from the cache."""
     options = list(options or all_options())
     directory = directory or cache_dir()
-    masters = sorted({o.master for o in options}, key=DeriveOptions.key)
-    todo = [m for m in masters if not _cache_file(m, directory).exists()]
-    if todo:
+    families: dict[DeriveOptions, list[DeriveOptions]] = {}
+    for o in options:
+        if not _cache_file(o.master, directory).exists():
+            families.setdefault(o.master, []).append(o)
+    derived: dict[DeriveOptions, dict[str, MeanResult]] = {}
+    if families:
+        todo = sorted(families, key=DeriveOptions.key)
         with ProcessPoolExecutor(max_workers=max(1, workers)) as pool:
-            for m, res in zip(todo, pool.map(_compute, todo), strict=True):
-                _store(_cache_file(m, directory), m, res)
-    return {o: derive(o, directory=directory) for o in options}
+            for family in pool.map(_family, todo, [families[m] for m in todo]):
+                for o, res in family.items():
+                    _store(_cache_file(o, directory), o, res)
+                derived |= family
+    return {o: derived[o] if o in derived else derive(o, directory=directory) for o in options}
 
 
 def thrust_control_parameter(drag_change: sp.Expr, motion: str) -> sp.Expr:

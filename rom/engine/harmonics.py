@@ -16,6 +16,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
+from functools import cache
 from math import factorial
 
 import symengine as se
@@ -120,10 +121,18 @@ class TrigSeries:
     def __add__(self, other: TrigSeries | sp.Expr | int | float) -> TrigSeries:
         other = _as_series(other, self.order)
         order = min(self.order, other.order)
-        terms = dict(self.terms)
+        # both operands' coefficients are expanded polynomials, and the sum of two is one (like
+        # monomials combine as it is built): nothing is expanded again, the hot path of a sum
+        terms = {k: v for k, v in self.terms.items() if k[0] <= order}
         for k, v in other.terms.items():
-            terms[k] = terms.get(k, _ZERO) + v
-        return TrigSeries.make(terms, order)
+            if k[0] > order:
+                continue
+            total = terms.get(k, _ZERO) + v
+            if total == 0:
+                terms.pop(k, None)
+            else:
+                terms[k] = total
+        return TrigSeries(terms, order)
 
     __radd__ = __add__
 
@@ -156,7 +165,9 @@ class TrigSeries:
 
     def shift(self, p: int) -> TrigSeries:
         """Multiply by ε^p (exact)."""
-        return TrigSeries.make({(q + p, n): v for (q, n), v in self.terms.items()}, self.order)
+        return TrigSeries(
+            {(q + p, n): v for (q, n), v in self.terms.items() if q + p <= self.order}, self.order
+        )
 
     def map_harmonics(self, fn: Callable[[int], sp.Expr]) -> TrigSeries:
         """Multiply the e^{inθ} coefficients by ``fn(n)`` (a linear time-invariant filter)."""
@@ -211,7 +222,8 @@ class TrigSeries:
         )
 
     def truncate(self, order: int) -> TrigSeries:
-        return TrigSeries.make(dict(self.terms), min(order, self.order))
+        order = min(order, self.order)
+        return TrigSeries({k: v for k, v in self.terms.items() if k[0] <= order}, order)
 
 
 def _taylor_terms(delta: TrigSeries) -> int:
@@ -271,6 +283,14 @@ def taylor_compose(
 _ELEMENTARY = (sp.sin, sp.cos, sp.tan, sp.atan, sp.exp, sp.log, sp.cot, sp.sec, sp.csc)
 
 
+@cache
+def _elementary_derivative(func: type, a0: sp.Expr, k: int) -> sp.Expr:
+    """F^(k)(a0) of an elementary function, simplified; shared by every derivation of a
+    process (the same functions are expanded about the same points in each)."""
+    x = sp.Dummy("x")
+    return sp.simplify(sp.diff(func(x), x, k).subs(x, a0))
+
+
 class SeriesEvaluator:
     """Evaluate a sympy expression on :class:`TrigSeries` arguments.
 
@@ -299,7 +319,6 @@ class SeriesEvaluator:
         self.op = operating_point
         self.derivative_symbol = derivative_symbol
         self._memo: dict[sp.Basic, TrigSeries] = {}
-        self._elem_cache: dict[tuple[type, sp.Expr, int], sp.Expr] = {}
 
     def __call__(self, expr: sp.Basic) -> TrigSeries:
         expr = sp.sympify(expr)
@@ -311,13 +330,6 @@ class SeriesEvaluator:
         return out
 
     # -- helpers ------------------------------------------------------------------------------
-    def _elementary_derivative(self, func: type, a0: sp.Expr, k: int) -> sp.Expr:
-        key = (func, a0, k)
-        if key not in self._elem_cache:
-            x = sp.Dummy("x")
-            self._elem_cache[key] = sp.simplify(sp.diff(func(x), x, k).subs(x, a0))
-        return self._elem_cache[key]
-
     def _undefined(self, name: str, m: int, arg: TrigSeries) -> TrigSeries:
         a0, _ = arg.split_constant()
         if not is_zero(a0 - self.op):
@@ -365,7 +377,7 @@ class SeriesEvaluator:
             arg = self(e.args[0])
             a0, _ = arg.split_constant()
             func = type(e)
-            return taylor_compose(lambda k: self._elementary_derivative(func, a0, k), arg, order)
+            return taylor_compose(lambda k: _elementary_derivative(func, a0, k), arg, order)
         if isinstance(e, sp.core.function.AppliedUndef):
             return self._undefined(type(e).__name__, 0, self(e.args[0]))
         if isinstance(e, sp.Derivative):
