@@ -15,6 +15,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 import pytest
+import yaml
 
 from cfd_cases.acceptance import check_step_resolution
 from cfd_cases.campaign import run_static
@@ -29,6 +30,7 @@ CONVERGENCE = ROOT / "cfd_cases" / "reference" / "convergence"
 REFINED = sorted(CONVERGENCE.glob("*/plunge_a*.json"))
 STATICS = sorted((REFERENCE / "static").glob("a*.json"))
 BRANCH_ANGLES = sorted((REFERENCE / "branches").glob("*/a*.json"))  # issue 16, as they finish
+BRANCH_POLARS = sorted((REFERENCE / "branches").glob("polar_*.csv"))  # a branch once complete
 SETTLING_TOL = inspect.signature(run_static).parameters["tol"].default  # the campaign's own
 
 
@@ -74,6 +76,25 @@ def test_the_polar_is_the_static_summaries():
         assert tuple(point) == pytest.approx(means[round(float(a), 6)], rel=1e-7, abs=1e-9)
 
 
+@pytest.mark.parametrize("polar", BRANCH_POLARS, ids=lambda p: p.stem)
+def test_each_committed_branch_polar_is_made_from_its_committed_summaries(polar, tmp_path):
+    """`branch-polar` run again on the committed summaries (the branch's angles of
+    `cfd.branches`, in its sweep's order) writes the committed polar: no point edited."""
+    from cfd_cases.__main__ import branch_polar_files
+
+    direction = polar.stem.removeprefix("polar_")
+    branches = REFERENCE / "branches"
+    config = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
+    angles = sorted(config["cfd"]["branches"]["alpha_deg"])
+    start = None
+    if direction == "down":  # it began from the campaign's solution at the top angle
+        angles, start = angles[::-1][1:], branches / f"campaign_a{max(angles):g}.json"
+    branch_polar_files(
+        direction, angles, branches / direction, REFERENCE / "static", tmp_path, start
+    )
+    assert (tmp_path / polar.name).read_text() == polar.read_text()
+
+
 def test_the_convergence_study_names_committed_summaries_of_each_case():
     """Every case of the manifest is there; the cases of one α* are the same flow (k, A_eff) on
     different meshes or steps, and a refinement series stays within one α*: a convergence
@@ -98,8 +119,6 @@ def test_the_cluster_runtimes_cover_the_measured_case_costs():
     """The SLURM profile's limits come from the committed cases' wall times: a job killed at
     its limit loses hours. Margin 1.5 over the slowest case; a plunging case may run on to
     max_cycles, so its limit scales by max_cycles / cycles of the campaign config."""
-    import yaml
-
     from rom.analysis.urans_cases import campaign_cost
 
     cost = campaign_cost([_load(p) for p in STATICS], [_load(p) for p in PLUNGES])
