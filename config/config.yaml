@@ -29,6 +29,17 @@ polar_sets:
     fit: gcv
     # no alpha_grid of its own: the polar ends at 25 deg, so its α* follow it to 20 deg (A_eff 5)
 
+  openfoam_up:            # the upward static branch past stall: one flow state (issue 16)
+    source: file
+    path: cfd_cases/reference/coarse/branches/polar_up.csv
+    airfoil: NACA 0012
+    reynolds: 500000
+    mirror: true
+    fit_range_deg: [-30.0, 30.0]
+    smoothing: null
+    cd_friction: null
+    fit: gcv
+
 active_polar_sets: [naca0012_re7e5_sheldahl, openfoam_reference]
 
 # Kinematics (3.1) of the predictions and figures.
