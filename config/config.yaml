@@ -40,6 +40,17 @@ polar_sets:
     cd_friction: null
     fit: gcv
 
+  openfoam_down:          # the downward static branch past stall (issue 16)
+    source: file
+    path: cfd_cases/reference/coarse/branches/polar_down.csv
+    airfoil: NACA 0012
+    reynolds: 500000
+    mirror: true
+    fit_range_deg: [-30.0, 30.0]
+    smoothing: null
+    cd_friction: null
+    fit: gcv
+
 active_polar_sets: [naca0012_re7e5_sheldahl, openfoam_reference]
 
 # Kinematics (3.1) of the predictions and figures.
