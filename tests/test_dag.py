@@ -71,7 +71,12 @@ def downstream_of_fit(ps=PS):
     return {f"fit[ps={ps}]"} | predictions(*TABLES, ps=ps) | figures(*FIT_FIGURES, ps=ps)
 
 
-ROM = downstream_of_tables(*TABLES) | {"plunge_validation"}
+# with both static branches' polars committed, the validation on each branch reads the same
+# configuration as the URANS validation (but not its uncertainty bands) and the same formulas
+BRANCH_POLARS = Path(__file__).resolve().parents[1] / "cfd_cases/reference/coarse/branches"
+BRANCHES_COMMITTED = all((BRANCH_POLARS / f"polar_{d}.csv").exists() for d in ("up", "down"))
+VALIDATION = {"plunge_validation"} | ({"branch_validation"} if BRANCHES_COMMITTED else set())
+ROM = downstream_of_tables(*TABLES) | VALIDATION
 GRID = downstream_of_tables("plunge", "pitch", "added_mass")  # Fig. 7 spans the polar's range
 LESP_KINEMATICS = {f"lesp[ps={PS}]", f"figure[ps={PS}, fig=fig12]"}
 NOTHING: set[str] = set()
@@ -98,12 +103,12 @@ EXPECTED = {
     **{f"rom.{k}": ROM for k in ("k_hf", "lift_dynamics", "hinge_a", "k_alphadot")},
     **{f"rom.{k}": ROM for k in ("mu_v", "tau_v_hat", "tau1_hat", "tau2_hat", "stall_model")},
     # the second set has an alpha_grid range of its own, but not a step
-    "alpha_grid.start_deg": GRID | {"plunge_validation"},
-    "alpha_grid.stop_deg": GRID | {"plunge_validation"},
+    "alpha_grid.start_deg": GRID | VALIDATION,
+    "alpha_grid.stop_deg": GRID | VALIDATION,
     "alpha_grid.step_deg": GRID
     | downstream_of_tables("plunge", "pitch", "added_mass", ps=SECOND_SET)
-    | {"plunge_validation"},
-    "lesp.critical": figures("fig12") | figures("fig12", ps=SECOND_SET) | {"plunge_validation"},
+    | VALIDATION,
+    "lesp.critical": figures("fig12") | figures("fig12", ps=SECOND_SET) | VALIDATION,
     "lesp.alpha_star_deg": LESP_KINEMATICS
     | {f"lesp[ps={SECOND_SET}]", f"figure[ps={SECOND_SET}, fig=fig12]"},
     **{
@@ -115,8 +120,8 @@ EXPECTED = {
     "verification.quick": {"verification", "verification_figure"},
     # the URANS kinematics of the theory curve; the campaign's keys while it is off: nothing
     "cfd.convergence": {"report_page"},  # dropping the study: the page loses its table
-    "cfd.k": {"plunge_validation"},
-    "cfd.a_eff_deg": {"plunge_validation"},
+    "cfd.k": VALIDATION,
+    "cfd.a_eff_deg": VALIDATION,
     **{
         f"cfd.{k}": NOTHING
         for k in (
@@ -132,7 +137,7 @@ EXPECTED = {
             "plunge_outer_correctors",
             "plunge_stationary_tolerance",
             "processes",
-            "branches.up_from_deg",  # the campaign's; no committed branches yet
+            "branches.up_from_deg",  # the campaign's; the committed branches do not read it
         )
     },
 }
@@ -146,7 +151,7 @@ for key in [k for k in EXPECTED if k.startswith(("kinematics.", "rom."))]:
 # the front page shows every figure and table and the derived formulas: it is redone when any
 # of the jobs that make them is
 PAGE_SOURCES = ("derive", "figure[", "verification", "plunge_validation", "mesh_sensitivity")
-PAGE_SOURCES += ("plunge_convergence",)
+PAGE_SOURCES += ("plunge_convergence", "branch_validation", "static_hysteresis_figure")
 
 
 def with_front_page(jobs: set[str]) -> set[str]:
@@ -245,7 +250,7 @@ def test_a_plot_change_reruns_figures_only(built):
         "mesh_sensitivity_figure",
         "plunge_validation",
         "report_page",
-    }
+    } | ({"static_hysteresis_figure"} if BRANCHES_COMMITTED else set())
 
 
 def test_a_changed_convergence_study_reruns_its_table_only(built):
@@ -316,7 +321,7 @@ def test_committed_branch_polars_add_their_two_jobs_which_run(built):
 def test_an_engine_change_reruns_the_derivation_and_what_uses_its_formulas(built):
     project = built["project"]
     jobs = edited(project / "rom/engine/lie.py", lambda: planned(built["path"], project))
-    uses_formulas = {"derive", "verification", "verification_figure", "plunge_validation"}
+    uses_formulas = {"derive", "verification", "verification_figure"} | VALIDATION
     for ps in (PS, SECOND_SET):
         uses_formulas |= downstream_of_tables(*TABLES, ps=ps)
     # not the polars, fits, LESP or Figs 4, 5(a), 12; the front page shows the formulas
