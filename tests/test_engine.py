@@ -188,7 +188,7 @@ def test_realify_refuses_a_complex_mean():
         realify(H * sp.exp(sp.I * phi))
 
 
-def test_substituted_is_expand_of_subs():
+def test_substituted_equals_subs():
     res = derive(DeriveOptions())["drag"].correction
     subs = {A: 0, s.derivative("k_S", 1): 0}
     got = substituted(res, subs)

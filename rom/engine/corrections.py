@@ -42,11 +42,18 @@ def realify(expr: sp.Expr) -> sp.Expr:
     re, im = _real_imag(_to_se(expr))
     if not is_zero(im):
         raise ArithmeticError(f"cycle mean is not real: imaginary part {im}")
-    out = re
-    stray = out.free_symbols & {SYM.b, SYM.rho, SYM.U, SYM.eps}
+    stray = re.free_symbols & {SYM.b, SYM.rho, SYM.U, SYM.eps}
     if stray:
         raise ArithmeticError(f"non-dimensional result still depends on {sorted(map(str, stray))}")
-    return out
+    return re
+
+
+def _terms(e: se.Basic) -> tuple[se.Basic, ...]:
+    return e.args if isinstance(e, se.Add) else (e,)
+
+
+def _factors(term: se.Basic) -> tuple[se.Basic, ...]:
+    return term.args if isinstance(term, se.Mul) else (term,)
 
 
 def _real_imag(e: se.Basic) -> tuple[sp.Expr, sp.Expr]:
@@ -67,9 +74,9 @@ def _real_imag(e: se.Basic) -> tuple[sp.Expr, sp.Expr]:
 
     complex_factor: dict[se.Basic, bool] = {}
     groups: dict[se.Basic, list[se.Basic]] = {}
-    for term in se.expand(e).args if isinstance(e, se.Add) else (se.expand(e),):
+    for term in _terms(se.expand(e)):
         real, cplx = [], []
-        for f in term.args if isinstance(term, se.Mul) else (term,):
+        for f in _factors(term):
             if f not in complex_factor:
                 g = sympy_form(f)
                 complex_factor[f] = g.has(sp.I) or not g.is_extended_real
@@ -95,9 +102,9 @@ def _expanded(e: se.Basic) -> sp.Expr:
     denominator expanded into one polynomial (so that terms over equal denominators combine)."""
     denominators: dict[se.Basic, se.Basic] = {}
     terms = []
-    for term in (e := se.expand(e)).args if isinstance(e, se.Add) else (e,):
+    for term in _terms(se.expand(e)):
         num, den = [], []
-        for f in term.args if isinstance(term, se.Mul) else (term,):
+        for f in _factors(term):
             if isinstance(f, se.Pow) and f.args[1].is_Number and f.args[1] < 0:
                 den.append(f.args[0] ** -f.args[1])
             else:
