@@ -352,7 +352,8 @@ def branch_polar_files(
 def export_reference(src: Path, dst: Path) -> dict:
     """Copy the polar, its provenance, the per-case summaries, the vorticity snapshots (gridded,
     float16; no OpenFOAM fields, no meshes), the mesh study's table with its provenance and the
-    static branches (their polars, provenance and per-angle summaries)."""
+    static branches (their polars, provenance and per-angle summaries) and the regime sweep's
+    plunging cases."""
     if not (src / "static").exists():
         raise ValueError(f"{src}: no static/ summaries; run the campaign first")
     dst.mkdir(parents=True, exist_ok=True)
@@ -368,7 +369,7 @@ def export_reference(src: Path, dst: Path) -> dict:
         if (src / name).exists():
             shutil.copy2(src / name, dst / name)
             copied.append(name)
-    for sub in ("static", "plunge", "branches", "branches/up", "branches/down"):
+    for sub in ("static", "plunge", "regime", "branches", "branches/up", "branches/down"):
         if (src / sub).exists():
             (dst / sub).mkdir(exist_ok=True)
             found = [*(src / sub).glob("*.json"), *(src / sub).glob("*.npz")]

@@ -126,6 +126,22 @@ cfd:
   branches:
     alpha_deg: [14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25]
     up_from_deg: 13
+  # the regime sweep (same mesh and solver settings): plunging cases at other k and A_eff, each
+  # from the campaign's static solution at its α*, scored against the same polar per regime
+  # (with the campaign off: the committed ones of cfd.reference/regime/)
+  regime:
+    - {alpha_star_deg: 12, k: 0.25, a_eff_deg: 5}
+    - {alpha_star_deg: 16, k: 0.25, a_eff_deg: 5}
+    - {alpha_star_deg: 18, k: 0.25, a_eff_deg: 5}
+    - {alpha_star_deg: 20, k: 0.25, a_eff_deg: 5}
+    - {alpha_star_deg: 12, k: 2.0, a_eff_deg: 5}
+    - {alpha_star_deg: 16, k: 2.0, a_eff_deg: 5}
+    - {alpha_star_deg: 18, k: 2.0, a_eff_deg: 5}
+    - {alpha_star_deg: 20, k: 2.0, a_eff_deg: 5}
+    - {alpha_star_deg: 16, k: 0.5, a_eff_deg: 2.5}
+    - {alpha_star_deg: 20, k: 0.5, a_eff_deg: 2.5}
+    - {alpha_star_deg: 16, k: 0.5, a_eff_deg: 10}
+    - {alpha_star_deg: 20, k: 0.5, a_eff_deg: 10}
   # the static attached range on a second mesh level: the polar's mesh sensitivity (null: none)
   mesh_study:
     level: medium

@@ -1,4 +1,8 @@
-"""Command line: ``rom derive …`` (more subcommands join as the workflow grows)."""
+"""Command line of the averaging analysis: rom derive (the O(ε²) corrections from the
+symbolic engine), rom fit (a polar's fitted curves), rom averaged (cycle means of a polar: the
+series or the finite-amplitude average, with the verdict on each), rom simulate (the ROM's
+periodic orbit), rom reference-model (Øye's and HGM's dynamic-stall models) and rom verify
+(the ε → 0 study against simulation)."""
 
 from __future__ import annotations
 
@@ -10,6 +14,7 @@ import tempfile
 from pathlib import Path
 
 from .analysis.formulas import to_latex, write_all
+from .analysis.provenance import DISTRIBUTION, package_version, prediction_provenance
 from .engine.corrections import OUTPUTS
 from .engine.derive import ROUTES, TRUNCATIONS, DeriveOptions, derive
 from .engine.model import STALL_MODEL_CHOICES, SUCTION_CHOICES
@@ -18,7 +23,7 @@ from .files import replacing
 from .parameters import AVERAGING_METHODS, FIT_RANGE_DEG, OYE_TAU_HAT, plunge_amplitude
 from .polars.fits import FIT_CHOICES
 
-__all__ = ["main", "build_parser"]
+__all__ = ["main", "build_parser", "DISTRIBUTION"]
 
 
 class _Parser(argparse.ArgumentParser):
@@ -137,7 +142,12 @@ def _add_motion_args(p: argparse.ArgumentParser) -> None:
         default=None,
         help="alternatively, the plunge's effective-angle amplitude arctan(Hk)",
     )
-    p.add_argument("--pitch-amplitude-deg", type=_nonnegative, default=0.0)
+    p.add_argument(
+        "--pitch-amplitude-deg",
+        type=_nonnegative,
+        default=0.0,
+        help="pitch amplitude A_α of (3.1), degrees (default: %(default)s)",
+    )
     p.add_argument("--phase-deg", type=_finite, default=0.0, help="plunge phase φ of (3.1)")
     p.add_argument(
         "--k", type=_positive, default=0.5, help="reduced frequency ωb/U (default: %(default)s)"
@@ -206,18 +216,9 @@ def _add_motion_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--json", action="store_true", help="print one JSON object")
 
 
-DISTRIBUTION = "rom-averaging"  # pyproject.toml's name ("rom" on PyPI is another project)
-
-
 def _version() -> str:
     """The installed distribution's version (and the source it runs from)."""
-    from importlib.metadata import PackageNotFoundError, version
-
-    try:
-        v = version(DISTRIBUTION)
-    except PackageNotFoundError:  # run from a source tree without installing
-        v = "unknown (not installed)"
-    return f"{v} ({Path(__file__).resolve().parent})"
+    return f"{package_version()} ({Path(__file__).resolve().parent})"
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -315,7 +316,12 @@ def build_parser() -> argparse.ArgumentParser:
         "periodic state, its mean lift.",
     )
     _add_polar_args(r)
-    r.add_argument("--model", choices=["oye", "hgm"], default="oye")
+    r.add_argument(
+        "--model",
+        choices=["oye", "hgm"],
+        default="oye",
+        help="oye: Øye (1991); hgm: Hansen, Gaunaa & Madsen (2004) (default: %(default)s)",
+    )
     r.add_argument("--alpha-deg", type=_finite, required=True, help="mean angle of attack α*")
     r.add_argument("--plunge-H", type=_nonnegative, default=0.0, help="plunge amplitude H / b")
     r.add_argument("--plunge-aeff-deg", type=_nonnegative, default=None, help="or its arctan(Hk)")
@@ -365,14 +371,28 @@ def _load_fit(args: argparse.Namespace):
     return load_fit(args.polar, spec, range_name="--fit-range-deg")
 
 
-def _kinematics(args: argparse.Namespace):
-    from .analysis.predict import Kinematics, ROMSettings
-
+def _plunge_H(args: argparse.Namespace) -> float:
+    """The plunge amplitude H of --plunge-H or --plunge-aeff-deg (one of them), after refusing
+    a motion with no amplitude at all: its cycle means are the steady values, which a user who
+    forgot the amplitude would take for a prediction."""
     H = args.plunge_H
     if args.plunge_aeff_deg is not None:
         if H:
             raise ValueError("give --plunge-H or --plunge-aeff-deg, not both")
         H = plunge_amplitude(args.k, args.plunge_aeff_deg)
+    if H == 0 and getattr(args, "pitch_amplitude_deg", 0.0) == 0:
+        pitch = ", --pitch-amplitude-deg" if hasattr(args, "pitch_amplitude_deg") else ""
+        raise ValueError(
+            f"no oscillation: --plunge-aeff-deg, --plunge-H{pitch} are all 0 or not given, so "
+            "every mean would be the steady value; give an amplitude, e.g. --plunge-aeff-deg 5"
+        )
+    return H
+
+
+def _kinematics(args: argparse.Namespace):
+    from .analysis.predict import Kinematics, ROMSettings
+
+    H = _plunge_H(args)
     kin = Kinematics(args.alpha_deg, H, args.pitch_amplitude_deg, args.phase_deg, args.k)
     settings = ROMSettings(
         k_hf=args.khf,
@@ -393,17 +413,26 @@ def _print_record(rec: dict, as_json: bool) -> None:
     clean = {k: (v.tolist() if hasattr(v, "tolist") else v) for k, v in rec.items()}
     if as_json:
         print(json.dumps(clean))
-    else:
-        for k, v in clean.items():
-            print(f"{k:>22s}  {v:.6g}" if isinstance(v, float) else f"{k:>22s}  {v}")
+        return
+    for k, v in clean.items():
+        if isinstance(v, float):
+            print(f"{k:>22s}  {v:.6g}")
+        elif isinstance(v, list) and k == "validity_reasons":  # one reason a line
+            print(f"{k:>22s}  {v[0] if v else '(none)'}")
+            for reason in v[1:]:
+                print(f"{'':>22s}  {reason}")
+        else:
+            print(f"{k:>22s}  {v}")
 
 
 def _cmd_averaged(args: argparse.Namespace) -> int:
     from .analysis.predict import averaged
+    from .analysis.validity import assess
 
     kin, settings = _kinematics(args)  # the motion's checks first: they cost nothing
     fit = _load_fit(args)
     record = averaged(fit, kin, settings, method=args.method)
+    record |= assess(fit, kin, settings, record, method=args.method)
     if args.bootstrap is not None:
         from .analysis.predict import averaged_bands
         from .polars.ensemble import fit_ensemble
@@ -417,31 +446,35 @@ def _cmd_averaged(args: argparse.Namespace) -> int:
         )
         for key, (lo, hi) in averaged_bands(ensemble, kin, settings, method=args.method).items():
             record[f"{key}_lo"], record[f"{key}_hi"] = lo, hi
+    record |= prediction_provenance(fit, settings, args.method, args.polar)
     _print_record(record, args.json)
     return 0
 
 
 def _cmd_simulate(args: argparse.Namespace) -> int:
     from .analysis.predict import simulated
+    from .analysis.validity import finite_validity
 
     kin, settings = _kinematics(args)  # the motion's checks first: they cost nothing
     fit = _load_fit(args)
-    _print_record(simulated(fit, kin, settings, eps=args.eps), args.json)
+    record = simulated(fit, kin, settings, eps=args.eps)
+    record |= finite_validity(kin, record)
+    record |= prediction_provenance(fit, settings, "simulate", args.polar)
+    _print_record(record, args.json)
     return 0
 
 
 def _cmd_reference_model(args: argparse.Namespace) -> int:
     from .numerics.reference_models import reference_plunge
 
-    if args.plunge_aeff_deg is not None and args.plunge_H:
-        raise ValueError("give --plunge-H or --plunge-aeff-deg, not both")
-    if args.plunge_aeff_deg is not None:
-        plunge_amplitude(args.k, args.plunge_aeff_deg)  # its range check
-        a_eff = args.plunge_aeff_deg
-    else:
-        a_eff = math.degrees(math.atan(args.plunge_H * args.k))
+    H = _plunge_H(args)
+    a_eff = args.plunge_aeff_deg
+    if a_eff is None:
+        a_eff = math.degrees(math.atan(H * args.k))
     fit = _load_fit(args)
     record = reference_plunge(args.model, fit, args.alpha_deg, args.k, a_eff, args.tau1_hat)
+    record["tau_c_over_U"] = record["tau_hat"] / 2  # tau_hat is Uτ/b, in half chords
+    record |= prediction_provenance(fit, None, f"reference model {args.model}", args.polar)
     _print_record(record, args.json)
     return 0
 
@@ -573,8 +606,31 @@ def _cmd_derive(args: argparse.Namespace) -> int:
     return 0
 
 
+def _one_line_warning(message, category, filename, lineno, file=None, line=None) -> None:
+    """Warnings as ``rom: warning: …`` on one line (not Python's source line)."""
+    print(f"rom: warning: {message}", file=sys.stderr if file is None else file)
+
+
 def main(argv: list[str] | None = None) -> int:
+    import warnings
+
     args = build_parser().parse_args(argv)
+    shown = warnings.showwarning
+    warnings.showwarning = _one_line_warning
+    try:
+        return _run(args)
+    except BrokenPipeError:
+        # the reader closed the pipe (rom fit --json | head): nothing more to say; stdout is
+        # pointed at /dev/null so that the interpreter's flush at exit is silent too
+        import os
+
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 1
+    finally:
+        warnings.showwarning = shown
+
+
+def _run(args: argparse.Namespace) -> int:
     try:
         if args.command == "derive":
             return _cmd_derive(args)

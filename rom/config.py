@@ -25,6 +25,7 @@ __all__ = [
     "grid_note",
     "typed_overrides",
     "schema_problem",
+    "regime_case_name",
 ]
 
 
@@ -186,6 +187,11 @@ def _polar_range(spec: Mapping, base: Path, name: str) -> tuple[float, float]:
     return max(lo, lo_fit), min(hi, hi_fit)
 
 
+def regime_case_name(case: Mapping) -> str:
+    """The file stem of a regime case (``cfd.regime``): ``a16_k0.25_aeff5``."""
+    return f"a{case['alpha_star_deg']:g}_k{case['k']:g}_aeff{case['a_eff_deg']:g}"
+
+
 def check_config(config: Mapping, base: Path | str = ".") -> dict[str, tuple[float, float]]:
     """Checks beyond the schema: names, files, tools, and that every oscillation stays on the
     polar.  Returns the α range (degrees) each active polar set's fit will cover, which
@@ -255,6 +261,17 @@ def check_config(config: Mapping, base: Path | str = ".") -> dict[str, tuple[flo
                 "solution to start the branch from (up: up_from_deg; down: the top angle); "
                 "add them there"
             )
+    regime = cfd.get("regime") or []
+    missing = sorted({c["alpha_star_deg"] for c in regime} - set(cfd["static_alpha_deg"]))
+    if missing:
+        raise ConfigError(
+            f"cfd.regime: α* {missing} deg not in cfd.static_alpha_deg, so no static solution "
+            "to start those plunging cases from; add them there or drop the cases"
+        )
+    named = [regime_case_name(c) for c in regime]
+    twice = sorted({n for n in named if named.count(n) > 1})
+    if twice:
+        raise ConfigError(f"cfd.regime: {', '.join(twice)} listed twice; keep one of each")
     ref = cfd.get("reference")
     if not cfd["enabled"] and ref is not None and not (base / ref).is_dir():
         raise ConfigError(

@@ -76,7 +76,10 @@ def downstream_of_fit(ps=PS):
 BRANCH_POLARS = Path(__file__).resolve().parents[1] / "cfd_cases/reference/coarse/branches"
 BRANCHES_COMMITTED = all((BRANCH_POLARS / f"polar_{d}.csv").exists() for d in ("up", "down"))
 VALIDATION = {"plunge_validation"} | ({"branch_validation"} if BRANCHES_COMMITTED else set())
-ROM = downstream_of_tables(*TABLES) | VALIDATION
+# the regime sweep's committed case (.test/config: cfd.regime): its validation reads the ROM's
+# constants, its figures draw its tables
+REGIME = {"regime_validation", "regime_figures"}
+ROM = downstream_of_tables(*TABLES) | VALIDATION | REGIME
 GRID = downstream_of_tables("plunge", "pitch", "added_mass")  # Fig. 7 spans the polar's range
 LESP_KINEMATICS = {f"lesp[ps={PS}]", f"figure[ps={PS}, fig=fig12]"}
 NOTHING: set[str] = set()
@@ -120,6 +123,7 @@ EXPECTED = {
     "verification.quick": {"verification", "verification_figure"},
     # the URANS kinematics of the theory curve; the campaign's keys while it is off: nothing
     "cfd.convergence": {"report_page"},  # dropping the study: the page loses its table
+    "cfd.regime": {"report_page"},  # dropping the sweep: the page loses its tables, figures
     "cfd.k": VALIDATION,
     "cfd.a_eff_deg": VALIDATION,
     **{
@@ -152,6 +156,7 @@ for key in [k for k in EXPECTED if k.startswith(("kinematics.", "rom."))]:
 # of the jobs that make them is
 PAGE_SOURCES = ("derive", "figure[", "verification", "plunge_validation", "mesh_sensitivity")
 PAGE_SOURCES += ("plunge_convergence", "branch_validation", "static_hysteresis_figure")
+PAGE_SOURCES += ("regime_validation", "regime_figures")
 
 
 def with_front_page(jobs: set[str]) -> set[str]:
@@ -249,6 +254,7 @@ def test_a_plot_change_reruns_figures_only(built):
         "verification_figure",
         "mesh_sensitivity_figure",
         "plunge_validation",
+        "regime_figures",
         "report_page",
     } | ({"static_hysteresis_figure"} if BRANCHES_COMMITTED else set())
 

@@ -53,7 +53,8 @@ def test_the_vocabularies_are_the_engines_and_the_schemas():
 
 
 def test_the_command_line_defaults_are_the_constants_defaults():
-    args = build_parser().parse_args(["averaged", "--polar", "p.csv", "--alpha-deg", "5"])
+    argv = ["averaged", "--polar", "p.csv", "--alpha-deg", "5", "--plunge-aeff-deg", "5"]
+    args = build_parser().parse_args(argv)
     from rom.cli import _kinematics
 
     _, settings = _kinematics(args)

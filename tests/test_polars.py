@@ -112,7 +112,7 @@ def test_oscillation_outside_the_polar_and_lift_above_potential_flow_are_refused
     proc = cli("averaged", "--polar", FIX / "good.csv", "--alpha-deg", 18, "--plunge-aeff-deg", 5)
     assert (
         proc.returncode == 2
-        and "outside the polar's range" in proc.stderr
+        and "outside the fitted angles" in proc.stderr
         and "13..23" in proc.stderr
     )
     proc = cli(
@@ -408,3 +408,32 @@ def test_the_fit_flag_of_the_command_line(tmp_path):
         [*base, "--polar", sheldahl, "--fit", "weighted"], capture_output=True, text=True
     )
     assert bad.returncode == 2 and "cl_std" in bad.stderr
+
+
+@pytest.mark.parametrize("alpha0", [0.0, -2.0])
+def test_the_zero_lift_slope_is_the_slope_of_the_linear_range(alpha0):
+    """C_L = 0.1 (α − α0) per degree up to 8°, then flat: 0.1·180/π per radian at zero lift,
+    however the curve bends past the linear range."""
+    from rom.polars.polar import zero_lift_slope
+
+    a = np.arange(-10.0, 21.0)
+    cl = np.clip(0.1 * (a - alpha0), -0.8, 0.8)
+    assert zero_lift_slope(a, cl) == pytest.approx(0.1 * 180 / np.pi, rel=1e-12)
+    assert zero_lift_slope(a, np.abs(cl) + 0.1) is None  # no zero lift: nothing to judge
+
+
+@pytest.mark.parametrize(
+    "factor,ok", [(1 / 3.2, False), (1 / 2.8, True), (2.8, True), (3.2, False)]
+)
+def test_a_lift_slope_beyond_three_times_two_pi_either_way_is_refused(tmp_path, factor, ok):
+    a = np.arange(0.0, 16.0)
+    slope = factor * 2 * np.pi * np.pi / 180  # per degree
+    path = tmp_path / "p.csv"
+    path.write_text(
+        "alpha_deg,cl,cd\n" + "".join(f"{x:g},{slope * x:.6f},0.01\n" for x in a)
+    )
+    if ok:
+        read_polar(path)
+    else:
+        with pytest.raises(PolarError, match="look like (radians|degrees)"):
+            read_polar(path)

@@ -64,3 +64,6 @@ cfd:
   branches:
     alpha_deg: [14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25]
     up_from_deg: 13
+  # one committed case of the regime sweep: its validation is in the DAG the tests probe
+  regime:
+    - {alpha_star_deg: 12, k: 0.25, a_eff_deg: 5}

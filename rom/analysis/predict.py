@@ -4,7 +4,7 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -25,6 +25,7 @@ __all__ = [
     "ROMSettings",
     "averaged",
     "averaged_bands",
+    "averaged_each",
     "simulated",
     "BANDED",
 ]
@@ -200,6 +201,53 @@ def averaged(
         "k_S": out(fit.ks(alpha)),
         "cd_friction": fit.cd_friction,
     }
+
+
+# the cycle means of a record (what :func:`averaged_each` fills with NaN where refused)
+MEANS = ("CL_s", "CL_mean", "CD_s", "CD_mean", "chi_T", "xs_0", "xs_mean")
+
+
+def averaged_each(fit, kin: Kinematics, settings: ROMSettings | None = None, **kwargs):
+    """:func:`averaged` over ``kin.alpha_deg`` that refuses angles, not the whole grid.
+
+    Every angle at once; where that is refused (the oscillation leaves the polar, Kirchhoff's
+    x0 is undefined on part of it, the harmonic balance does not settle), angle by angle.
+    Returns ``(record, refused)``: the record with ``NaN`` in its means (:data:`MEANS`) at a
+    refused angle (``None`` for a single α* that is refused), and per angle the reason, or
+    ``None`` where it was not refused.
+    """
+    from ..polars.polar import PolarError
+
+    refusals = (PolarError, ValueError, ArithmeticError)
+    if np.ndim(kin.alpha_deg) == 0:
+        try:
+            return averaged(fit, kin, settings, **kwargs), [None]
+        except refusals as err:
+            return None, [str(err)]
+    try:
+        return averaged(fit, kin, settings, **kwargs), [None] * np.size(kin.alpha_deg)
+    except refusals:
+        pass
+    alphas = np.asarray(kin.alpha_deg, float)
+    rows, refused = [], []
+    for a in alphas:
+        try:
+            rows.append(averaged(fit, replace(kin, alpha_deg=float(a)), settings, **kwargs))
+            refused.append(None)
+        except refusals as err:
+            rows.append(None)
+            refused.append(str(err))
+    good = next((r for r in rows if r is not None), None)
+    if good is None:
+        nan = np.full(alphas.shape, np.nan)
+        return {"alpha_deg": alphas, **{k: nan for k in MEANS}}, refused
+    record = {k: (np.asarray(v) if k == "alpha_deg" else v) for k, v in good.items()}
+    record["alpha_deg"] = alphas
+    for key in MEANS:
+        if good.get(key) is None:
+            continue
+        record[key] = np.array([np.nan if r is None else r[key] for r in rows], dtype=float)
+    return record, refused
 
 
 # the keys of :func:`averaged` that get a band over an ensemble of fits (ΔC̄_L = C̄_L − C_L,s

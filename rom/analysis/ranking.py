@@ -39,18 +39,23 @@ def cross_validation_folds(n: int) -> list[np.ndarray]:
     return [np.arange(0, n, 2), np.arange(1, n, 2)]
 
 
-def cross_validated_lag(table: pd.DataFrame, lagged: list[list]) -> pd.DataFrame:
+def cross_validated_lag(
+    table: pd.DataFrame, lagged: list[list], folds: list[np.ndarray] | None = None
+) -> pd.DataFrame:
     """The stall-aware ROM on the points (``kirchhoff_pchip``) with its separation lag τ̂₁
     fitted, not taken from the paper: each fold's cases are predicted with the τ̂₁ of
     :data:`SEPARATION_LAG_GRID` that minimises the RMS error of ΔC̄_L over the *other* fold
     (:func:`cross_validation_folds`), so that no case is scored by a constant fitted to it.
     ``lagged[i][j]``: case i's (record, CPU ms) at the grid's j-th lag.  Adds the model's
-    columns (suffix :data:`CROSS_VALIDATED`) and ``tau1_hat_cv``, the lag each case used."""
+    columns (suffix :data:`CROSS_VALIDATED`) and ``tau1_hat_cv``, the lag each case used.
+    ``folds``: the row indices of each fold (default :func:`cross_validation_folds`; e.g. one
+    fold per regime of (k, A_eff), each predicted with the lag fitted on all the others)."""
     urans = table["dCL_cfd"].to_numpy()
     error = np.array([[_lift(r) for r, _ in case] for case in lagged]) - urans[:, None]
     chosen = np.empty(len(table), dtype=int)
-    folds = cross_validation_folds(len(table))
-    for fold, other in ((folds[0], folds[1]), (folds[1], folds[0])):
+    folds = cross_validation_folds(len(table)) if folds is None else folds
+    for fold in folds:
+        other = np.setdiff1d(np.arange(len(table)), fold)
         chosen[fold] = int(np.argmin(np.sqrt(np.mean(error[other] ** 2, axis=0))))
     cols = [model_columns(CROSS_VALIDATED, *lagged[i][j]) for i, j in enumerate(chosen)]
     out = pd.concat([table, pd.DataFrame(cols, index=table.index)], axis=1)
@@ -163,7 +168,12 @@ def model_columns(name: str, record: Mapping, cpu_ms: float) -> dict[str, float]
     return out
 
 
-def model_ranking(table: pd.DataFrame, small: float = 0.02, small_drag: float = 0.002):
+def model_ranking(
+    table: pd.DataFrame,
+    small: float = 0.02,
+    small_drag: float = 0.002,
+    fitted: Mapping[str, str] | None = None,
+):
     """Every model against the URANS sweep: the RMS and largest error of its mean-lift change
     ΔC̄_L, of C̄_L itself and of its drag change ΔC̄_D, the cases whose sign agrees (cases with
     |ΔC̄_L,URANS| < ``small``, |ΔC̄_D,URANS| < ``small_drag`` left out of the count), and for a
@@ -173,7 +183,9 @@ def model_ranking(table: pd.DataFrame, small: float = 0.02, small_drag: float = 
     a table lacks (a model of lift alone has no drag) are NaN.  The constants come from the
     paper (the ROM's) and the models' publications (Øye's, HGM's); the one model with a constant
     fitted to these URANS cases fits it on one half and is scored on the other
-    (``fitted_to_urans``, :data:`FITTED`).  All use the URANS static polar."""
+    (``fitted_to_urans``, :data:`FITTED`, or ``fitted`` where its folds are others).  All use
+    the URANS static polar."""
+    fitted = FITTED if fitted is None else fitted
     urans = table["dCL_cfd"].to_numpy()
     signed = np.abs(urans) >= small
     rows = []
@@ -187,7 +199,7 @@ def model_ranking(table: pd.DataFrame, small: float = 0.02, small_drag: float = 
             "model": model,
             "lift_curve": curve,
             "column": col,
-            "fitted_to_urans": FITTED.get(col, "nothing"),
+            "fitted_to_urans": fitted.get(col, "nothing"),
             "cases": len(err),
             "rms_dCL": _rms(err),
             "max_abs_dCL": float(np.abs(err).max()),

@@ -15,8 +15,10 @@ import pandas as pd
 from ..config import ConfigError, alpha_grid
 from ..parameters import plunge_amplitude
 from ..polars.ensemble import FitEnsemble, fit_ensemble
-from ..polars.fits import PolarFit
-from .predict import Kinematics, ROMSettings, averaged, averaged_bands
+from ..polars.fits import PolarFit, through_points
+from .predict import Kinematics, ROMSettings, averaged, averaged_bands, averaged_each
+from .provenance import prediction_provenance
+from .validity import assess
 
 __all__ = [
     "plunge_kinematics",
@@ -28,7 +30,40 @@ __all__ = [
     "PREDICTION_TABLES",
     "cfd_theory_curve",
     "prediction_ensemble",
+    "stall_aware_means",
+    "STALL_AWARE",
+    "VERDICT_COLUMNS",
+    "table_provenance",
 ]
+
+# the validated route beside the paper's series in every table: the stall-aware ROM
+# (Kirchhoff's lift (4.15) at the lagged separation x_s) averaged at finite amplitude on PCHIP
+# through the polar's points, with the configured (by default the paper's) τ̂₁ = 2, the best
+# model of the URANS ranking fitted to nothing (model_ranking.csv: RMS ΔC̄_L 0.082 on the
+# coarse sweep's branch polar, Øye's 0.077); the cross-validated τ̂₁ is not used: its folds
+# are the very cases it is scored on
+STALL_AWARE = {"stall_model": "kirchhoff", "method": "finite", "fit": "pchip"}
+# the verdict on the paper's series (rom.analysis.validity), a column each
+VERDICT_COLUMNS = (
+    "validity",
+    "validity_CL",
+    "validity_CD",
+    "validity_xs",
+    "validity_reasons",
+    "series_truncation_dCL",
+    "series_truncation_dCD",
+    "series_truncation_dxs",
+)
+# the verdict columns of the drag-only tables (pitching's χ_T, Figs 6 and 8)
+DRAG_VERDICT_COLUMNS = ("validity_CD", "validity_reasons", "series_truncation_dCD")
+
+
+def stall_aware_means(fit: PolarFit, kin: Kinematics, config: Mapping) -> dict:
+    """The cycle means of the validated route (:data:`STALL_AWARE`) for ``kin``: a record of
+    :func:`rom.analysis.predict.averaged`, ``NaN`` at an angle it refuses."""
+    settings = settings_from_config(config, suction="alpha", stall_model="kirchhoff")
+    record, _ = averaged_each(through_points(fit), kin, settings, method="finite")
+    return record
 
 
 def plunge_kinematics(config: Mapping, alpha_deg) -> Kinematics:
@@ -63,6 +98,10 @@ def plunge_table(
     χ_T variants of Fig. 5(b): total with k_S(α) ((5.14) + (5.18)); (5.14) alone (k_S at α*, no
     k_S-derivatives); no suction (k_S = 0); full suction (k_S = 2π).
 
+    The verdict on the series (:data:`VERDICT_COLUMNS`, :mod:`rom.analysis.validity`) and the
+    validated route's means beside it (``CL_mean_stall_aware``, ``CD_mean_stall_aware``,
+    ``xs_mean_stall_aware``, ``chi_T_stall_aware``: :data:`STALL_AWARE`).
+
     With an ``ensemble`` of fits (default: the config's ``uncertainty`` block, see
     :func:`prediction_ensemble`), the band of C_L,s, k_S, C̄_L, ΔC̄_L = C̄_L − C_L,s, x̄_s and the
     total χ_T over its members that have a C″_L,s, as ``<column>_lo`` / ``<column>_hi`` (each
@@ -70,7 +109,8 @@ def plunge_table(
     """
     grid = alpha_grid(config)
     kin = plunge_kinematics(config, grid)
-    total = averaged(fit, kin, settings_from_config(config, suction="alpha"), formulas)
+    series = settings_from_config(config, suction="alpha")
+    total = averaged(fit, kin, series, formulas)
     table = pd.DataFrame(
         {
             "alpha_deg": grid,
@@ -94,6 +134,14 @@ def plunge_table(
         settings = settings_from_config(config, suction="constant", k_S_constant=ks)
         res = averaged(fit, kin, settings, formulas)
         table[col] = res["chi_T"]
+    verdict = assess(fit, kin, series, total)
+    for col in VERDICT_COLUMNS:
+        table[col] = verdict[col]
+    stall = stall_aware_means(fit, kin, config)
+    for col in ("CL_mean", "CD_mean", "xs_mean"):
+        table[f"{col}_stall_aware"] = stall[col]
+    table["chi_T_stall_aware"] = stall["chi_T"]
+    table["tau1_hat_stall_aware"] = config["rom"]["tau1_hat"]
     if ensemble is None:
         ensemble = prediction_ensemble(fit, config)
     if ensemble is not None:
@@ -120,7 +168,18 @@ def pitch_table(fit: PolarFit, config: Mapping, formulas=None) -> pd.DataFrame:
             settings = settings_from_config(config, hinge_a=a, k_alphadot=None)
             res = averaged(fit, kin, settings, formulas)
             chi = -(res["CD_mean"] - res["CD_s"]) / (np.radians(amp) ** 2 / 4)
-            rows.append(pd.DataFrame({"alpha_deg": grid, "k": k, "hinge_a": a, "chi_T": chi}))
+            verdict = assess(fit, kin, settings, res)
+            rows.append(
+                pd.DataFrame(
+                    {
+                        "alpha_deg": grid,
+                        "k": k,
+                        "hinge_a": a,
+                        "chi_T": chi,
+                        **{c: verdict[c] for c in DRAG_VERDICT_COLUMNS},
+                    }
+                )
+            )
     return pd.concat(rows, ignore_index=True)
 
 
@@ -136,10 +195,22 @@ def added_mass_table(fit: PolarFit, config: Mapping, formulas=None) -> pd.DataFr
     rows = []
     for k in kin_cfg["added_mass_k"]:
         kin = Kinematics(grid, pitch_amplitude_deg=amp, k=k)
-        zero = averaged(fit, kin, settings_from_config(config, tau_v_hat=0.0), formulas)
+        algebraic = settings_from_config(config, tau_v_hat=0.0)
+        zero = averaged(fit, kin, algebraic, formulas)
         lag = averaged(fit, kin, settings_from_config(config, tau_v_hat=None), formulas)
         chi = -(zero["CD_mean"] - lag["CD_mean"]) / (np.radians(amp) ** 2 / 4)
-        rows.append(pd.DataFrame({"alpha_deg": grid, "k": k, "chi_T_added_mass": chi}))
+        # the verdict on the algebraic law's mean drag: the lagged law's shares its terms
+        verdict = assess(fit, kin, algebraic, zero)
+        rows.append(
+            pd.DataFrame(
+                {
+                    "alpha_deg": grid,
+                    "k": k,
+                    "chi_T_added_mass": chi,
+                    **{c: verdict[c] for c in DRAG_VERDICT_COLUMNS},
+                }
+            )
+        )
     return pd.concat(rows, ignore_index=True)
 
 
@@ -147,13 +218,18 @@ def separation_table(
     fit: PolarFit, config: Mapping, formulas=None, step_deg: float = 0.25
 ) -> pd.DataFrame:
     """Kirchhoff's x0 and the mean separation x̄_s of plunging at the configured k and A_eff
-    (Fig. 7), over the fitted polar's range less the amplitude, every ``step_deg``."""
+    (Fig. 7), over the fitted polar's range less the amplitude, every ``step_deg``: the
+    series with its verdict (``validity_xs``, ``series_truncation_dxs``) and the validated
+    route's (``xs_mean_stall_aware``)."""
     kin = plunge_kinematics(config, 0.0)
     # A_eff through degrees and back, as Fig. 7 always took it: the same grid to the last bit
     margin = np.radians(float(np.degrees(kin.a_eff)))
     a = np.arange(fit.alpha_min + margin, fit.alpha_max - margin + 1e-12, np.radians(step_deg))
     deg = np.degrees(a)
-    res = averaged(fit, plunge_kinematics(config, deg), settings_from_config(config), formulas)
+    kin_grid = plunge_kinematics(config, deg)
+    settings = settings_from_config(config)
+    res = averaged(fit, kin_grid, settings, formulas)
+    verdict = assess(fit, kin_grid, settings, res)
     return pd.DataFrame(
         {
             "alpha_deg": deg,
@@ -162,8 +238,42 @@ def separation_table(
             "xs_mean": res["xs_mean"],
             "k": kin.k,
             "a_eff_deg": np.degrees(kin.a_eff),
+            "validity_xs": verdict["validity_xs"],
+            "series_truncation_dxs": verdict["series_truncation_dxs"],
+            "xs_mean_stall_aware": stall_aware_means(fit, kin_grid, config)["xs_mean"],
+            "tau1_hat_stall_aware": config["rom"]["tau1_hat"],
         }
     )
+
+
+def table_provenance(fit: PolarFit, config: Mapping, name: str, fit_file=None) -> dict:
+    """How the prediction table ``name`` was made (its ``.provenance.json`` sidecar): the
+    paper's series with the configured ROM, and for the plunging and separation tables the
+    validated route beside it (:data:`STALL_AWARE`), each with the fit and package version,
+    and the columns of the series' verdict."""
+    settings = settings_from_config(config)
+    out = {
+        "table": name,
+        "series": prediction_provenance(fit, settings, "series", None, fit_file),
+    }
+    if name in ("plunge", "separation"):
+        stall = settings_from_config(config, suction="alpha", stall_model="kirchhoff")
+        out["stall_aware"] = {
+            "columns": "*_stall_aware",
+            **prediction_provenance(through_points(fit), stall, "finite", None, fit_file),
+        }
+    columns = {
+        "plunge": VERDICT_COLUMNS,
+        "separation": ("validity_xs", "series_truncation_dxs"),
+        "pitch": DRAG_VERDICT_COLUMNS,
+        "added_mass": DRAG_VERDICT_COLUMNS,
+    }
+    out["verdict"] = {
+        "columns": list(columns[name]),
+        "of": "series",
+        "module": "rom.analysis.validity",
+    }
+    return out
 
 
 PREDICTION_TABLES = {  # the workflow's prediction rule: table name -> builder

@@ -17,7 +17,7 @@ from cfd_cases.results import PlungeResult
 from ..numerics.reference_models import oye_plunge, reference_plunge
 from ..polars import Polar, PolarError, read_polar
 from ..polars.ensemble import FitEnsemble
-from ..polars.fits import PchipCurve, fit_polar
+from ..polars.fits import PchipCurve, fit_polar, through_points
 from .predict import Kinematics, averaged, averaged_bands, simulated
 from .ranking import SEPARATION_LAG_GRID, cross_validated_lag, model_columns, model_ranking
 from .tables import prediction_ensemble, settings_from_config
@@ -32,6 +32,7 @@ def plunge_validation(
     config: Mapping,
     formulas=None,
     ensemble: FitEnsemble | None = None,
+    folds_by=None,
 ):
     """Theory on the CFD static polar against the CFD plunging means (§6, Figs 9b and 14).
 
@@ -53,6 +54,10 @@ def plunge_validation(
     ``dCL_kirchhoff_pchip``, ``dCL_oye_pchip``: over every member, PCHIP and splines alike, so
     that the band holds the choice of fit as well as the scatter of the points).  Returns the
     table, the fit and the ensemble (``None`` without one).
+
+    ``folds_by``: a function of a case giving its fold of the separation lag's
+    cross-validation (default: two folds of alternate α*); the lag of each fold's cases is
+    fitted on all the other folds.
     """
     polar = read_polar(polar_csv, mirror=True)
     fit = fit_polar(polar.window(-30, 30))
@@ -61,7 +66,7 @@ def plunge_validation(
     weighted = None if polar.cl_std is None else fit_polar(polar.window(-30, 30), fit="weighted")
     # the ROM on the polar's own points: its lift curve (and with it Kirchhoff's x0) by PCHIP,
     # the spline's k_S; for the finite-amplitude averaging, which needs no C″_L,s
-    on_points = replace(fit, cl_spline=points.interpolant)
+    on_points = through_points(fit)
     if ensemble is None:
         ensemble = prediction_ensemble(fit, config, needs_curvature=False)
     rows, lagged = [], []
@@ -143,8 +148,14 @@ def plunge_validation(
             }
         )
     table = pd.DataFrame(rows)
-    if len(rows) >= 2:
+    if folds_by is None and len(rows) >= 2:
         table = cross_validated_lag(table, lagged)
+    elif folds_by is not None:
+        keys = [folds_by(p) for p in plunges]
+        groups = list(dict.fromkeys(keys))
+        if len(groups) >= 2:
+            folds = [np.flatnonzero([k == g for k in keys]) for g in groups]
+            table = cross_validated_lag(table, lagged, folds)
     if ensemble is not None:
         table = pd.concat([table, _bands(ensemble, plunges, config, formulas)], axis=1)
     return table, fit, ensemble

@@ -17,7 +17,39 @@ __all__ = [
     "draw_band",
     "band_yerr",
     "fit_axis_to_values",
+    "shade_validity",
+    "stall_aware_label",
 ]
+
+
+def stall_aware_label(table) -> str:
+    """The legend of the validated route's curve, with the τ̂₁ its table was computed with."""
+    tau = float(table["tau1_hat_stall_aware"].iloc[0])
+    return rf"stall-aware ROM at finite amplitude (PCHIP, $\hat\tau_1$ = {tau:g})"
+
+
+def shade_validity(ax, x, levels) -> None:
+    """Shade the α* where the paper's series is not valid (``levels``: the table's verdict
+    column, :mod:`rom.analysis.validity`): hatched grey where ``invalid``, light where
+    ``caution``; each shaded span reaches half a grid step either side of its angles."""
+    x = np.asarray(x, dtype=float)
+    levels = np.asarray(levels, dtype=object)
+    for level, style in (
+        ("invalid", {"color": "0.55", "alpha": 0.25, "hatch": "//", "label": "series invalid"}),
+        ("caution", {"color": "0.8", "alpha": 0.25, "label": "series: caution"}),
+    ):
+        where = levels == level
+        if where.any():
+            ax.fill_between(
+                x,
+                0,
+                1,
+                where=where,
+                step="mid",
+                transform=ax.get_xaxis_transform(),
+                lw=0,
+                **style,
+            )
 
 
 def save(fig: plt.Figure, stem: Path) -> list[Path]:

@@ -13,6 +13,8 @@ from .common import (
     fit_axis_to_values,
     has_band,
     polar_label,
+    shade_validity,
+    stall_aware_label,
 )
 
 __all__ = [
@@ -103,17 +105,31 @@ def fig5a_static(fit, table: pd.DataFrame | None = None) -> plt.Figure:
 
 def fig7_separation(table: pd.DataFrame, fit) -> plt.Figure:
     """Fig. 7: Kirchhoff's x0(α) and the mean separation x̄_s under plunging
-    (:func:`rom.analysis.tables.separation_table`)."""
+    (:func:`rom.analysis.tables.separation_table`): the paper's series (shaded where its
+    verdict is not ``valid``; drawn only inside the chord, where x̄_s can lie) and the
+    stall-aware ROM at finite amplitude."""
     deg = table["alpha_deg"].to_numpy()
     a_eff, k = float(table["a_eff_deg"].iloc[0]), float(table["k"].iloc[0])
     fig, ax = plt.subplots(figsize=(7, 4.2))
+    if "validity_xs" in table:
+        shade_validity(ax, deg, table["validity_xs"])
     ax.plot(deg, table["x0"], "k-", label=r"$x_0(\alpha)$ (5.21)")
+    series = table["xs_mean"].to_numpy(dtype=float)
     ax.plot(
         deg,
-        np.clip(table["xs_mean"], -0.2, 1.2),
+        np.where((series >= 0) & (series <= 1), series, np.nan),
         "tab:blue",
-        label=rf"$\bar x_s$, plunging, $A_{{eff}}$ = {a_eff:.3g}°, $k$ = {k:g}",
+        label=rf"$\bar x_s$, plunging, $A_{{eff}}$ = {a_eff:.3g}°, $k$ = {k:g} "
+        r"(series, O($\epsilon^2$))",
     )
+    if "xs_mean_stall_aware" in table:
+        ax.plot(
+            deg,
+            table["xs_mean_stall_aware"],
+            color="tab:purple",
+            lw=1.4,
+            label=rf"$\bar x_s$, {stall_aware_label(table)}",
+        )
     clipped = table["x0_clipped"].to_numpy().astype(bool)
     if clipped.any():
         ax.plot(
@@ -124,27 +140,40 @@ def fig7_separation(table: pd.DataFrame, fit) -> plt.Figure:
             ms=3,
             label="x0 clipped to [0, 1]",
         )
+    ax.set_ylim(-0.05, 1.05)
     ax.set_xlabel(r"$\alpha^*$ (deg)")
     ax.set_ylabel("separation point / chord")
     ax.set_title(f"Steady and mean separation point, {polar_label(fit)}")
-    ax.legend(fontsize=8)
+    ax.legend(fontsize=7, loc="lower center")  # the curves leave the middle free
     ax.grid(alpha=0.3)
     return fig
 
 
 def fig5b_thrust(table: pd.DataFrame, title: str = "") -> plt.Figure:
-    """Fig. 5(b): χ_T of plunging vs α*: total, (5.14) alone, no suction, full suction."""
+    """Fig. 5(b): χ_T of plunging vs α*: total, (5.14) alone, no suction, full suction (the
+    series, shaded where its drag verdict is not ``valid``), and the stall-aware ROM at finite
+    amplitude."""
     fig, ax = plt.subplots(figsize=(7, 4.2))
     a = table["alpha_deg"]
+    if "validity_CD" in table:
+        shade_validity(ax, a, table["validity_CD"])
     ax.plot(a, table["chi_T_total"], "k-", lw=1.8, label=r"total, $k_S(\alpha)$: (5.14)+(5.18)")
     ax.plot(a, table["chi_T_5_14"], "tab:blue", label=r"(5.14), no $k_S$-derivatives")
     ax.plot(a, table["chi_T_no_suction"], "tab:orange", label=r"no suction, $k_S=0$")
     ax.plot(a, table["chi_T_full_suction"], "tab:green", label=r"full suction, $k_S=2\pi$")
+    if "chi_T_stall_aware" in table:
+        ax.plot(
+            a,
+            table["chi_T_stall_aware"],
+            color="tab:purple",
+            lw=1.4,
+            label=stall_aware_label(table),
+        )
     ax.axhline(0, color="grey", lw=0.8)
     ax.set_xlabel(r"$\alpha^*$ (deg)")
     ax.set_ylabel(r"$\chi_T$ (> 0: thrust)")
     ax.set_title(f"Thrust control parameter of plunging{title}")
-    ax.legend(fontsize=8)
+    ax.legend(fontsize=7, loc="lower right")  # past stall the curves stay above it
     ax.grid(alpha=0.3)
     return fig
 
@@ -189,8 +218,12 @@ def fig8_added_mass(table: pd.DataFrame, title: str = "") -> plt.Figure:
 
 
 def fig9a_mean_lift(fit, table: pd.DataFrame, cfd: pd.DataFrame | None = None) -> plt.Figure:
-    """Fig. 9(a): the steady lift curve and the mean lift of plunging (theory, and CFD if any)."""
+    """Fig. 9(a): the steady lift curve and the mean lift of plunging: the paper's series
+    (shaded where its lift verdict is not ``valid``), the stall-aware ROM at finite amplitude,
+    and CFD if any."""
     fig, ax = plt.subplots(figsize=(7, 4.2))
+    if "validity_CL" in table:
+        shade_validity(ax, table["alpha_deg"], table["validity_CL"])
     a = np.radians(table["alpha_deg"].to_numpy())
     ax.plot(table["alpha_deg"], fit.cl(a), "k-", label=r"steady $C_{L,s}$ (smoothing spline)")
     # the polar's own points in the plotted range: how far the smoothed curve departs from them
@@ -211,6 +244,15 @@ def fig9a_mean_lift(fit, table: pd.DataFrame, cfd: pd.DataFrame | None = None) -
     )
     draw_band(ax, table["alpha_deg"], table, "CL_mean", "tab:blue", rf"$\bar C_L$, {band_label()}")
     shown = [fit.polar.cl[shown], table["CL_mean"]]
+    if "CL_mean_stall_aware" in table:
+        ax.plot(
+            table["alpha_deg"],
+            table["CL_mean_stall_aware"],
+            color="tab:purple",
+            lw=1.4,
+            label=rf"mean $\bar C_L$, {stall_aware_label(table)}",
+        )
+        shown.append(table["CL_mean_stall_aware"])
     if cfd is not None and len(cfd):
         ax.plot(cfd["alpha_deg"], cfd["CL_mean"], "o", color="tab:red", label="URANS plunging")
         shown.append(cfd["CL_mean"])

@@ -18,6 +18,8 @@ __all__ = [
     "fig12_lesp_cfd",
     "fig_mesh_sensitivity",
     "fig_static_hysteresis",
+    "regime_lift_change",
+    "regime_error_map",
 ]
 
 
@@ -251,5 +253,87 @@ def fig_static_hysteresis(campaign, up, down, branch_deg: list[float]) -> plt.Fi
         ax.grid(alpha=0.3)
     axes[0].legend(fontsize=8)
     fig.suptitle("Static URANS polar past stall: the two branches")
+    fig.tight_layout()
+    return fig
+
+
+# the models the regime figures draw: column of the regime table, legend, marker
+REGIME_MODELS = (
+    ("dCL_theory", "theory (5.13), spline", "s"),
+    ("dCL_kirchhoff_pchip", "stall-aware ROM, PCHIP, paper's τ̂₁", "o"),
+    ("dCL_kirchhoff_pchip_cv", "stall-aware ROM, PCHIP, τ̂₁ from the other regimes", "D"),
+    ("dCL_oye_pchip", "Øye (1991), PCHIP", "^"),
+    ("dCL_hgm_pchip", "Hansen–Gaunaa–Madsen (2004), PCHIP", "v"),
+    ("dCL_quasi_steady_polar", "quasi-steady polar", "x"),
+)
+
+
+def regime_lift_change(table: pd.DataFrame) -> plt.Figure:
+    """ΔC̄_L against α* for each regime of (k, A_eff): the URANS (black) and the models on the
+    URANS polar (:func:`rom.analysis.regimes.regime_validation`), one panel a regime."""
+    scored = table[table["scored"].astype(bool)]
+    regimes = list(dict.fromkeys(scored["regime"]))
+    n = max(len(regimes), 1)
+    cols = min(n, 3)
+    rows = -(-n // cols)
+    fig, axes = plt.subplots(rows, cols, figsize=(4.2 * cols, 3.4 * rows), squeeze=False)
+    span = (scored["alpha_star_deg"].min() - 1, scored["alpha_star_deg"].max() + 1)
+    for ax, regime in zip(axes.flat, regimes, strict=False):
+        g = scored[scored["regime"] == regime].sort_values("alpha_star_deg")
+        x = g["alpha_star_deg"]
+        for col, label, marker in REGIME_MODELS:
+            if col in g and g[col].notna().any():
+                ax.plot(x, g[col], marker=marker, ms=4, lw=0.9, label=label)
+        ax.plot(x, g["dCL_cfd"], "k*", ms=9, label="URANS", zorder=5)
+        ax.axhline(0, color="grey", lw=0.7)
+        ax.set_title(regime, fontsize=10)
+        ax.set_xlim(*span)  # every panel on the same α* axis
+        ax.set_xlabel(r"$\alpha^*$ (deg)")
+        ax.set_ylabel(r"$\Delta\bar C_L$")
+        ax.grid(alpha=0.3)
+    for ax in list(axes.flat)[len(regimes) :]:
+        ax.axis("off")
+    handles, labels = axes.flat[0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="lower center", ncol=4, fontsize=7, frameon=False)
+    fig.suptitle("Mean-lift change of plunging per regime: URANS (coarse mesh) and models")
+    fig.tight_layout(rect=(0, 0.08, 1, 0.96))
+    return fig
+
+
+def regime_error_map(ranking: pd.DataFrame) -> plt.Figure:
+    """Each model's RMS error of ΔC̄_L per regime of (k, A_eff) (columns, and ``all``): where
+    each model holds (:func:`rom.analysis.regimes.regime_validation`)."""
+    wanted = [c for c, _, _ in REGIME_MODELS]
+    names = {c: label for c, label, _ in REGIME_MODELS}
+    r = ranking[ranking["column"].isin(wanted)]
+    regimes = list(dict.fromkeys(r["regime"]))
+    models = [c for c in wanted if c in set(r["column"])]
+    grid = np.full((len(models), len(regimes)), np.nan)
+    cases = [""] * len(regimes)
+    for j, regime in enumerate(regimes):
+        g = r[r["regime"] == regime].set_index("column")
+        n = int(g["cases"].iloc[0])
+        cases[j] = f"{regime}\n({n} case{'s' if n != 1 else ''})"
+        for i, m in enumerate(models):
+            if m in g.index:
+                grid[i, j] = g.loc[m, "rms_dCL"]
+    fig, ax = plt.subplots(figsize=(1.6 * len(regimes) + 3.5, 0.55 * len(models) + 1.8))
+    im = ax.imshow(grid, cmap="viridis_r", aspect="auto", vmin=0.0)
+    for i in range(len(models)):
+        for j in range(len(regimes)):
+            if np.isfinite(grid[i, j]):
+                ax.text(
+                    j,
+                    i,
+                    f"{grid[i, j]:.3f}",
+                    ha="center",
+                    va="center",
+                    fontsize=8,
+                    color="w" if grid[i, j] > 0.6 * np.nanmax(grid) else "k",
+                )
+    ax.set_xticks(range(len(regimes)), cases, fontsize=7)
+    ax.set_yticks(range(len(models)), [names[m] for m in models], fontsize=8)
+    fig.colorbar(im, ax=ax, label=r"RMS error of $\Delta\bar C_L$")
+    ax.set_title("Where each model holds: its error per regime (URANS, coarse mesh)")
     fig.tight_layout()
     return fig

@@ -21,7 +21,7 @@
 from __future__ import annotations
 
 import json
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import numpy as np
@@ -34,6 +34,7 @@ from .polar import MIN_POINTS, Polar, PolarError, read_polar
 __all__ = [
     "PolarFit",
     "PchipCurve",
+    "through_points",
     "fit_polar",
     "save_fit",
     "read_fit",
@@ -69,14 +70,31 @@ class _OnThePolar:
         return float(self.polar.alpha[-1])
 
     def check_range(self, lo: float, hi: float, what: str = "requested angles") -> None:
-        """Refuse angles outside the data (no silent extrapolation); radians."""
-        if lo < self.alpha_min - 1e-12 or hi > self.alpha_max + 1e-12:
-            raise PolarError(
-                f"{self.polar.source}: {what} ({np.degrees(lo):.3g}..{np.degrees(hi):.3g} deg) "
-                f"reach outside the polar's range {np.degrees(self.alpha_min):.3g}.."
-                f"{np.degrees(self.alpha_max):.3g} deg; use a polar that covers them (or "
-                "--mirror for a symmetric airfoil), or reduce the amplitude"
+        """Refuse angles outside the data (no silent extrapolation); radians.  The fix named
+        is the one that applies: a wider fit window where the polar has more angles than
+        were fitted (``data_range_deg``, set by :func:`load_fit`), ``--mirror`` where the
+        polar was not mirrored, else another polar or a smaller amplitude."""
+        if lo >= self.alpha_min - 1e-12 and hi <= self.alpha_max + 1e-12:
+            return
+        a0, a1 = np.degrees(self.alpha_min), np.degrees(self.alpha_max)
+        fixes = []
+        data = getattr(self, "data_range_deg", None)
+        if data is not None and (data[0] < a0 - 1e-9 or data[1] > a1 + 1e-9):
+            fixes.append(
+                f"widen the fit range ({self.range_name}: the polar has {data[0]:.3g}.."
+                f"{data[1]:.3g} deg)"
             )
+        else:
+            fixes.append("use a polar that covers them")
+        mirrored = any("mirrored" in n for n in self.polar.notes)
+        if not mirrored and (a0 > -1e-9 or a1 < 1e-9):
+            fixes.append("add --mirror (mirror: true) for a symmetric airfoil")
+        fixes.append("reduce the amplitude")
+        raise PolarError(
+            f"{self.polar.source}: {what} ({np.degrees(lo):.3g}..{np.degrees(hi):.3g} deg) "
+            f"reach outside the fitted angles {a0:.3g}..{a1:.3g} deg; "
+            + ", or ".join(fixes)
+        )
 
 
 @dataclass(frozen=True)
@@ -114,6 +132,10 @@ class PolarFit(_OnThePolar):
     ks_held: np.ndarray = field(repr=False)  # on the polar's angles: k_S held (|C_L| small)
     cd_friction_source: str = "zero-lift drag"
     curve: str = "gcv"  # how C_L,s was fitted (FIT_CHOICES)
+    # the polar's whole range before the fit window, and how the window is named (the config
+    # key or the CLI flag): what a range error names as its fix (set by load_fit)
+    data_range_deg: tuple[float, float] | None = None
+    range_name: str = "fit_range_deg"
 
     @property
     def has_curvature(self) -> bool:
@@ -201,6 +223,14 @@ class PolarFit(_OnThePolar):
         return [
             float(np.degrees(a[i] - d2[i] * (a[i + 1] - a[i]) / (d2[i + 1] - d2[i]))) for i in idx
         ]
+
+
+def through_points(fit: PolarFit) -> PolarFit:
+    """``fit`` with its lift curve (and with it Kirchhoff's x0) PCHIP through the polar's own
+    points, its C_D and k_S splines kept: the fit of the routes that need no C″_L,s (the
+    finite-amplitude averaging, the time-domain models), which the URANS ranking scores best
+    (no smoothing across the stall drop)."""
+    return replace(fit, cl_spline=PchipCurve(fit.polar).interpolant, curve="pchip")
 
 
 def _smooth(
@@ -502,20 +532,29 @@ def load_fit(
     ``fit_range_deg`` (the window fitted), ``smoothing`` and ``cd_friction`` (the keys of a
     polar set in ``config/config.yaml``, and of the CLI's polar flags).  ``range_name`` is how
     the error names the window (the config key or the CLI flag)."""
-    polar = read_polar(path, mirror=spec["mirror"])
     lo, hi = spec["fit_range_deg"]
-    polar = polar.window(lo, hi)
-    if polar.alpha_deg.size < MIN_POINTS:
+    if not lo < hi:
         raise PolarError(
-            f"{path}: only {polar.alpha_deg.size} angles in {range_name} {lo:g} {hi:g} (the fit "
-            f"needs {MIN_POINTS}); widen the range"
+            f"{range_name} {lo:g} {hi:g}: the low angle must come first and be below the high "
+            f"one, e.g. {range_name} {min(lo, hi):g} {max(lo, hi):g}"
         )
-    return fit_polar(
+    whole = read_polar(path, mirror=spec["mirror"])
+    polar = whole.window(lo, hi)
+    if polar.alpha_deg.size < MIN_POINTS:
+        a0, a1 = whole.alpha_range_deg
+        raise PolarError(
+            f"{path}: only {polar.alpha_deg.size} of the polar's angles ({a0:g}..{a1:g} deg) lie "
+            f"in {range_name} {lo:g} {hi:g} (the fit needs {MIN_POINTS}); widen the range"
+        )
+    fit = fit_polar(
         polar,
         lam=spec["smoothing"],
         cd_friction=spec["cd_friction"],
         fit=spec.get("fit", "gcv"),
     )
+    fit.data_range_deg = whole.alpha_range_deg
+    fit.range_name = range_name
+    return fit
 
 
 def fit_table(fit: PolarFit, step_deg: float = 0.25) -> tuple[pd.DataFrame, dict]:

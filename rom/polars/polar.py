@@ -114,12 +114,23 @@ class Polar:
 
 
 def _read_text(path: Path) -> str:
+    if path.is_dir():
+        raise PolarError(
+            f"{path}: is a directory; give the path of a polar file in it (CSV, XFOIL .pol, "
+            "AeroDyn .dat)"
+        )
     try:
         raw = path.read_bytes()
     except FileNotFoundError:
         raise PolarError(
             f"{path}: no such file; give the path of a polar (CSV, XFOIL .pol, AeroDyn .dat)"
         ) from None
+    except OSError as err:
+        raise PolarError(
+            f"{path}: cannot be read ({err.strerror}); check its permissions"
+        ) from None
+    if raw.startswith(b"\xef\xbb\xbf"):  # a UTF-8 byte-order mark (spreadsheet exports)
+        raw = raw[3:]
     if not raw.strip():
         raise PolarError(
             f"{path}: the file is empty; it needs a header and at least {MIN_POINTS} rows"
@@ -148,41 +159,84 @@ def _meta_from_name(path: Path) -> dict[str, object]:
     return meta
 
 
-def _check_angles(path: Path, alpha: np.ndarray, cl: np.ndarray, unit: str) -> None:
-    """Catch radians in a degree column (and the reverse) from the range and the lift slope."""
-    if unit == "rad" and np.abs(alpha).max() > np.pi + 1e-9:
+# the lift slope near zero lift that thin-airfoil theory gives is 2π per radian; a polar whose
+# slope there is beyond this factor of it either way has its angles in the other unit (the
+# factor is 180/π ≈ 57 then; measured airfoils lie within 0.6–1.2 of 2π)
+LIFT_SLOPE_FACTOR = 3.0
+
+
+def zero_lift_slope(alpha_deg: np.ndarray, cl: np.ndarray) -> float | None:
+    """The lift slope dC_L/dα (per radian) near zero lift: a least-squares line through the run
+    of consecutive points with |C_L| < 0.5 around the zero-lift crossing of positive slope
+    nearest α = 0 (at least the two points bracketing it).  ``None`` when C_L does not cross
+    zero with a positive slope (a polar of only positive lift, say)."""
+    a, c = np.asarray(alpha_deg, float), np.asarray(cl, float)
+    up = np.flatnonzero((c[:-1] <= 0) & (c[1:] > 0) | (c[:-1] < 0) & (c[1:] >= 0))
+    if up.size == 0:
+        return None
+    i = int(up[np.argmin(np.abs(a[up]))])
+    lo, hi = i, i + 1
+    while lo > 0 and abs(c[lo - 1]) < 0.5:
+        lo -= 1
+    while hi < a.size - 1 and abs(c[hi + 1]) < 0.5:
+        hi += 1
+    run = slice(lo, hi + 1)
+    slope_per_deg = np.polyfit(a[run], c[run], 1)[0]
+    return float(np.degrees(1.0) * slope_per_deg)
+
+
+def _check_angles(path: Path, alpha_deg: np.ndarray, cl: np.ndarray, column: str) -> None:
+    """Catch radians in a degree column (and the reverse) by the lift slope near zero lift
+    against 2π per radian (every format), and by the range where no zero lift is crossed."""
+    if column == "alpha_rad" and np.abs(alpha_deg).max() > 180 + 1e-6:
         raise PolarError(
-            f"{path}: column alpha_rad looks like degrees (|α| up to {np.abs(alpha).max():g}, "
-            "beyond π); name the column alpha_deg"
+            f"{path}: column alpha_rad looks like degrees (|α| up to "
+            f"{np.radians(np.abs(alpha_deg).max()):g}, beyond π); name the column alpha_deg"
         )
-    small = np.abs(alpha) <= (8.0 if unit == "deg" else np.radians(8.0))
-    if small.sum() >= 3 and np.ptp(alpha[small]) > 0:
-        slope = np.polyfit(alpha[small], cl[small], 1)[0]
-        if unit == "deg" and abs(slope) > 1.0:
+    slope = zero_lift_slope(alpha_deg, cl)
+    if slope is not None:
+        ratio = slope / (2 * np.pi)
+        if ratio > LIFT_SLOPE_FACTOR:
             raise PolarError(
-                f"{path}: column alpha_deg looks like radians (lift slope {slope:.2f} per unit, "
-                "about 0.11 per degree is typical); convert the angles to degrees or name the "
-                "column alpha_rad"
+                f"{path}: the angles in {column} look like radians: the lift slope near zero "
+                f"lift is {slope:.3g} per radian taking them as degrees, {ratio:.3g}× the 2π of "
+                "thin-airfoil theory (an airfoil's lies within 3× either way); convert the "
+                "angles to degrees"
+                + (" or name the column alpha_rad" if column == "alpha_deg" else "")
+                + " (or, if the angles are degrees, C_L is not a coefficient: scale it)"
             )
-        if unit == "rad" and abs(slope) < 0.5 and np.ptp(alpha) > 2 * np.pi:
+        if ratio < 1 / LIFT_SLOPE_FACTOR:
             raise PolarError(
-                f"{path}: column alpha_rad looks like degrees (lift slope {slope:.3f} per "
-                "unit, about 2π per radian is typical); name the column alpha_deg"
+                f"{path}: the angles in {column} look like degrees: the lift slope near zero "
+                f"lift is {slope:.3g} per radian taking them as radians, {ratio:.3g}× the 2π of "
+                "thin-airfoil theory (an airfoil's lies within 3× either way); "
+                + (
+                    "name the column alpha_deg"
+                    if column == "alpha_rad"
+                    else "check the angles' unit"
+                )
             )
     elif (
-        unit == "deg"
-        and np.ptp(alpha) < np.pi
-        and alpha.size >= MIN_POINTS
-        and np.abs(alpha).max() < 1.6
+        column != "alpha_rad"
+        and alpha_deg.size >= MIN_POINTS
+        and np.abs(alpha_deg).max() < 1.6
     ):
         raise PolarError(
             f"{path}: all angles lie within ±1.6 in a degree column; if they are radians, "
-            "name the column alpha_rad"
+            "convert them to degrees or name the column alpha_rad"
         )
 
 
 def _finalize(
-    path: Path, alpha_deg, cl, cd, cm=None, min_points: int = MIN_POINTS, cl_std=None, **meta
+    path: Path,
+    alpha_deg,
+    cl,
+    cd,
+    cm=None,
+    min_points: int = MIN_POINTS,
+    cl_std=None,
+    angle_column: str = "alpha (degrees)",
+    **meta,
 ) -> Polar:
     alpha_deg = np.asarray(alpha_deg, dtype=float)
     cols = {"alpha": alpha_deg, "cl": np.asarray(cl, float), "cd": np.asarray(cd, float)}
@@ -230,6 +284,15 @@ def _finalize(
         notes.append("repeated identical rows dropped")
         cols = {k: v[keep] for k, v in cols.items()}
         alpha_deg = cols["alpha"]
+    negative = cols["cd"] < 0
+    if negative.any():
+        i = int(np.argmax(negative))
+        raise PolarError(
+            f"{path}: cd = {cols['cd'][i]:g} at α = {alpha_deg[i]:g} deg is negative; a static "
+            "polar's drag (pressure and friction) is positive, and k_S (5.17) and the thrust "
+            "parameter χ_T take it as it is: fix the row (or drop it)"
+        )
+    _check_angles(path, alpha_deg, cols["cl"], angle_column)
     origin = meta.pop("source", None)  # a '# source:' line names where the data came from
     if origin:
         notes.append(f"read from {path}")
@@ -316,12 +379,16 @@ def read_csv(path: str | Path) -> Polar:
                     "the cell"
                 ) from None
     alpha = np.array(data[a_col])
-    cl = np.array(data["cl"])
-    if alpha.size and np.all(np.isfinite(alpha)) and np.all(np.isfinite(cl)):
-        _check_angles(path, alpha, cl, unit)
     alpha_deg = alpha if unit == "deg" else np.degrees(alpha)
     return _finalize(
-        path, alpha_deg, cl, data["cd"], data.get("cm"), cl_std=data.get("cl_std"), **meta
+        path,
+        alpha_deg,
+        data["cl"],
+        data["cd"],
+        data.get("cm"),
+        cl_std=data.get("cl_std"),
+        angle_column=a_col,
+        **meta,
     )
 
 

@@ -23,6 +23,17 @@ theory:
       χ_T of plunging (χ_T > 0: thrust) from the engine's derivation: total with k_S(α) (the
       (5.14) bracket with C'² and the (5.18) terms), without the k_S-derivatives, with no
       suction and with full suction k_S = 2π. Tests (5.14), (5.18).
+      Hatched grey: α* where the paper's series is invalid (its error against the same ROM
+      averaged at the actual motion exceeds the change it predicts, or x̄_s leaves the
+      chord); light grey: caution (error beyond a quarter of the change, or the
+      oscillation crosses a peak, trough or change of curvature of C_L,s). The verdict
+      comes from the mathematics (rom.analysis.validity), not from URANS; it is the
+      `validity_*` columns of the prediction table. Purple: the stall-aware ROM
+      (Kirchhoff's lift at the lagged x_s) averaged at finite amplitude on PCHIP through
+      the polar's points, with the configured τ̂₁ (the paper's 2): the best model of the
+      URANS ranking fitted to nothing (model_ranking.csv); trust it where the series is
+      shaded. The cross-validated τ̂₁ is not used: its folds are the cases it is scored
+      on.
   fig6:
     title: "Fig. 6: thrust control parameter of pitching"
     caption: >-
@@ -32,8 +43,20 @@ theory:
     title: "Fig. 7: steady and mean separation point"
     caption: >-
       The steady separation point x0(α) from Kirchhoff's relation (5.21) and the mean
-      separation x̄_s under plunging at the configured A_eff and k, from the derived (5.20).
+      separation x̄_s under plunging at the configured A_eff and k, from the derived (5.20),
+      drawn only inside the chord.
       Crosses mark angles where x0 fell outside [0, 1] and was clipped.
+      Hatched grey: α* where the paper's series is invalid (its error against the same ROM
+      averaged at the actual motion exceeds the change it predicts, or x̄_s leaves the
+      chord); light grey: caution (error beyond a quarter of the change, or the
+      oscillation crosses a peak, trough or change of curvature of C_L,s). The verdict
+      comes from the mathematics (rom.analysis.validity), not from URANS; it is the
+      `validity_*` columns of the prediction table. Purple: the stall-aware ROM
+      (Kirchhoff's lift at the lagged x_s) averaged at finite amplitude on PCHIP through
+      the polar's points, with the configured τ̂₁ (the paper's 2): the best model of the
+      URANS ranking fitted to nothing (model_ranking.csv); trust it where the series is
+      shaded. The cross-validated τ̂₁ is not used: its folds are the cases it is scored
+      on.
   fig8:
     title: "Fig. 8: added-mass thrust of pitching"
     caption: >-
@@ -46,6 +69,17 @@ theory:
       predicted by the derived (5.13), with its band over an ensemble of fits of the polar
       (`uncertainty` in the config: wild-bootstrapped points × the spline fits the series can
       use).
+      Hatched grey: α* where the paper's series is invalid (its error against the same ROM
+      averaged at the actual motion exceeds the change it predicts, or x̄_s leaves the
+      chord); light grey: caution (error beyond a quarter of the change, or the
+      oscillation crosses a peak, trough or change of curvature of C_L,s). The verdict
+      comes from the mathematics (rom.analysis.validity), not from URANS; it is the
+      `validity_*` columns of the prediction table. Purple: the stall-aware ROM
+      (Kirchhoff's lift at the lagged x_s) averaged at finite amplitude on PCHIP through
+      the polar's points, with the configured τ̂₁ (the paper's 2): the best model of the
+      URANS ranking fitted to nothing (model_ranking.csv); trust it where the series is
+      shaded. The cross-validated τ̂₁ is not used: its folds are the cases it is scored
+      on.
   fig12:
     title: "Fig. 12: leading-edge suction parameter"
     caption: >-
@@ -112,6 +146,21 @@ urans:
       below) and a downward one from the top angle (cfd.branches), against the campaign's polar,
       whose angles each started afresh and may land in either the low-lift separated or the
       shedding high-lift state.
+  regime_lift_change:
+    title: "Where each model holds (1): the mean-lift change per regime"
+    caption: >-
+      ΔC̄_L of plunging against α*, one panel per regime of (k, A_eff) of the sweep and of the
+      regime sweep (cfd.regime; coarse mesh, the campaign's settings): the URANS (stars) and
+      the models on the URANS polar. The paper's ε-analysis predicts how ΔC̄_L scales with
+      amplitude and frequency; here each model meets cases at other k and A_eff than the
+      sweep's.
+  regime_error_map:
+    title: "Where each model holds (2): its error per regime"
+    caption: >-
+      The RMS error of ΔC̄_L of each model in each regime of (k, A_eff) and over every scored
+      case, from model_ranking_by_regime.csv: the regime of validity that the ε-analysis
+      implies, measured. The cross-validated stall-aware ROM takes its separation lag from the
+      other regimes (leave-one-regime-out).
   mesh_sensitivity:
     title: "Mesh sensitivity of the static URANS polar"
     caption: >-

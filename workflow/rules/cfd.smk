@@ -180,6 +180,104 @@ rule cfd_plunge:
         "../scripts/cfd_plunge.py"
 
 
+rule cfd_regime_plunge:
+    # a plunging case of the regime sweep (cfd.regime): the sweep's settings at another k, A_eff
+    input:
+        static=f"{CFD_DIR}/static/a{{alpha}}.json",
+    output:
+        summary=f"{CFD_DIR}/regime/a{{alpha}}_k{{k}}_aeff{{aeff}}.json",
+        vorticity=f"{CFD_DIR}/regime/a{{alpha}}_k{{k}}_aeff{{aeff}}_vorticity.npz",
+    log:
+        f"{CFD_DIR}/logs/regime_a{{alpha}}_k{{k}}_aeff{{aeff}}.log",
+    wildcard_constraints:
+        alpha=r"-?[0-9.]+",
+        k=r"[0-9.]+",
+        aeff=r"[0-9.]+",
+    conda:
+        "../envs/rom.yaml"
+    threads: CFD["processes"]
+    resources:
+        runtime=180,
+        mem_mb=3000,
+    params:
+        cfd=lambda w: {
+            **cfd_keys(
+                "level",
+                "airfoil",
+                "reynolds",
+                "steps_per_cycle",
+                "cycles",
+                "max_cycles",
+                "plunge_outer_correctors",
+                "plunge_stationary_tolerance",
+            ),
+            "k": float(w.k),
+            "a_eff_deg": float(w.aeff),
+        },
+        cases=f"{CFD_DIR}/cases",
+    script:
+        "../scripts/cfd_plunge.py"
+
+
+rule regime_validation:
+    input:
+        polar=f"{CFD_SOURCE}/polar.csv",
+        plunge=validation_plunges(),
+        regime=regime_plunges(),
+        derived=f"{R}/derived/derived.json",
+        code=CODE["regime_validation"],
+    output:
+        table=report(
+            f"{VALIDATION_DIR}/regime/regime_validation.csv",
+            caption="../report/regime_validation.rst",
+            category="URANS validation",
+        ),
+        ranking=report(
+            f"{VALIDATION_DIR}/regime/model_ranking_by_regime.csv",
+            caption="../report/model_ranking_by_regime.rst",
+            category="URANS validation",
+        ),
+    log:
+        f"{VALIDATION_DIR}/logs/regime_validation.log",
+    conda:
+        "../envs/rom.yaml"
+    resources:
+        runtime=10,
+        mem_mb=1000,
+    params:
+        # what plunge_validation reads: the models' ROM constants (no bands here)
+        config=config_subset({"rom": ALL}),
+    script:
+        "../scripts/regime_validation.py"
+
+
+rule regime_figures:
+    input:
+        table=f"{VALIDATION_DIR}/regime/regime_validation.csv",
+        ranking=f"{VALIDATION_DIR}/regime/model_ranking_by_regime.csv",
+        code=CODE["regime_figures"],
+    output:
+        lift=report(
+            f"{VALIDATION_DIR}/figures/regime_lift_change.png",
+            caption="../report/cfd_figures.rst",
+            category="URANS validation",
+        ),
+        error=report(
+            f"{VALIDATION_DIR}/figures/regime_error_map.png",
+            caption="../report/cfd_figures.rst",
+            category="URANS validation",
+        ),
+    log:
+        f"{VALIDATION_DIR}/logs/regime_figures.log",
+    conda:
+        "../envs/rom.yaml"
+    resources:
+        runtime=5,
+        mem_mb=500,
+    script:
+        "../scripts/regime_figures.py"
+
+
 rule cfd_mesh_study:
     input:
         base=mesh_study_inputs(CFD["level"]),

@@ -13,6 +13,7 @@ from rom.config import (
     check_config,
     grid_note,
     polar_set_config,
+    regime_case_name,
     schema_problem,
     typed_overrides,
 )
@@ -62,6 +63,7 @@ VALIDATION_DIR = CFD_DIR if CFD["enabled"] else f"{R}/cfd_reference/{CFD['level'
 VORTICITY_FIGURES = {"fig11": 20, "fig13": 15}  # the paper's α* of Figs 11 and 13
 MESH_STUDY = CFD.get("mesh_study")  # the attached range on a second mesh level, or None
 BRANCHES = CFD.get("branches")  # both static branches past stall (issue 16), or None
+REGIME = CFD.get("regime") or []  # the regime sweep: plunges at other k and A_eff
 
 
 def cfd_keys(*keys):
@@ -207,6 +209,8 @@ CODE = {
     "cfd_branch": code("cfd_branch.py"),
     "static_hysteresis_figure": code("static_hysteresis_figure.py"),
     "branch_validation": code("branch_validation.py"),
+    "regime_validation": code("regime_validation.py"),
+    "regime_figures": code("regime_figures.py"),
     "plots": code("figure.py"),
     "verification_figure": code("verification_figure.py"),
     "mesh_sensitivity_figure": code("mesh_sensitivity_figure.py"),
@@ -235,6 +239,44 @@ def validation_statics():
     if CFD["enabled"]:
         return expand(f"{CFD_DIR}/static/a{{a}}.json", a=CFD["static_alpha_deg"])
     return _reference_summaries("static")
+
+
+def _regime_found():
+    names = [regime_case_name(c) for c in REGIME]
+    if CFD["enabled"]:
+        return [f"{CFD_DIR}/regime/{n}.json" for n in names]
+    found = [
+        f"{CFD_REFERENCE}/regime/{n}.json"
+        for n in names
+        if Path(workflow.basedir, CFD_REFERENCE or "-", "regime", f"{n}.json").exists()
+    ]
+    if names and len(found) < len(names):
+        print(
+            f"note: cfd.regime: {len(found)} of {len(names)} cases committed under "
+            f"{CFD_REFERENCE}/regime; the regime validation scores those",
+            file=sys.stderr,
+        )
+    return found
+
+
+REGIME_PLUNGES = _regime_found()  # once: its note is said once
+
+
+def regime_plunges():
+    """The regime sweep's summaries: run (campaign), or the committed ones (reference)."""
+    return REGIME_PLUNGES
+
+
+def regime_targets():
+    """The regime validation and its figures, where any regime case is run or committed."""
+    if not regime_plunges() or not (CFD["enabled"] or reference_ready()):
+        return []
+    return [
+        f"{VALIDATION_DIR}/regime/regime_validation.csv",
+        f"{VALIDATION_DIR}/regime/model_ranking_by_regime.csv",
+        f"{VALIDATION_DIR}/figures/regime_lift_change.png",
+        f"{VALIDATION_DIR}/figures/regime_error_map.png",
+    ]
 
 
 def validation_vorticity():
@@ -356,7 +398,7 @@ def branch_targets():
 
 
 def cfd_targets():
-    targets = mesh_study_targets() + branch_targets()
+    targets = mesh_study_targets() + branch_targets() + regime_targets()
     if not CFD["enabled"] and not reference_ready():
         return targets
     return (

@@ -8,7 +8,8 @@ rule predictions:
         derived=f"{R}/derived/derived.json",
         code=CODE["predictions"],
     output:
-        f"{R}/{{ps}}/predictions_{{table}}.csv",
+        table=f"{R}/{{ps}}/predictions_{{table}}.csv",
+        provenance=f"{R}/{{ps}}/predictions_{{table}}.provenance.json",
     log:
         f"{R}/{{ps}}/logs/predictions_{{table}}.log",
     wildcard_constraints:

@@ -38,6 +38,8 @@ rule report_page:
                 "paper_comparison_refined",
                 "campaign_cost",
                 "branch_validation",
+                "regime_validation",
+                "model_ranking_by_regime",
                 "verification",
                 "verification_table",
             ],

@@ -165,6 +165,18 @@ properties:
           alpha_deg: {type: array, items: {type: number, minimum: -30, maximum: 30}, minItems: 2}
           up_from_deg: {type: number, minimum: -30, maximum: 30}
         required: [alpha_deg, up_from_deg]
+      regime:
+        # the regime sweep: plunging cases at other k and A_eff, each from the campaign's static
+        # solution at its α* (null or absent: none)
+        type: [array, "null"]
+        items:
+          type: object
+          additionalProperties: false
+          properties:
+            alpha_star_deg: {type: number, minimum: -30, maximum: 30}
+            k: {type: number, exclusiveMinimum: 0}
+            a_eff_deg: {type: number, exclusiveMinimum: 0, maximum: 30}
+          required: [alpha_star_deg, k, a_eff_deg]
       mesh_study:
         type: [object, "null"]
         additionalProperties: false
