@@ -13,15 +13,26 @@ import sys
 import tempfile
 from pathlib import Path
 
-from .analysis.formulas import to_latex, write_all
-from .analysis.provenance import DISTRIBUTION, package_version, prediction_provenance
-from .engine.corrections import OUTPUTS
-from .engine.derive import ROUTES, TRUNCATIONS, DeriveOptions, derive
-from .engine.model import STALL_MODEL_CHOICES, SUCTION_CHOICES
-from .engine.scaling import LIFT_DYNAMICS, MOTIONS, TAU_V_SCALINGS
-from .files import replacing
-from .parameters import AVERAGING_METHODS, FIT_RANGE_DEG, OYE_TAU_HAT, plunge_amplitude
-from .polars.fits import FIT_CHOICES
+# only the vocabulary at import: `rom --help`, `--version` and a refused flag answer without
+# loading sympy, scipy, pandas or matplotlib (each command imports what it computes with)
+from .analysis.provenance import DISTRIBUTION, package_version
+from .parameters import (
+    AVERAGING_METHODS,
+    DEFAULT_SUCTION,
+    FIT_CHOICES,
+    FIT_RANGE_DEG,
+    LIFT_DYNAMICS_CHOICES,
+    MOTIONS,
+    OUTPUTS,
+    OYE_TAU_HAT,
+    ROUTES,
+    STALL_MODEL_CHOICES,
+    SUCTION_CHOICES,
+    TAU_V_SCALINGS,
+    TRUNCATIONS,
+    ROMConstants,
+    plunge_amplitude,
+)
 
 __all__ = ["main", "build_parser", "DISTRIBUTION"]
 
@@ -126,9 +137,7 @@ def _add_polar_args(p: argparse.ArgumentParser) -> None:
 
 
 def _add_motion_args(p: argparse.ArgumentParser) -> None:
-    from .analysis.predict import ROMSettings
-
-    d = ROMSettings()
+    d = ROMConstants()
     p.add_argument("--alpha-deg", type=_finite, required=True, help="mean angle of attack α*")
     p.add_argument(
         "--plunge-H",
@@ -203,14 +212,14 @@ def _add_motion_args(p: argparse.ArgumentParser) -> None:
     )
     p.add_argument(
         "--lift-dynamics",
-        choices=LIFT_DYNAMICS,
+        choices=LIFT_DYNAMICS_CHOICES,
         default=d.lift_dynamics,
         help="paper: G(iω) → k_hf; convective: R.T. Jones' Wagner approximation at k",
     )
     p.add_argument(
         "--suction",
         choices=SUCTION_CHOICES,
-        default=d.suction,
+        default=DEFAULT_SUCTION,
         help="k_S(α) from the polar (default) or its constant value at α*",
     )
     p.add_argument("--json", action="store_true", help="print one JSON object")
@@ -233,7 +242,7 @@ def build_parser() -> argparse.ArgumentParser:
     )
     d.add_argument("--motion", choices=MOTIONS, default="plunge")
     d.add_argument("--output", choices=OUTPUTS, default="lift")
-    d.add_argument("--lift-dynamics", choices=LIFT_DYNAMICS, default="paper")
+    d.add_argument("--lift-dynamics", choices=LIFT_DYNAMICS_CHOICES, default="paper")
     d.add_argument("--tau-v", choices=TAU_V_SCALINGS, default="finite")
     d.add_argument(
         "--suction",
@@ -427,6 +436,7 @@ def _print_record(rec: dict, as_json: bool) -> None:
 
 def _cmd_averaged(args: argparse.Namespace) -> int:
     from .analysis.predict import averaged
+    from .analysis.provenance import prediction_provenance
     from .analysis.validity import assess
 
     kin, settings = _kinematics(args)  # the motion's checks first: they cost nothing
@@ -453,6 +463,7 @@ def _cmd_averaged(args: argparse.Namespace) -> int:
 
 def _cmd_simulate(args: argparse.Namespace) -> int:
     from .analysis.predict import simulated
+    from .analysis.provenance import prediction_provenance
     from .analysis.validity import finite_validity
 
     kin, settings = _kinematics(args)  # the motion's checks first: they cost nothing
@@ -465,6 +476,7 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
 
 
 def _cmd_reference_model(args: argparse.Namespace) -> int:
+    from .analysis.provenance import prediction_provenance
     from .numerics.reference_models import reference_plunge
 
     H = _plunge_H(args)
@@ -480,6 +492,7 @@ def _cmd_reference_model(args: argparse.Namespace) -> int:
 
 
 def _cmd_fit(args: argparse.Namespace) -> int:
+    from .files import replacing
     from .polars.fits import fit_table
 
     fit = _load_fit(args)
@@ -559,6 +572,9 @@ def _writable_outside_workflow(out: Path) -> None:
 
 
 def _cmd_derive(args: argparse.Namespace) -> int:
+    from .analysis.formulas import to_latex, write_all
+    from .engine.derive import DeriveOptions, derive
+
     if args.all:
         if args.out is None:
             print("rom derive: error: --all needs --out DIR", file=sys.stderr)

@@ -22,6 +22,14 @@ __all__ = [
     "HALF_CHORD",
     "LIFT_DYNAMICS_CHOICES",
     "STALL_MODEL_CHOICES",
+    "SUCTION_CHOICES",
+    "DEFAULT_SUCTION",
+    "MOTIONS",
+    "TAU_V_SCALINGS",
+    "OUTPUTS",
+    "ROUTES",
+    "TRUNCATIONS",
+    "FIT_CHOICES",
     "ROMConstants",
     "plunge_amplitude",
     "rotational_circulation",
@@ -29,11 +37,25 @@ __all__ = [
 ]
 
 HALF_CHORD = 0.5  # b, in chords
-# the engine's vocabularies (rom.engine.scaling.LIFT_DYNAMICS,
-# rom.engine.model.STALL_MODEL_CHOICES), kept here below it so that the constants need no
-# sympy; tests/test_parameters.py checks that they agree, and with the config schema
+# the vocabularies of the engine, the fits and the command line, here below them so that the
+# constants and the command line's parser need no sympy; the engine keeps its own (its source
+# alone keys the derivation cache) and tests/test_parameters.py checks that they agree, and
+# with the config schema
 LIFT_DYNAMICS_CHOICES = ("paper", "convective")
 STALL_MODEL_CHOICES = ("none", "kirchhoff", "oye")
+# the rest of the vocabulary the command line offers (the engine's and the fits' own), here so
+# that parsing it imports no sympy, scipy or pandas
+SUCTION_CHOICES = ("constant", "alpha")
+DEFAULT_SUCTION = "alpha"  # k_S(α) of the polar; "constant": its value at α*
+MOTIONS = ("plunge", "pitch", "combined")
+TAU_V_SCALINGS = ("finite", "zero", "convective")
+OUTPUTS = ("lift", "drag", "separation")
+ROUTES = ("voc", "orbit")
+TRUNCATIONS = ("second", "first")
+# how the static lift curve is fitted: the GCV smoothing spline (the default), a spline weighted
+# by each point's uncertainty (the polar's ``cl_std``), or PCHIP through the points
+# (shape-preserving, no second derivative: for the routes that need none)
+FIT_CHOICES = ("gcv", "weighted", "pchip")
 # the window of a polar that is fitted unless a polar set's fit_range_deg or `rom fit
 # --fit-range-deg` says otherwise: the paper's oscillations stay within ±30°, and a table to
 # ±180° (Sheldahl & Klimas) has its bluff-body branch outside it

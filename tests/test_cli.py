@@ -66,3 +66,30 @@ def test_an_impossible_plunge_amplitude_is_refused_with_its_range():
     proc = run("averaged", "--polar", "p.csv", "--alpha-deg", "5", "--plunge-aeff-deg", "95")
     assert proc.returncode == 2
     assert "must be in [0, 90) deg, got 95" in proc.stderr
+
+
+def test_parsing_the_command_line_loads_nothing_heavy():
+    """`rom --help`, `--version` and a refused flag need the parser only: it imports none of
+    sympy, symengine, scipy, pandas or matplotlib (each command imports what it computes with)."""
+    code = (
+        "import sys; from rom.cli import build_parser; build_parser(); "
+        "print(','.join(m for m in ('sympy', 'symengine', 'scipy', 'pandas', 'matplotlib') "
+        "if m in sys.modules))"
+    )
+    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr
+    assert proc.stdout.strip() == ""
+
+
+def test_fitting_a_polar_loads_no_symbolic_engine_and_no_plotting(tmp_path):
+    code = (
+        "import sys; from rom.cli import main; "
+        "main(['fit', '--polar', 'resources/polars/naca0012_re700000_sheldahl1981.csv', "
+        "'--mirror']); "
+        "print(','.join(m for m in ('sympy', 'symengine', 'matplotlib') if m in sys.modules), "
+        "file=sys.stderr)"
+    )
+    root = Path(__file__).resolve().parents[1]
+    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=root)
+    assert proc.returncode == 0, proc.stderr
+    assert proc.stderr.strip() == ""

@@ -91,3 +91,18 @@ def test_derived_quantities_of_the_vocabulary():
         ROMConstants(tau_v_hat=-1.0)
     with pytest.raises(ValueError, match="lift_dynamics must be one of"):
         ROMConstants(lift_dynamics="quasi-steady")
+
+
+def test_the_command_lines_vocabulary_is_the_engines():
+    """The copies the parser offers (rom.parameters, so that parsing needs no sympy) are the
+    engine's lists, and the suction default is the predictions'."""
+    from rom import parameters as copy
+    from rom.analysis.predict import ROMSettings
+    from rom.engine import corrections, derive, model, scaling
+
+    assert copy.SUCTION_CHOICES == model.SUCTION_CHOICES
+    assert copy.MOTIONS == scaling.MOTIONS
+    assert copy.TAU_V_SCALINGS == scaling.TAU_V_SCALINGS
+    assert copy.OUTPUTS == corrections.OUTPUTS
+    assert (copy.ROUTES, copy.TRUNCATIONS) == (derive.ROUTES, derive.TRUNCATIONS)
+    assert copy.DEFAULT_SUCTION == ROMSettings().suction

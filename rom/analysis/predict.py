@@ -17,7 +17,7 @@ from ..numerics.simulate import (
     jones_wagner,
     simulate_periodic,
 )
-from ..parameters import AVERAGING_METHODS, ROMConstants
+from ..parameters import AVERAGING_METHODS, DEFAULT_SUCTION, ROMConstants
 from ..polars.fits import kirchhoff_derivatives
 
 __all__ = [
@@ -74,7 +74,7 @@ class ROMSettings(ROMConstants):
     by default) and how its suction is taken: k_S(α) of the polar (``alpha``) or a constant
     (``constant``: ``k_S_constant``, or k_S at α* if that is ``None``)."""
 
-    suction: str = "alpha"
+    suction: str = DEFAULT_SUCTION
     k_S_constant: float | None = None
 
     def lift_transfer(self):

@@ -29,6 +29,7 @@ import pandas as pd
 from scipy.interpolate import BSpline, make_interp_spline, make_smoothing_spline
 
 from ..files import replacing
+from ..parameters import FIT_CHOICES  # the vocabulary, below the fits
 from .polar import MIN_POINTS, Polar, PolarError, read_polar
 
 __all__ = [
@@ -49,10 +50,6 @@ __all__ = [
     "reinsch_smoothing",
 ]
 
-# how the static lift curve is fitted (issue 15 item 5): the GCV smoothing spline (the default),
-# a spline weighted by each point's uncertainty (the polar's ``cl_std``), or PCHIP through the
-# points (shape-preserving, no second derivative: for the routes that need none)
-FIT_CHOICES = ("gcv", "weighted", "pchip")
 KIRCHHOFF_RATIO_MAX = 1.25  # C_L/(2π sin α) above this is not a separated-flow lift: refuse x0
 
 
