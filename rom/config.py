@@ -38,7 +38,8 @@ def typed_overrides(config: dict, schema: Mapping) -> dict:
 
     Snakemake reads the values nested in a ``--config`` override as text (``--config
     'kinematics={k: 1.0}'`` gives ``k = '1.0'``); a leaf whose schema type does not allow a
-    string is read again as YAML.  Text the schema allows (an airfoil, a path) is left alone.
+    string is read again as YAML, and a number YAML 1.1 leaves as text (``reynolds: 5e5``,
+    without a dot) as a number.  Text the schema allows (an airfoil, a path) is left alone.
     """
     import yaml
 
@@ -58,6 +59,14 @@ def typed_overrides(config: dict, schema: Mapping) -> dict:
                     parsed = yaml.safe_load(value)
                 except yaml.YAMLError:
                     return value
+                if isinstance(parsed, str) and ("number" in types or "integer" in types):
+                    # YAML 1.1 reads 5e5 (no dot) as text; a number is what was meant
+                    try:
+                        parsed = float(value)
+                    except ValueError:
+                        return value
+                    if "number" not in types and parsed.is_integer():
+                        parsed = int(parsed)
                 return value if isinstance(parsed, str) else parsed
             return value
         if isinstance(value, dict):

@@ -98,3 +98,19 @@ def test_the_corpus_is_at_least_thirty_inputs_of_each_kind_it_names():
     for c in CASES:  # a polar case is one that fits a polar file; the rest are command lines
         kinds["config" if c.config else "polar" if c.argv[:1] == ("fit",) else "cli"] += 1
     assert all(kinds.values()), kinds
+
+
+def test_a_number_yaml_reads_as_text_is_a_number():
+    """``reynolds: 5e5`` (YAML 1.1: no dot, a string) is the number 5e5 where the schema wants
+    a number; text where it wants text stays text."""
+    from rom.config import schema_problem, typed_overrides
+
+    cfg = yaml.safe_load((ROOT / "config/config.yaml").read_text())
+    name = cfg["active_polar_sets"][0]
+    cfg["polar_sets"][name]["reynolds"] = yaml.safe_load("5e5")
+    assert cfg["polar_sets"][name]["reynolds"] == "5e5"
+    schema = yaml.safe_load((ROOT / "workflow/schemas/config.schema.yaml").read_text())
+    typed_overrides(cfg, schema)
+    assert cfg["polar_sets"][name]["reynolds"] == 5e5
+    assert isinstance(cfg["polar_sets"][name]["airfoil"], str)
+    assert schema_problem(cfg, schema) is None
