@@ -29,6 +29,7 @@ PLUNGES = sorted((REFERENCE / "plunge").glob("a*.json"))
 CONVERGENCE = ROOT / "cfd_cases" / "reference" / "convergence"
 REFINED = sorted(CONVERGENCE.glob("*/plunge_a*.json"))
 STATICS = sorted((REFERENCE / "static").glob("a*.json"))
+REGIME = sorted((REFERENCE / "regime").glob("a*.json"))  # the regime sweep, as cases finish
 BRANCH_ANGLES = sorted((REFERENCE / "branches").glob("*/a*.json"))  # issue 16, as they finish
 BRANCH_POLARS = sorted((REFERENCE / "branches").glob("polar_*.csv"))  # a branch once complete
 SETTLING_TOL = inspect.signature(run_static).parameters["tol"].default  # the campaign's own
@@ -45,7 +46,9 @@ def test_the_reference_holds_the_issue_7_sweep():
     assert {_load(p)["alpha_deg"] for p in STATICS} >= set(map(float, range(26)))
 
 
-@pytest.mark.parametrize("path", PLUNGES + REFINED, ids=lambda p: f"{p.parent.name}/{p.stem}")
+@pytest.mark.parametrize(
+    "path", PLUNGES + REFINED + REGIME, ids=lambda p: f"{p.parent.name}/{p.stem}"
+)
 def test_each_plunging_last_cycle_is_periodic_and_resolved_at_the_step_scale(path):
     d = _load(path)
     tol = d["periodicity_tolerance"]
@@ -56,6 +59,26 @@ def test_each_plunging_last_cycle_is_periodic_and_resolved_at_the_step_scale(pat
     check_step_resolution(df, tol, str(path))  # raises UnresolvedLift on a burst
     # the mean over the averaged cycles lies inside the last cycle's range
     assert min(last["Cl"]) < d["CL_mean"] < max(last["Cl"])
+
+
+@pytest.mark.parametrize("path", REGIME, ids=lambda p: p.stem)
+def test_each_regime_case_is_a_configured_case_with_the_sweeps_settings(path):
+    """A regime case differs from the k = 0.5, A_eff = 5° sweep in k and A_eff only: the same
+    mesh, step per cycle, PIMPLE iterations, scheme and Courant limit, and it is a case of
+    cfd.regime named by its own α*, k and A_eff."""
+    from rom.config import regime_case_name
+
+    d = _load(path)
+    spec = d["spec"]
+    sweep = _load(PLUNGES[0])["spec"]
+    for key in ("mesh", "steps_per_cycle", "outer_correctors", "time_scheme", "courant_limit"):
+        assert spec[key] == sweep[key], key
+    assert spec["flow"]["reynolds"] == sweep["flow"]["reynolds"]
+    case = {"alpha_star_deg": d["alpha_star_deg"], "k": d["k"], "a_eff_deg": d["a_eff_deg"]}
+    assert regime_case_name(case) == path.stem
+    regime = yaml.safe_load((ROOT / "config/config.yaml").read_text())["cfd"]["regime"]
+    assert path.stem in {regime_case_name(c) for c in regime}
+    assert np.degrees(np.arctan(d["H"] * d["k"])) == pytest.approx(d["a_eff_deg"], rel=1e-12)
 
 
 @pytest.mark.parametrize("path", STATICS, ids=lambda p: p.stem)
