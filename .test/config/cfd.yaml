@@ -22,3 +22,5 @@ cfd:
   branches:  # both static branches of two angles: the branch rules and the hysteresis figure
     alpha_deg: [6, 8]
     up_from_deg: 5
+  regime:  # one plunge at another k: the regime rules (case, validation, figures) end to end
+    - {alpha_star_deg: 4, k: 1.0, a_eff_deg: 3.0}
