@@ -162,11 +162,62 @@ def _png(path: Path) -> str:
     return "data:image/png;base64," + base64.b64encode(path.read_bytes()).decode()
 
 
+# the columns a reader looks at in the widest tables (the rest stay in the CSV, which the note
+# beneath the table names): the URANS change against the main models' and the ranking's errors
+SHOWN_COLUMNS = {
+    "plunge_validation": (
+        "alpha_star_deg",
+        "CL_s_cfd",
+        "CL_mean_cfd",
+        "dCL_cfd",
+        "dCL_theory",
+        "dCL_rom",
+        "dCL_kirchhoff_pchip",
+        "dCL_oye_pchip",
+        "dCL_hgm_pchip",
+        "chi_T_cfd",
+        "chi_T_theory",
+        "response_period_cycles",
+        "urans_case",
+    ),
+    "regime_validation": (
+        "regime",
+        "alpha_star_deg",
+        "scored",
+        "CL_s_cfd",
+        "dCL_cfd",
+        "dCL_theory",
+        "dCL_kirchhoff_pchip",
+        "dCL_kirchhoff_pchip_cv",
+        "tau1_hat_cv",
+        "dCL_oye_pchip",
+        "dCL_hgm_pchip",
+        "not_scored_because",
+    ),
+    "model_ranking": (
+        "model",
+        "lift_curve",
+        "fitted_to_urans",
+        "cases",
+        "rms_dCL",
+        "max_abs_dCL",
+        "sign_agreement",
+        "rms_dCD",
+    ),
+}
+SHOWN_COLUMNS["model_ranking_by_regime"] = ("regime", *SHOWN_COLUMNS["model_ranking"])
+
+
 def _table_html(csv: Path, max_rows: int = 60, max_columns: int = 30) -> str:
-    """A CSV as an HTML table, cut to its first rows and columns (the CSVs put what a reader
-    looks at first; a note names the file that holds the rest)."""
+    """A CSV as an HTML table: its chosen columns (:data:`SHOWN_COLUMNS`) or its first ones,
+    cut to its first rows (the CSVs put what a reader looks at first; a note names the file
+    that holds the rest)."""
     frame = pd.read_csv(csv, comment="#")
     cut = []
+    chosen = [c for c in SHOWN_COLUMNS.get(csv.stem, ()) if c in frame]
+    if chosen and len(chosen) < frame.shape[1]:
+        cut.append(f"{len(chosen)} of {frame.shape[1]} columns")
+        frame = frame[chosen]
     if len(frame) > max_rows:
         cut.append(f"first {max_rows} of {len(frame)} rows")
         frame = frame.head(max_rows)

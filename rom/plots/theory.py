@@ -178,9 +178,20 @@ def fig5b_thrust(table: pd.DataFrame, title: str = "") -> plt.Figure:
     return fig
 
 
+def _shade_worst(ax, table: pd.DataFrame, column: str) -> None:
+    """Shade the α* where the series' verdict ``column`` is not ``valid`` for at least one of
+    the table's curves (several k and pitch axes share an α* axis)."""
+    if column not in table:
+        return
+    rank = {"valid": 0, "caution": 1, "invalid": 2}
+    worst = table.groupby("alpha_deg")[column].agg(lambda v: max(v, key=rank.__getitem__))
+    shade_validity(ax, worst.index.to_numpy(), worst.to_numpy())
+
+
 def fig6_pitch_thrust(table: pd.DataFrame, title: str = "") -> plt.Figure:
     """Fig. 6: χ_T of pitching vs α* for several k and pitch axes."""
     fig, ax = plt.subplots(figsize=(7, 4.2))
+    _shade_worst(ax, table, "validity_CD")
     styles = ["-", "--", ":", "-."]
     groups = list(table.groupby("k"))
     for i, (k, g) in enumerate(groups):
@@ -207,6 +218,7 @@ def fig6_pitch_thrust(table: pd.DataFrame, title: str = "") -> plt.Figure:
 def fig8_added_mass(table: pd.DataFrame, title: str = "") -> plt.Figure:
     """Fig. 8: added-mass part of χ_T of pitching vs α* at several reduced frequencies."""
     fig, ax = plt.subplots(figsize=(7, 4.2))
+    _shade_worst(ax, table, "validity_CD")
     for k, g in table.groupby("k"):
         ax.plot(g["alpha_deg"], g["chi_T_added_mass"], label=f"k = {k:g}")
     ax.set_xlabel(r"$\alpha^*$ (deg)")

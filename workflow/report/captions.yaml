@@ -39,6 +39,8 @@ theory:
     caption: >-
       −ΔC̄_D/(A_α²/4) of pitching for the configured reduced frequencies and pitch axes a
       (k_α̇ = π(1 − 2a)). Tests (5.19) as derived (see the errata for the printed form).
+      Shaded: α* where the series' drag verdict is not valid for at least one curve (hatched:
+      invalid; light: caution; rom.analysis.validity, the validity_CD column of the table).
   fig7:
     title: "Fig. 7: steady and mean separation point"
     caption: >-
@@ -62,6 +64,8 @@ theory:
     caption: >-
       The added-mass part of χ_T of pitching (algebraic added mass, τ_v = 0, minus the paper's
       lagged law) at several reduced frequencies; quadratic in k. Tests (5.23).
+      Shaded: α* where the series' drag verdict is not valid for at least one curve (hatched:
+      invalid; light: caution; rom.analysis.validity, the validity_CD column of the table).
   fig9a:
     title: "Fig. 9(a): lift enhancement and deficiency"
     caption: >-
