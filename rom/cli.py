@@ -80,6 +80,31 @@ def _finite(text: str) -> float:
     return value
 
 
+def _axis(kind):
+    """An argparse type: one value, a list ``a,b,c`` or a range ``lo:hi:step`` (both ends
+    included) of values of ``kind`` (a type function); a list of floats."""
+
+    def parse(text: str) -> list[float]:
+        if ":" in text:
+            parts = text.split(":")
+            if len(parts) != 3:
+                raise argparse.ArgumentTypeError(f"a range is lo:hi:step, got {text!r}")
+            lo, hi, step = (_finite(x) for x in parts)
+            if step <= 0 or hi < lo:
+                raise argparse.ArgumentTypeError(
+                    f"range {text!r}: needs lo <= hi and step > 0, e.g. 0:20:0.5"
+                )
+            n = math.floor((hi - lo) / step + 1e-9) + 1
+            if n > 100_000:
+                raise argparse.ArgumentTypeError(f"range {text!r}: {n} values, at most 100000")
+            values = [lo + i * step for i in range(n)]
+        else:
+            values = [_finite(x) for x in text.split(",") if x.strip()]
+        return [kind(repr(v)) for v in values]
+
+    return parse
+
+
 def _nonnegative(text: str) -> float:
     value = _finite(text)
     if value < 0:
@@ -136,9 +161,17 @@ def _add_polar_args(p: argparse.ArgumentParser) -> None:
     )
 
 
-def _add_motion_args(p: argparse.ArgumentParser) -> None:
+def _add_motion_args(p: argparse.ArgumentParser, grid: bool = False) -> None:
+    """The motion and the ROM's constants; with ``grid``, --alpha-deg, --k and
+    --plunge-aeff-deg take lists (a,b,c) or ranges (lo:hi:step) as well as one value."""
     d = ROMConstants()
-    p.add_argument("--alpha-deg", type=_finite, required=True, help="mean angle of attack α*")
+    more = "; a list a,b,c or a range lo:hi:step gives a grid of cases" if grid else ""
+    p.add_argument(
+        "--alpha-deg",
+        type=_axis(_finite) if grid else _finite,
+        required=True,
+        help=f"mean angle of attack α* (degrees){more}",
+    )
     p.add_argument(
         "--plunge-H",
         type=_nonnegative,
@@ -147,9 +180,9 @@ def _add_motion_args(p: argparse.ArgumentParser) -> None:
     )
     p.add_argument(
         "--plunge-aeff-deg",
-        type=_nonnegative,
+        type=_axis(_nonnegative) if grid else _nonnegative,
         default=None,
-        help="alternatively, the plunge's effective-angle amplitude arctan(Hk)",
+        help=f"alternatively, the plunge's effective-angle amplitude arctan(Hk){more}",
     )
     p.add_argument(
         "--pitch-amplitude-deg",
@@ -159,7 +192,10 @@ def _add_motion_args(p: argparse.ArgumentParser) -> None:
     )
     p.add_argument("--phase-deg", type=_finite, default=0.0, help="plunge phase φ of (3.1)")
     p.add_argument(
-        "--k", type=_positive, default=0.5, help="reduced frequency ωb/U (default: %(default)s)"
+        "--k",
+        type=_axis(_positive) if grid else _positive,
+        default=[0.5] if grid else 0.5,
+        help=f"reduced frequency ωb/U (default: 0.5){more}",
     )
     p.add_argument(
         "--khf",
@@ -279,7 +315,14 @@ def build_parser() -> argparse.ArgumentParser:
         description="Evaluate the engine's derived O(ε²) corrections for a static polar.",
     )
     _add_polar_args(a)
-    _add_motion_args(a)
+    _add_motion_args(a, grid=True)
+    a.add_argument(
+        "--csv",
+        type=Path,
+        default=None,
+        help="a grid's table to this CSV (with FILE.provenance.json beside it); without it, "
+        "a grid is printed as CSV",
+    )
     a.add_argument(
         "--method",
         choices=AVERAGING_METHODS,
@@ -434,11 +477,73 @@ def _print_record(rec: dict, as_json: bool) -> None:
             print(f"{k:>22s}  {v}")
 
 
+def _grid_axes(args: argparse.Namespace) -> bool:
+    """Whether `rom averaged` asks for a grid (an axis of more than one value); a single value
+    of each axis is put back as a number (the one-case record, unchanged)."""
+    axes = ("alpha_deg", "k", "plunge_aeff_deg")
+    grid = any(isinstance(getattr(args, a), list) and len(getattr(args, a)) > 1 for a in axes)
+    if not grid:
+        for a in axes:
+            v = getattr(args, a)
+            if isinstance(v, list):
+                setattr(args, a, v[0] if v else None)
+    return grid
+
+
+def _cmd_grid(args: argparse.Namespace) -> int:
+    from .analysis.grid import prediction_grid
+    from .analysis.provenance import prediction_provenance
+
+    if args.plunge_H or args.pitch_amplitude_deg:
+        raise ValueError(
+            "a grid is of plunging by its amplitude: give --plunge-aeff-deg (a list or range), "
+            "not --plunge-H or --pitch-amplitude-deg"
+        )
+    if args.plunge_aeff_deg is None or not any(args.plunge_aeff_deg):
+        raise ValueError("no oscillation: give --plunge-aeff-deg, e.g. --plunge-aeff-deg 5")
+    if args.bootstrap is not None or args.json:
+        raise ValueError(
+            "a grid is a CSV table (--csv FILE, or standard output): no --json, no --bootstrap"
+        )
+    for a in args.plunge_aeff_deg:
+        plunge_amplitude(args.k[0], a)  # its range check, before any fit
+    args.plunge_H, one = 0.0, argparse.Namespace(**vars(args))
+    one.alpha_deg, one.k, one.plunge_aeff_deg = (
+        args.alpha_deg[0],
+        args.k[0],
+        args.plunge_aeff_deg[0],
+    )
+    _, settings = _kinematics(one)  # the ROM's constants, checked as for one case
+    fit = _load_fit(args)
+    table = prediction_grid(
+        fit, args.alpha_deg, args.k, args.plunge_aeff_deg, settings, method=args.method
+    )
+    if args.csv is None:
+        table.to_csv(sys.stdout, index=False)
+        return 0
+    from .files import replacing, write_atomic
+
+    with replacing(args.csv) as tmp:
+        table.to_csv(tmp, index=False)
+    provenance = prediction_provenance(fit, settings, args.method, args.polar)
+    sidecar = args.csv.with_name(args.csv.name + ".provenance.json")
+    write_atomic(sidecar, json.dumps({"cases": len(table), **provenance}, indent=1) + "\n")
+    print(f"wrote {args.csv} ({len(table)} cases) and {sidecar}")
+    return 0
+
+
 def _cmd_averaged(args: argparse.Namespace) -> int:
     from .analysis.predict import averaged
     from .analysis.provenance import prediction_provenance
     from .analysis.validity import assess
 
+    if _grid_axes(args):
+        return _cmd_grid(args)
+    if args.csv is not None:
+        raise ValueError(
+            "--csv writes a grid's table: give a list or range to --alpha-deg, --k or "
+            "--plunge-aeff-deg"
+        )
     kin, settings = _kinematics(args)  # the motion's checks first: they cost nothing
     fit = _load_fit(args)
     record = averaged(fit, kin, settings, method=args.method)

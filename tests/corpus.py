@@ -244,6 +244,18 @@ CASES = [
     Case("negative bootstrap", (*AVG, *A, "--bootstrap", "-1"), 2, ("must be >= 0",)),
     Case("unknown stall model", (*AVG, *A, "--stall-model", "beddoes"), 2, ("invalid choice",)),
     Case(
+        "a range that runs backwards",
+        (*AVG, "--alpha-deg", "20:0:1", "--plunge-aeff-deg", "5"),
+        2,
+        ("needs lo <= hi and step > 0",),
+    ),
+    Case(
+        "a grid asked for as JSON",
+        (*AVG, "--alpha-deg", "0,5", "--plunge-aeff-deg", "5", "--json"),
+        2,
+        ("a grid is a CSV table",),
+    ),
+    Case(
         "verify into the workflow's results",
         ("verify", "--quick", "--out", "results/x"),
         2,
