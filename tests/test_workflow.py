@@ -83,3 +83,27 @@ def test_a_global_grid_beyond_the_polar_follows_it_and_says_so(tmp_path):
         in proc.stderr
     )
     assert "(-30..30 deg)" in proc.stderr
+
+
+def test_a_polar_set_needs_no_fit_keys(tmp_path):
+    """A polar swap of source, path, airfoil and Reynolds number alone parses: mirror,
+    fit_range_deg, smoothing, cd_friction and fit take the schema's defaults (the command
+    line's: no mirror, ±30°, GCV, C_D,f from the zero-lift drag)."""
+
+    def minimal(c):
+        name = next(iter(c["polar_sets"]))
+        spec = c["polar_sets"][name]
+        c["polar_sets"][name] = {k: spec[k] for k in ("source", "path", "airfoil", "reynolds")}
+        c["polar_sets"][name]["path"] = "resources/polars/naca0012_re700000_sheldahl1981.csv"
+        c["polar_sets"][name]["mirror"] = True  # a one-sided table needs it for α* < 5°
+
+    proc = dry_run(tmp_path, minimal)
+    assert proc.returncode == 0, proc.stderr[-2000:]
+
+
+def test_the_schemas_fit_window_is_the_command_lines():
+    from rom.parameters import FIT_RANGE_DEG
+
+    schema = yaml.safe_load((ROOT / "workflow/schemas/config.schema.yaml").read_text())
+    prop = schema["definitions"]["polar_set"]["properties"]["fit_range_deg"]
+    assert tuple(prop["default"]) == FIT_RANGE_DEG

@@ -37,18 +37,23 @@ definitions:
         description: start, stop, step of the angles a tool runs
       mirror:
         type: boolean
+        default: false
       fit_range_deg:
         type: array
         items: {type: number}
         minItems: 2
         maxItems: 2
+        default: [-30.0, 30.0]  # rom.parameters.FIT_RANGE_DEG, the command line's
       smoothing:
         $ref: "#/definitions/number_or_null"
+        default: null
       cd_friction:
         $ref: "#/definitions/number_or_null"
+        default: null
       fit:
         type: string
         enum: [gcv, weighted]
+        default: gcv
         description: the C_L,s spline, by GCV or weighted by the polar's cl_std (the series needs C'', so no pchip)
       alpha_grid:
         type: object
@@ -58,7 +63,8 @@ definitions:
           start_deg: {type: number}
           stop_deg: {type: number}
         required: [start_deg, stop_deg]
-    required: [source, airfoil, reynolds, mirror, fit_range_deg, smoothing, cd_friction]
+    # the fit's keys have defaults (filled in when the workflow validates its configuration)
+    required: [source, airfoil, reynolds]
     # a file needs its path; a tool its flow conditions and angles (rom.config names the key)
     allOf:
       - if: {properties: {source: {const: file}}}
