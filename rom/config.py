@@ -83,20 +83,35 @@ def typed_overrides(config: dict, schema: Mapping) -> dict:
 
 
 def schema_problem(config: Mapping, schema: Mapping) -> str | None:
-    """The configuration's most relevant schema violation in a line, or None.
+    """Every schema violation of the configuration, one line each, or None.
 
-    Names the key by its dotted path, and for a misspelt key the nearest valid one (the
-    validator's own report prints the whole schema, hundreds of lines).
+    Each names the key by its dotted path, and a misspelt key the nearest valid one (the
+    validator's own report prints the whole schema, hundreds of lines).  Where one key breaks
+    several rules (a wrong type under ``anyOf``, say) its most relevant one is said.
     """
-    import difflib
-
     import jsonschema
 
-    err = jsonschema.exceptions.best_match(
-        jsonschema.Draft202012Validator(schema).iter_errors(config)
-    )
-    if err is None:
-        return None
+    validator = jsonschema.Draft202012Validator(schema)
+    lines: list[str] = []
+    by_place: dict[tuple, list] = {}
+    for err in validator.iter_errors(config):
+        by_place.setdefault(tuple(err.absolute_path), []).append(err)
+    for place in sorted(by_place, key=lambda p: [str(x) for x in p]):
+        errors = by_place[place]
+        # every missing and every unknown key of an object; of the rest, the most relevant
+        keys = [e for e in errors if e.validator in ("required", "additionalProperties")]
+        rest = [e for e in errors if e not in keys]
+        chosen = keys + ([jsonschema.exceptions.best_match(rest)] if rest else [])
+        for err in chosen:
+            line = _schema_line(err)
+            if line not in lines:
+                lines.append(line)
+    return "\n".join(lines) if lines else None
+
+
+def _schema_line(err) -> str:
+    import difflib
+
     where = ".".join(str(p) for p in err.absolute_path)
     at = f"{where}." if where else ""
     if err.validator == "additionalProperties":

@@ -107,3 +107,24 @@ def test_the_schemas_fit_window_is_the_command_lines():
     schema = yaml.safe_load((ROOT / "workflow/schemas/config.schema.yaml").read_text())
     prop = schema["definitions"]["polar_set"]["properties"]["fit_range_deg"]
     assert tuple(prop["default"]) == FIT_RANGE_DEG
+
+
+def test_every_schema_problem_is_reported_at_once(tmp_path):
+    """Two missing keys, a wrong type and a misspelt key: four lines, one each."""
+
+    def broken(c):
+        spec = next(iter(c["polar_sets"].values()))
+        del spec["airfoil"], spec["reynolds"]
+        spec["mirror"] = "sometimes"
+        c["rom"]["k_hff"] = 0.5
+
+    proc = dry_run(tmp_path, broken)
+    assert proc.returncode != 0
+    text = proc.stdout + proc.stderr
+    for needle in (
+        "'airfoil' is a required",
+        "'reynolds' is a required",
+        "'sometimes' is not of type",
+    ):
+        assert needle in text, text[-2000:]
+    assert "did you mean rom.k_hf" in text

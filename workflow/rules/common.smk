@@ -23,10 +23,10 @@ SCHEMA = yaml.safe_load(
     (Path(workflow.basedir) / "workflow/schemas/config.schema.yaml").read_text()
 )
 typed_overrides(config, SCHEMA)  # --config 'kinematics={k: 1}' arrives as text
-problem = schema_problem(config, SCHEMA)  # one line naming the key, not the schema dump
+problem = schema_problem(config, SCHEMA)  # a line a problem, naming the key: no schema dump
 if problem:
     raise ValueError(
-        f"config (config/config.yaml and any --configfile/--config): {problem}"
+        "config (config/config.yaml and any --configfile/--config):\n" + problem
     )
 validate(config, schema="../schemas/config.schema.yaml")
 try:
