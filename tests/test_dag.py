@@ -327,7 +327,7 @@ def test_committed_branch_polars_add_their_two_jobs_which_run(built):
 def test_an_engine_change_reruns_the_derivation_and_what_uses_its_formulas(built):
     project = built["project"]
     jobs = edited(project / "rom/engine/lie.py", lambda: planned(built["path"], project))
-    uses_formulas = {"derive", "verification", "verification_figure"} | VALIDATION
+    uses_formulas = {"derive", "verification", "verification_figure"} | VALIDATION | REGIME
     for ps in (PS, SECOND_SET):
         uses_formulas |= downstream_of_tables(*TABLES, ps=ps)
     # not the polars, fits, LESP or Figs 4, 5(a), 12; the front page shows the formulas

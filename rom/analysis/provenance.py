@@ -33,9 +33,7 @@ def file_sha256(path: Path | str) -> str:
     return h.hexdigest()
 
 
-def prediction_provenance(
-    fit, settings, method: str, polar_file: Path | str | None, fit_file: Path | str | None = None
-) -> dict:
+def prediction_provenance(fit, settings, method: str, polar_file: Path | str | None) -> dict:
     """The record of how a prediction was made.
 
     Parameters
@@ -50,9 +48,6 @@ def prediction_provenance(
         amplitude), ``simulate`` (the periodic orbit by time marching), or a reference model.
     polar_file
         The polar file the fit was made from (its bytes are hashed), if known.
-    fit_file
-        The fit file (``fit.npz``) the prediction evaluated, if any (hashed; recorded by
-        name, as the file beside the table).
     """
     smoothing = float(fit.lam_cl)
     return {
@@ -68,12 +63,5 @@ def prediction_provenance(
         "polar": None if polar_file is None else str(polar_file),
         "polar_sha256": None if polar_file is None else file_sha256(polar_file),
         "polar_source": fit.polar.source,
-        **(
-            {}
-            if fit_file is None
-            # its name only: the tables sit beside it, and a results directory elsewhere
-            # must give the same record
-            else {"fit_file": Path(fit_file).name, "fit_sha256": file_sha256(fit_file)}
-        ),
         "version": package_version(),
     }

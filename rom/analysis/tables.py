@@ -246,21 +246,22 @@ def separation_table(
     )
 
 
-def table_provenance(fit: PolarFit, config: Mapping, name: str, fit_file=None) -> dict:
+def table_provenance(fit: PolarFit, config: Mapping, name: str, polar_file=None) -> dict:
     """How the prediction table ``name`` was made (its ``.provenance.json`` sidecar): the
     paper's series with the configured ROM, and for the plunging and separation tables the
-    validated route beside it (:data:`STALL_AWARE`), each with the fit and package version,
-    and the columns of the series' verdict."""
+    validated route beside it (:data:`STALL_AWARE`), each with the fit, the polar file it was
+    fitted from (``polar_file``, hashed) and the package version, and the columns of the
+    series' verdict."""
     settings = settings_from_config(config)
     out = {
         "table": name,
-        "series": prediction_provenance(fit, settings, "series", None, fit_file),
+        "series": prediction_provenance(fit, settings, "series", polar_file),
     }
     if name in ("plunge", "separation"):
         stall = settings_from_config(config, suction="alpha", stall_model="kirchhoff")
         out["stall_aware"] = {
             "columns": "*_stall_aware",
-            **prediction_provenance(through_points(fit), stall, "finite", None, fit_file),
+            **prediction_provenance(through_points(fit), stall, "finite", polar_file),
         }
     columns = {
         "plunge": VERDICT_COLUMNS,

@@ -23,7 +23,7 @@ SCHEMA = yaml.safe_load(
     (Path(workflow.basedir) / "workflow/schemas/config.schema.yaml").read_text()
 )
 typed_overrides(config, SCHEMA)  # --config 'kinematics={k: 1}' arrives as text
-problem = schema_problem(config, SCHEMA)  # a line a problem, naming the key: no schema dump
+problem = schema_problem(config, SCHEMA)  # a line each, naming the key: no dump
 if problem:
     raise ValueError(
         "config (config/config.yaml and any --configfile/--config):\n" + problem

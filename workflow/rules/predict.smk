@@ -5,6 +5,8 @@
 rule predictions:
     input:
         fit=f"{R}/{{ps}}/fit.npz",
+        # the polar the fit was made from: named and hashed in each table's provenance
+        polar=f"{R}/{{ps}}/polar.csv",
         derived=f"{R}/derived/derived.json",
         code=CODE["predictions"],
     output:

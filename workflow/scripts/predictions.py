@@ -17,6 +17,6 @@ with logged(snakemake.log[0]):
         fit, snakemake.params.config, read_derived(snakemake.input.derived)
     )
     table.to_csv(snakemake.output.table, index=False)
-    provenance = table_provenance(fit, snakemake.params.config, name, snakemake.input.fit)
+    provenance = table_provenance(fit, snakemake.params.config, name, snakemake.input.polar)
     write_atomic(snakemake.output.provenance, json.dumps(provenance, indent=1) + "\n")
     print(f"{name}: {len(table)} rows")
