@@ -6,9 +6,10 @@ The public API, by layer (``rom.layers`` has the map; each name is imported on f
 * engine: :class:`DeriveOptions`, :func:`derive`, :func:`thrust_control_parameter`
 * polars: :class:`Polar`, :class:`PolarError`, :func:`read_polar`, :func:`write_csv`,
   :func:`make_polar`, :class:`PolarFit`, :func:`fit_polar`, :func:`load_fit`,
-  :func:`save_fit`, :func:`read_fit`
+  :func:`save_fit`, :func:`read_fit`, :func:`through_points`
 * numerics: :func:`simulate_periodic`, :class:`Case`, :class:`ModelParameters`, :func:`evaluate`
 * analysis: :class:`Kinematics`, :class:`ROMSettings`, :func:`averaged`, :func:`simulated`,
+  :func:`assess`, :func:`prediction_grid`,
   :func:`write_all`, :func:`read_derived`, :func:`run_study`, :func:`plunge_validation`,
   :func:`plunge_convergence`, :func:`grid_convergence_index`
 * config: :func:`check_config`, :class:`ConfigError`
@@ -32,6 +33,7 @@ _WHERE = {
     "load_fit": "rom.polars.fits",
     "save_fit": "rom.polars.fits",
     "read_fit": "rom.polars.fits",
+    "through_points": "rom.polars.fits",
     "simulate_periodic": "rom.numerics.simulate",
     "Case": "rom.numerics.simulate",
     "ModelParameters": "rom.numerics.simulate",
@@ -40,6 +42,8 @@ _WHERE = {
     "ROMSettings": "rom.analysis.predict",
     "averaged": "rom.analysis.predict",
     "simulated": "rom.analysis.predict",
+    "assess": "rom.analysis.validity",
+    "prediction_grid": "rom.analysis.grid",
     "write_all": "rom.analysis.formulas",
     "read_derived": "rom.analysis.formulas",
     "run_study": "rom.analysis.verification",

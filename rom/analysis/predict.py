@@ -17,7 +17,7 @@ from ..numerics.simulate import (
     jones_wagner,
     simulate_periodic,
 )
-from ..parameters import AVERAGING_METHODS, DEFAULT_SUCTION, ROMConstants
+from ..parameters import AVERAGING_METHODS, DEFAULT_SUCTION, ROMConstants, plunge_amplitude
 from ..polars.fits import kirchhoff_derivatives
 
 __all__ = [
@@ -53,6 +53,12 @@ class Kinematics:
             raise ValueError(
                 "amplitudes H and pitch amplitude must be >= 0 (use the phase for sign)"
             )
+
+    @classmethod
+    def plunge(cls, alpha_deg, a_eff_deg: float, k: float = 0.5) -> Kinematics:
+        """Plunging at the effective-angle amplitude A_eff = arctan(Hk) (degrees), as the
+        command line's ``--plunge-aeff-deg`` gives it."""
+        return cls(alpha_deg, H=plunge_amplitude(k, a_eff_deg), k=k)
 
     @property
     def motion(self) -> str:
