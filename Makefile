@@ -5,7 +5,7 @@ BIN    := $(VENV)/bin
 
 SNAKEMAKE := $(BIN)/snakemake
 
-.PHONY: all test venv install install-dev lock system-tools workflow-checks bench clean
+.PHONY: all test plan venv install install-dev lock system-tools workflow-checks bench clean
 
 # Your own configuration on top of config/config.yaml: make all CONFIG=my.yaml
 CONFIG ?=
@@ -19,8 +19,12 @@ all: install
 	  $(SNAKEMAKE) --report results/report.html $(CONFIGFILE); else echo "report up to date"; fi
 	@echo "report: results/report.html"
 
+# What `make all` would run and what it would cost, before it runs: results/plan/plan.md, .html
+plan: install
+	$(BIN)/python workflow/plan_report.py --out results/plan $(CONFIGFILE)
+
 test: system-tools install-dev
-	$(BIN)/ruff check rom cfd_cases tests benchmarks workflow/scripts
+	$(BIN)/ruff check rom cfd_cases tests benchmarks workflow/scripts workflow/plan_report.py
 	$(MAKE) workflow-checks
 	$(BIN)/pytest -q -n 2 --dist loadfile --durations=15  # both cores; the 15 slowest tests
 

@@ -1,0 +1,94 @@
+"""The dry-run report (workflow/plan_report.py, `make plan`): what would run, why and what it
+costs, before anything runs."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from cfd_cases.cost import fit_cost_model
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "workflow"))
+import plan_report  # noqa: E402
+
+DRY_RUN = """
+rule cfd_plunge:
+    input: results/cfd/coarse/static/a16.json
+    output: results/cfd/coarse/plunge/a16.json, results/cfd/coarse/plunge/a16_vorticity.npz
+    jobid: 3
+    reason: Missing output files: results/cfd/coarse/plunge/a16.json
+    wildcards: alpha=16
+    threads: 1
+
+rule figure:
+    input: results/p/fit.npz
+    output: results/p/figures/fig4.png
+    jobid: 4
+    reason: Params have changed since last execution
+    wildcards: ps=p, fig=fig4
+    threads: 1
+
+localrule all:
+    input: results/p/figures/fig4.png
+    jobid: 0
+"""
+
+
+def test_the_dry_run_is_read_job_by_job():
+    jobs = plan_report.parse(DRY_RUN)
+    assert [j.rule for j in jobs] == ["cfd_plunge", "figure"]
+    assert jobs[0].wildcards == {"alpha": "16"} and jobs[1].wildcards["fig"] == "fig4"
+    assert jobs[0].outputs[0] == "results/cfd/coarse/plunge/a16.json"
+    assert jobs[1].reason == "Params have changed since last execution"
+
+
+def test_the_cost_model_foresees_the_committed_plunges_within_their_spread():
+    """The rate is the median of the committed plunging cases' CPU per cell, step and PIMPLE
+    iteration: the coarse sweep's cases (run one at a time on this machine) lie within a
+    factor 2 of it either way."""
+    model = fit_cost_model(ROOT / "cfd_cases/reference")
+    for path in sorted((ROOT / "cfd_cases/reference/coarse/plunge").glob("a*.json")):
+        d = json.loads(path.read_text())
+        prov = d["provenance"]
+        if "time_steps" not in prov:
+            continue
+        foreseen = model.plunge * prov["cells"] * prov["time_steps"] * d["spec"]["outer_correctors"]
+        assert 0.5 < prov["cpu_time_s"] / foreseen < 2.0, path.name
+
+
+def test_the_report_of_a_run_lists_its_jobs_and_their_cost(tmp_path):
+    proc = subprocess.run(
+        [
+            sys.executable,
+            str(ROOT / "workflow/plan_report.py"),
+            "--out",
+            str(tmp_path),
+            "--configfile",
+            ".test/config/config.yaml",
+            "--config",
+            f"results_dir={tmp_path / 'results'}",
+            "--exit-code",
+        ],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+    )
+    assert proc.returncode == 1, proc.stderr[-2000:]  # a fresh results directory: all of it
+    md = (tmp_path / "plan.md").read_text()
+    assert "jobs would run" in md and "| `derive` | 1 |" in md
+    assert "Missing output files" in md
+    assert (tmp_path / "plan.html").read_text().startswith("<!DOCTYPE html>")
+
+
+@pytest.mark.parametrize("level", ["coarse", "medium"])
+def test_a_finer_mesh_costs_more_in_proportion_to_its_cells(level):
+    from cfd_cases.mesh import LEVELS, cell_count
+
+    model = fit_cost_model(ROOT / "cfd_cases/reference")
+    ratio = model.plunging(level, 430, 8, 10) / model.plunging("tiny", 430, 8, 10)
+    assert ratio == pytest.approx(cell_count(LEVELS[level]) / cell_count(LEVELS["tiny"]))

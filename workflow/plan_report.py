@@ -1,0 +1,227 @@
+"""The plan of a workflow run, before anything runs: a dry-run report for review and CI.
+
+    python workflow/plan_report.py [--out results/plan] [SNAKEMAKE ARGUMENTS ...]
+
+Runs Snakemake's dry run with the given arguments (``--configfile my.yaml``, targets, …) and
+writes ``plan.md`` and ``plan.html`` under ``--out``: every job that would run, grouped by
+rule, with Snakemake's reasons (changed parameters, code and input files: what changed since
+the last build) and an estimate of its cost:
+
+* a job run before: its own last wall time (Snakemake's metadata of its outputs), else the
+  median of its rule's recorded jobs, times its threads for the CPU;
+* a CFD job (a static angle, a plunging case): the solver CPU of its settings by the cost model
+  fitted to the committed summaries' provenance (cells, steps, PIMPLE iterations → CPU;
+  :mod:`cfd_cases.cost`);
+* otherwise: unknown (said so).
+
+The exit status: 0 the report is written; with ``--exit-code``, 1 where jobs would run (for a
+CI step that fails on a change that reruns something); 2 the dry run failed (its message
+printed).
+"""
+
+from __future__ import annotations
+
+import argparse
+import base64
+import json
+import re
+import statistics
+import subprocess
+import sys
+from collections import defaultdict
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import yaml
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+from cfd_cases.cost import fit_cost_model  # noqa: E402  (the project's root, put on the path)
+
+JOB = re.compile(r"^(?:local)?rule (\w+):\n((?:[ \t]+.*\n)*)", re.M)
+CFD_RULES = ("cfd_static", "cfd_plunge", "cfd_regime_plunge", "cfd_branch")
+
+
+@dataclass
+class Job:
+    rule: str
+    wildcards: dict
+    outputs: list
+    reason: str
+    threads: int
+    estimate_s: float | None = None
+    basis: str = "unknown"
+    cpu_s: float | None = field(default=None)
+
+
+def dry_run(args: list[str]) -> tuple[int, str]:
+    snakemake = Path(sys.executable).with_name("snakemake")
+    proc = subprocess.run(
+        [str(snakemake), "-n", "--cores", "2", *args], cwd=ROOT, capture_output=True, text=True
+    )
+    return proc.returncode, proc.stdout + proc.stderr
+
+
+def parse(text: str) -> list[Job]:
+    jobs = []
+    for m in JOB.finditer(text + "\n"):
+        rule, body = m.groups()
+        if rule == "all":
+            continue
+        fields_ = dict(re.findall(r"^\s+(\w+): (.*)$", body, re.M))
+        wildcards = dict(
+            kv.split("=", 1) for kv in fields_.get("wildcards", "").split(", ") if "=" in kv
+        )
+        jobs.append(
+            Job(
+                rule,
+                wildcards,
+                [o.strip() for o in fields_.get("output", "").split(",") if o.strip()],
+                fields_.get("reason", ""),
+                int(fields_.get("threads", "1")),
+            )
+        )
+    return jobs
+
+
+def recorded_times() -> tuple[dict[str, float], dict[str, list[float]]]:
+    """The last wall time of each recorded output, and of each rule's outputs."""
+    by_output, by_rule = {}, defaultdict(list)
+    for f in (ROOT / ".snakemake/metadata").glob("*"):
+        try:
+            meta = json.loads(f.read_text())
+            name = base64.b64decode(f.name.replace("@", "/")).decode()
+        except (OSError, ValueError):
+            continue
+        if meta.get("starttime") and meta.get("endtime"):
+            wall = float(meta["endtime"]) - float(meta["starttime"])
+            by_output[name] = wall
+            by_rule[meta.get("rule", "")].append(wall)
+    return by_output, by_rule
+
+
+def estimate(jobs: list[Job], config: dict) -> None:
+    by_output, by_rule = recorded_times()
+    cfd = config.get("cfd", {})
+    model = None
+    if any(j.rule in CFD_RULES for j in jobs):
+        model = fit_cost_model(ROOT / "cfd_cases/reference")
+    for j in jobs:
+        if j.rule in CFD_RULES and model is not None:
+            level = j.wildcards.get("level", cfd.get("level", "coarse"))
+            if j.rule == "cfd_static":
+                urans = float(j.wildcards.get("alpha", 0)) >= cfd["urans_from_deg"]
+                j.cpu_s = model.static(
+                    level, cfd["iterations"], urans, cfd["urans_time"], cfd["urans_dt"]
+                )
+            elif j.rule == "cfd_branch":
+                n = len((cfd.get("branches") or {}).get("alpha_deg", []))
+                j.cpu_s = n * model.static(level, 0, True, cfd["urans_time"], cfd["urans_dt"])
+            else:
+                j.cpu_s = model.plunging(
+                    level, cfd["steps_per_cycle"], cfd["cycles"], cfd["plunge_outer_correctors"]
+                )
+            j.estimate_s = j.cpu_s / max(j.threads, 1)
+            j.basis = f"cost model ({model.cases} committed cases)"
+            continue
+        own = [by_output[o] for o in j.outputs if o in by_output]
+        if own:
+            j.estimate_s, j.basis = max(own), "its last run"
+        elif by_rule.get(j.rule):
+            j.estimate_s = statistics.median(by_rule[j.rule])
+            j.basis = f"median of {len(by_rule[j.rule])} recorded {j.rule} jobs"
+        if j.estimate_s is not None:
+            j.cpu_s = j.estimate_s * j.threads
+
+
+def hours(seconds: float | None) -> str:
+    if seconds is None:
+        return "?"
+    if seconds >= 3600:
+        return f"{seconds / 3600:.1f} h"
+    if seconds >= 60:
+        return f"{seconds / 60:.1f} min"
+    return f"{seconds:.0f} s"
+
+
+def _why(jobs: list[Job], shown: int = 3) -> str:
+    """Snakemake's reasons of a rule's jobs, by kind, with the files they name (a few)."""
+    kinds: dict[str, set] = defaultdict(set)
+    for j in jobs:
+        for clause in filter(None, (c.strip() for c in j.reason.split(";"))):
+            kind, _, files = clause.partition(":")
+            kinds[kind.strip()].update(f.strip() for f in files.split(",") if f.strip())
+    parts = []
+    for kind, files in kinds.items():
+        names = sorted(files)
+        more = f" (+{len(names) - shown} more)" if len(names) > shown else ""
+        parts.append(f"{kind}: {', '.join(names[:shown])}{more}" if names else kind)
+    return "; ".join(parts)
+
+
+def report(jobs: list[Job], args: list[str]) -> str:
+    by_rule = defaultdict(list)
+    for j in jobs:
+        by_rule[j.rule].append(j)
+    cpu = sum(j.cpu_s or 0 for j in jobs)
+    unknown = sum(j.cpu_s is None for j in jobs)
+    cfd = [j for j in jobs if j.rule in CFD_RULES]
+    lines = [
+        "# Workflow plan",
+        "",
+        f"Dry run of `snakemake {' '.join(args)}`: **{len(jobs)} jobs would run**, "
+        f"≈ {hours(cpu)} CPU" + (f" ({unknown} jobs without an estimate)" if unknown else ""),
+    ]
+    if cfd:
+        lines.append(
+            f"of which **{len(cfd)} URANS jobs, ≈ {hours(sum(j.cpu_s or 0 for j in cfd))} "
+            "solver CPU** (the cost model of the committed cases)."
+        )
+    lines += ["", "| rule | jobs | CPU (estimate) | why |", "|---|---|---|---|"]
+    for rule, js in by_rule.items():
+        why = _why(js)
+        lines.append(f"| `{rule}` | {len(js)} | {hours(sum(j.cpu_s or 0 for j in js))} | {why} |")
+    lines += ["", "## Every job", "", "| rule | wildcards | estimate | from |", "|---|---|---|---|"]
+    for j in jobs:
+        wc = ", ".join(f"{k}={v}" for k, v in j.wildcards.items()) or "–"
+        lines.append(f"| `{j.rule}` | {wc} | {hours(j.cpu_s)} | {j.basis} |")
+    return "\n".join(lines) + "\n"
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--out", type=Path, default=ROOT / "results/plan")
+    ap.add_argument("--exit-code", action="store_true", help="exit 1 where jobs would run")
+    known, rest = ap.parse_known_args(argv)
+    code, text = dry_run(rest)
+    if code:
+        print(text[-3000:], file=sys.stderr)
+        return 2
+    config = yaml.safe_load((ROOT / "config/config.yaml").read_text())
+    for i, a in enumerate(rest):  # a --configfile on top, as Snakemake merges it (one level)
+        if a in ("--configfile", "--configfiles") and i + 1 < len(rest):
+            extra = yaml.safe_load(Path(rest[i + 1]).read_text()) or {}
+            for k, v in extra.items():
+                config[k] = {**config[k], **v} if isinstance(v, dict) and k in config else v
+    jobs = parse(text)
+    estimate(jobs, config)
+    md = report(jobs, rest)
+    known.out.mkdir(parents=True, exist_ok=True)
+    (known.out / "plan.md").write_text(md)
+    import markdown
+
+    body = markdown.markdown(md, extensions=["tables"])
+    (known.out / "plan.html").write_text(
+        "<!DOCTYPE html><html lang='en'><head><meta charset='utf-8'><title>Workflow plan"
+        "</title><style>body{font-family:sans-serif;max-width:1100px;margin:2em auto}"
+        "table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:2px 6px}"
+        f"</style></head><body>{body}</body></html>"
+    )
+    print(md.split("\n\n")[1])
+    print(f"wrote {known.out / 'plan.md'} and {known.out / 'plan.html'}")
+    return 1 if jobs and known.exit_code else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
