@@ -26,7 +26,7 @@ typed_overrides(config, SCHEMA)  # --config 'kinematics={k: 1}' arrives as text
 problem = schema_problem(config, SCHEMA)  # a line each, naming the key: no dump
 if problem:
     raise ValueError(
-        "config (config/config.yaml and any --configfile/--config):\n" + problem
+        f"config (config/config.yaml and any --configfile/--config):\n{problem}"
     )
 validate(config, schema="../schemas/config.schema.yaml")
 try:
