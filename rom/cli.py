@@ -444,6 +444,7 @@ def _plunge_H(args: argparse.Namespace) -> float:
 def _kinematics(args: argparse.Namespace):
     from .analysis.predict import Kinematics, ROMSettings
 
+    _single(args)
     H = _plunge_H(args)
     kin = Kinematics(args.alpha_deg, H, args.pitch_amplitude_deg, args.phase_deg, args.k)
     settings = ROMSettings(
@@ -477,17 +478,26 @@ def _print_record(rec: dict, as_json: bool) -> None:
             print(f"{k:>22s}  {v}")
 
 
+GRID_AXES = ("alpha_deg", "k", "plunge_aeff_deg")
+
+
 def _grid_axes(args: argparse.Namespace) -> bool:
     """Whether `rom averaged` asks for a grid (an axis of more than one value); a single value
     of each axis is put back as a number (the one-case record, unchanged)."""
-    axes = ("alpha_deg", "k", "plunge_aeff_deg")
-    grid = any(isinstance(getattr(args, a), list) and len(getattr(args, a)) > 1 for a in axes)
+    grid = any(
+        isinstance(getattr(args, a), list) and len(getattr(args, a)) > 1 for a in GRID_AXES
+    )
     if not grid:
-        for a in axes:
-            v = getattr(args, a)
-            if isinstance(v, list):
-                setattr(args, a, v[0] if v else None)
+        _single(args)
     return grid
+
+
+def _single(args: argparse.Namespace) -> None:
+    """Each grid axis of one value as that value (`rom averaged` parses them as lists)."""
+    for a in GRID_AXES:
+        v = getattr(args, a, None)
+        if isinstance(v, list) and len(v) <= 1:
+            setattr(args, a, v[0] if v else None)
 
 
 def _cmd_grid(args: argparse.Namespace) -> int:
