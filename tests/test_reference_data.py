@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import inspect
 import json
+import re
 from pathlib import Path
 
 import numpy as np
@@ -30,6 +31,7 @@ CONVERGENCE = ROOT / "cfd_cases" / "reference" / "convergence"
 REFINED = sorted(CONVERGENCE.glob("*/plunge_a*.json"))
 STATICS = sorted((REFERENCE / "static").glob("a*.json"))
 REGIME = sorted((REFERENCE / "regime").glob("a*.json"))  # the regime sweep, as cases finish
+REFUSED = sorted((REFERENCE / "regime/refused").glob("a*.json"))  # its cases refused
 BRANCH_ANGLES = sorted((REFERENCE / "branches").glob("*/a*.json"))  # issue 16, as they finish
 BRANCH_POLARS = sorted((REFERENCE / "branches").glob("polar_*.csv"))  # a branch once complete
 SETTLING_TOL = inspect.signature(run_static).parameters["tol"].default  # the campaign's own
@@ -79,6 +81,29 @@ def test_each_regime_case_is_a_configured_case_with_the_sweeps_settings(path):
     regime = yaml.safe_load((ROOT / "config/config.yaml").read_text())["cfd"]["regime"]
     assert path.stem in {regime_case_name(c) for c in regime}
     assert np.degrees(np.arctan(d["H"] * d["k"])) == pytest.approx(d["a_eff_deg"], rel=1e-12)
+
+
+@pytest.mark.parametrize("path", REFUSED, ids=lambda p: p.stem)
+def test_each_refused_regime_case_ran_to_the_limit_and_says_why(path):
+    """A regime case refused as not periodic was run on to cfd.max_cycles, is a configured
+    case, has no summary beside the accepted ones, and its cycle means show it still moving."""
+    from rom.config import regime_case_name
+
+    d = _load(path)
+    config = yaml.safe_load((ROOT / "config/config.yaml").read_text())["cfd"]
+    assert d["refused"] and not d["accepted"] and "run more cycles" in d["reason"]
+    assert d["cycles_complete"] >= config["max_cycles"]
+    assert path.stem in {regime_case_name(c) for c in config["regime"]}
+    assert not (REFERENCE / "regime" / path.name).exists()
+    # the refusal recomputed from its cycle means: over the response's period p, the means of
+    # the last two blocks of p cycles differ by more than the periodicity tolerance
+    period = int(re.search(r"period in cycles: (\d+)", d["reason"]).group(1))
+    change = max(
+        abs(np.mean(v[-period:]) - np.mean(v[-2 * period : -period]))
+        for v in (np.asarray(d["cycle_means"][key]) for key in ("CL", "CD"))
+    )
+    stated = float(re.search(r"change by ([0-9.e+-]+)", d["reason"]).group(1))
+    assert change > 5e-3 and change == pytest.approx(stated, rel=0.01)
 
 
 @pytest.mark.parametrize("path", STATICS, ids=lambda p: p.stem)
