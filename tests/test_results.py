@@ -20,6 +20,7 @@ SUMMARIES = sorted(
     for p in REFERENCE.rglob("*.json")
     if p.name not in ("cases.json", "observations.json", "wall_resolution.json")
     and "provenance" not in p.name
+    and "refused" not in p.parts  # a refused case's record: its reason, no summary
 )
 
 
