@@ -15,7 +15,7 @@ import numpy as np
 import pandas as pd
 
 from ..parameters import plunge_amplitude
-from .predict import MEANS, Kinematics, ROMSettings, averaged, averaged_each
+from .predict import MEANS, Kinematics, ROMSettings, averaged_each
 from .validity import assess
 
 __all__ = ["prediction_grid", "GRID_COLUMNS"]
@@ -86,6 +86,14 @@ def _column(record: dict, key: str, n: int) -> np.ndarray:
     return np.broadcast_to(np.asarray(v, dtype=float), (n,)).copy()
 
 
+def _at(record: dict, ok: np.ndarray) -> dict:
+    """``record`` at the angles ``ok`` (its per-angle arrays indexed, the rest as they are)."""
+    return {
+        k: (np.asarray(v)[ok] if np.ndim(v) == 1 and np.size(v) == ok.size else v)
+        for k, v in record.items()
+    }
+
+
 def _verdict(fit, kin, settings, method, record, ok, formulas) -> dict:
     """The verdict's columns for the angles the route took (``ok``); empty where it refused
     (the ``refused`` column says why)."""
@@ -93,8 +101,9 @@ def _verdict(fit, kin, settings, method, record, ok, formulas) -> dict:
     out: dict[str, np.ndarray] = {}
     if ok.any():
         taken = Kinematics(kin.alpha_deg[ok], H=kin.H, k=kin.k)
-        again = record if ok.all() else averaged(fit, taken, settings, formulas, method)
-        v = assess(fit, taken, settings, again, method)
+        # the record of the angles taken: its per-angle values at those angles (no recompute)
+        taken_record = record if ok.all() else _at(record, ok)
+        v = assess(fit, taken, settings, taken_record, method)
     for col in ("validity", "validity_CL", "validity_CD", "validity_xs", "validity_reasons"):
         values = np.full(n, "", dtype=object)  # a refused case has no number to judge
         if ok.any():
