@@ -1,6 +1,6 @@
 """Benchmark: cold and cached time to derive every result of the engine.
 
-Prints figures; it is not a pass/fail test.  Target (issue 2): cold ≤ 10 s on 2 cores.
+Prints figures; it is not a pass/fail test.  Target: cold ≤ 10 s on 2 cores.
 Run: ``.venv/bin/python benchmarks/bench_derive.py``.
 """
 

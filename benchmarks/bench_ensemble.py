@@ -1,4 +1,4 @@
-"""Benchmark: the ensemble of fits behind the uncertainty bands (issue 15 item 5) on the
+"""Benchmark: the ensemble of fits behind the uncertainty bands on the
 committed URANS polar: building the ensemble (each member a spline at its recovered λ, no GCV
 search), the bands of the plunge table over the α* grid, and what a finite-amplitude average
 costs on a fit the ROM has not seen (the compiled model is shared, only the curves change)

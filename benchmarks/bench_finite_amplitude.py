@@ -1,6 +1,6 @@
 """Benchmark: averaging at finite amplitude (the ROM's periodic response harmonic by harmonic)
-against the shooting periodic orbit, on the committed URANS polar's plunging cases (issue 15
-asks ≤ 10 ms per case; the time-marched peers take 0.2–0.8 s).  Prints figures; not a
+against the shooting periodic orbit, on the committed URANS polar's plunging cases (target
+≤ 10 ms per case; the time-marched peers take 0.2–0.8 s).  Prints figures; not a
 pass/fail test."""
 
 from __future__ import annotations

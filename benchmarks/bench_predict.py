@@ -1,4 +1,4 @@
-"""Benchmark: fits + averaged predictions for 1000 mean angles (target ≤ 0.1 s; issue 3).
+"""Benchmark: fits + averaged predictions for 1000 mean angles (target ≤ 0.1 s).
 
 Prints figures; not a pass/fail test.  The derivation cache is warmed first (its cold cost is
 measured by bench_derive.py).

@@ -1,6 +1,6 @@
 """Benchmark: the reference models (Øye; Hansen, Gaunaa & Madsen), one plunging case's periodic
 state and mean lift on the
-committed URANS polar (issue 15 asks the finite-amplitude averaging for ≤ 10 ms per case; the
+committed URANS polar (the target for the finite-amplitude averaging is ≤ 10 ms per case; the
 time-marched peers take 0.2–0.8 s).  Prints figures; not a pass/fail test."""
 
 from __future__ import annotations

@@ -1,6 +1,6 @@
 """Benchmark: periodic orbit by shooting vs naive long integration, and the full study.
 
-Targets (issue 4): shooting ≥ 20× faster than long integration at equal accuracy; the full
+Targets: shooting ≥ 20× faster than long integration at equal accuracy; the full
 verification study ≤ 60 s on 2 cores.  Prints figures; not a pass/fail test.
 """
 
@@ -11,7 +11,8 @@ import time
 import numpy as np
 
 from rom.analysis.verification import run_study
-from rom.numerics.simulate import Case, ModelParameters, long_integration, simulate_periodic
+from rom.numerics.problem import Case, ModelParameters
+from rom.numerics.simulate import long_integration, simulate_periodic
 
 
 def main() -> None:

@@ -1,4 +1,4 @@
-"""Benchmark: the URANS validation rebuilt from the committed reference data (issue 7: "make all
+"""Benchmark: the URANS validation rebuilt from the committed reference data (the target: "make all
 rebuilding figures 9–15 from the committed reference data in seconds").
 
 Prints figures; not a pass/fail test.  Times ``plunge_validation`` (theory, the ROM at the URANS
@@ -19,8 +19,8 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from cfd_cases.results import PlungeResult
 from rom.analysis.validation import plunge_validation
+from rom.records import PlungeResult
 
 ROOT = Path(__file__).resolve().parents[1]
 

@@ -1,4 +1,4 @@
-"""Benchmark: the cost of the workflow's bookkeeping (issue 13): parsing and planning a dry run,
+"""Benchmark: the cost of the workflow's bookkeeping: parsing and planning a dry run,
 and a no-op `snakemake --cores 2` on built results (what `make all` costs when nothing
 changed).  Prints figures; not a pass/fail test.  Run after `make all` (the default config) so
 that the no-op run has nothing to do; otherwise it says so.

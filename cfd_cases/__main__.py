@@ -45,21 +45,16 @@ import shutil
 import sys
 from pathlib import Path
 
-from .campaign import (
-    STEADY_ITERATIONS,
-    URANS_DT,
-    URANS_TIME,
-    assess_case,
-    branch_summaries,
-    run_plunge,
-    run_static,
-    run_sweep,
-    to_jsonable,
-)
+from rom.parameters import DEFAULT_A_EFF_DEG, DEFAULT_K
+from rom.records import StaticResult
+
+from .branch import branch_summaries, run_sweep
+from .campaign import STEADY_ITERATIONS, URANS_DT, URANS_TIME, assess_case, to_jsonable
 from .checkpoint import pack, restore
-from .results import StaticResult
-from .run import running_status, save_case, save_cases
+from .plunge import run_plunge
+from .solvers import running_status, save_case, save_cases
 from .specs import PlungeCase, StaticCase
+from .static import run_static
 from .wall import wall_y_plus
 
 
@@ -114,8 +109,8 @@ def parser() -> argparse.ArgumentParser:
     q.add_argument("--root", type=Path, required=True)
     q.add_argument("--level", default="coarse")
     q.add_argument("--reynolds", type=float, default=5e5)
-    q.add_argument("--k", type=float, default=0.5)
-    q.add_argument("--a-eff-deg", type=float, default=5.0)
+    q.add_argument("--k", type=float, default=DEFAULT_K)
+    q.add_argument("--a-eff-deg", type=float, default=DEFAULT_A_EFF_DEG)
     q.add_argument("--steps-per-cycle", type=int, default=PlungeCase.steps_per_cycle)
     q.add_argument("--cycles", type=int, default=PlungeCase.cycles)
     q.add_argument(
@@ -322,8 +317,8 @@ def branch_polar_files(
     start: Path | None = None,
 ) -> dict:
     """Write ``polar_{direction}.csv`` and its provenance in ``dst`` from a finished branch
-    (:func:`cfd_cases.campaign.branch_summaries`) and the campaign's summaries below it."""
-    from rom.polars.sources import write_branch_polar
+    (:func:`cfd_cases.branch.branch_summaries`) and the campaign's summaries below it."""
+    from rom.polars.urans import write_branch_polar
 
     order = sorted(alphas_deg, reverse=direction == "down")
     if list(alphas_deg) != order or len(set(alphas_deg)) != len(alphas_deg):

@@ -408,3 +408,9 @@ def _stationary_means(
                 f"a standard error {x.standard_error:.2g} (> {stationary_tol:g}); run more cycles"
             )
     return cut, means
+
+
+def urans_static_summary(df, tol: float = 2e-3, case: str = ""):
+    """The settled mean of a static URANS record: over its last half, whole periods of its
+    dominant oscillation, with the noise allowance (:func:`static_summary`, ``oscillating``)."""
+    return static_summary(df, window_fraction=0.5, tol=tol, case=case, oscillating=True)

@@ -1,4 +1,4 @@
-"""A long run's state in one small file, to carry it from one machine to the next (issue 16).
+"""A long run's state in one small file, to carry it from one machine to the next.
 
 A static branch past stall runs for days of CPU, each angle from the state the angle before
 left; a machine that is replaced takes its case directories with it.  :func:`pack` writes what
@@ -25,7 +25,8 @@ from pathlib import Path, PurePosixPath
 from .directories import MANIFEST, START_FIELDS
 from .foam import time_directories
 from .forces import solver_runs
-from .run import DIVERGED, RESUME_FIELDS, complete_time
+from .guards import DIVERGED
+from .resume import RESUME_FIELDS, complete_time
 from .specs import CaseError
 
 # the first line of a packed solver log (not "# ...": that line is a run's command)

@@ -7,12 +7,11 @@ from pathlib import Path
 
 import numpy as np
 
+from rom.records import WRITE_PRECISION
+
 from .foam import DimensionSet, digits, words, write_foam_file
 from .mesh import MeshLevel, write_block_mesh
 from .specs import Flow, PlungeCase, StaticCase, mesh_level
-
-# significant digits of every written field and force coefficient
-WRITE_PRECISION = 10
 
 
 def _vec(v) -> list[float]:

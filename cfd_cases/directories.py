@@ -106,3 +106,11 @@ def initialize_from(case: Path | str, source: Path | str) -> float:
         dst = FoamFieldFile(case / "0" / name)
         dst.internal_field = src.internal_field
     return t
+
+
+def solver_application(manifest: dict) -> str:
+    """The solver of a case, from its manifest (:data:`MANIFEST`): pimpleFoam for a
+    plunging or transient static case, simpleFoam for a steady one."""
+    if manifest["kind"] == "plunge" or not manifest.get("steady", True):
+        return "pimpleFoam"
+    return "simpleFoam"

@@ -1,5 +1,5 @@
 """What an OpenFOAM solver log says, line by line: the numbers the live guards
-(:mod:`cfd_cases.run`) and the progress line (:mod:`cfd_cases.progress`) both read."""
+(:mod:`cfd_cases.guards`) and the progress line (:mod:`cfd_cases.progress`) both read."""
 
 from __future__ import annotations
 

@@ -19,7 +19,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from rom.parameters import HALF_CHORD
+from rom.kinematics import effective_amplitude_deg, period
+from rom.parameters import DEFAULT_A_EFF_DEG, DEFAULT_K, HALF_CHORD, plunge_amplitude
 
 from .geometry import naca4
 from .mesh import LEVELS, MeshLevel
@@ -121,8 +122,8 @@ class PlungeCase:
     """Rigid plunging h(t) = H b cos(ωt + φ) at reduced frequency k = ωb/U (3.1)."""
 
     flow: Flow
-    k: float = 0.5
-    H: float = 0.1745
+    k: float = DEFAULT_K
+    H: float = plunge_amplitude(DEFAULT_K, DEFAULT_A_EFF_DEG)
     phase_deg: float = 0.0
     mesh: str | MeshLevel = "coarse"
     steps_per_cycle: int = 430
@@ -144,9 +145,9 @@ class PlungeCase:
                 f"plunge amplitude H = {self.H} (per half chord) must be positive and the "
                 "displacement H b at most 2 chords"
             )
-        if math.degrees(math.atan(self.H * self.k)) > 30:
+        if effective_amplitude_deg(self.H, self.k) > 30:
             raise CaseError(
-                f"arctan(Hk) = {math.degrees(math.atan(self.H * self.k)):.1f} deg: the "
+                f"arctan(Hk) = {effective_amplitude_deg(self.H, self.k):.1f} deg: the "
                 "effective-angle amplitude must stay below 30 deg"
             )
         if self.steps_per_cycle < 20 or self.cycles < 1:
@@ -155,7 +156,7 @@ class PlungeCase:
     @property
     def period(self) -> float:
         """T = 2π/ω with ω = kU/b, U = 1, b = 1/2."""
-        return 2 * math.pi * HALF_CHORD / self.k
+        return period(self.k, HALF_CHORD)
 
     @property
     def delta_t(self) -> float:

@@ -2,7 +2,7 @@
 ``yPlus`` function object run on a copy of one written time (the case itself is not touched).
 
 The paper's URANS resolved the wall at y⁺ < 1 (102k cells, first cell 2.15e-5 c); this says
-where each of our mesh levels stands (issue 16)."""
+where each of our mesh levels stands."""
 
 from __future__ import annotations
 
@@ -15,9 +15,9 @@ from dataclasses import asdict, dataclass
 from pathlib import Path
 
 from . import solver_log
-from .directories import MANIFEST
+from .directories import MANIFEST, solver_application
 from .foam import foam_env, time_directories
-from .run import complete_time, solver_application
+from .resume import complete_time
 
 __all__ = ["WallResolution", "wall_y_plus"]
 

@@ -29,7 +29,7 @@ polar_sets:
     fit: gcv
     # no alpha_grid of its own: the polar ends at 25 deg, so its α* follow it to 20 deg (A_eff 5)
 
-  openfoam_up:            # the upward static branch past stall: one flow state (issue 16)
+  openfoam_up:            # the upward static branch past stall: one flow state
     source: file
     path: cfd_cases/reference/coarse/branches/polar_up.csv
     airfoil: NACA 0012
@@ -40,7 +40,7 @@ polar_sets:
     cd_friction: null
     fit: gcv
 
-  openfoam_down:          # the downward static branch past stall (issue 16)
+  openfoam_down:          # the downward static branch past stall
     source: file
     path: cfd_cases/reference/coarse/branches/polar_down.csv
     airfoil: NACA 0012
@@ -119,7 +119,7 @@ cfd:
   max_cycles: 16                  # a response not yet periodic after `cycles` runs on up to this
   plunge_outer_correctors: 10     # PIMPLE iterations per plunging step (4 let spurious bursts through)
   plunge_stationary_tolerance: null  # a response with no period: refused (null), or its mean
-  #   accepted as stationary once its standard errors are at most this (issue 16)
+  #   accepted as stationary once its standard errors are at most this
   # both static branches past stall (null: none): an upward sweep from the campaign's solution
   # at up_from_deg through alpha_deg, each angle from the previous angle's final state, and a
   # downward one from the campaign's solution at the top angle

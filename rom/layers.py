@@ -3,7 +3,10 @@ time, and the import-graph test checks that no module imports from a higher laye
 
 ====  ===========================  ====================================================
  0    ``files``, ``layers``,        writing result files; this map; the ROM's constants
-      ``parameters``                and the motion's vocabulary, with one set of defaults
+      ``parameters``,               and the motion's vocabulary, with one set of defaults;
+      ``kinematics``, ``records``,  the motion (3.1) and its α_eff, defined once; the URANS
+      ``figures``                   result records (the contract with cfd_cases); the figure
+                                    registry (the rules, the figure script and the report)
  1    ``engine/``                   the symbolic engine: ROM, Lie brackets, VOC, averaging
  1    ``polars/``                   reading, sourcing and fitting steady polars
  2    ``numerics/``                 time integration of the ROM, numeric evaluation
@@ -12,6 +15,10 @@ time, and the import-graph test checks that no module imports from a higher laye
  4    ``plots/``                    figures only: they draw tables, they compute nothing
  5    ``cli``, ``__init__``         the command line and the public API
 ====  ===========================  ====================================================
+
+``cfd_cases`` (writing, running and reading OpenFOAM cases) sits above ``rom``'s layers 0 and 1:
+it writes the records of :mod:`rom.records` and builds branch polars with :mod:`rom.polars`, and
+``rom`` never imports it (nor foamlib), so the boundary runs one way (``CFD_CASES_LAYER``).
 
 ``ENGINE_FILES``: the engine's source files (relative to the package).  Their hash keys the
 derivation cache (:mod:`rom.engine.derive`) and they are the code input of the workflow's
@@ -27,6 +34,9 @@ LAYERS = {
     "files": 0,
     "layers": 0,
     "parameters": 0,
+    "records": 0,
+    "kinematics": 0,
+    "figures": 0,
     "engine": 1,
     "polars": 1,
     "numerics": 2,
@@ -37,17 +47,28 @@ LAYERS = {
     "__init__": 5,
 }
 
+# the highest rom layer cfd_cases may import: the records, files, constants and polars
+CFD_CASES_LAYER = 1
+# the project's packages whose files a job runs (its code inputs): rom and cfd_cases
+PROJECT = PACKAGE.parent
+PACKAGES = (PACKAGE, PROJECT / "cfd_cases")
+
 ENGINE_FILES = tuple(
     sorted(p.relative_to(PACKAGE).as_posix() for p in (PACKAGE / "engine").glob("*.py"))
 )
 
 
+def _package_of(path: Path) -> Path | None:
+    return next((p for p in PACKAGES if p in path.parents), None)
+
+
 def module_file(module: str) -> Path | None:
-    """The source file of a ``rom`` module (``rom.analysis.tables``), or None if it is not one."""
+    """The source file of a project module (``rom.analysis.tables``, ``cfd_cases.mesh``), or
+    None if it is not one."""
     parts = module.split(".")
-    if parts[0] != "rom":
+    if parts[0] not in {p.name for p in PACKAGES}:
         return None
-    base = PACKAGE.joinpath(*parts[1:])
+    base = PROJECT.joinpath(*parts)
     for candidate in (base.with_suffix(".py"), base / "__init__.py"):
         if candidate.is_file():
             return candidate
@@ -56,8 +77,8 @@ def module_file(module: str) -> Path | None:
 
 def _package_inits(path: Path) -> list[Path]:
     """The ``__init__.py`` files that run when the module at ``path`` is imported."""
-    out, d = [], path.parent
-    while d == PACKAGE or PACKAGE in d.parents:
+    out, d, package = [], path.parent, _package_of(path)
+    while d == package or package in d.parents:
         out.append(d / "__init__.py")
         d = d.parent
     return [p for p in out if p.is_file()]
@@ -65,12 +86,12 @@ def _package_inits(path: Path) -> list[Path]:
 
 @functools.cache  # the workflow asks once per job: parse each file once
 def _imports(path: Path) -> tuple[Path, ...]:
-    """The ``rom`` modules that ``path`` imports at module level (not inside functions: a
+    """The project modules that ``path`` imports at module level (not inside functions: a
     function-level import is a dependency of that function only, see :func:`code_files`)."""
     import ast
 
     tree = ast.parse(path.read_text(), str(path))
-    here = path.relative_to(PACKAGE).parent.parts if PACKAGE in path.parents else None
+    here = path.relative_to(PROJECT).parent.parts if _package_of(path) else None
     found = []
     for node in tree.body:
         names: list[str] = []
@@ -80,7 +101,7 @@ def _imports(path: Path) -> tuple[Path, ...]:
             if node.level:
                 if here is None:
                     continue
-                base = ["rom", *here[: len(here) - node.level + 1]]
+                base = list(here[: len(here) - node.level + 1])
                 mod = ".".join(base + ([node.module] if node.module else []))
             else:
                 mod = node.module or ""
@@ -93,9 +114,10 @@ def _imports(path: Path) -> tuple[Path, ...]:
 
 
 def code_files(*paths: Path | str) -> list[str]:
-    """Every ``rom`` source file that runs when the given files (workflow scripts or modules)
-    are imported: the transitive closure of their module-level imports, with the packages'
-    ``__init__.py``.  Paths relative to the project root (the workflow's code inputs).
+    """Every ``rom`` and ``cfd_cases`` source file that runs when the given files (workflow
+    scripts or modules) are imported: the transitive closure of their module-level imports, with
+    the packages' ``__init__.py``.  Paths relative to the project root (the workflow's code
+    inputs).
 
     Imports inside functions are not followed: ``rom`` keeps only optional work there (the
     engine when no ``derived.json`` is given, XFOIL when a polar set asks for it).
@@ -108,7 +130,6 @@ def code_files(*paths: Path | str) -> list[str]:
             continue
         seen.add(p)
         todo += _imports(p)
-        if PACKAGE in p.parents:
+        if _package_of(p):
             todo += _package_inits(p)
-    root = PACKAGE.parent
-    return sorted(p.relative_to(root).as_posix() for p in seen if PACKAGE in p.parents)
+    return sorted(p.relative_to(PROJECT).as_posix() for p in seen if _package_of(p))

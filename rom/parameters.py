@@ -20,6 +20,8 @@ __all__ = [
     "OYE_TAU_HAT",
     "AVERAGING_METHODS",
     "HALF_CHORD",
+    "DEFAULT_K",
+    "DEFAULT_A_EFF_DEG",
     "LIFT_DYNAMICS_CHOICES",
     "STALL_MODEL_CHOICES",
     "SUCTION_CHOICES",
@@ -37,6 +39,11 @@ __all__ = [
 ]
 
 HALF_CHORD = 0.5  # b, in chords
+# the motion's defaults (rom.kinematics): the reduced frequency and effective-angle amplitude of
+# the paper's URANS sweep (§6); the config schema's defaults and the command line's are these
+# (tests/test_parameters.py)
+DEFAULT_K = 0.5
+DEFAULT_A_EFF_DEG = 5.0
 # the vocabularies of the engine, the fits and the command line, here below them so that the
 # constants and the command line's parser need no sympy; the engine keeps its own (its source
 # alone keys the derivation cache) and tests/test_parameters.py checks that they agree, and

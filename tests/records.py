@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from cfd_cases.results import PlungeResult
+from rom.records import PlungeResult
 
 
 def plunge_record(alpha, cl_mean, cd_mean, k=0.5, a_eff=5.0) -> PlungeResult:
@@ -32,7 +32,7 @@ def plunge_record(alpha, cl_mean, cd_mean, k=0.5, a_eff=5.0) -> PlungeResult:
 def static_record(
     alpha, cl, method="transient pimpleFoam URANS, backward", case=None, start=None
 ) -> dict:
-    """A static summary as ``cfd_cases.campaign.run_static`` writes it; with ``start``, as
+    """A static summary as ``cfd_cases.static.run_static`` writes it; with ``start``, as
     ``run_sweep`` records the case (under results/cfd/branches/) the angle started from."""
     d = {
         "alpha_deg": float(alpha),

@@ -1,4 +1,4 @@
-"""The two static branches past stall (issue 16): a finished branch's polar from its sweep's
+"""The two static branches past stall: a finished branch's polar from its sweep's
 summaries (`python -m cfd_cases branch-polar`), the validation redone on each branch and the
 hysteresis figure. Small made-up summaries and polars; the CFD itself is tests/test_cfd.py's."""
 

@@ -27,14 +27,10 @@ from cfd_cases.directories import START_FIELDS, initialize_from, write_case
 from cfd_cases.foam import time_directories
 from cfd_cases.forces import ForceError, mesh_displacement, read_force_coefficients, solver_times
 from cfd_cases.geometry import GeometryError, naca4
+from cfd_cases.guards import CaseDiverged
 from cfd_cases.mesh import LEVELS, cell_count
-from cfd_cases.run import (
-    CaseDiverged,
-    CaseInterrupted,
-    complete_time,
-    openfoam_available,
-    run_case,
-)
+from cfd_cases.resume import complete_time
+from cfd_cases.run import CaseInterrupted, openfoam_available, run_case
 from cfd_cases.specs import CaseError, Flow, PlungeCase, StaticCase
 from cfd_cases.wall import WallResolution, wall_y_plus
 
@@ -45,6 +41,16 @@ needs_of = pytest.mark.skipif(
     not HAVE_OF, reason="OpenFOAM not installed (apt-get install openfoam)"
 )
 
+
+
+def _patch(monkeypatch, name, value):
+    """Replace ``name`` in every module of the campaign that uses it (static, branch, plunge)."""
+    from cfd_cases import branch, campaign, plunge, static
+
+    found = [m for m in (campaign, static, branch, plunge) if hasattr(m, name)]
+    assert found, name
+    for module in found:
+        monkeypatch.setattr(module, name, value)
 
 def test_naca_geometry():
     up, lo = naca4("NACA 0012", 101)
@@ -101,7 +107,7 @@ def test_case_directories_are_never_reused_across_runs(tmp_path):
 def _written_time(time_dir: Path, fields=None) -> None:
     """A time directory as OpenFOAM leaves one it finished writing: each of ``fields`` (by
     default every field a resume reads) ending with OpenFOAM's closing line."""
-    from cfd_cases.run import _FOOTER, RESUME_FIELDS
+    from cfd_cases.resume import _FOOTER, RESUME_FIELDS
 
     for name in RESUME_FIELDS if fields is None else fields:
         (time_dir / name).parent.mkdir(parents=True, exist_ok=True)
@@ -378,16 +384,16 @@ def test_openfoam_smoke_static_and_plunging(tmp_path):
         run_case(strict, max_courant=1e-3)
     assert log.stat().st_size == size  # the solver did not start
     assert (strict / "7").is_dir() and not list(strict.glob("*.incomplete*"))
-    from cfd_cases.run import DIVERGED, _recorded_divergence
+    from cfd_cases.guards import DIVERGED, recorded_divergence
 
     record = json.loads((strict / DIVERGED).read_text())
     assert record["guards"]["max_courant"] == 1e-3
-    _recorded_divergence(strict, {**record["guards"], "max_courant": 200.0})  # other guards: run
+    recorded_divergence(strict, {**record["guards"], "max_courant": 200.0})  # other guards: run
 
 
 def _solver_in(case: Path, after_writes: int, timeout: float = 300.0) -> int:
     """The pid of the solver running in ``case`` once it has written ``after_writes`` times."""
-    from cfd_cases.run import solver_processes
+    from cfd_cases.solvers import solver_processes
 
     t0 = time.monotonic()
     while time.monotonic() - t0 < timeout:
@@ -449,7 +455,7 @@ def test_a_time_the_force_record_does_not_reach_is_set_aside_for_the_resume(tmp_
     next step): killed in between, it leaves a complete time beyond the record.  Resumed from
     there, the merged record would lack that step (a record of 39 steps against 40); the time is
     set aside (kept), and the resume starts from the last time the record reaches."""
-    from cfd_cases.run import set_aside_incomplete_times
+    from cfd_cases.resume import set_aside_incomplete_times
 
     for t in ("0", "1", "2"):
         _written_time(tmp_path / t)
@@ -465,7 +471,7 @@ def test_a_time_the_force_record_does_not_reach_is_set_aside_for_the_resume(tmp_
 
 @needs_of
 def test_a_killed_case_resumes_from_its_last_complete_time_with_the_same_result(tmp_path):
-    """Issue 16: a plunging case killed mid-way (SIGKILL, and a time directory left half-written)
+    """A plunging case killed mid-way (SIGKILL, and a time directory left half-written)
     resumes from its last complete written time and ends with the forces of a run that was
     never stopped."""
     _, (whole, cut) = _tiny_plunge(tmp_path, 1, "whole", "cut")
@@ -489,7 +495,7 @@ def test_a_killed_case_resumes_from_its_last_complete_time_with_the_same_result(
 
 @needs_of
 def test_a_case_packed_mid_way_resumes_on_another_machine_with_the_same_result(tmp_path, capsys):
-    """Issue 16: a branch runs for days, a machine is replaced between sessions.  A case killed
+    """A branch runs for days, a machine is replaced between sessions.  A case killed
     mid-way, packed with ``checkpoint`` (no mesh, its latest complete time only, its logs as
     digests) and restored under another directory, remeshes, resumes from that time and ends
     with the forces of a run never stopped; the CPU time of its runs before is carried over.
@@ -603,11 +609,12 @@ def test_a_checkpoint_packs_what_a_resume_reads_and_refuses_what_it_would_lose(t
 
 @needs_of
 def test_a_stopped_solver_writes_where_it_stopped_and_resumes_onto_the_schedule(tmp_path):
-    """Issue 16: ``save`` makes a running solver write its state and run on; SIGTERM (a
+    """``save`` makes a running solver write its state and run on; SIGTERM (a
     scheduler, Snakemake, ``kill``) makes it write and stop.  Resumed from a time written on a
     signal, off the write schedule, the case writes at its scheduled times again (a plunge's
     snapshots at their phases, its end time) and ends with the forces of a run never stopped."""
-    from cfd_cases.run import next_scheduled_write, running_cases, save_case
+    from cfd_cases.resume import next_scheduled_write
+    from cfd_cases.solvers import running_cases, save_case
 
     _, (whole, cut) = _tiny_plunge(tmp_path, 2, "whole", "cut")
     run_case(whole)
@@ -661,7 +668,7 @@ def test_a_stopped_job_has_its_solver_write_before_it_stops(tmp_path):
     import subprocess
     import sys
 
-    from cfd_cases.run import solver_processes
+    from cfd_cases.solvers import solver_processes
 
     spec, (case,) = _tiny_plunge(tmp_path, 4, "job")
     job = subprocess.Popen(
@@ -690,7 +697,7 @@ def test_a_leg_back_onto_the_write_schedule_of_a_steady_and_a_plunging_case(tmp_
 
     from foamlib import FoamFile
 
-    from cfd_cases.run import _begin_leg, _end_leg, next_scheduled_write
+    from cfd_cases.resume import begin_leg, end_leg, next_scheduled_write
 
     flow = Flow(alpha_deg=5.0)
     steady = write_case(StaticCase(flow, mesh="tiny", iterations=2500), tmp_path / "steady")
@@ -705,18 +712,18 @@ def test_a_leg_back_onto_the_write_schedule_of_a_steady_and_a_plunging_case(tmp_
     for case, start, to, interval in ((steady, 1234, 1250, 16), (plunge, 0.3 * T, 3 * T / 8, None)):
         path = case / "system" / "controlDict"
         before = path.read_bytes()
-        _begin_leg(case, start, to)
+        begin_leg(case, start, to)
         with warnings.catch_warnings():  # foamlib notes the repeated entries: the last counts
             warnings.simplefilter("ignore", UserWarning)
             d = FoamFile(path)
             assert float(d["endTime"]) == pytest.approx(to, rel=1e-12)
             assert float(d["writeInterval"]) == pytest.approx(interval or to - start, rel=1e-12)
-        _end_leg(case)
+        end_leg(case)
         assert path.read_bytes() == before
 
 
 def test_save_refuses_a_case_with_no_solver_running(tmp_path):
-    from cfd_cases.run import save_case, save_cases
+    from cfd_cases.solvers import save_case, save_cases
 
     case = write_case(StaticCase(Flow(alpha_deg=5.0), mesh="tiny", iterations=20), tmp_path / "c")
     with pytest.raises(ValueError, match=r"no OpenFOAM solver is running in it.*latest written"):
@@ -733,7 +740,7 @@ def test_status_lists_the_running_cases_under_a_directory_and_a_stopped_one(
     (``sleep``, stopped and continued); which one counts as a case's solver is patched."""
     import subprocess
 
-    from cfd_cases import run
+    from cfd_cases import solvers
     from cfd_cases.__main__ import main
     from cfd_cases.progress import STATUS_FILE
 
@@ -743,7 +750,7 @@ def test_status_lists_the_running_cases_under_a_directory_and_a_stopped_one(
     (inside / STATUS_FILE).write_text("pimpleFoam t = 11.8 of 120 (10 %)\n")
     solver = subprocess.Popen(["sleep", "60"])
     other = subprocess.Popen(["sleep", "60"])
-    monkeypatch.setattr(run, "_solvers", lambda: [(solver.pid, inside), (other.pid, outside)])
+    monkeypatch.setattr(solvers, "_solvers", lambda: [(solver.pid, inside), (other.pid, outside)])
     try:
         assert main(["status", "--under", str(tmp_path / "under")]) == 0
         listed = json.loads(capsys.readouterr().out)["running"]
@@ -753,19 +760,19 @@ def test_status_lists_the_running_cases_under_a_directory_and_a_stopped_one(
         ]  # fmt: skip
         solver.send_signal(signal.SIGSTOP)
         for _ in range(100):  # the state changes when the kernel has stopped it
-            if run.running_status(tmp_path / "under")["running"][0]["stopped"]:
+            if solvers.running_status(tmp_path / "under")["running"][0]["stopped"]:
                 break
             time.sleep(0.05)
         assert main(["status", "--under", str(tmp_path / "under")]) == 1
         assert json.loads(capsys.readouterr().out)["running"][0]["stopped"] is True
         solver.send_signal(signal.SIGCONT)
         for _ in range(100):
-            if not run.running_status(tmp_path / "under")["running"][0]["stopped"]:
+            if not solvers.running_status(tmp_path / "under")["running"][0]["stopped"]:
                 break
             time.sleep(0.05)
         assert main(["status", "--under", str(tmp_path / "under")]) == 0
         (inside / STATUS_FILE).unlink()  # before its first step: no line yet
-        assert run.running_status(tmp_path / "under")["running"][0]["status"] is None
+        assert solvers.running_status(tmp_path / "under")["running"][0]["status"] is None
     finally:
         for p in (solver, other):
             p.kill()
@@ -803,7 +810,7 @@ def test_solver_times_add_up_restarts(tmp_path):
 def test_live_guards_catch_what_an_adaptive_step_hides():
     """A Courant-limited run keeps its Courant number in bounds while diverging: its step
     collapses and its coefficients run away instead; each trips a guard."""
-    from cfd_cases.run import Guards
+    from cfd_cases.guards import Guards
 
     g = Guards(max_courant=200, min_delta_t=0.0146 / 100, max_coefficient=50)
     healthy = (
@@ -817,7 +824,7 @@ def test_live_guards_catch_what_an_adaptive_step_hides():
 
 
 def test_a_diverged_steady_angle_starts_from_the_nearest_finished_urans(tmp_path):
-    from cfd_cases.campaign import _nearest_urans
+    from cfd_cases.static import _nearest_urans
 
     def case(name, solved):
         c = tmp_path / name
@@ -907,7 +914,7 @@ def test_a_plunge_not_yet_periodic_runs_on_up_to_max_cycles(tmp_path, monkeypatc
     """The run-on loop of ``run_plunge``, with the solver replaced by a force history whose
     cycle means converge geometrically: C_L mean of cycle c is 1 + 0.2·0.6^c, so successive
     cycles differ by 0.08·0.6^(c-1), below the 5e-3 tolerance from cycle 7 on."""
-    from cfd_cases import campaign
+    from cfd_cases import plunge
 
     (tmp_path / "1").mkdir()  # tmp_path is the static case: it has a solved time
 
@@ -928,24 +935,24 @@ def test_a_plunge_not_yet_periodic_runs_on_up_to_max_cycles(tmp_path, monkeypatc
         cl = 1 + 0.2 * 0.6**c + 0.3 * np.sin(2 * np.pi * t / period)
         return pd.DataFrame({"Time": t, "Cl": cl, "Cd": 0.05 + 0 * t})
 
-    monkeypatch.setattr(campaign, "run_case", fake_run)
-    monkeypatch.setattr(campaign, "read_force_coefficients", fake_forces)
-    monkeypatch.setattr(campaign, "initialize_from", lambda case, source: 0.0)
-    monkeypatch.setattr(campaign, "mesh_displacement", lambda case: 1.0)
+    _patch(monkeypatch, "run_case", fake_run)
+    _patch(monkeypatch, "read_force_coefficients", fake_forces)
+    _patch(monkeypatch, "initialize_from", lambda case, source: 0.0)
+    _patch(monkeypatch, "mesh_displacement", lambda case: 1.0)
     period = 2 * math.pi * 0.5 / 0.5
     kw = dict(level="tiny", steps_per_cycle=40, tol=5e-3)
     ran = []
     with pytest.raises(NotPeriodic):  # 4, then 6 cycles: still 6.2e-3 apart, and no more allowed
-        campaign.run_plunge(12.0, tmp_path, tmp_path / "a", cycles=4, max_cycles=6, **kw)
+        plunge.run_plunge(12.0, tmp_path, tmp_path / "a", cycles=4, max_cycles=6, **kw)
     assert ran == [4, 6]
     ran = []
-    out = campaign.run_plunge(12.0, tmp_path, tmp_path / "b", cycles=4, max_cycles=10, **kw)
+    out = plunge.run_plunge(12.0, tmp_path, tmp_path / "b", cycles=4, max_cycles=10, **kw)
     assert ran == [4, 6, 8] and out["cycles_run"] == 8  # periodic from cycle 7
     ran = []
-    campaign.run_plunge(12.0, tmp_path, tmp_path / "b", cycles=4, max_cycles=10, **kw)
+    plunge.run_plunge(12.0, tmp_path, tmp_path / "b", cycles=4, max_cycles=10, **kw)
     assert ran == [8]  # resuming keeps the run-on length: a run never shrinks
     with pytest.raises(ValueError, match="max_cycles"):
-        campaign.run_plunge(12.0, tmp_path, tmp_path / "c", cycles=8, max_cycles=4, **kw)
+        plunge.run_plunge(12.0, tmp_path, tmp_path / "c", cycles=8, max_cycles=4, **kw)
 
 
 def test_a_stationary_plunge_is_run_on_until_its_mean_is_known_then_summarised(
@@ -955,7 +962,7 @@ def test_a_stationary_plunge_is_run_on_until_its_mean_is_known_then_summarised(
     the history so far accepts it: at 8 cycles too few remain after the start-up cut (6 of
     8), and it stops at the first length that ``plunge_summary`` takes as stationary; its
     summary says so, with the mean over the kept cycles and its standard errors."""
-    from cfd_cases import campaign
+    from cfd_cases import plunge
 
     (tmp_path / "1").mkdir()
     rng = np.random.default_rng(3)
@@ -968,20 +975,20 @@ def test_a_stationary_plunge_is_run_on_until_its_mean_is_known_then_summarised(
         ran.append(round(end / period))
         (case / "1").mkdir(exist_ok=True)
 
-    monkeypatch.setattr(campaign, "run_case", fake_run)
-    monkeypatch.setattr(
-        campaign,
+    _patch(monkeypatch, "run_case", fake_run)
+    _patch(
+        monkeypatch,
         "read_force_coefficients",
         lambda case: history[history["Time"] <= ran[-1] * period + 1e-9],
     )
-    monkeypatch.setattr(campaign, "initialize_from", lambda case, source: 0.0)
-    monkeypatch.setattr(campaign, "mesh_displacement", lambda case: 1.0)
-    monkeypatch.setattr(campaign, "plunge_amplitude", lambda k, a: 2.0 * math.tan(0.1))
+    _patch(monkeypatch, "initialize_from", lambda case, source: 0.0)
+    _patch(monkeypatch, "mesh_displacement", lambda case: 1.0)
+    _patch(monkeypatch, "plunge_amplitude", lambda k, a: 2.0 * math.tan(0.1))
     kw = dict(level="tiny", steps_per_cycle=24, tol=5e-3, k=0.5, a_eff_deg=5.0)
     with pytest.raises(NotPeriodic, match="still change"):
-        campaign.run_plunge(12.0, tmp_path, tmp_path / "a", cycles=8, max_cycles=16, **kw)
+        plunge.run_plunge(12.0, tmp_path, tmp_path / "a", cycles=8, max_cycles=16, **kw)
     ran.clear()
-    out = campaign.run_plunge(
+    out = plunge.run_plunge(
         12.0, tmp_path, tmp_path / "b", cycles=8, max_cycles=16, stationary_tol=0.05, **kw
     )
     accepted = []
@@ -1083,7 +1090,7 @@ def test_a_fluctuating_post_stall_mean_is_judged_against_its_own_noise(seed):
 def test_a_static_urans_run_longer_by_hand_keeps_its_length(tmp_path, monkeypatch):
     """`python -m cfd_cases static --urans-time 240` on a case the workflow runs for 120 c/U:
     the workflow must resume it at 240, not cut its end time back (runs grow, never shrink)."""
-    from cfd_cases import campaign
+    from cfd_cases import static
 
     ends = []
 
@@ -1094,11 +1101,11 @@ def test_a_static_urans_run_longer_by_hand_keeps_its_length(tmp_path, monkeypatc
 
     t = np.arange(0.0, 240.0, 0.01) + 0.01
     steady = pd.DataFrame({"Time": t, "Cl": 0.9 + 0.05 * np.sin(t), "Cd": 0.4 + 0 * t})
-    monkeypatch.setattr(campaign, "run_case", fake_run)
-    monkeypatch.setattr(campaign, "read_force_coefficients", lambda case: steady)
+    _patch(monkeypatch, "run_case", fake_run)
+    _patch(monkeypatch, "read_force_coefficients", lambda case: steady)
     args = (Flow(alpha_deg=20.0), "tiny", tmp_path)
-    campaign._static_urans(*args, 240.0, 0.02, 1, 2e-3, "backward", 2, None)
-    campaign._static_urans(*args, 120.0, 0.02, 1, 2e-3, "backward", 2, None)
+    static._static_urans(*args, 240.0, 0.02, 1, 2e-3, "backward", 2, None)
+    static._static_urans(*args, 120.0, 0.02, 1, 2e-3, "backward", 2, None)
     assert ends == [240.0, 240.0]
 
 
@@ -1142,7 +1149,7 @@ def test_an_unresolved_static_urans_is_rerun_with_more_pimple_iterations(
     """The solver replaced by records that depend on the iterations the case was written with:
     bursts with 2 PIMPLE iterations, a resolved shedding with 10. The angle is rerun in a case of
     its own, the method says why, and both attempts count in the CPU time."""
-    from cfd_cases import campaign
+    from cfd_cases import static
 
     def outer(case):
         text = (case / "system" / "fvSolution").read_text()
@@ -1159,11 +1166,11 @@ def test_an_unresolved_static_urans_is_rerun_with_more_pimple_iterations(
     def fake_forces(case):
         return _frame(t, bursts if outer(case) == 2 else shedding)
 
-    monkeypatch.setattr(campaign, "run_case", fake_run)
-    monkeypatch.setattr(campaign, "read_force_coefficients", fake_forces)
-    monkeypatch.setattr(campaign, "initialize_from", lambda case, source: 0.0)
-    monkeypatch.setattr(campaign, "solver_times", lambda case: (1.0, 1.0))
-    out = campaign.run_static(18.0, tmp_path, "tiny", urans=True, urans_time=120.0, urans_dt=0.01)
+    _patch(monkeypatch, "run_case", fake_run)
+    _patch(monkeypatch, "read_force_coefficients", fake_forces)
+    _patch(monkeypatch, "initialize_from", lambda case, source: 0.0)
+    _patch(monkeypatch, "solver_times", lambda case: (1.0, 1.0))
+    out = static.run_static(18.0, tmp_path, "tiny", urans=True, urans_time=120.0, urans_dt=0.01)
     assert out["CL"] == pytest.approx(0.9, abs=1e-3)
     assert "10 PIMPLE iterations (2 PIMPLE iterations: lift not resolved)" in out["method"]
     log = capsys.readouterr().err  # the log says why the angle ran again, and how
@@ -1172,13 +1179,13 @@ def test_an_unresolved_static_urans_is_rerun_with_more_pimple_iterations(
     assert outer(tmp_path / "urans_a18") == 2 and outer(tmp_path / "urans_it10_a18") == 10
     assert out["provenance"]["cpu_time_s"] == 3.0  # steady + both URANS attempts
     # a plunge at 18° starts from the case the mean came from; older summaries name none
-    assert campaign.static_solution(tmp_path, out) == tmp_path / "urans_it10_a18"
+    assert static.static_solution(tmp_path, out) == tmp_path / "urans_it10_a18"
     legacy = {k: v for k, v in out.items() if k != "case"}
-    assert campaign.static_solution(tmp_path, legacy) == tmp_path / "urans_a18"
-    assert campaign.static_solution(tmp_path, {"alpha_deg": 3.0}) == tmp_path / "steady_a3"
+    assert static.static_solution(tmp_path, legacy) == tmp_path / "urans_a18"
+    assert static.static_solution(tmp_path, {"alpha_deg": 3.0}) == tmp_path / "steady_a3"
     # asked for 10 at once: the same 10-iteration case, without the 2-iteration attempt
     fresh = tmp_path / "fresh"
-    out = campaign.run_static(
+    out = static.run_static(
         18.0, fresh, "tiny", urans=True, urans_time=120.0, urans_dt=0.01, outer_correctors=10
     )
     assert out["CL"] == pytest.approx(0.9, abs=1e-3) and out["case"] == "urans_it10_a18"
@@ -1193,7 +1200,7 @@ def test_a_static_urans_that_diverges_in_both_schemes_is_rerun_with_more_iterati
     (the up branch's 16° from the attached 15° state) and sheds with 10: backward, then Euler,
     then backward at 10 iterations, each a case of its own; the method says why. Diverging at
     10 iterations too, the angle is refused with the solver's reason."""
-    from cfd_cases import campaign
+    from cfd_cases import static
 
     def outer(case):
         m = re.search(r"nOuterCorrectors\s+(\d+);", (case / "system" / "fvSolution").read_text())
@@ -1208,11 +1215,11 @@ def test_a_static_urans_that_diverges_in_both_schemes_is_rerun_with_more_iterati
         if outer(case) <= limit["outer"]:
             raise CaseDiverged(f"{case}: force coefficient 53.5 beyond ±50 near t = 22.2")
 
-    monkeypatch.setattr(campaign, "run_case", fake_run)
-    monkeypatch.setattr(campaign, "read_force_coefficients", lambda case: _frame(t, shedding))
-    monkeypatch.setattr(campaign, "initialize_from", lambda case, source: 0.0)
-    monkeypatch.setattr(campaign, "solver_times", lambda case: (1.0, 1.0))
-    out = campaign.run_static(16.0, tmp_path, "tiny", urans=True, urans_time=120.0, urans_dt=0.01)
+    _patch(monkeypatch, "run_case", fake_run)
+    _patch(monkeypatch, "read_force_coefficients", lambda case: _frame(t, shedding))
+    _patch(monkeypatch, "initialize_from", lambda case, source: 0.0)
+    _patch(monkeypatch, "solver_times", lambda case: (1.0, 1.0))
+    out = static.run_static(16.0, tmp_path, "tiny", urans=True, urans_time=120.0, urans_dt=0.01)
     assert out["CL"] == pytest.approx(0.9, abs=1e-3) and out["case"] == "urans_it10_a16"
     assert (
         "10 PIMPLE iterations (2 PIMPLE iterations: backward and Euler diverged)" in out["method"]
@@ -1231,42 +1238,42 @@ def test_a_static_urans_that_diverges_in_both_schemes_is_rerun_with_more_iterati
     assert out["provenance"]["cpu_time_s"] == 4.0  # steady + the three URANS attempts
     limit["outer"] = 10
     with pytest.raises(CaseDiverged, match="beyond ±50"):
-        campaign.run_static(16.0, tmp_path / "b", "tiny", urans=True, urans_time=120.0)
+        static.run_static(16.0, tmp_path / "b", "tiny", urans=True, urans_time=120.0)
 
 
 def test_a_plunge_without_its_static_solution_is_refused_before_anything_is_written(tmp_path):
     """A static summary can outlive its case directory (copied reference data): the plunge must
     say which static case is missing and how to get it, not fail inside a file copy."""
-    from cfd_cases import campaign
+    from cfd_cases import plunge
 
     missing = tmp_path / "steady_a12"
     with pytest.raises(ValueError, match=r"steady_a12: no static solution .* fix: run that static"):
-        campaign.run_plunge(12.0, missing, tmp_path, "tiny")
+        plunge.run_plunge(12.0, missing, tmp_path, "tiny")
     missing.mkdir()  # a directory with no solved time is no better
     with pytest.raises(ValueError, match="no static solution"):
-        campaign.run_plunge(12.0, missing, tmp_path, "tiny")
-    assert not campaign.plunge_case_dir(tmp_path, 12.0, 0.5, 5.0).exists()
+        plunge.run_plunge(12.0, missing, tmp_path, "tiny")
+    assert not plunge.plunge_case_dir(tmp_path, 12.0, 0.5, 5.0).exists()
 
 
 def test_a_urans_start_without_a_solution_is_refused_before_anything_is_written(tmp_path):
     """--start-from names the case a diverging steady angle's URANS starts from: one without a
     solved time is refused up front, naming it and the fix, and no case is written."""
-    from cfd_cases import campaign
+    from cfd_cases import static
 
     missing = tmp_path / "steady_a10"
     with pytest.raises(ValueError, match=r"steady_a10: no solution to start the URANS .* fix"):
-        campaign.run_static(20.0, tmp_path, "tiny", start_from=missing)
+        static.run_static(20.0, tmp_path, "tiny", start_from=missing)
     missing.mkdir()
     with pytest.raises(ValueError, match="no solution to start the URANS"):
-        campaign.run_static(20.0, tmp_path, "tiny", start_from=missing)
+        static.run_static(20.0, tmp_path, "tiny", start_from=missing)
     assert sorted(p.name for p in tmp_path.iterdir()) == ["steady_a10"]
 
 
 def test_a_sweep_starts_each_angle_from_the_one_before_and_resumes(tmp_path, monkeypatch):
-    """Issue 16: a branch of the static polar: no steady iterations, each angle's URANS from the
+    """A branch of the static polar: no steady iterations, each angle's URANS from the
     previous angle's final state (the first from the given case), summaries written as angles
     finish, and a rerun skipping them."""
-    from cfd_cases import campaign
+    from cfd_cases import branch, static
 
     ran, started = [], []
 
@@ -1276,14 +1283,14 @@ def test_a_sweep_starts_each_angle_from_the_one_before_and_resumes(tmp_path, mon
 
     t = np.arange(0.0, 120.0, 0.01) + 0.01
     settled = pd.DataFrame({"Time": t, "Cl": 0.9 + 0.05 * np.sin(t), "Cd": 0.4 + 0 * t})
-    monkeypatch.setattr(campaign, "run_case", fake_run)
-    monkeypatch.setattr(campaign, "read_force_coefficients", lambda case: settled)
-    monkeypatch.setattr(campaign, "initialize_from", lambda case, src: started.append(src.name))
-    monkeypatch.setattr(campaign, "solver_times", lambda case: (1.0, 1.0))
+    _patch(monkeypatch, "run_case", fake_run)
+    _patch(monkeypatch, "read_force_coefficients", lambda case: settled)
+    _patch(monkeypatch, "initialize_from", lambda case, src: started.append(src.name))
+    _patch(monkeypatch, "solver_times", lambda case: (1.0, 1.0))
     first = tmp_path / "start"
     (first / "5").mkdir(parents=True)
     root, out = tmp_path / "up", tmp_path / "summaries"
-    summaries = campaign.run_sweep([14.0, 15.0, 16.0], root, first, "tiny", summaries=out)
+    summaries = branch.run_sweep([14.0, 15.0, 16.0], root, first, "tiny", summaries=out)
     assert ran == ["urans_a14", "urans_a15", "urans_a16"]  # no steady_a* case
     assert started == ["start", "urans_a14", "urans_a15"]
     assert [s["alpha_deg"] for s in summaries] == [14.0, 15.0, 16.0]
@@ -1291,18 +1298,18 @@ def test_a_sweep_starts_each_angle_from_the_one_before_and_resumes(tmp_path, mon
     assert sorted(p.name for p in out.iterdir()) == ["a14.json", "a15.json", "a16.json"]
     (out / "a16.json").unlink()  # stopped before the last angle finished
     ran.clear()
-    again = campaign.run_sweep([14.0, 15.0, 16.0], root, first, "tiny", summaries=out)
+    again = branch.run_sweep([14.0, 15.0, 16.0], root, first, "tiny", summaries=out)
     assert ran == ["urans_a16"] and again[2]["alpha_deg"] == 16.0
     # a kept summary from other settings is stale: refused with the fix, never reused
     with pytest.raises(ValueError, match=r"a14.json: .*'urans_time': 60.0.*fix: delete"):
-        campaign.run_sweep([14.0, 15.0, 16.0], root, first, "tiny", summaries=out, urans_time=60.0)
+        branch.run_sweep([14.0, 15.0, 16.0], root, first, "tiny", summaries=out, urans_time=60.0)
     assert sorted(p.name for p in out.iterdir()) == ["a14.json", "a15.json", "a16.json"]
     with pytest.raises(ValueError, match="--branch-from"):
-        campaign.run_static(17.0, root, "tiny", branch_from=tmp_path / "missing")
+        static.run_static(17.0, root, "tiny", branch_from=tmp_path / "missing")
 
 
 def test_the_campaign_config_and_command_line_share_one_set_of_defaults(monkeypatch):
-    """Issue 14: the CFD settings had three disagreeing copies (config 2500/120/0.01, run_static
+    """The CFD settings had three disagreeing copies (config 2500/120/0.01, run_static
     1500/40/0.005, the command line); the shipped config, the functions and the command line
     now take theirs from the campaign and the case specs."""
     import inspect
@@ -1310,11 +1317,11 @@ def test_the_campaign_config_and_command_line_share_one_set_of_defaults(monkeypa
     import yaml
 
     from cfd_cases import __main__ as cli
-    from cfd_cases import campaign
+    from cfd_cases import plunge, static
 
     cfd = yaml.safe_load((Path(__file__).parents[1] / "config/config.yaml").read_text())["cfd"]
-    static = inspect.signature(campaign.run_static).parameters
-    plunge = inspect.signature(campaign.run_plunge).parameters
+    static = inspect.signature(static.run_static).parameters
+    plunge = inspect.signature(plunge.run_plunge).parameters
     assert (cfd["iterations"], cfd["urans_time"], cfd["urans_dt"]) == tuple(
         static[k].default for k in ("iterations", "urans_time", "urans_dt")
     )
@@ -1402,7 +1409,7 @@ def test_a_stopped_steady_run_is_not_taken_for_a_diverged_one(tmp_path, monkeypa
     """A steady solver killed from outside (a scheduler, a shut-down machine) once fell back to a
     transient URANS from uniform flow, as a diverged steady run does: the kill must stop the
     angle instead, so that a rerun resumes the steady iterations."""
-    from cfd_cases import campaign
+    from cfd_cases import static
 
     ran = []
 
@@ -1410,8 +1417,8 @@ def test_a_stopped_steady_run_is_not_taken_for_a_diverged_one(tmp_path, monkeypa
         ran.append(case.name)
         raise CaseInterrupted(f"{case}: simpleFoam was stopped by signal 15")
 
-    monkeypatch.setattr(campaign, "run_case", killed)
+    _patch(monkeypatch, "run_case", killed)
     with pytest.raises(CaseInterrupted, match="signal 15"):
-        campaign.run_static(3.0, tmp_path, "tiny")
+        static.run_static(3.0, tmp_path, "tiny")
     assert ran == ["steady_a3"]  # no URANS attempted
     assert not (tmp_path / "urans_a3").exists()

@@ -1,4 +1,4 @@
-"""The workflow's declared data flow is the real one (issue 13).
+"""The workflow's declared data flow is the real one.
 
 On a built results directory (the .test configuration with the committed URANS reference and a
 second polar set), changing one config key plans exactly the jobs that read it and the jobs
@@ -37,7 +37,7 @@ from dag_probe import (
     plans,
     write_config,
 )
-from project_copy import DERIVED_CACHE, environment, project_copy
+from project_copy import DERIVED_CACHE, ROOT, environment, project_copy
 
 PS = POLAR_SET
 RUNNER = "workflow/run_workflow.sh"  # of the project the test runs in
@@ -274,13 +274,13 @@ CSV_AND_PROVENANCE = (".csv", "_provenance.json")
 
 
 def test_committed_branch_polars_add_their_two_jobs_which_run(built):
-    """Issue 16: both branches' polars committed beside the reference add the hysteresis figure
+    """Both branches' polars committed beside the reference add the hysteresis figure
     and the validation on each branch (and the front page, which shows them), and these run;
     taken away again (or the committed ones put back), the workflow is as it was."""
     import pandas as pd
 
-    from cfd_cases.results import StaticResult
-    from rom.polars.sources import write_branch_polar
+    from rom.polars.urans import write_branch_polar
+    from rom.records import StaticResult
 
     project, results = built["project"], Path(built["config"]["results_dir"])
     validation = results / "cfd_reference/coarse"
@@ -332,6 +332,60 @@ def test_an_engine_change_reruns_the_derivation_and_what_uses_its_formulas(built
         uses_formulas |= downstream_of_tables(*TABLES, ps=ps)
     # not the polars, fits, LESP or Figs 4, 5(a), 12; the front page shows the formulas
     assert jobs == uses_formulas | {"report_page"}
+
+
+def test_an_edit_of_the_result_records_reruns_what_reads_a_summary(built):
+    """With the campaign off, the jobs that read the committed URANS summaries (the validation,
+    the regime sweep's scores, the convergence table) rerun, and nothing that fits a polar file
+    or derives a formula."""
+    project = built["project"]
+    jobs = edited(project / "rom/records.py", lambda: planned(built["path"], project))
+    # and what draws their tables (the regime figures), as after any change of those tables
+    assert jobs == VALIDATION | REGIME | {"plunge_convergence", "report_page"}
+    assert not any(j.startswith(("polar[", "fit[", "derive", "predictions[")) for j in jobs)
+
+
+def test_an_edit_of_the_mesh_reruns_no_job_while_the_campaign_is_off(built):
+    project = built["project"]
+    assert edited(project / "cfd_cases/mesh.py", lambda: planned(built["path"], project)) == set()
+
+
+def _code_inputs_by_rule(*configs: Path) -> dict[str, set[str]]:
+    """Each rule's declared inputs among the project's code, read from Snakemake's file graph
+    (which lists every job's inputs whether or not its outputs exist)."""
+    proc = subprocess.run(
+        [SNAKEMAKE, "--filegraph", "--configfiles", *map(str, configs)],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        env=environment(ROOT),
+    )
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    rules: dict[str, set[str]] = {}
+    for label in re.findall(r"^\d+ \[ shape=none.*?label=<(.*?)>\]", proc.stdout, re.S | re.M):
+        rule = re.search(r'<font point-size="18">(.*?)</font>', label).group(1)
+        inputs = label.split("output</font>")[0]
+        files = re.findall(r'<font face="monospace">(.*?)</font>', inputs)
+        rules.setdefault(rule, set()).update(f for f in files if f.endswith(".py"))
+    return rules
+
+
+def test_cfd_cases_is_a_code_input_of_the_cfd_jobs_only(tmp_path):
+    """With the campaign on (the .test tiny campaign), an edit of ``cfd_cases/mesh.py`` reruns
+    the jobs that run OpenFOAM cases, and those alone take it as input (what reads their
+    summaries reruns because the summaries change, not because of the edit); the result
+    records are an input of every job that reads a summary."""
+    cfg = tmp_path / "results.yaml"
+    cfg.write_text(f"results_dir: {tmp_path / 'results'}\n")
+    configs = (ROOT / ".test/config/config.yaml", ROOT / ".test/config/cfd.yaml", cfg)
+    rules = _code_inputs_by_rule(*configs)
+    runs_cases = {"cfd_static", "cfd_plunge", "cfd_regime_plunge", "cfd_branch"}
+    assert {r for r, files in rules.items() if "cfd_cases/mesh.py" in files} == runs_cases
+    reads = {r for r, files in rules.items() if "rom/records.py" in files}
+    summaries = {"cfd_polar", "cfd_mesh_study", "plunge_validation", "branch_validation"}
+    summaries |= {"regime_validation", "plunge_convergence"}
+    assert reads == runs_cases | summaries
+    assert not rules["fit"] & {"rom/records.py", "cfd_cases/mesh.py"}
 
 
 # the outputs that measure the machine (CPU times per model and case), which no rerun reproduces

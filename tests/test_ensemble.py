@@ -1,4 +1,4 @@
-"""The ensemble of admissible fits behind the uncertainty bands (issue 15 item 5): the smoothing
+"""The ensemble of admissible fits behind the uncertainty bands: the smoothing
 GCV chose is recovered, a member is the central fit plus the linear smoother's response to its
 wild-bootstrap perturbation, the band is the stated percentiles, PCHIP only where no C″ is
 needed, and a band of no perturbation collapses onto the central prediction."""

@@ -1,4 +1,4 @@
-"""Averaging at finite amplitude (issue 15, item 3): the ROM's periodic response harmonic by
+"""Averaging at finite amplitude: the ROM's periodic response harmonic by
 harmonic, against the time-marched periodic orbit and, as the amplitude shrinks, against the
 derived O(ε²) series."""
 
@@ -41,9 +41,9 @@ def _bent(p, coefficient):
     """The compiled model of ``p`` with a quadratic term in x_s added to its own equation:
     a ROM whose states enter nonlinearly (as a stall-aware lift would)."""
     from rom.engine.model import SYM
-    from rom.numerics import simulate
+    from rom.numerics import compiled as compilation
 
-    compiled = simulate._compiled(p)
+    compiled = compilation._compiled(p)
     i = compiled.rom.index[SYM.x_s]
     linear = compiled.num.rhs
 
@@ -101,7 +101,7 @@ def test_on_the_urans_polar_it_is_the_full_roms_mean(urans_fit, alpha_deg):
 def test_as_the_amplitude_shrinks_it_becomes_the_averaged_series(lift_dynamics, stall_model):
     """The series keeps the terms to O(ε²); what it neglects is O(ε³), so finite − series
     shrinks at order 3 as A_eff halves (observed order above 2.5: more than the kept order 2).
-    The Kirchhoff stall model's series (issue 15 item 2) likewise, from the same steady value."""
+    The Kirchhoff stall model's series likewise, from the same steady value."""
     fit = fit_polar(read_polar("resources/polars/naca0012_re700000_sheldahl1981.csv").mirrored())
     settings = ROMSettings(lift_dynamics=lift_dynamics, stall_model=stall_model)
     gaps = []
@@ -126,7 +126,7 @@ def test_every_angle_at_once_equals_one_at_a_time(urans_fit):
 
 
 def test_the_command_line_takes_the_method_and_keeps_its_keys():
-    """`rom averaged --method series|finite` (issue 15's contract): the same JSON keys."""
+    """`rom averaged --method series|finite` (the CLI's contract): the same JSON keys."""
     import json
 
     base = [sys.executable, "-m", "rom.cli", "averaged", "--json", "--alpha-deg", "16"]
@@ -144,7 +144,7 @@ def test_the_command_line_takes_the_method_and_keeps_its_keys():
     assert proc.returncode == 2 and "--method" in proc.stderr
 
 
-# --- the stall-aware ROM (issue 15, item 1) ---------------------------------------------------
+# --- the stall-aware ROM ---------------------------------------------------
 
 
 @pytest.fixture(scope="module")

@@ -1,4 +1,4 @@
-"""The OpenFOAM case files are written through foamlib (issue 14); the golden files under
+"""The OpenFOAM case files are written through foamlib; the golden files under
 ``tests/golden/foam_cases`` are the hand-made serializer's output of the same three cases
 (steady, URANS, plunging; tiny mesh), written before it was replaced.  Both are parsed and
 compared entry by entry: the cases OpenFOAM reads are the ones the committed campaign ran."""

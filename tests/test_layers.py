@@ -7,10 +7,11 @@ from pathlib import Path
 import pytest
 
 import rom
-from rom.layers import ENGINE_FILES, LAYERS, PACKAGE, code_files
+from rom.layers import CFD_CASES_LAYER, ENGINE_FILES, LAYERS, PACKAGE, code_files
 
 ROOT = PACKAGE.parent
 MODULES = sorted(PACKAGE.rglob("*.py"))
+CFD_MODULES = sorted((ROOT / "cfd_cases").rglob("*.py"))
 
 
 def layer_of(path: Path) -> int:
@@ -18,20 +19,25 @@ def layer_of(path: Path) -> int:
     return LAYERS[rel.parts[0] if len(rel.parts) > 1 else rel.stem]
 
 
-def imported_rom_modules(path: Path) -> list[tuple[int, str]]:
-    """(line, module) of every ``rom`` import in ``path``, inside functions too."""
-    here = path.relative_to(PACKAGE).parent.parts
+def imported_modules(path: Path) -> list[tuple[int, str]]:
+    """(line, module) of every import in ``path``, inside functions too, relative ones resolved."""
+    here = path.relative_to(ROOT).parent.parts
     out = []
     for node in ast.walk(ast.parse(path.read_text())):
         if isinstance(node, ast.ImportFrom):
             if node.level:
-                base = ["rom", *here[: len(here) - node.level + 1]]
+                base = list(here[: len(here) - node.level + 1])
                 out.append((node.lineno, ".".join(base + ([node.module] if node.module else []))))
-            elif node.module and node.module.split(".")[0] == "rom":
+            elif node.module:
                 out.append((node.lineno, node.module))
         elif isinstance(node, ast.Import):
-            out += [(node.lineno, a.name) for a in node.names if a.name.split(".")[0] == "rom"]
+            out += [(node.lineno, a.name) for a in node.names]
     return out
+
+
+def imported_rom_modules(path: Path) -> list[tuple[int, str]]:
+    """(line, module) of every ``rom`` import in ``path``, inside functions too."""
+    return [(line, m) for line, m in imported_modules(path) if m.split(".")[0] == "rom"]
 
 
 def layer_of_module(module: str) -> int:
@@ -105,3 +111,35 @@ def test_the_architecture_page_lists_every_module():
         if f"`{p.relative_to(ROOT).as_posix()}`" not in page
     ]
     assert not missing, f"docs/architecture.md does not list {missing}"
+
+
+@pytest.mark.parametrize("path", MODULES, ids=lambda p: str(p.relative_to(PACKAGE)))
+def test_rom_imports_nothing_of_cfd_cases_nor_foamlib(path):
+    """The boundary runs one way: ``cfd_cases`` writes the records of ``rom.records``; ``rom``
+    reads them and knows nothing of OpenFOAM cases or their file formats."""
+    across = [
+        f"line {line}: {m}"
+        for line, m in imported_modules(path)
+        if m.split(".")[0] in ("cfd_cases", "foamlib")
+    ]
+    assert not across, f"{path.relative_to(ROOT)} imports {across}"
+
+
+@pytest.mark.parametrize("path", CFD_MODULES, ids=lambda p: str(p.relative_to(ROOT)))
+def test_cfd_cases_imports_only_rom_s_lower_layers(path):
+    high = [
+        f"line {line}: {m} (layer {layer_of_module(m)})"
+        for line, m in imported_rom_modules(path)
+        if layer_of_module(m) > CFD_CASES_LAYER
+    ]
+    assert not high, f"{path.relative_to(ROOT)} imports {high}"
+
+
+def test_a_cfd_job_runs_cfd_cases_and_a_polar_job_does_not():
+    """``cfd_cases`` files are code inputs of the jobs that run them, and of no others."""
+    static = set(code_files(ROOT / "workflow/scripts/cfd_static.py"))
+    assert {"cfd_cases/mesh.py", "cfd_cases/run.py", "rom/records.py"} <= static
+    for script in ("cfd_polar.py", "plunge_validation.py", "regime_validation.py", "fit.py"):
+        found = code_files(ROOT / "workflow/scripts" / script)
+        assert not [f for f in found if f.startswith("cfd_cases/")], (script, found)
+    assert "rom/records.py" in code_files(ROOT / "workflow/scripts/cfd_polar.py")

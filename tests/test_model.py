@@ -7,12 +7,12 @@ import sympy as sp
 from rom.analysis.paper import PRINTED_MODEL
 from rom.engine.model import (
     SYM,
-    NumericROM,
     ROMOptions,
     build_rom,
     companion_realization,
     transfer_function,
 )
+from rom.numerics.compiled import NumericROM
 
 s = SYM
 

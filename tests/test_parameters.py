@@ -4,12 +4,13 @@ simulation take the same names with the same defaults (the paper's)."""
 import math
 from pathlib import Path
 
+import numpy as np
 import pytest
 import yaml
 
 from rom.analysis.predict import ROMSettings
 from rom.cli import build_parser
-from rom.numerics.simulate import ModelParameters
+from rom.numerics.problem import ModelParameters
 from rom.parameters import (
     FIT_RANGE_DEG,
     ROMConstants,
@@ -55,7 +56,7 @@ def test_the_vocabularies_are_the_engines_and_the_schemas():
 def test_the_command_line_defaults_are_the_constants_defaults():
     argv = ["averaged", "--polar", "p.csv", "--alpha-deg", "5", "--plunge-aeff-deg", "5"]
     args = build_parser().parse_args(argv)
-    from rom.cli import _kinematics
+    from rom.cli.commands import _kinematics
 
     _, settings = _kinematics(args)
     assert settings == ROMSettings()
@@ -106,3 +107,56 @@ def test_the_command_lines_vocabulary_is_the_engines():
     assert copy.OUTPUTS == corrections.OUTPUTS
     assert (copy.ROUTES, copy.TRUNCATIONS) == (derive.ROUTES, derive.TRUNCATIONS)
     assert copy.DEFAULT_SUCTION == ROMSettings().suction
+
+
+def test_the_motion_has_one_set_of_defaults():
+    """k and A_eff default to rom.parameters' values everywhere a user meets them: the config
+    schema (kinematics, the URANS sweep), the shipped config, the command lines and the library's
+    motion, simulation, verification and URANS case types."""
+    import inspect
+
+    from cfd_cases.__main__ import parser as cfd_parser
+    from cfd_cases.plunge import run_plunge
+    from cfd_cases.specs import Flow, PlungeCase
+    from rom.analysis.verification import StudyConfig
+    from rom.kinematics import Kinematics, effective_amplitude_deg
+    from rom.numerics.problem import Case
+    from rom.parameters import DEFAULT_A_EFF_DEG, DEFAULT_K
+
+    schema = yaml.safe_load((ROOT / "workflow/schemas/config.schema.yaml").read_text())
+    config = yaml.safe_load((ROOT / "config/config.yaml").read_text())
+    for block in ("kinematics", "cfd"):
+        props = schema["properties"][block]["properties"]
+        assert props["k"]["default"] == DEFAULT_K
+        assert props["a_eff_deg"]["default"] == DEFAULT_A_EFF_DEG
+        assert (config[block]["k"], config[block]["a_eff_deg"]) == (DEFAULT_K, DEFAULT_A_EFF_DEG)
+    argv = ["averaged", "--polar", "p.csv", "--alpha-deg", "5", "--plunge-aeff-deg", "5"]
+    assert build_parser().parse_args(argv).k in (DEFAULT_K, [DEFAULT_K])  # a grid axis: a list
+    plunge = cfd_parser().parse_args(
+        ["plunge", "--alpha-deg", "5", "--static-case", "s"] + ["--root", "r"]
+    )
+    assert (plunge.k, plunge.a_eff_deg) == (DEFAULT_K, DEFAULT_A_EFF_DEG)
+    signature = inspect.signature(run_plunge).parameters
+    assert (signature["k"].default, signature["a_eff_deg"].default) == (
+        DEFAULT_K,
+        DEFAULT_A_EFF_DEG,
+    )
+    assert Kinematics(1.0).k == Case(0.0).k == StudyConfig().k == DEFAULT_K
+    case = PlungeCase(Flow())
+    assert case.k == DEFAULT_K
+    assert effective_amplitude_deg(case.H, case.k) == pytest.approx(DEFAULT_A_EFF_DEG, abs=1e-12)
+
+
+def test_the_effective_angle_follows_the_papers_sign():
+    """h positive downward (§4): at θ = π/2 the plunge moves up fastest (ḣ = −Hbω), so α_eff is
+    lowest there, α* − A_eff, and highest at 3π/2; the reference models, the validation's
+    quasi-steady means and Fig. 10 take it from here."""
+    from rom.kinematics import Kinematics, effective_angle
+
+    kin = Kinematics.plunge(10.0, a_eff_deg=5.0, k=0.5)
+    theta = np.array([0.0, np.pi / 2, np.pi, 3 * np.pi / 2])
+    got = np.degrees(kin.alpha_eff(theta))
+    assert got == pytest.approx([10.0, 5.0, 10.0, 15.0], abs=1e-12)
+    pitch = effective_angle(0.1, theta, pitch_amplitude=0.05)
+    assert pitch == pytest.approx(0.1 + 0.05 * np.cos(theta), abs=1e-15)
+    assert kin.period == pytest.approx(4 * np.pi) and kin.plunge_a_eff_deg == pytest.approx(5.0)

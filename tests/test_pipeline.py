@@ -8,10 +8,10 @@ import pytest
 import yaml
 from records import plunge_record
 
-from cfd_cases.results import mean_lift_uncertainty
 from rom.analysis.tables import plunge_table
 from rom.analysis.theodorsen import lesp_table, theodorsen
 from rom.polars.fits import load_fit
+from rom.records import mean_lift_uncertainty
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -663,8 +663,8 @@ def test_a_convergence_manifest_refuses_a_summary_that_is_not_one(tmp_path):
     stops with its file and the missing key, not with a KeyError deep in the table."""
     import json
 
-    from cfd_cases.results import ResultError
     from rom.analysis.convergence import convergence_study
+    from rom.records import ResultError
 
     (tmp_path / "s").mkdir()
     (tmp_path / "s" / "p.json").write_text(json.dumps(_plunge_summary(1.1, 0.4, 430, 10.0)))

@@ -261,7 +261,7 @@ def test_a_file_that_is_not_a_fit_is_refused_naming_it(tmp_path):
         read_fit(bad)
 
 
-# --- fit choices (issue 15 item 5): gcv, weighted by each point's cl_std, PCHIP --------------
+# --- fit choices: gcv, weighted by each point's cl_std, PCHIP --------------
 
 
 def _noisy_polar(tmp_path, outlier_std=0.5):
@@ -390,7 +390,7 @@ def test_pchip_goes_through_the_points_and_refuses_the_series(tmp_path):
 
 
 def test_the_fit_flag_of_the_command_line(tmp_path):
-    """`--fit gcv|weighted|pchip` (issue 15's contract): pchip with the series is exit 2 with
+    """`--fit gcv|weighted|pchip` (the CLI's contract): pchip with the series is exit 2 with
     the reason and the way out; weighted on a polar without cl_std likewise."""
     path, _, _ = _noisy_polar(tmp_path)
     base = [sys.executable, "-m", "rom.cli", "averaged", "--json", "--alpha-deg", "6"]
@@ -429,9 +429,7 @@ def test_a_lift_slope_beyond_three_times_two_pi_either_way_is_refused(tmp_path, 
     a = np.arange(0.0, 16.0)
     slope = factor * 2 * np.pi * np.pi / 180  # per degree
     path = tmp_path / "p.csv"
-    path.write_text(
-        "alpha_deg,cl,cd\n" + "".join(f"{x:g},{slope * x:.6f},0.01\n" for x in a)
-    )
+    path.write_text("alpha_deg,cl,cd\n" + "".join(f"{x:g},{slope * x:.6f},0.01\n" for x in a))
     if ok:
         read_polar(path)
     else:

@@ -19,20 +19,20 @@ import pytest
 import yaml
 
 from cfd_cases.acceptance import check_step_resolution
-from cfd_cases.campaign import run_static
-from cfd_cases.results import mean_lift_uncertainty
+from cfd_cases.static import run_static
 from rom.polars import read_polar
+from rom.records import mean_lift_uncertainty
 
 ROOT = Path(__file__).resolve().parents[1]
 REFERENCE = ROOT / "cfd_cases" / "reference" / "coarse"
 PLUNGES = sorted((REFERENCE / "plunge").glob("a*.json"))
-# the convergence study's cases on other meshes and steps (issue 16)
+# the convergence study's cases on other meshes and steps
 CONVERGENCE = ROOT / "cfd_cases" / "reference" / "convergence"
 REFINED = sorted(CONVERGENCE.glob("*/plunge_a*.json"))
 STATICS = sorted((REFERENCE / "static").glob("a*.json"))
 REGIME = sorted((REFERENCE / "regime").glob("a*.json"))  # the regime sweep, as cases finish
 REFUSED = sorted((REFERENCE / "regime/refused").glob("a*.json"))  # its cases refused
-BRANCH_ANGLES = sorted((REFERENCE / "branches").glob("*/a*.json"))  # issue 16, as they finish
+BRANCH_ANGLES = sorted((REFERENCE / "branches").glob("*/a*.json"))  # as they finish
 BRANCH_POLARS = sorted((REFERENCE / "branches").glob("polar_*.csv"))  # a branch once complete
 SETTLING_TOL = inspect.signature(run_static).parameters["tol"].default  # the campaign's own
 
@@ -146,7 +146,7 @@ def test_each_committed_branch_polar_is_made_from_its_committed_summaries(polar,
 def test_the_convergence_study_names_committed_summaries_of_each_case():
     """Every case of the manifest is there; the cases of one α* are the same flow (k, A_eff) on
     different meshes or steps, and a refinement series stays within one α*: a convergence
-    study of each flow (issue 16: 20°, 15° and 0°)."""
+    study of each flow (20°, 15° and 0°)."""
     from rom.analysis.convergence import convergence_study
 
     table, gcis = convergence_study(CONVERGENCE / "cases.json")
@@ -188,7 +188,7 @@ def test_the_cluster_runtimes_cover_the_measured_case_costs():
 
 
 def test_the_wall_resolution_names_each_mesh_level_as_the_code_builds_it():
-    """The committed y⁺ measurements (issue 16) are of the mesh levels that ``cfd_cases.mesh``
+    """The committed y⁺ measurements are of the mesh levels that ``cfd_cases.mesh``
     builds today: the first-cell heights they name are the levels' own."""
     from cfd_cases.mesh import LEVELS
 

@@ -9,8 +9,8 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from cfd_cases.results import PlungeResult
 from rom.analysis.regimes import regime_validation
+from rom.records import PlungeResult
 
 ROOT = Path(__file__).resolve().parents[1]
 REFERENCE = ROOT / "cfd_cases/reference/coarse"

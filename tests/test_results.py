@@ -1,4 +1,4 @@
-"""The campaign's result records (issue 14): every committed summary reads back as its typed
+"""The campaign's result records: every committed summary reads back as its typed
 record, unchanged, and a file that is not a summary stops with the file, the key and the fix."""
 
 import json
@@ -6,7 +6,7 @@ from pathlib import Path
 
 import pytest
 
-from cfd_cases.results import (
+from rom.records import (
     RESULT_VERSION,
     PlungeResult,
     ResultError,

@@ -5,14 +5,8 @@ import dataclasses
 import numpy as np
 import pytest
 
-from rom.numerics.simulate import (
-    JONES_WAGNER,
-    Case,
-    LiftDynamics,
-    ModelParameters,
-    long_integration,
-    simulate_periodic,
-)
+from rom.numerics.problem import JONES_WAGNER, Case, LiftDynamics, ModelParameters
+from rom.numerics.simulate import long_integration, simulate_periodic
 
 
 def _params(**kw):

@@ -1,4 +1,4 @@
-"""The cluster path for real (issue 17 item 6): a one-node Slurm on this machine (Debian's
+"""The cluster path for real: a one-node Slurm on this machine (Debian's
 slurm-wlm 22.05: munged, slurmctld and slurmd on localhost) runs part of the .test workflow
 through ``--profile workflow/profiles/slurm`` and snakemake-executor-plugin-slurm, twice:
 

@@ -80,10 +80,10 @@ def test_a_file_polar_takes_its_airfoil_and_reynolds_from_the_polar_set(tmp_path
 
 
 def test_a_branch_polar_holds_one_flow_state():
-    """Issue 16: below the branch the campaign's angles, on it the branch's own (never the
+    """Below the branch the campaign's angles, on it the branch's own (never the
     campaign's value at a branch angle), and going down the campaign's top angle it began at."""
-    from cfd_cases.campaign import branch_order
-    from rom.polars.sources import branch_polar
+    from cfd_cases.branch import branch_order
+    from rom.polars.urans import branch_polar
 
     campaign = [static_record(a, 1.0 + a / 100, "steady simpleFoam") for a in (12, 13)]
     campaign += [static_record(a, 0.5) for a in (14, 15, 15.5, 16)]  # low-lift, each afresh

@@ -1,5 +1,5 @@
 """The standard error of a time mean from a record's lift spectrum (the ``cl_std`` of a URANS
-polar's point, issue 15 item 5), against the scatter of the means of many synthetic records."""
+polar's point), against the scatter of the means of many synthetic records."""
 
 from __future__ import annotations
 
@@ -11,13 +11,8 @@ import pytest
 from scipy.signal import lfilter
 
 from cfd_cases.forces import ForceError
-from cfd_cases.results import StaticResult, mean_lift_uncertainty
-from cfd_cases.spectra import (
-    SHEDDING_MIN_PERIODS,
-    lift_spectrum,
-    mean_standard_error,
-    shedding_frequency,
-)
+from cfd_cases.spectra import SHEDDING_MIN_PERIODS, lift_spectrum, shedding_frequency
+from rom.records import StaticResult, mean_lift_uncertainty, mean_standard_error
 
 DT, LENGTH, KEPT = 0.02, 120.0, 200  # c/U; the summaries keep the spectrum's lowest 200 bins
 

@@ -1,4 +1,4 @@
-"""The averaged theory of the stall models (issue 15 items 1–2), derived by the engine: each
+"""The averaged theory of the stall models, derived by the engine: each
 model is the paper's ROM where x_s sits at x0, both routes agree, the delayed-stall terms have
 the closed form of a first-order lag, and the series is verified against the brute-force
 periodic orbit at observed order ≥ 3."""
@@ -54,7 +54,7 @@ def _agree(a: sp.Expr, b: sp.Expr, points: int = 3, seed: int = 0) -> bool:
 
 @pytest.mark.parametrize("model", ["kirchhoff", "oye"])
 def test_each_stall_model_is_the_papers_rom_where_x_s_sits_at_x0(model):
-    """Issue 15 item 1: with x_s = x0(α_eff) a stall model's ROM is the paper's on the steady
+    """With x_s = x0(α_eff) a stall model's ROM is the paper's on the steady
     lift curve K(α, x0(α)) of (4.15), row for row and output for output."""
     a = sp.Symbol("a", real=True)
     x0 = s.x_0(a)

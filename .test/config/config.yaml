@@ -60,7 +60,7 @@ cfd:
   max_cycles: 12
   plunge_outer_correctors: 10     # PIMPLE iterations per plunging step (4 let spurious bursts through)
   plunge_stationary_tolerance: null  # a response with no period: refused (null), or its mean
-  #   accepted as stationary once its standard errors are at most this (issue 16)
+  #   accepted as stationary once its standard errors are at most this
   branches:
     alpha_deg: [14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25]
     up_from_deg: 13

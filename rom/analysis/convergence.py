@@ -1,5 +1,5 @@
 """One plunging URANS case on several meshes or time steps: the convergence table and Roache's
-grid convergence index (ASME V&V 20; issue 16)."""
+grid convergence index (ASME V&V 20)."""
 
 from __future__ import annotations
 
@@ -10,7 +10,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from cfd_cases.results import PlungeResult, StaticResult, mean_lift_uncertainty
+from rom.records import PlungeResult, StaticResult, mean_lift_uncertainty
 
 from .urans_cases import cycles_to_periodicity
 
@@ -28,7 +28,7 @@ NOISE_SIGMAS = 2.0
 
 
 def plunge_convergence(cases: Mapping[str, tuple[dict, dict]]) -> pd.DataFrame:
-    """The same plunging case on several meshes or time steps, side by side (issue 16).
+    """The same plunging case on several meshes or time steps, side by side.
 
     ``cases`` maps a label to (plunging summary, static summary at α* on the same mesh level),
     both as written by ``cfd_cases.campaign``; a static summary ``None`` (not run yet on that

@@ -15,12 +15,11 @@ import sympy as sp
 
 from ..engine.corrections import OUTPUTS, MeanResult
 from ..engine.derive import DeriveOptions, all_options, derive_all, eval_srepr
-from ..engine.model import SYM
 from ..files import write_atomic
+from .notation import latex_names
 
 __all__ = [
     "to_latex",
-    "derivative_symbol",
     "write_all",
     "DerivedFormulas",
     "read_derived",
@@ -29,43 +28,9 @@ __all__ = [
 ]
 
 
-_LATEX_NAMES = {"C_Ls": "C_{L,s}", "x_0": "x_0", "k_S": "k_S", "C_Lfs": "C_{L,fs}"}
-
-
-def derivative_symbol(sym: sp.Symbol) -> tuple[str, int] | None:
-    """(curve, j) of a symbol standing for the j-th derivative at α* of a polar curve
-    (``C_Ls_2`` → ("C_Ls", 2); curves C_Ls, k_S, x_0 and Øye's C_Lfs), else None."""
-    base, _, order = sym.name.rpartition("_")
-    return (base, int(order)) if base in _LATEX_NAMES and order.isdigit() else None
-
-
-def _latex_symbol_names(expr: sp.Expr) -> dict[sp.Symbol, str]:
-    names: dict[sp.Symbol, str] = {}
-    for sym in expr.free_symbols:
-        if (d := derivative_symbol(sym)) is not None:
-            base, order = d
-            primes = "'" * order if order <= 3 else f"^{{({order})}}"
-            names[sym] = f"{_LATEX_NAMES[base]}{primes}"
-    names.update(
-        {
-            SYM.alpha_star: r"\alpha^*",
-            SYM.A_alpha: r"A_\alpha",
-            SYM.k_ad: r"k_{\dot\alpha}",
-            SYM.k_hf: r"k_{hf}",
-            SYM.mu_v: r"\mu_v",
-            SYM.tau_1_hat: r"\hat\tau_1",
-            SYM.tau_2_hat: r"\hat\tau_2",
-            SYM.tau_v_hat: r"\hat\tau_v",
-            SYM.G_re: r"\operatorname{Re}G(ik)",
-            SYM.G_im: r"\operatorname{Im}G(ik)",
-        }
-    )
-    return names
-
-
 def to_latex(expr: sp.Expr) -> str:
     """LaTeX with the paper's notation (C''_{L,s} for the second derivative at α*, …)."""
-    return sp.latex(expr, symbol_names=_latex_symbol_names(expr))
+    return sp.latex(expr, symbol_names=latex_names(expr))
 
 
 def write_all(

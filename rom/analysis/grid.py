@@ -14,7 +14,6 @@ from collections.abc import Sequence
 import numpy as np
 import pandas as pd
 
-from ..parameters import plunge_amplitude
 from .predict import MEANS, Kinematics, ROMSettings, averaged_each
 from .validity import assess
 
@@ -58,7 +57,7 @@ def prediction_grid(
     blocks = []
     for kk in np.asarray(k, dtype=float):
         for a in np.asarray(a_eff_deg, dtype=float):
-            kin = Kinematics(alphas, H=plunge_amplitude(float(kk), float(a)), k=float(kk))
+            kin = Kinematics.plunge(alphas, float(a), float(kk))
             record, refused = averaged_each(fit, kin, settings, formulas=formulas, method=method)
             block = pd.DataFrame(
                 {

@@ -9,15 +9,12 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from ..engine.derive import DeriveOptions, derive, thrust_control_parameter
-from ..numerics.evaluate import evaluate
+from ..kinematics import Kinematics
+from ..numerics.evaluate import evaluate, formula_values
 from ..numerics.finite_amplitude import finite_amplitude_periodic
-from ..numerics.simulate import (
-    Case,
-    ModelParameters,
-    jones_wagner,
-    simulate_periodic,
-)
-from ..parameters import AVERAGING_METHODS, DEFAULT_SUCTION, ROMConstants, plunge_amplitude
+from ..numerics.problem import Case, ModelParameters, jones_wagner
+from ..numerics.simulate import simulate_periodic
+from ..parameters import AVERAGING_METHODS, DEFAULT_SUCTION, ROMConstants
 from ..polars.fits import kirchhoff_derivatives
 
 __all__ = [
@@ -29,49 +26,6 @@ __all__ = [
     "simulated",
     "BANDED",
 ]
-
-
-@dataclass(frozen=True)
-class Kinematics:
-    """The motion (3.1): α* (degrees), plunge amplitude H (per half chord b), pitch amplitude
-    and phase (degrees), reduced frequency k = ωb/U."""
-
-    alpha_deg: float | np.ndarray
-    H: float = 0.0
-    pitch_amplitude_deg: float = 0.0
-    phase_deg: float = 0.0
-    k: float = 0.5
-
-    def __post_init__(self) -> None:
-        for name in ("H", "pitch_amplitude_deg", "phase_deg", "k"):
-            v = getattr(self, name)
-            if not np.isfinite(v):
-                raise ValueError(f"{name} = {v} is not a finite number")
-        if self.k <= 0:
-            raise ValueError(f"reduced frequency k must be > 0, got {self.k}")
-        if self.H < 0 or self.pitch_amplitude_deg < 0:
-            raise ValueError(
-                "amplitudes H and pitch amplitude must be >= 0 (use the phase for sign)"
-            )
-
-    @classmethod
-    def plunge(cls, alpha_deg, a_eff_deg: float, k: float = 0.5) -> Kinematics:
-        """Plunging at the effective-angle amplitude A_eff = arctan(Hk) (degrees), as the
-        command line's ``--plunge-aeff-deg`` gives it."""
-        return cls(alpha_deg, H=plunge_amplitude(k, a_eff_deg), k=k)
-
-    @property
-    def motion(self) -> str:
-        if self.H > 0 and self.pitch_amplitude_deg > 0:
-            return "combined"
-        if self.pitch_amplitude_deg > 0:
-            return "pitch"
-        return "plunge"
-
-    @property
-    def a_eff(self) -> float:
-        """Largest excursion of α_eff from α*: A_α + arctan(Hk) (radians)."""
-        return float(np.radians(self.pitch_amplitude_deg) + np.arctan(self.H * self.k))
 
 
 @dataclass(frozen=True)
@@ -152,30 +106,28 @@ def averaged(
     res = formulas(opts) if formulas is not None else derive(opts)
     g = complex(settings.lift_transfer().transfer(1j * kin.k))
     x0d = kirchhoff_derivatives(fit, alpha)
-    vals: dict[str, object] = {
-        "alpha_star": alpha,
-        "A_alpha": np.radians(kin.pitch_amplitude_deg),
-        "H": kin.H,
-        "k": kin.k,
-        "phi": np.radians(kin.phase_deg),
-        "k_hf": settings.k_hf,
-        "k_alphadot": settings.k_ad,
-        "a": settings.hinge_a,
-        "mu_v": settings.mu_v,
-        "tauhat_1": settings.tau1_hat,
-        "tauhat_2": settings.tau2_hat,
-        "tauhat_v": settings.tau_v_hat or 0.0,
-        "G_re": g.real,
-        "G_im": g.imag,
-        "k_S": fit.ks(alpha) if settings.k_S_constant is None else settings.k_S_constant,
-    }
-    for j in range(5):
-        vals[f"C_Ls_{j}"] = fit.cl(alpha, j)
-        vals[f"k_S_{j}"] = fit.ks(alpha, j)
-    for j in range(3):
-        vals[f"x_0_{j}"] = x0d[j]
-    for j in range(3, 5):
-        vals[f"x_0_{j}"] = np.zeros_like(alpha)
+    vals = formula_values(
+        alpha_star=alpha,
+        A_alpha=np.radians(kin.pitch_amplitude_deg),
+        H=kin.H,
+        k=kin.k,
+        phi=np.radians(kin.phase_deg),
+        k_hf=settings.k_hf,
+        k_alphadot=settings.k_ad,
+        hinge_a=settings.hinge_a,
+        mu_v=settings.mu_v,
+        tau1_hat=settings.tau1_hat,
+        tau2_hat=settings.tau2_hat,
+        tau_v_hat=settings.tau_v_hat or 0.0,
+        transfer=g,
+        k_S=fit.ks(alpha) if settings.k_S_constant is None else settings.k_S_constant,
+        derivatives={
+            "C_Ls": [fit.cl(alpha, j) for j in range(5)],
+            "k_S": [fit.ks(alpha, j) for j in range(5)],
+            # Kirchhoff's x0 of the fit to its second derivative (5.21); the rest vanish
+            "x_0": [*x0d[:3], np.zeros_like(alpha), np.zeros_like(alpha)],
+        },
+    )
     d_lift = evaluate(res["lift"].correction, vals)
     d_drag = evaluate(res["drag"].correction, vals)
     d_sep = evaluate(res["separation"].correction, vals)

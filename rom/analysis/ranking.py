@@ -1,4 +1,4 @@
-"""The model ranking of the URANS validation (issue 15 item 6): the columns a model's cycle means
+"""The model ranking of the URANS validation: the columns a model's cycle means
 make in :func:`rom.analysis.validation.plunge_validation`'s table, every ranked model (what it is,
 the lift curve it uses, what it fitted to the URANS), its errors against the sweep, its cost, and
 the one constant fitted by cross-validation (the stall-aware ROM's separation lag)."""

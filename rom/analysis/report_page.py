@@ -18,7 +18,7 @@ from pathlib import Path
 import pandas as pd
 
 from ..engine.derive import eval_srepr
-from .formulas import derivative_symbol
+from .notation import mathml_name
 
 __all__ = [
     "Figure",
@@ -39,23 +39,6 @@ OUTPUTS = {
     "separation": "mean separation change Δx̄_s",
 }
 SUCTION = {"constant": "constant k_S", "alpha": "k_S(α_eff)"}
-
-_BASES = {"C_Ls": ("C", "L,s"), "k_S": ("k", "S"), "x_0": ("x", "0"), "C_Lfs": ("C", "L,fs")}
-# the other symbols of the derived formulas, in the paper's notation
-_NAMED = {
-    "alpha_star": "<msup><mi>α</mi><mo>*</mo></msup>",
-    "A_alpha": "<msub><mi>A</mi><mi>α</mi></msub>",
-    "phi": "<mi>φ</mi>",
-    "mu_v": "<msub><mi>μ</mi><mi>v</mi></msub>",
-    "k_hf": "<msub><mi>k</mi><mi>hf</mi></msub>",
-    "k_alphadot": "<msub><mi>k</mi><mover><mi>α</mi><mo>˙</mo></mover></msub>",
-    "tauhat_1": "<msub><mover><mi>τ</mi><mo>^</mo></mover><mn>1</mn></msub>",
-    "tauhat_2": "<msub><mover><mi>τ</mi><mo>^</mo></mover><mn>2</mn></msub>",
-    "tauhat_v": "<msub><mover><mi>τ</mi><mo>^</mo></mover><mi>v</mi></msub>",
-    "G_re": "<mrow><mi>Re</mi><mi>G</mi></mrow>",
-    "G_im": "<mrow><mi>Im</mi><mi>G</mi></mrow>",
-}
-
 
 @dataclass(frozen=True)
 class Figure:
@@ -85,18 +68,6 @@ class Section:
     html_body: str = ""  # already HTML (formulas, errata)
 
 
-def _derivative_mathml(base: str, sub: str, order: int) -> str:
-    marks = {0: "", 1: "′", 2: "″", 3: "‴"}
-    mark = marks.get(order, f"({order})")
-    sub_ml = "".join(
-        f"<mi>{c}</mi>" if c.isalpha() else f"<mn>{c}</mn>" if c.isdigit() else f"<mo>{c}</mo>"
-        for c in sub
-    )
-    if not mark:
-        return f"<msub><mi>{base}</mi><mrow>{sub_ml}</mrow></msub>"
-    return f"<msubsup><mi>{base}</mi><mrow>{sub_ml}</mrow><mo>{mark}</mo></msubsup>"
-
-
 def _character(entity: re.Match) -> str:
     if entity.group(1) in ("lt", "gt", "amp", "quot", "apos"):
         return entity.group(0)
@@ -113,13 +84,8 @@ def formula_mathml(srepr: str) -> str:
     names: dict[str, str] = {}
     subs = {}
     for i, sym in enumerate(sorted(expr.free_symbols, key=lambda s: s.name)):
-        if (d := derivative_symbol(sym)) is not None:
-            markup = _derivative_mathml(*_BASES[d[0]], d[1])
-        elif sym.name in _BASES:
-            markup = _derivative_mathml(*_BASES[sym.name], 0)
-        elif sym.name in _NAMED:
-            markup = _NAMED[sym.name]
-        else:
+        markup = mathml_name(sym)
+        if markup is None:
             continue
         placeholder = f"Zsym{i}Z"
         subs[sym] = sp.Symbol(placeholder)

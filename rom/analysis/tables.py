@@ -13,7 +13,6 @@ import numpy as np
 import pandas as pd
 
 from ..config import ConfigError, alpha_grid
-from ..parameters import plunge_amplitude
 from ..polars.ensemble import FitEnsemble, fit_ensemble
 from ..polars.fits import PolarFit, through_points
 from .predict import Kinematics, ROMSettings, averaged, averaged_bands, averaged_each
@@ -68,8 +67,7 @@ def stall_aware_means(fit: PolarFit, kin: Kinematics, config: Mapping) -> dict:
 
 def plunge_kinematics(config: Mapping, alpha_deg) -> Kinematics:
     """The configured plunge (``kinematics.k``, ``kinematics.a_eff_deg``) at mean angle(s)."""
-    kin = config["kinematics"]
-    return Kinematics(alpha_deg, H=plunge_amplitude(kin["k"], kin["a_eff_deg"]), k=kin["k"])
+    return Kinematics.from_config(config["kinematics"], alpha_deg)
 
 
 def settings_from_config(config: Mapping, **changes) -> ROMSettings:

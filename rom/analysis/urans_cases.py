@@ -9,7 +9,7 @@ from collections.abc import Mapping
 import numpy as np
 import pandas as pd
 
-from cfd_cases.results import PlungeResult
+from rom.records import PlungeResult
 
 from .theodorsen import lesp_plunge
 

@@ -12,8 +12,9 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from cfd_cases.results import PlungeResult
+from rom.records import PlungeResult
 
+from ..kinematics import effective_amplitude_deg, plunge_angle
 from ..numerics.reference_models import oye_plunge, reference_plunge
 from ..polars import Polar, PolarError, read_polar
 from ..polars.ensemble import FitEnsemble
@@ -174,7 +175,7 @@ def _bands(
     bands: dict[str, np.ndarray] = {c: np.empty((2, alpha.size)) for c in columns}
     for (H, k), idx in _by_kinematics(plunges).items():
         kin = Kinematics(alpha[idx], H=H, k=k)
-        a_eff = float(np.degrees(np.arctan(H * k)))
+        a_eff = effective_amplitude_deg(H, k)
         theory = averaged_bands(ensemble, kin, settings, formulas)  # the splines only
         finite = averaged_bands(ensemble, kin, settings, method="finite")
         stalled = averaged_bands(ensemble, kin, stall, method="finite")
@@ -204,7 +205,7 @@ def _by_kinematics(plunges: list[PlungeResult]) -> dict[tuple[float, float], np.
 def branch_validation(
     polars: Mapping[str, Path | str], plunges: list[PlungeResult], config: Mapping, formulas=None
 ) -> tuple[pd.DataFrame, pd.DataFrame]:
-    """The URANS validation redone on each static branch past stall (issue 16).
+    """The URANS validation redone on each static branch past stall.
 
     ``polars`` maps a name (``campaign``, ``up``, ``down``) to its polar CSV.  Returns, per
     plunging case and polar, the static C_L,s(α*) the polar gives and the plunging mean's
@@ -245,7 +246,7 @@ def quasi_steady_lift_change(polar: Polar, alpha_star_deg: float, H: float, k: f
     value at α*: the lift change a quasi-steady flow would give at the full amplitude, with
     neither the O(ε²) truncation nor the smoothing spline of the theory."""
     theta = np.linspace(0.0, 2 * np.pi, 1440, endpoint=False)  # the rectangle rule is spectral
-    a_eff = alpha_star_deg - np.degrees(np.arctan(H * k * np.sin(theta)))
+    a_eff = alpha_star_deg + np.degrees(plunge_angle(theta, H, k))
     if a_eff.min() < polar.alpha_deg[0] - 1e-9 or a_eff.max() > polar.alpha_deg[-1] + 1e-9:
         raise PolarError(
             f"{polar.source}: the effective angle of plunging at {alpha_star_deg:g} deg spans "

@@ -20,8 +20,10 @@ import sympy as sp
 
 from ..engine.derive import DeriveOptions, derive
 from ..files import replacing
-from ..numerics.evaluate import evaluate
-from ..numerics.simulate import Case, ModelParameters, simulate_periodic
+from ..numerics.evaluate import evaluate, formula_values
+from ..numerics.problem import Case, ModelParameters
+from ..numerics.simulate import simulate_periodic
+from ..parameters import DEFAULT_K
 from .paper import printed_prediction
 
 __all__ = [
@@ -103,7 +105,7 @@ class StudyConfig:
 
     A0: float = 0.25
     H0: float = 0.5
-    k: float = 0.5
+    k: float = DEFAULT_K
     hinge_a: float = -0.5
     mu_v: float = 1.0
     tau_v_hat: float = 0.8  # for the convective added-mass lag
@@ -151,29 +153,26 @@ def _values(
 ) -> dict[str, object]:
     A0, H0 = _amplitudes(motion, cfg)
     g = complex(params.transfer.transfer(1j * cfg.k))
-    vals: dict[str, object] = {
-        "alpha_star": curve.alpha_star,
-        "A_alpha": eps * A0,
-        "H": eps * H0,
-        "k": cfg.k,
-        "phi": phase,
-        "k_hf": params.k_hf,
-        "k_alphadot": params.k_ad,
-        "a": cfg.hinge_a,
-        "mu_v": cfg.mu_v,
-        "tauhat_1": cfg.tau1_hat,
-        "tauhat_2": cfg.tau2_hat,
-        "tauhat_v": cfg.tau_v_hat,
-        "G_re": g.real,
-        "G_im": g.imag,
-        "k_S": 2 * np.pi,
-    }
-    for name in ("C_Ls", "x_0", "k_S"):
-        for j, d in enumerate(curve.derivatives(name)):
-            vals[f"{name}_{j}"] = d
+    derivatives = {name: list(curve.derivatives(name)) for name in ("C_Ls", "x_0", "k_S")}
     if suction == "constant":
-        vals["k_S_0"], vals["k_S_1"], vals["k_S_2"] = 2 * np.pi, 0.0, 0.0
-    return vals
+        derivatives["k_S"][:3] = [2 * np.pi, 0.0, 0.0]
+    return formula_values(
+        alpha_star=curve.alpha_star,
+        A_alpha=eps * A0,
+        H=eps * H0,
+        k=cfg.k,
+        phi=phase,
+        k_hf=params.k_hf,
+        k_alphadot=params.k_ad,
+        hinge_a=cfg.hinge_a,
+        mu_v=cfg.mu_v,
+        tau1_hat=cfg.tau1_hat,
+        tau2_hat=cfg.tau2_hat,
+        tau_v_hat=cfg.tau_v_hat,
+        transfer=g,
+        k_S=2 * np.pi,
+        derivatives=derivatives,
+    )
 
 
 QUICK_STUDY = {  # a small subset of the study (two curves, three motions): CI, `rom verify --quick`
@@ -183,7 +182,7 @@ QUICK_STUDY = {  # a small subset of the study (two curves, three motions): CI, 
     "tau_vs": ("zero", "finite"),
     "lifts": ("convective",),
 }
-# the stall models (issue 15) on the pure motions: their combined-motion series cost minutes
+# the stall models on the pure motions: their combined-motion series cost minutes
 # to derive (Kirchhoff's √x_s), the pure motions seconds
 STALL_STUDY = {
     "motions": (("plunge", 0.0), ("pitch", 0.0)),

@@ -16,7 +16,6 @@ State ``x = [x_c (n), x_v, x_s, α, α̇, ḣ]`` (x_v is absent when τ_v = 0, t
 
 from __future__ import annotations
 
-import copy
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from functools import cached_property, lru_cache
@@ -31,7 +30,6 @@ __all__ = [
     "build_rom",
     "companion_realization",
     "transfer_function",
-    "NumericROM",
     "kirchhoff_lift",
     "fully_separated_lift",
     "fully_separated_curve",
@@ -41,7 +39,7 @@ __all__ = [
 
 TAU_V_CHOICES = ("finite", "zero")
 SUCTION_CHOICES = ("constant", "alpha")
-# how the circulatory lift sees separation (issue 15: a delayed stall): ``none`` the paper's,
+# how the circulatory lift sees separation (a delayed stall): ``none`` the paper's,
 # C_L,s(α_eff) of the static polar; ``kirchhoff`` through the ROM's own lagged separation
 # state, Kirchhoff's (4.15) at x_s (as Beddoes–Leishman and Hansen–Gaunaa–Madsen do); ``oye``
 # Øye's interpolation x_s C_L,att + (1 − x_s) C_L,fs between the attached and the fully
@@ -359,82 +357,3 @@ def build_rom(options: ROMOptions | None = None) -> ROM:
         a_half=a_half,
         lift_block=(A, B, C, D),
     )
-
-
-@dataclass
-class NumericROM:
-    """Lambdified right-hand side and outputs of a ROM.
-
-    Parameters
-    ----------
-    rom
-        The symbolic model.
-    functions
-        Vectorised callables for ``C_Ls``, ``x_0`` and (with α-dependent suction) ``k_S``.
-    parameters
-        Fixed values substituted before lambdifying.
-    free
-        Parameter symbols left as call-time arguments (arrays broadcast against the states), so
-        one compiled model serves many cases at once.
-    """
-
-    rom: ROM
-    functions: Mapping[str, Callable[[np.ndarray], np.ndarray]]
-    parameters: Mapping[sp.Symbol, float] = field(default_factory=dict)
-    free: tuple[sp.Symbol, ...] = ()
-
-    def __post_init__(self) -> None:
-        # the curves are arguments of the compiled code, not names baked into it, so that one
-        # compilation serves every polar (:meth:`with_functions`): a parameter named like the
-        # undefined function shadows it in the generated source
-        self._names = tuple(sorted(self.functions))
-        curves = [sp.Symbol(name) for name in self._names]
-        args = [*self.rom.states, SYM.u_alpha, SYM.u_h, *self.free, *curves]
-        modules = "numpy"
-        subs = {k: sp.Float(v) for k, v in self.parameters.items()}
-        rhs = (self.rom.f + self.rom.g_alpha * SYM.u_alpha + self.rom.g_h * SYM.u_h).subs(subs)
-        outs = {name: expr.subs(subs) for name, expr in self.rom.outputs.items()}
-        missing = (rhs.free_symbols | set().union(*(e.free_symbols for e in outs.values()))) - set(
-            args
-        )
-        if missing:
-            raise ValueError(f"missing parameter values: {sorted(map(str, missing))}")
-        self._rhs = sp.lambdify(args, list(rhs), modules=modules, cse=True)
-        self._out = {
-            name: sp.lambdify(args, expr, modules=modules, cse=True) for name, expr in outs.items()
-        }
-
-    def with_functions(self, functions: Mapping[str, Callable[[np.ndarray], np.ndarray]]):
-        """The same compiled model on other curves (the same names): no new compilation."""
-        if set(functions) != set(self._names):
-            raise ValueError(f"curves {sorted(functions)}: this model takes {list(self._names)}")
-        other = copy.copy(self)  # shares the compiled code; __post_init__ does not run again
-        other.functions = dict(functions)
-        return other
-
-    def _args(self, x, u_alpha, u_h, values: Mapping[sp.Symbol, object] | None):
-        values = values or {}
-        curves = (self.functions[name] for name in self._names)
-        return (*x, u_alpha, u_h, *(values[p] for p in self.free), *curves)
-
-    def rhs(
-        self,
-        x: np.ndarray,
-        u_alpha: float | np.ndarray,
-        u_h: float | np.ndarray,
-        values: Mapping[sp.Symbol, object] | None = None,
-    ) -> np.ndarray:
-        """ẋ for state(s) ``x`` of shape (n_states,) or (n_states, m)."""
-        vals = self._rhs(*self._args(x, u_alpha, u_h, values))
-        return np.array(np.broadcast_arrays(*vals), dtype=float)
-
-    def output(
-        self,
-        name: str,
-        x: np.ndarray,
-        u_alpha: float | np.ndarray = 0.0,
-        u_h: float | np.ndarray = 0.0,
-        values: Mapping[sp.Symbol, object] | None = None,
-    ) -> np.ndarray:
-        """Output ``name`` (``lift``, ``drag``, ``separation``) for state(s) ``x``."""
-        return np.asarray(self._out[name](*self._args(x, u_alpha, u_h, values)), dtype=float)

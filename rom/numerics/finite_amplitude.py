@@ -1,4 +1,4 @@
-"""Averaging at finite amplitude (issue 15, item 3): the cycle means of the ROM (4.17) at the
+"""Averaging at finite amplitude: the cycle means of the ROM (4.17) at the
 actual amplitude, from its periodic response computed in the frequency domain, without time
 marching and without the O(ε²) truncation of the averaged formulas (5.13)–(5.23).
 
@@ -29,7 +29,8 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from .simulate import Case, ModelParameters, PeriodicResult, _Model
+from .compiled import _Model
+from .problem import Case, ModelParameters, PeriodicResult
 
 __all__ = ["finite_amplitude_periodic", "NotConverged"]
 

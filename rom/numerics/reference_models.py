@@ -1,4 +1,4 @@
-"""Engineering dynamic-stall models as references for the averaged theory (issue 15).
+"""Engineering dynamic-stall models as references for the averaged theory.
 
 Øye's model (S. Øye, "Dynamic stall, simulated as time lag of separation", Proc. 4th IEA
 Symposium on the Aerodynamics of Wind Turbines, 1991), in the form of Hansen, Gaunaa & Madsen
@@ -36,7 +36,8 @@ from dataclasses import dataclass, replace
 import numpy as np
 from scipy.optimize import brentq
 
-from ..parameters import OYE_TAU_HAT, plunge_amplitude
+from ..kinematics import Kinematics
+from ..parameters import OYE_TAU_HAT
 from ..polars.fits import PchipCurve, PolarFit
 
 Curve = PolarFit | PchipCurve  # the smoothing spline, or PCHIP through the polar's points
@@ -158,12 +159,11 @@ def hgm_periodic(
 
 
 def _plunge_alpha(fit: Curve, alpha_star_deg: float, k: float, a_eff_deg: float, samples: int):
-    H = plunge_amplitude(k, a_eff_deg)
-    period = 2 * np.pi / k
-    t = np.arange(samples) * period / samples
-    alpha = np.radians(alpha_star_deg) + np.arctan(H * k * np.sin(k * t))
+    motion = Kinematics.plunge(alpha_star_deg, a_eff_deg, k)
+    t = np.arange(samples) * motion.period / samples
+    alpha = motion.alpha_eff(k * t)
     fit.check_range(float(alpha.min()), float(alpha.max()), "the oscillation α* ± A_eff")
-    return H, period, alpha
+    return motion.H, motion.period, alpha
 
 
 def reference_plunge(

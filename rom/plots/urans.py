@@ -7,6 +7,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 
+from ..kinematics import plunge_angle
 from .common import band_label, band_yerr, draw_band, fit_axis_to_values, has_band
 
 __all__ = [
@@ -73,7 +74,7 @@ def fig10_cycle(fit, plunges: list[dict], alphas=(15.0, 20.0)) -> plt.Figure:
     for ax, p in zip(axes[0], chosen, strict=True):
         lc = p["last_cycle"]
         t = np.asarray(lc["t_over_T"])
-        a_eff = np.radians(p["alpha_star_deg"]) - np.arctan(p["H"] * p["k"] * np.sin(2 * np.pi * t))
+        a_eff = np.radians(p["alpha_star_deg"]) + plunge_angle(2 * np.pi * t, p["H"], p["k"])
         ax.plot(t, lc["Cl"], label="URANS")
         ax.plot(t, fit.cl(a_eff), "--", label=r"quasi-steady $C_{L,s}(\alpha_{eff})$")
         m = p["response_period_cycles"]
@@ -235,8 +236,8 @@ def fig_mesh_sensitivity(table: pd.DataFrame, levels: dict) -> plt.Figure:
 
 
 def fig_static_hysteresis(campaign, up, down, branch_deg: list[float]) -> plt.Figure:
-    """The static hysteresis loop past stall (issue 16): C_L and C_D of the upward and the
-    downward branch (``rom.polars.sources.branch_polar``) over their angles ``branch_deg`` and
+    """The static hysteresis loop past stall: C_L and C_D of the upward and the
+    downward branch (``rom.polars.urans.branch_polar``) over their angles ``branch_deg`` and
     two degrees below, against the campaign's polar, whose angles each started afresh."""
     lo_deg = min(branch_deg) - 2.0
     fig, axes = plt.subplots(1, 2, figsize=(10, 4))

@@ -1,5 +1,4 @@
-"""An ensemble of admissible fits of one polar, for the uncertainty band of every prediction
-(issue 15 item 5).
+"""An ensemble of admissible fits of one polar, for the uncertainty band of every prediction.
 
 A prediction made on a fitted lift curve inherits the fit's uncertainty twice over: from the
 scatter of the points (a URANS polar past stall scatters by 0.1 in C_L) and from the choice of

@@ -89,8 +89,7 @@ class _OnThePolar:
         fixes.append("reduce the amplitude")
         raise PolarError(
             f"{self.polar.source}: {what} ({np.degrees(lo):.3g}..{np.degrees(hi):.3g} deg) "
-            f"reach outside the fitted angles {a0:.3g}..{a1:.3g} deg; "
-            + ", or ".join(fixes)
+            f"reach outside the fitted angles {a0:.3g}..{a1:.3g} deg; " + ", or ".join(fixes)
         )
 
 

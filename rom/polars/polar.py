@@ -216,11 +216,7 @@ def _check_angles(path: Path, alpha_deg: np.ndarray, cl: np.ndarray, column: str
                     else "check the angles' unit"
                 )
             )
-    elif (
-        column != "alpha_rad"
-        and alpha_deg.size >= MIN_POINTS
-        and np.abs(alpha_deg).max() < 1.6
-    ):
+    elif column != "alpha_rad" and alpha_deg.size >= MIN_POINTS and np.abs(alpha_deg).max() < 1.6:
         raise PolarError(
             f"{path}: all angles lie within ±1.6 in a degree column; if they are radians, "
             "convert them to degrees or name the column alpha_rad"

@@ -6,6 +6,8 @@
 
 rule cfd_static:
     # any mesh level: the campaign's (cfd.level) and the mesh study's (cfd.mesh_study.level)
+    input:
+        code=CODE["cfd_static"],
     output:
         f"{R}/cfd/{{level}}/static/a{{alpha}}.json",
     log:
@@ -51,7 +53,7 @@ rule cfd_polar:
 
 
 rule cfd_branch:
-    # one flow state past stall (issue 16): each angle from its neighbour's final state; the
+    # one flow state past stall: each angle from its neighbour's final state; the
     # per-angle summaries (not outputs, like the case directories) let a stopped branch resume
     input:
         start=branch_start,
@@ -151,6 +153,7 @@ rule branch_validation:
 rule cfd_plunge:
     input:
         static=f"{CFD_DIR}/static/a{{alpha}}.json",
+        code=CODE["cfd_plunge"],
     output:
         summary=f"{CFD_DIR}/plunge/a{{alpha}}.json",
         vorticity=f"{CFD_DIR}/plunge/a{{alpha}}_vorticity.npz",
@@ -184,6 +187,7 @@ rule cfd_regime_plunge:
     # a plunging case of the regime sweep (cfd.regime): the sweep's settings at another k, A_eff
     input:
         static=f"{CFD_DIR}/static/a{{alpha}}.json",
+        code=CODE["cfd_plunge"],
     output:
         summary=f"{CFD_DIR}/regime/a{{alpha}}_k{{k}}_aeff{{aeff}}.json",
         vorticity=f"{CFD_DIR}/regime/a{{alpha}}_k{{k}}_aeff{{aeff}}_vorticity.npz",
@@ -282,6 +286,7 @@ rule cfd_mesh_study:
     input:
         base=mesh_study_inputs(CFD["level"]),
         study=mesh_study_inputs(MESH_STUDY["level"] if MESH_STUDY else None),
+        code=CODE["cfd_mesh_study"],
     output:
         table=f"{CFD_DIR}/mesh_study.csv",
         provenance=f"{CFD_DIR}/mesh_study_provenance.json",

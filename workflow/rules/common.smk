@@ -17,6 +17,8 @@ from rom.config import (
     schema_problem,
     typed_overrides,
 )
+from rom.figures import theory_figure, theory_ids, vorticity_figures
+from rom.figures import validation_figures as urans_validation_figures
 from rom.layers import ENGINE_FILES, code_files
 
 SCHEMA = yaml.safe_load(
@@ -44,7 +46,7 @@ for (
 
 R = config["results_dir"]  # every output lives under this directory
 POLAR_SETS = config["active_polar_sets"]
-FIGURES = ["fig4", "fig5a", "fig5b", "fig6", "fig7", "fig8", "fig9a", "fig12"]
+FIGURES = theory_ids()  # each polar set's figures (rom.figures, the one registry)
 
 
 wildcard_constraints:
@@ -56,13 +58,14 @@ CFD = config["cfd"]
 CFD_DIR = f"{R}/cfd/{CFD['level']}"
 # with the campaign off, the validation figures come from the committed reference summaries
 CFD_REFERENCE = CFD.get("reference")
-# the mesh and time-step convergence study of the plunging cases (issue 16), if committed
+# the mesh and time-step convergence study of the plunging cases, if committed
 CFD_CONVERGENCE = CFD.get("convergence")
 CFD_SOURCE = CFD_DIR if CFD["enabled"] else CFD_REFERENCE
 VALIDATION_DIR = CFD_DIR if CFD["enabled"] else f"{R}/cfd_reference/{CFD['level']}"
-VORTICITY_FIGURES = {"fig11": 20, "fig13": 15}  # the paper's α* of Figs 11 and 13
+# the paper's α* of Figs 11 and 13 (rom.figures)
+VORTICITY_FIGURES = vorticity_figures()
 MESH_STUDY = CFD.get("mesh_study")  # the attached range on a second mesh level, or None
-BRANCHES = CFD.get("branches")  # both static branches past stall (issue 16), or None
+BRANCHES = CFD.get("branches")  # both static branches past stall, or None
 REGIME = CFD.get("regime") or []  # the regime sweep: plunges at other k and A_eff
 
 
@@ -155,20 +158,8 @@ def prediction_params(wildcards):
     )
 
 
-# figure -> the files it draws from (fit: the fitted polar; the rest: prediction tables)
-FIGURE_INPUTS = {
-    "fig4": ["fit"],
-    "fig5a": ["fit", "plunge"],  # the bands of C_L,s and k_S
-    "fig5b": ["fit", "plunge"],
-    "fig6": ["fit", "pitch"],
-    "fig7": ["fit", "separation"],
-    "fig8": ["fit", "added_mass"],
-    "fig9a": ["fit", "plunge"],
-    "fig12": ["lesp"],
-}
-FIGURE_KEYS = {"fig12": {"lesp": ("critical",)}}  # figures that read config
-
-
+# figure -> the files it draws from (fit: the fitted polar; the rest: prediction tables), as
+# the figure registry (rom.figures) lists them
 def figure_inputs(wildcards):
     files = {
         "fit": f"{R}/{wildcards.ps}/fit.npz",
@@ -177,18 +168,19 @@ def figure_inputs(wildcards):
     }
     for table in PREDICTIONS:
         files[table] = f"{R}/{wildcards.ps}/predictions_{table}.csv"
-    return {k: files[k] for k in [*FIGURE_INPUTS[wildcards.fig], "code"]}
+    return {k: files[k] for k in [*theory_figure(wildcards.fig).inputs, "code"]}
 
 
 def figure_params(wildcards):
-    return config_subset(FIGURE_KEYS.get(wildcards.fig, {}))
+    return config_subset(theory_figure(wildcards.fig).config_keys)
 
 
 SCRIPTS = Path(workflow.current_basedir).parent / "scripts"
 
 
 def code(script, *extra):
-    """The ``rom`` files ``script`` runs (its module-level imports, transitively), and ``extra``."""
+    """The ``rom`` and ``cfd_cases`` files ``script`` runs (its module-level imports,
+    transitively), and ``extra``."""
     return sorted({*code_files(SCRIPTS / script), *extra})
 
 
@@ -205,6 +197,9 @@ CODE = {
     "derive": code("derive.py", *ENGINE),
     "verification": code("verification.py", *ENGINE),
     "validation": code("plunge_validation.py"),
+    "cfd_static": code("cfd_static.py"),
+    "cfd_plunge": code("cfd_plunge.py"),
+    "cfd_mesh_study": code("cfd_mesh_study.py"),
     "cfd_polar": code("cfd_polar.py"),
     "cfd_branch": code("cfd_branch.py"),
     "static_hysteresis_figure": code("static_hysteresis_figure.py"),
@@ -283,7 +278,7 @@ def validation_vorticity():
     """Snapshots for Figs 11 and 13: the configured (campaign) or committed (reference) ones."""
     out = {}
     for fig, a in VORTICITY_FIGURES.items():
-        path = f"{CFD_SOURCE}/plunge/a{a}_vorticity.npz"
+        path = f"{CFD_SOURCE}/plunge/a{a:g}_vorticity.npz"
         if CFD["enabled"]:
             if a in CFD["plunge_alpha_star_deg"]:
                 out[fig] = path
@@ -300,15 +295,7 @@ def validation_observations():
 
 
 def validation_figures():
-    return [
-        "fig9a",
-        "fig9b",
-        "fig10",
-        "fig12",
-        "fig14",
-        "fig15",
-        *validation_vorticity(),
-    ]
+    return [*urans_validation_figures(), *validation_vorticity()]
 
 
 def reference_ready():

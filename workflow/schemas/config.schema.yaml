@@ -89,14 +89,14 @@ properties:
     type: object
     additionalProperties: false
     properties:
-      k: {type: number, exclusiveMinimum: 0}
-      a_eff_deg: {type: number, exclusiveMinimum: 0, maximum: 30}
+      k: {type: number, exclusiveMinimum: 0, default: 0.5}  # rom.parameters.DEFAULT_K
+      a_eff_deg: {type: number, exclusiveMinimum: 0, maximum: 30, default: 5.0}  # DEFAULT_A_EFF_DEG
       pitch_amplitude_deg: {type: number, exclusiveMinimum: 0, maximum: 30}
       pitch_k: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 1}
       pitch_axes_a: {type: array, items: {type: number}, minItems: 1}
       added_mass_k: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 1}
       phase_deg: {type: number}
-    required: [k, a_eff_deg, pitch_amplitude_deg, pitch_k, pitch_axes_a, added_mass_k, phase_deg]
+    required: [pitch_amplitude_deg, pitch_k, pitch_axes_a, added_mass_k, phase_deg]
   rom:
     type: object
     additionalProperties: false
@@ -157,8 +157,8 @@ properties:
       urans_dt: {type: number, exclusiveMinimum: 0}
       urans_from_deg: {type: number}
       plunge_alpha_star_deg: {type: array, items: {type: number, minimum: -30, maximum: 30}}
-      k: {type: number, exclusiveMinimum: 0}
-      a_eff_deg: {type: number, exclusiveMinimum: 0, maximum: 30}
+      k: {type: number, exclusiveMinimum: 0, default: 0.5}  # the sweep's: DEFAULT_K
+      a_eff_deg: {type: number, exclusiveMinimum: 0, maximum: 30, default: 5.0}
       steps_per_cycle: {type: integer, minimum: 20}
       cycles: {type: integer, minimum: 3}
       max_cycles: {type: integer, minimum: 3}
@@ -191,6 +191,6 @@ properties:
           alpha_deg: {type: array, items: {type: number, minimum: -30, maximum: 30}, minItems: 1}
         required: [level, alpha_deg]
     required: [enabled, level, processes, airfoil, reynolds, static_alpha_deg, iterations,
-               urans_time, urans_dt, urans_from_deg, plunge_alpha_star_deg, k, a_eff_deg, steps_per_cycle, cycles,
+               urans_time, urans_dt, urans_from_deg, plunge_alpha_star_deg, steps_per_cycle, cycles,
                max_cycles, plunge_outer_correctors, plunge_stationary_tolerance]
 required: [results_dir, polar_sets, active_polar_sets, kinematics, rom, alpha_grid, lesp, uncertainty, verification, cfd]

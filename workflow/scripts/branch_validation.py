@@ -1,12 +1,12 @@
 """Rule branch_validation: the URANS validation on the campaign polar and on each static
-branch past stall (issue 16): which flow state the plunging means are nearer, and the model
+branch past stall: which flow state the plunging means are nearer, and the model
 ranking on a polar from one flow state."""
 
 from common import logged
 
-from cfd_cases.results import PlungeResult
 from rom.analysis.formulas import read_derived
 from rom.analysis.validation import branch_validation
+from rom.records import PlungeResult
 
 with logged(snakemake.log[0]):
     plunges = [PlungeResult.from_json(p) for p in snakemake.input.plunge]

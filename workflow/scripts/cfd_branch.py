@@ -1,13 +1,14 @@
 """Rule cfd_branch: one static branch past stall (up or down), angle after angle from the
-previous angle's final state, and its polar with provenance (issue 16)."""
+previous angle's final state, and its polar with provenance."""
 
 import json
 
 from common import logged
 
-from cfd_cases.campaign import branch_order, run_sweep, static_solution
-from cfd_cases.results import StaticResult
-from rom.polars.sources import write_branch_polar
+from cfd_cases.branch import branch_order, run_sweep
+from cfd_cases.static import static_solution
+from rom.polars.urans import write_branch_polar
+from rom.records import StaticResult
 
 with logged(snakemake.log[0]):
     c = snakemake.params.cfd

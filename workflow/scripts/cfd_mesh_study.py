@@ -5,8 +5,8 @@ from pathlib import Path
 
 from common import logged
 
-from cfd_cases.results import StaticResult
 from rom.analysis.urans_cases import mesh_sensitivity
+from rom.records import StaticResult
 
 with logged(snakemake.log[0]):
     read = lambda paths: [StaticResult.from_json(p) for p in paths]  # noqa: E731

@@ -7,7 +7,9 @@ from pathlib import Path
 import numpy as np
 from common import logged
 
-from cfd_cases.campaign import plunge_vorticity, run_plunge, static_solution, to_jsonable
+from cfd_cases.campaign import to_jsonable
+from cfd_cases.plunge import plunge_vorticity, run_plunge
+from cfd_cases.static import static_solution
 
 with logged(snakemake.log[0]):
     c = snakemake.params.cfd

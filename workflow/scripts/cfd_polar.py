@@ -5,9 +5,9 @@ from pathlib import Path
 
 from common import logged
 
-from cfd_cases.results import StaticResult
 from rom.polars import write_csv
-from rom.polars.sources import cfd_polar
+from rom.polars.urans import cfd_polar
+from rom.records import StaticResult
 
 with logged(snakemake.log[0]):
     polar, prov = cfd_polar([StaticResult.from_json(p) for p in snakemake.input.summaries])

@@ -4,7 +4,8 @@ import json
 
 from common import logged
 
-from cfd_cases.campaign import run_static, to_jsonable
+from cfd_cases.campaign import to_jsonable
+from cfd_cases.static import run_static
 
 with logged(snakemake.log[0]):
     c = snakemake.params.cfd

@@ -8,16 +8,17 @@ import numpy as np
 import pandas as pd
 from common import logged
 
-from cfd_cases.results import PlungeResult, StaticResult
 from rom.analysis.claims import paper_comparison
 from rom.analysis.formulas import read_derived
 from rom.analysis.ranking import model_cost, model_ranking, reproducible
 from rom.analysis.tables import cfd_theory_curve
 from rom.analysis.urans_cases import campaign_cost, cases_lesp
 from rom.analysis.validation import plunge_validation
+from rom.figures import vorticity_figures
 from rom.plots import urans
 from rom.plots.common import save
 from rom.plots.theory import fig9a_mean_lift
+from rom.records import PlungeResult, StaticResult
 
 with logged(snakemake.log[0]):
     cfg = snakemake.params.config
@@ -47,7 +48,7 @@ with logged(snakemake.log[0]):
     save(urans.fig12_lesp_cfd(lesp, plunges, cfg["lesp"]["critical"]), out["fig12"])
     save(urans.fig14_thrust(table), out["fig14"])
     save(urans.fig15_spectrum(plunges, statics), out["fig15"])
-    vorticity_figure = {20.0: "fig11", 15.0: "fig13"}  # the paper's α* of each figure
+    vorticity_figure = {a: fig for fig, a in vorticity_figures().items()}
     for path in snakemake.input.vorticity:
         snap = dict(np.load(path))
         a = float(snap["alpha_star_deg"])

@@ -4,10 +4,10 @@ leave-one-regime-out (rom.analysis.regimes)."""
 
 from common import logged
 
-from cfd_cases.results import PlungeResult
 from rom.analysis.formulas import read_derived
 from rom.analysis.ranking import reproducible
 from rom.analysis.regimes import regime_validation
+from rom.records import PlungeResult
 
 with logged(snakemake.log[0]):
     plunges = [

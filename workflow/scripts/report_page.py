@@ -9,6 +9,7 @@ import yaml
 from common import logged
 
 from rom.analysis.report_page import Figure, Section, Table, formulas_section, front_page
+from rom.figures import URANS_FIGURES, theory_ids
 
 with logged(snakemake.log[0]):
     inp = snakemake.input
@@ -47,7 +48,7 @@ with logged(snakemake.log[0]):
         )
         for p in inp.urans_figures
     ]
-    order = ["fig9a", "fig9b", "fig10", "fig11", "fig12", "fig13", "fig14", "fig15"]
+    order = [f.id for f in URANS_FIGURES]  # the registry's (rom.figures)
     urans.sort(key=lambda f: order.index(f.png.stem) if f.png.stem in order else len(order))
     records = json.loads(Path(inp.derived).read_text())
     sections = [
@@ -57,7 +58,7 @@ with logged(snakemake.log[0]):
             "The reduced-order model (4.17)–(4.19) is driven by the steady polar: its smoothing "
             "spline C_L,s(α), the suction parameter k_S(α) and Kirchhoff's separation point "
             "x0(α) are what every averaged result below is evaluated on.",
-            figures=theory_figures(["fig4", "fig5a"]),
+            figures=theory_figures(theory_ids("model")),
         ),
         Section(
             "averaged",
@@ -68,7 +69,7 @@ with logged(snakemake.log[0]):
             "lift curve at α*, H the plunge and A_α the pitch amplitude, k the reduced "
             "frequency. Every variant is on the formulas page (derived/formulas.html).",
             html_body=formulas_section(records),
-            figures=theory_figures(["fig5b", "fig6", "fig7", "fig8", "fig9a", "fig12"]),
+            figures=theory_figures(theory_ids("averaged")),
         ),
     ]
     if urans or inp.urans_tables:

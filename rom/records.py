@@ -1,11 +1,15 @@
-"""The result records of the campaign: a static case's and a plunging case's summary.
+"""The URANS result records: the contract between ``cfd_cases``, which writes a case's summary,
+and ``rom``, which reads it (the polar from static cases, the validation from plunging ones).
 
-``cfd_cases.campaign`` writes each summary as JSON; the workflow and ``rom``'s URANS validation
-read them back through :meth:`StaticResult.from_json` / :meth:`PlungeResult.from_json`, which
-check what every reader relies on (the keys, finite numbers, the record's version) and name the
-file, the key and the fix when a summary is not one.  A record is a read-only mapping of the
-summary as written (its keys, in their order), so ``to_dict`` gives the file's content back
-unchanged, and its typed fields are attributes.
+Dependency-free on purpose (the standard library and NumPy): both sides import it, and ``rom``
+imports nothing of ``cfd_cases``, so the boundary runs one way.  ``cfd_cases.campaign`` writes
+each summary as JSON; readers take it back through :meth:`StaticResult.from_json` /
+:meth:`PlungeResult.from_json`, which check what every reader relies on (the keys, finite
+numbers, the record's version) and name the file, the key and the fix when a summary is not
+one.  A record is a read-only mapping of the summary as written (its keys, in their order), so
+``to_dict`` gives the file's content back unchanged, and its typed fields are attributes.  The
+uncertainty of a static point's mean C_L (:func:`mean_lift_uncertainty`, the polar's
+``cl_std``) is part of the contract: it is computed from what a summary carries.
 """
 
 from __future__ import annotations
@@ -17,17 +21,28 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, ClassVar
 
+import numpy as np
+
+from .files import write_atomic
+from .kinematics import effective_amplitude_deg
+
 __all__ = [
     "RESULT_VERSION",
+    "WRITE_PRECISION",
     "ResultError",
     "StaticResult",
     "PlungeResult",
     "read_result",
     "mean_lift_uncertainty",
+    "mean_standard_error",
 ]
 
 # the summaries written so far carry no version key: they are version 1
 RESULT_VERSION = 1
+
+# significant digits of every field and force coefficient a case writes (its controlDict's
+# writePrecision): the resolution below which a summary's numbers are not known
+WRITE_PRECISION = 10
 
 
 _NUMBER = (int, float)
@@ -91,8 +106,6 @@ class _Record(Mapping):
         return dict(self.data)
 
     def to_json(self, path: Path | str) -> Path:
-        from rom.files import write_atomic
-
         return write_atomic(Path(path), json.dumps(self.to_dict(), indent=1))
 
     def __getitem__(self, key: str) -> Any:
@@ -164,24 +177,21 @@ class PlungeResult(_Record):
     @property
     def a_eff_deg(self) -> float:
         """The effective amplitude A_eff = atan(H k) of the plunge (degrees)."""
-        return math.degrees(math.atan(self.H * self.k))
+        return effective_amplitude_deg(self.H, self.k)
 
 
 def mean_lift_uncertainty(summary: Mapping) -> float:
     """The standard uncertainty of a static case's mean C_L, the ``cl_std`` of its polar point.
 
     Two parts, combined in quadrature: the standard error of the time mean, from the lift
-    spectrum a transient summary carries (:func:`cfd_cases.spectra.mean_standard_error` over
+    spectrum a transient summary carries (:func:`mean_standard_error` over
     the averaging window), or for a steady run the wobble of its iterations (``CL_std``); and
     the settling measure ``settling_change``, the difference of the window's half means, as the
     scale of what a drift that has not ended may still move.  What neither holds is the mesh's
     and the model's error, common to neighbouring points.  A record that never moved is known
-    to the resolution of the written coefficients (:data:`~cfd_cases.dictionaries.WRITE_PRECISION`
-    digits of an O(1) value), never exactly.
+    to the resolution of the written coefficients (:data:`WRITE_PRECISION` digits of an O(1)
+    value), never exactly.
     """
-    from .dictionaries import WRITE_PRECISION
-    from .spectra import mean_standard_error
-
     spectrum = summary.get("spectrum")
     if spectrum:
         start, end = summary["window"]
@@ -201,3 +211,50 @@ def read_result(path: Path | str) -> StaticResult | PlungeResult:
         raise ResultError(f"{path}: cannot read a campaign summary ({e})") from e
     kind = PlungeResult if isinstance(data, Mapping) and "alpha_star_deg" in data else StaticResult
     return kind.from_dict(data, str(path))
+
+
+# The band of the spectrum whose mean power estimates its value at f = 0: up to f = c/τ with τ
+# the record's integrated correlation time.  A first-order (Lorentzian) spectrum is down by
+# 1/(1 + (2πf τ)²) there, so its band mean is low by at most (2πc)²/3 ≈ 13 % in power, 7 % in
+# the standard error, for c = 0.1.
+SE_BANDWIDTH = 0.1
+SE_MIN_BINS = 2
+
+
+def mean_standard_error(
+    frequency, amplitude, duration: float, bandwidth: float = SE_BANDWIDTH
+) -> float:
+    """Standard error of a record's time mean over ``duration`` from its amplitude spectrum
+    (``cfd_cases.spectra.lift_spectrum``: the lowest bins, ``frequency[0] = 0``, may be
+    truncated above).
+
+    The spectral estimate of simulation output analysis (Heidelberger & Welch 1981): the
+    variance of a time mean over T of a stationary record is S(0)/T, S the two-sided spectral
+    density, and one bin of the one-sided amplitude spectrum of a record of length T_s has
+    E[a²] = 4 S(f)/T_s.  S(0) is the mean of 4 T_s a² over the lowest bins, as many as lie
+    below ``bandwidth``/τ (τ = S(0)/(2σ²) the integrated correlation time, σ² the broadband
+    variance below the dominant peak, so that a shedding frequency does not shorten it) and at
+    least :data:`SE_MIN_BINS`, found by fixed-point iteration.  Unlike block means, it does not
+    assume blocks longer than the correlation time; like any estimate from one record, it needs
+    the record to span many correlation times (at 12, a first-order process's standard error
+    comes out about 20 % low).  Periodic shedding adds only its leakage into the lowest bins:
+    the error of averaging over a window that is not a whole number of its periods.
+    """
+    f = np.asarray(frequency, float)[1:]
+    power = np.asarray(amplitude, float)[1:] ** 2
+    if f.size < SE_MIN_BINS or not f[0] > 0 or not duration > 0:
+        raise ValueError("a spectrum of at least two bins above f = 0, and a duration > 0")
+    record = 1.0 / f[0]  # the spectrum's own record length T_s
+    peak = f[int(np.argmax(power))]
+    below = max(SE_MIN_BINS, int(np.sum(f <= peak / 2)))
+    broadband = 0.5 * float(np.sum(power[:below]))
+    bins = below
+    for _ in range(50):
+        s0 = record * float(np.mean(power[:bins])) / 4
+        tau = s0 / (2 * broadband) if broadband > 0 else 0.0
+        inside = int(np.sum(f <= bandwidth / tau)) if tau > 0 else below
+        new = int(np.clip(inside, SE_MIN_BINS, below))
+        if new == bins:
+            break
+        bins = new
+    return float(np.sqrt(s0 / duration))

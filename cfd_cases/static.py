@@ -1,0 +1,258 @@
+"""One static angle of the campaign: steady ``simpleFoam`` first; where the coefficients do not
+settle (past stall), transient ``pimpleFoam`` URANS from that solution (or from the nearest
+finished URANS angle), its settled mean taken; the summary a static angle leaves.
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+from .acceptance import NotSettled, UnresolvedLift, static_summary, urans_static_summary
+from .campaign import (
+    STEADY_ITERATIONS,
+    URANS_DT,
+    URANS_TIME,
+    case_times,
+    provenance,
+    written_length,
+)
+from .directories import initialize_from, write_case
+from .foam import time_directories
+from .forces import read_force_coefficients
+from .guards import DIVERGED, CaseDiverged
+from .run import run_case
+from .specs import Flow, PlungeCase, StaticCase
+from .spectra import lift_spectrum, shedding_frequency
+
+__all__ = ["run_static", "static_solution"]
+
+
+def run_static(
+    alpha_deg: float,
+    root: Path | str,
+    level: str = "coarse",
+    reynolds: float = 5e5,
+    airfoil: str = "NACA 0012",
+    iterations: int = STEADY_ITERATIONS,
+    urans_time: float = URANS_TIME,
+    urans_dt: float = URANS_DT,
+    processes: int = 1,
+    tol: float = 2e-3,
+    urans: bool = False,
+    outer_correctors: int = StaticCase.outer_correctors,
+    start_from: Path | str | None = None,
+    branch_from: Path | str | None = None,
+) -> dict:
+    """Run (or resume) one static angle; return its summary.
+
+    Steady iterations first; transient URANS continues from them where they do not settle or
+    diverge, and always with ``urans`` (past stall: a steady RANS solution that settles there
+    is one separated state, not the mean of the unsteady flow).  URANS runs ``urans_time``; a
+    mean that has not settled then is run on, by half that length at a time, up to twice
+    ``urans_time`` before the angle is refused.  The URANS takes ``outer_correctors`` PIMPLE
+    iterations per step (default 2); a record whose lift jumps at the step scale is rerun with
+    the plunging cases' 10.  Asking for 10 at once skips the 2-iteration attempt where it is
+    known to burst; the 10-iteration case is the same either way.
+
+    Where the steady iterations diverge, the URANS starts from ``start_from`` (a finished case
+    on the same mesh level, e.g. a converged lower angle) if given, else from the nearest
+    finished URANS angle under ``root``, else from uniform flow.
+
+    ``branch_from`` (a finished case at a neighbouring angle on the same mesh level) follows one
+    branch of a polar with two flow states past stall: no steady iterations (they pick a state
+    of their own), the URANS starts from that case's final state (:func:`run_sweep`).
+    """
+    root = Path(root)
+    for name, given in (("--start-from", start_from), ("--branch-from", branch_from)):
+        if given is not None and not (Path(given).is_dir() and has_solution(given)):
+            raise ValueError(
+                f"{given}: no solution to start the URANS at {alpha_deg:g} deg from; fix: run "
+                f"that case first (a finished case on the same mesh level) or drop {name}"
+            )
+    flow = Flow(airfoil, reynolds, alpha_deg)
+    urans_args = (flow, level, root, urans_time, urans_dt, processes, tol, outer_correctors)
+    if branch_from is not None:  # one branch: no steady iterations, from the neighbour's state
+        start = Path(branch_from)
+        ran: list[Path] = []
+        source, df, s, scheme, notes = _urans_retrying(*urans_args, start, ran)
+        method = f"transient pimpleFoam URANS, {scheme}" + "".join(f"; {n}" for n in notes)
+        method += f"; branch from {start.parent.name}/{start.name}"
+        spectrum = lift_spectrum(df, start=df["Time"].iloc[-1] / 2)
+        return _static_record(alpha_deg, s, method, source, level, reynolds, airfoil, ran, spectrum)
+    steady = write_case(
+        StaticCase(flow, level, True, iterations, processes=processes),
+        root / f"steady_a{alpha_deg:g}",
+    )
+    method = "steady simpleFoam"
+    spectrum = None
+    ran = [steady]  # the cases behind the result, for its CPU time
+    source = steady  # the case whose record gave the mean (a plunge at this angle starts there)
+    try:
+        run_case(steady)
+        df = read_force_coefficients(steady)
+        s = static_summary(df, tol=tol, case=str(steady))
+        if urans:
+            raise NotSettled("past stall: URANS asked for")
+    except (NotSettled, CaseDiverged) as why:
+        reason = (
+            "URANS asked for past stall"
+            if urans and isinstance(why, NotSettled)
+            else type(why).__name__
+        )
+        # start from the steady solution, unless it diverged: then from the nearest angle's
+        # finished URANS (docs/decisions.md D6)
+        if isinstance(why, NotSettled):
+            start = steady
+        elif start_from is not None:
+            start = Path(start_from)
+        else:
+            start = _nearest_urans(root, alpha_deg)
+        source, df, s, scheme, notes = _urans_retrying(*urans_args, start, ran)
+        method = f"transient pimpleFoam URANS, {scheme} (steady: {reason})"
+        method += "".join(f"; {n}" for n in notes)
+        if start is not None and start != steady:
+            method += f"; started from {start.name}"
+        spectrum = lift_spectrum(df, start=df["Time"].iloc[-1] / 2)
+    return _static_record(alpha_deg, s, method, source, level, reynolds, airfoil, ran, spectrum)
+
+
+def _urans_retrying(flow, level, root, urans_time, urans_dt, processes, tol, outer, start, ran):
+    """The static URANS of an angle, retried as the campaign's policy says: Euler where
+    backward diverges; the plunging cases' PIMPLE iterations where the lift jumps at the step
+    scale (unconverged iterations), or where Euler diverges too (unconverged iterations that
+    grow into a divergence: the up branch's 16°, started from the attached 15° state), then
+    backward again and Euler.  Appends every attempted case to ``ran`` (a failed attempt costs
+    CPU too); returns the case, its record, its settled mean, the time scheme and notes on the
+    PIMPLE iterations."""
+    scheme, asked, retried, diverged = "backward", outer, [], []
+    while True:
+        ran.append(_urans_dir(root, flow.alpha_deg, scheme, outer))
+        try:
+            source, df, s = _static_urans(
+                flow, level, root, urans_time, urans_dt, processes, tol, scheme, outer, start
+            )
+            break
+        except CaseDiverged as why:
+            # what stopped it, without the case path and the advice: "force coefficient 56.2
+            # beyond ±50 near t = 19.8" (the summary keeps it; the log says it at once)
+            reason = str(why).split(": ", 1)[-1].split(";")[0]
+            diverged.append(f"{scheme}, {outer} PIMPLE iterations, diverged: {reason}")
+            if scheme == "backward":
+                scheme = "Euler"
+            elif outer < PlungeCase.outer_correctors:
+                retried.append(f"{outer} PIMPLE iterations: backward and Euler diverged")
+                scheme, outer = "backward", PlungeCase.outer_correctors
+            else:
+                raise
+            print(f"{why}\n  retrying with {scheme}, {outer} PIMPLE iterations", file=sys.stderr)
+        except UnresolvedLift as why:
+            if outer >= PlungeCase.outer_correctors:
+                raise
+            retried.append(f"{outer} PIMPLE iterations: lift not resolved")
+            outer = PlungeCase.outer_correctors
+            # the log says why the angle runs again, as it does for a divergence
+            print(f"{why}\n  retrying with {scheme}, {outer} PIMPLE iterations", file=sys.stderr)
+    notes = list(diverged)
+    if retried:
+        notes.append(f"{outer} PIMPLE iterations ({'; '.join(retried)})")
+    elif asked != StaticCase.outer_correctors:
+        notes.append(f"{outer} PIMPLE iterations (asked for)")
+    return source, df, s, scheme, notes
+
+
+def _static_record(alpha_deg, s, method, source, level, reynolds, airfoil, ran, spectrum) -> dict:
+    """The summary of a static angle (:func:`run_static`) from its settled mean ``s``."""
+    out = {
+        "alpha_deg": alpha_deg,
+        "CL": s.CL,
+        "CD": s.CD,
+        "CL_std": s.CL_std,
+        "CD_std": s.CD_std,
+        "method": method,
+        "case": source.name,
+        "window": s.window,
+        "samples": s.samples,
+        "settling_change": float(s.settled_change),
+        "settling_tolerance": float(s.settling_tolerance),
+        "provenance": provenance(
+            level,
+            reynolds=reynolds,
+            airfoil=airfoil,
+            **case_times(*ran),
+        ),
+    }
+    if spectrum is not None:
+        out["shedding_frequency"] = shedding_frequency(spectrum)
+        out["spectrum"] = spectrum.iloc[:200].to_dict(orient="list")
+    return out
+
+
+def static_solution(root: Path | str, summary: dict) -> Path:
+    """The case under ``root`` whose record gave a static angle's ``summary`` (from
+    :func:`run_static`): a plunging case at that angle starts from its solution. Summaries
+    written before they named their case: the backward URANS case, else the steady one."""
+    root = Path(root)
+    if "case" in summary:
+        return root / summary["case"]
+    urans = _urans_dir(root, summary["alpha_deg"], "backward")
+    return urans if urans.exists() else root / f"steady_a{summary['alpha_deg']:g}"
+
+
+def _urans_dir(
+    root: Path, alpha_deg: float, scheme: str, outer: int = StaticCase.outer_correctors
+) -> Path:
+    suffix = "" if scheme == "backward" else f"_{scheme.lower()}"
+    if outer != StaticCase.outer_correctors:
+        suffix += f"_it{outer}"
+    return root / f"urans{suffix}_a{alpha_deg:g}"
+
+
+def _nearest_urans(root: Path, alpha_deg: float) -> Path | None:
+    """The finished static URANS case nearest in angle (a start better than uniform flow)."""
+    found = []
+    for p in root.glob("urans*_a*"):
+        try:
+            a = float(p.name.rsplit("_a", 1)[1])
+        except ValueError:
+            continue
+        if a != alpha_deg and (p / "logs" / "pimpleFoam.log").exists() and has_solution(p):
+            found.append((abs(a - alpha_deg), p))
+    return min(found)[1] if found else None
+
+
+def has_solution(case: Path) -> bool:
+    return any(t > 0 for t, _ in time_directories(case))
+
+
+def _static_urans(flow, level, root, urans_time, urans_dt, processes, tol, scheme, outer, start):
+    """One static URANS case run to a settled mean: up to two extensions by half its length.
+    A case already run longer (a run-on, or by hand) keeps its length: runs grow, never shrink."""
+    case_dir = _urans_dir(root, flow.alpha_deg, scheme, outer)
+    end = max(urans_time, written_length(case_dir, "end_time", urans_time))
+    while True:
+        case = write_case(
+            StaticCase(
+                flow,
+                level,
+                False,
+                end_time=end,
+                delta_t=urans_dt,
+                processes=processes,
+                outer_correctors=outer,
+                time_scheme=scheme,
+            ),
+            case_dir,
+        )
+        # a case that diverged is refused by run_case at once: nothing to start it from (a
+        # restored checkpoint keeps no fields of it, cfd_cases.checkpoint)
+        if not has_solution(case) and start is not None and not (case / DIVERGED).exists():
+            initialize_from(case, start)
+        run_case(case)
+        df = read_force_coefficients(case)
+        try:
+            return case, df, urans_static_summary(df, tol, str(case))
+        except NotSettled:
+            if end >= 2 * urans_time - 1e-9:
+                raise
+            end = min(1.5 * end, 2 * urans_time)
