@@ -20,14 +20,13 @@ from .acceptance import (
     NotPeriodic,
     NotSettled,
     UnresolvedLift,
-    cycle_means,
-    plunge_summary,
     static_summary,
     urans_static_summary,
 )
 from .directories import MANIFEST
 from .forces import read_force_coefficients, solver_times
 from .mesh import LEVELS, cell_count
+from .periodicity import cycle_means, plunge_summary
 from .specs import OPENFOAM_VERSION
 
 __all__ = ["assess_case", "case_times", "provenance", "to_jsonable", "written_length"]

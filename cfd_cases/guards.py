@@ -55,7 +55,6 @@ def recorded_divergence(case: Path, guards: dict) -> None:
 
 
 @dataclass(frozen=True)
-
 class Guards:
     """Live divergence tests of a transient run.
 

@@ -12,11 +12,12 @@ from pathlib import Path
 from rom.kinematics import period as motion_period
 from rom.parameters import DEFAULT_A_EFF_DEG, DEFAULT_K, HALF_CHORD, plunge_amplitude
 
-from .acceptance import NotPeriodic, plunge_summary
+from .acceptance import NotPeriodic
 from .campaign import case_times, provenance, written_length
 from .directories import initialize_from, write_case
 from .fields import vorticity_snapshots
 from .forces import mesh_displacement, read_force_coefficients
+from .periodicity import plunge_summary
 from .run import run_case
 from .specs import Flow, PlungeCase
 from .spectra import lift_spectrum

@@ -279,5 +279,3 @@ def run_case(
     return RunResult(
         case, application, time.perf_counter() - t0, facts["end_time"], facts["courant_max"], log
     )
-
-

@@ -20,7 +20,6 @@ from cfd_cases.acceptance import (
     NotSettled,
     UnresolvedLift,
     check_step_resolution,
-    plunge_summary,
     static_summary,
 )
 from cfd_cases.directories import START_FIELDS, initialize_from, write_case
@@ -29,6 +28,7 @@ from cfd_cases.forces import ForceError, mesh_displacement, read_force_coefficie
 from cfd_cases.geometry import GeometryError, naca4
 from cfd_cases.guards import CaseDiverged
 from cfd_cases.mesh import LEVELS, cell_count
+from cfd_cases.periodicity import plunge_summary
 from cfd_cases.resume import complete_time
 from cfd_cases.run import CaseInterrupted, openfoam_available, run_case
 from cfd_cases.specs import CaseError, Flow, PlungeCase, StaticCase

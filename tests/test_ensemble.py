@@ -14,7 +14,8 @@ from scipy.interpolate import make_smoothing_spline
 
 from rom.polars import Polar, PolarError, read_polar
 from rom.polars.ensemble import admissible_fits, band_limits, fit_ensemble
-from rom.polars.fits import fit_polar, recovered_smoothing
+from rom.polars.fits import fit_polar
+from rom.polars.smoothing import recovered_smoothing
 
 ROOT = Path(__file__).resolve().parents[1]
 SHIPPED = ROOT / "resources" / "polars"

@@ -143,3 +143,12 @@ def test_a_cfd_job_runs_cfd_cases_and_a_polar_job_does_not():
         found = code_files(ROOT / "workflow/scripts" / script)
         assert not [f for f in found if f.startswith("cfd_cases/")], (script, found)
     assert "rom/records.py" in code_files(ROOT / "workflow/scripts/cfd_polar.py")
+
+
+@pytest.mark.parametrize("path", MODULES + CFD_MODULES, ids=lambda p: str(p.relative_to(ROOT)))
+def test_no_module_outgrows_one_responsibility(path):
+    """A module over 400 lines has, so far, always held more than one idea (the runner held
+    process, guards and resume; the campaign static, branch and plunge): split it by what it
+    does, and give each part its row in docs/architecture.md."""
+    lines = len(path.read_text().splitlines())
+    assert lines <= 400, f"{path.relative_to(ROOT)}: {lines} lines"

@@ -10,7 +10,8 @@ import numpy as np
 import pytest
 
 from rom.polars import Polar, PolarError, read_polar
-from rom.polars.fits import fit_polar, kirchhoff_derivatives
+from rom.polars.fits import fit_polar
+from rom.polars.kirchhoff import kirchhoff_derivatives
 
 FIX = Path(__file__).parent / "fixtures" / "polars"
 ROOT = Path(__file__).resolve().parents[1]
@@ -234,7 +235,7 @@ def test_fit_cli_writes_curves(tmp_path):
 
 def test_a_saved_fit_reads_back_as_the_same_curves(tmp_path):
     """fit.npz is the workflow's fit: every later job must evaluate exactly the fitted curves."""
-    from rom.polars.fits import read_fit, save_fit
+    from rom.polars.fit_file import read_fit, save_fit
 
     polar = read_polar(ROOT / "resources/polars/naca0012_re700000_sheldahl1981.csv", mirror=True)
     fit = fit_polar(polar.window(-30, 30))
@@ -253,7 +254,7 @@ def test_a_saved_fit_reads_back_as_the_same_curves(tmp_path):
 
 
 def test_a_file_that_is_not_a_fit_is_refused_naming_it(tmp_path):
-    from rom.polars.fits import read_fit
+    from rom.polars.fit_file import read_fit
 
     bad = tmp_path / "fit.npz"
     np.savez(bad, alpha_deg=np.arange(3.0))
@@ -281,7 +282,7 @@ def _noisy_polar(tmp_path, outlier_std=0.5):
 
 
 def test_a_cl_std_column_is_read_mirrored_windowed_and_written(tmp_path):
-    from rom.polars.polar import write_csv
+    from rom.polars.formats import write_csv
 
     path, _, _ = _noisy_polar(tmp_path)
     p = read_polar(path, mirror=True)
@@ -324,7 +325,7 @@ def test_the_weighted_fit_smooths_each_point_by_its_own_uncertainty():
     criterion) and is nearer the curve than the GCV spline, which takes one noise level for all,
     at the precise points (over 20 draws: within the order of their σ, GCV at a fraction of the
     others' 0.05)."""
-    from rom.polars.fits import lift_weights
+    from rom.polars.smoothing import lift_weights
 
     a = np.arange(0.0, 20.01, 0.5)
     truth = 1.2 * np.sin(np.radians(a) * 4.5)
@@ -349,7 +350,8 @@ def test_the_weighted_fit_smooths_each_point_by_its_own_uncertainty():
 def test_a_polar_set_chooses_its_fit_and_the_fit_records_it(tmp_path):
     """``polar_sets.<ps>.fit`` (the workflow's load_fit): absent is the GCV spline, ``weighted``
     the spline weighted by cl_std, and the fit's metadata names the choice."""
-    from rom.polars.fits import fit_table, load_fit
+    from rom.polars.fit_file import fit_table
+    from rom.polars.fits import load_fit
 
     path, a_out, _ = _noisy_polar(tmp_path)
     spec = {"mirror": False, "fit_range_deg": [0.0, 20.0], "smoothing": None, "cd_friction": None}
@@ -371,7 +373,7 @@ def test_a_weighted_fit_without_uncertainties_says_what_is_missing():
 
 def test_pchip_goes_through_the_points_and_refuses_the_series(tmp_path):
     from rom.analysis.predict import Kinematics, averaged
-    from rom.polars.fits import read_fit, save_fit
+    from rom.polars.fit_file import read_fit, save_fit
 
     path, _, _ = _noisy_polar(tmp_path)
     polar = read_polar(path, mirror=True)

@@ -281,7 +281,8 @@ def test_the_slurm_profile_runs_the_test_workflow_on_a_real_slurm(local_slurm, t
     without accounting, sacct's with it), and the fit the cluster made is the fit this process
     makes from the same polar, to the bit.  With accounting the plugin runs as the profile
     leaves it: job states from sacct, the account looked up by sacctmgr."""
-    from rom.polars.fits import load_fit, read_fit
+    from rom.polars.fit_file import read_fit
+    from rom.polars.fits import load_fit
 
     project = project_copy(tmp_path / "project")
     results = Path(".test/results") / POLAR_SET  # targets as the workflow names them

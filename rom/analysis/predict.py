@@ -15,7 +15,7 @@ from ..numerics.finite_amplitude import finite_amplitude_periodic
 from ..numerics.problem import Case, ModelParameters, jones_wagner
 from ..numerics.simulate import simulate_periodic
 from ..parameters import AVERAGING_METHODS, DEFAULT_SUCTION, ROMConstants
-from ..polars.fits import kirchhoff_derivatives
+from ..polars.kirchhoff import kirchhoff_derivatives
 
 __all__ = [
     "Kinematics",

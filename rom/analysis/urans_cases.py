@@ -36,7 +36,7 @@ def urans_label(plunge: Mapping) -> str:
 def response_label(plunge: Mapping) -> str:
     """How a plunging summary's mean was taken: "period m" (its cycle means repeat every m
     cycles) or "no period: a stationary mean from cycle c" (a statistic over the cycles from
-    c, ``cfd_cases.acceptance.plunge_summary`` with a stationary tolerance); a summary or a
+    c, ``cfd_cases.periodicity.plunge_summary`` with a stationary tolerance); a summary or a
     row of :func:`rom.analysis.convergence.plunge_convergence`'s table."""
     if plunge.get("response", "periodic") == "stationary":
         return f"no period: a stationary mean from cycle {plunge['averaged_from_cycle']}"

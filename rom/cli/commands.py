@@ -210,7 +210,7 @@ def _cmd_reference_model(args: argparse.Namespace) -> int:
 
 def _cmd_fit(args: argparse.Namespace) -> int:
     from ..files import replacing
-    from ..polars.fits import fit_table
+    from ..polars.fit_file import fit_table
 
     fit = _load_fit(args)
     table, meta = fit_table(fit, args.step_deg)

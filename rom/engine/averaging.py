@@ -27,7 +27,7 @@ from collections.abc import Mapping
 import sympy as sp
 
 from .corrections import OUTPUTS, MeanResult, from_means
-from .harmonics import EXACT, SeriesEvaluator, TrigSeries, constant
+from .harmonics import EXACT, TrigSeries, constant
 from .identities import is_zero
 from .lie import lie_bracket
 from .model import ROM, SYM, ROMOptions, build_rom
@@ -40,6 +40,7 @@ from .scaling import (
     matrix_response,
     parameter_map,
 )
+from .series_evaluation import SeriesEvaluator
 
 __all__ = ["voc_pullback", "voc_average"]
 

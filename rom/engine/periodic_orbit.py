@@ -21,9 +21,10 @@ from __future__ import annotations
 import sympy as sp
 
 from .corrections import OUTPUTS, MeanResult, from_means
-from .harmonics import EXACT, SeriesEvaluator, TrigSeries, constant
+from .harmonics import EXACT, TrigSeries, constant
 from .model import ROM, SYM, ROMOptions, build_rom
 from .scaling import OMEGA0, Scaling, kinematics, lag_response, lift_gain, parameter_map
+from .series_evaluation import SeriesEvaluator
 
 __all__ = ["periodic_orbit", "orbit_average"]
 

@@ -32,14 +32,9 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from .fits import (
-    FIT_CHOICES,
-    PolarFit,
-    fit_polar,
-    recovered_smoothing,
-    suction_data,
-)
+from .fits import FIT_CHOICES, PolarFit, fit_polar, suction_data
 from .polar import Polar, PolarError
+from .smoothing import recovered_smoothing
 
 __all__ = ["FitEnsemble", "fit_ensemble", "admissible_fits", "band_limits"]
 

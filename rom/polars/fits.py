@@ -20,34 +20,26 @@
 
 from __future__ import annotations
 
-import json
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import numpy as np
-import pandas as pd
-from scipy.interpolate import BSpline, make_interp_spline, make_smoothing_spline
+from scipy.interpolate import BSpline, make_interp_spline
 
-from ..files import replacing
 from ..parameters import FIT_CHOICES  # the vocabulary, below the fits
-from .polar import MIN_POINTS, Polar, PolarError, read_polar
+from .formats import read_polar
+from .polar import MIN_POINTS, Polar, PolarError
+from .smoothing import lift_weights, reinsch_smoothing, smoothing_spline
 
 __all__ = [
     "PolarFit",
     "PchipCurve",
     "through_points",
     "fit_polar",
-    "save_fit",
-    "read_fit",
     "load_fit",
-    "fit_table",
-    "kirchhoff_derivatives",
     "KIRCHHOFF_RATIO_MAX",
     "FIT_CHOICES",
-    "recovered_smoothing",
     "suction_data",
-    "lift_weights",
-    "reinsch_smoothing",
 ]
 
 KIRCHHOFF_RATIO_MAX = 1.25  # C_L/(2π sin α) above this is not a separated-flow lift: refuse x0
@@ -229,38 +221,6 @@ def through_points(fit: PolarFit) -> PolarFit:
     return replace(fit, cl_spline=PchipCurve(fit.polar).interpolant, curve="pchip")
 
 
-def _smooth(
-    x: np.ndarray, y: np.ndarray, lam: float | None, w: np.ndarray | None = None
-) -> tuple[BSpline, float]:
-    spl = make_smoothing_spline(x, y, w=w, lam=lam)
-    if lam is None:
-        lam = float("nan")  # chosen by GCV inside SciPy (not exposed)
-    return spl, lam
-
-
-def recovered_smoothing(x: np.ndarray, y: np.ndarray, spline, rtol: float = 1e-6) -> float | None:
-    """The smoothing parameter λ of ``make_smoothing_spline(x, y)`` that reproduces
-    ``spline`` on ``x`` (SciPy chooses λ by GCV and does not return it): the λ whose fit is
-    nearest ``spline``, searched on log λ, and ``None`` if none reproduces it to ``rtol`` of
-    the data's range.  The fit of a fixed λ is linear in the data, which the bootstrap of an
-    ensemble of fits needs (:mod:`rom.polars.ensemble`)."""
-    from scipy.optimize import minimize_scalar
-
-    target = spline(x)
-    scale = float(np.ptp(y)) or 1.0
-
-    def misfit(log_lam: float) -> float:
-        fit = make_smoothing_spline(x, y, lam=10.0**log_lam)
-        return float(np.max(np.abs(fit(x) - target)))
-
-    grid = np.arange(-14.0, 6.01, 1.0)  # a coarse scan first: the misfit need not be unimodal
-    best = grid[int(np.argmin([misfit(g) for g in grid]))]
-    res = minimize_scalar(
-        misfit, bounds=(best - 1.0, best + 1.0), method="bounded", options={"xatol": 1e-6}
-    )
-    return float(10.0**res.x) if res.fun <= rtol * scale else None
-
-
 def suction_data(polar: Polar, cd_friction: float, ks_min_cl: float = 0.1):
     """k_S of (5.17) at the polar's angles, held where |C_L| < ``ks_min_cl`` (0/0) at its value
     at the nearest angle where it is not, and the mask of the held angles."""
@@ -274,45 +234,6 @@ def suction_data(polar: Polar, cd_friction: float, ks_min_cl: float = 0.1):
     for i in np.flatnonzero(held):
         ks[i] = ks[ok[np.argmin(np.abs(ok - i))]]
     return ks, held
-
-
-def lift_weights(polar: Polar) -> np.ndarray:
-    """The weights 1/σ² of the weighted fit, σ the polar's ``cl_std``."""
-    if polar.cl_std is None:
-        raise PolarError(
-            f"{polar.source}: the weighted fit needs each point's uncertainty, a cl_std "
-            "column, and this polar has none; add it or use --fit gcv (or pchip)"
-        )
-    return 1.0 / polar.cl_std**2
-
-
-def reinsch_smoothing(x: np.ndarray, y: np.ndarray, sigma: np.ndarray) -> float:
-    """The smoothing parameter λ of ``make_smoothing_spline(x, y, w=1/σ²)`` by Reinsch's
-    criterion (Numer. Math. 10, 1967): the weighted residual sum χ²(λ) = Σ((y − g)/σ)² equals
-    the number of points n, its expectation for data scattered by their σ about a smooth curve.
-    GCV, which estimates the noise from the data, is not for points whose noise is known (with
-    uncertainties spanning decades it picks the straight line).  χ² rises with λ from 0 (the
-    interpolating spline): the root is bracketed on log λ and found by Brent's method; if even the
-    straight line fits within the uncertainties, λ is the bracket's top (that line)."""
-    from scipy.optimize import brentq
-
-    w = 1.0 / np.asarray(sigma, float) ** 2
-    n = len(x)
-
-    def excess(log_lam: float) -> float:
-        g = make_smoothing_spline(x, y, w=w, lam=10.0**log_lam)
-        return float(np.log(np.sum(w * (y - g(x)) ** 2) / n + 1e-300))
-
-    lo, hi = -2.0, 2.0  # λ in units of the weights: widen until the sign changes
-    while excess(lo) > 0 and lo > -60:
-        lo -= 4.0
-    while excess(hi) < 0 and hi < 60:
-        hi += 4.0
-    if excess(hi) < 0:
-        return 10.0**hi
-    if excess(lo) > 0:  # pragma: no cover - the interpolating spline has χ² = 0
-        return 10.0**lo
-    return 10.0 ** brentq(excess, lo, hi, xtol=1e-6)
 
 
 def fit_polar(
@@ -353,9 +274,9 @@ def fit_polar(
     elif fit == "weighted":
         w = lift_weights(polar)
         lam = reinsch_smoothing(a, polar.cl, polar.cl_std) if lam is None else lam
-        cl_spline, lam_used = _smooth(a, polar.cl, lam, w)
+        cl_spline, lam_used = smoothing_spline(a, polar.cl, lam, w)
     else:
-        cl_spline, lam_used = _smooth(a, polar.cl, lam)
+        cl_spline, lam_used = smoothing_spline(a, polar.cl, lam)
     cd_spline = make_interp_spline(a, polar.cd, k=1)  # drag enters only through its value
     source = "given"
     if cd_friction is None:
@@ -371,152 +292,10 @@ def fit_polar(
             cd_friction = float(polar.cd[np.argmin(np.abs(polar.cl))])
             source = "drag at the smallest |C_L| (no zero-lift angle in the polar)"
     ks, held = suction_data(polar, cd_friction, ks_min_cl)
-    ks_spline, _ = _smooth(a, ks, ks_lam)
+    ks_spline, _ = smoothing_spline(a, ks, ks_lam)
     return PolarFit(
         polar, cl_spline, cd_spline, ks_spline, float(cd_friction), lam_used, held, source, fit
     )
-
-
-FIT_FILE_VERSION = 1  # of the arrays save_fit writes; read_fit refuses any other
-
-
-def save_fit(fit: PolarFit, path: Path | str) -> Path:
-    """Write a fit as a self-contained ``.npz`` artefact: the (windowed, mirrored) polar it was
-    fitted to, the B-spline knots, coefficients and degrees of C_L,s, C_D and k_S, and C_D,f.
-    :func:`read_fit` rebuilds the identical :class:`PolarFit` (the same floats), so the jobs
-    downstream of the workflow's fit evaluate exactly the curves the fit job made."""
-    path = Path(path)
-    if not isinstance(fit.cl_spline, BSpline):
-        raise PolarError(
-            f"{fit.polar.source}: a {fit.curve} lift curve is not a B-spline; fit files hold "
-            "splines (fit gcv or weighted)"
-        )
-    p = fit.polar
-    arrays: dict[str, np.ndarray] = {
-        "alpha_deg": p.alpha_deg,
-        "cl": p.cl,
-        "cd": p.cd,
-        "ks_held": fit.ks_held,
-        "cd_friction": np.array(fit.cd_friction),
-        "lam_cl": np.array(fit.lam_cl),
-    }
-    for name in ("cm", "confidence", "cl_std"):
-        if getattr(p, name) is not None:
-            arrays[name] = getattr(p, name)
-    for name in ("cl", "cd", "ks"):
-        spl = getattr(fit, f"{name}_spline")
-        arrays[f"{name}_t"], arrays[f"{name}_c"] = spl.t, spl.c
-        arrays[f"{name}_k"] = np.array(spl.k)
-        arrays[f"{name}_extrapolate"] = np.array(spl.extrapolate)
-    meta = {
-        "version": FIT_FILE_VERSION,
-        "airfoil": p.airfoil,
-        "reynolds": p.reynolds,
-        "mach": p.mach,
-        "source": p.source,
-        "notes": list(p.notes),
-        "missing_deg": list(p.missing_deg),
-        "cd_friction_source": fit.cd_friction_source,
-        "curve": fit.curve,
-    }
-    arrays["meta"] = np.array(json.dumps(meta))
-    with replacing(path) as tmp, open(tmp, "wb") as f:  # a file: np.savez must not add ".npz"
-        np.savez(f, **arrays)
-    return path
-
-
-def read_fit(path: Path | str) -> PolarFit:
-    """The :class:`PolarFit` that :func:`save_fit` wrote to ``path``."""
-    path = Path(path)
-    try:
-        with np.load(path, allow_pickle=False) as z:
-            data = {k: z[k] for k in z.files}
-        meta = json.loads(str(data["meta"]))
-    except (OSError, ValueError, KeyError) as err:
-        raise PolarError(
-            f"{path}: not a fit written by rom (save_fit): {err}; rebuild it with the workflow's "
-            "fit rule or rom.polars.fits.save_fit"
-        ) from None
-    if meta.get("version") != FIT_FILE_VERSION:
-        raise PolarError(
-            f"{path}: fit file version {meta.get('version')}, this rom reads "
-            f"{FIT_FILE_VERSION}; rebuild the fit"
-        )
-    polar = Polar(
-        data["alpha_deg"],
-        data["cl"],
-        data["cd"],
-        cm=data.get("cm"),
-        airfoil=meta["airfoil"],
-        reynolds=meta["reynolds"],
-        mach=meta["mach"],
-        source=meta["source"],
-        confidence=data.get("confidence"),
-        notes=tuple(meta["notes"]),
-        missing_deg=tuple(meta["missing_deg"]),
-        cl_std=data.get("cl_std"),
-    )
-
-    def spline(name: str) -> BSpline:
-        return BSpline(
-            data[f"{name}_t"],
-            data[f"{name}_c"],
-            int(data[f"{name}_k"]),
-            extrapolate=data[f"{name}_extrapolate"].item(),
-        )
-
-    return PolarFit(
-        polar,
-        spline("cl"),
-        spline("cd"),
-        spline("ks"),
-        float(data["cd_friction"]),
-        float(data["lam_cl"]),
-        data["ks_held"],
-        meta["cd_friction_source"],
-        meta.get("curve", "gcv"),
-    )
-
-
-def _kirchhoff_derivative_functions():
-    """x0, x0′, x0″ of (5.21) in terms of α, C, C′, C″ (chain rule, derived once by sympy)."""
-    import sympy as sp
-
-    al = sp.Symbol("alpha")
-    C = sp.Function("C")(al)
-    x0 = (2 * sp.sqrt(C / (2 * sp.pi * sp.sin(al))) - 1) ** 2
-    c0, c1, c2 = sp.symbols("c0 c1 c2")
-    sub = {sp.Derivative(C, (al, 2)): c2, sp.Derivative(C, al): c1}
-    exprs = [x0, sp.diff(x0, al), sp.diff(x0, al, 2)]
-    exprs = [e.subs(sub).subs(C, c0) for e in exprs]
-    return sp.lambdify((al, c0, c1, c2), exprs, modules="numpy")
-
-
-_KIRCHHOFF_D = None
-
-
-def kirchhoff_derivatives(fit: PolarFit, alpha: np.ndarray | float) -> np.ndarray:
-    """x0, x0′, x0″ (per radian) at α, shape (3, …); zero slope and curvature where x0 is clipped.
-
-    Within 1° of α = 0 (where (5.21) is 0/0) central differences of the clipped curve are used.
-    """
-    global _KIRCHHOFF_D
-    if _KIRCHHOFF_D is None:
-        _KIRCHHOFF_D = _kirchhoff_derivative_functions()
-    a = np.atleast_1d(np.asarray(alpha, float))
-    with np.errstate(divide="ignore", invalid="ignore"):  # α = 0 is handled below
-        vals = _KIRCHHOFF_D(a, fit.cl(a), fit.cl(a, 1), fit.cl(a, 2))
-    out = np.array(np.broadcast_arrays(*vals), dtype=float)
-    clipped = fit.x0_flags(a)
-    out[0] = fit.x0(a)
-    out[1:, clipped] = 0.0
-    small = np.abs(a) < np.radians(1.0)
-    if small.any():
-        h = np.radians(0.5)
-        for i in np.flatnonzero(small):
-            v = fit.x0(np.array([a[i] - h, a[i], a[i] + h]), strict=False)
-            out[:, i] = v[1], (v[2] - v[0]) / (2 * h), (v[2] - 2 * v[1] + v[0]) / h**2
-    return out
 
 
 def load_fit(
@@ -553,33 +332,3 @@ def load_fit(
     return fit
 
 
-def fit_table(fit: PolarFit, step_deg: float = 0.25) -> tuple[pd.DataFrame, dict]:
-    """The fitted curves on a grid, and the fit's metadata (extrema, C_D,f, smoothing)."""
-    grid = np.radians(np.arange(fit.polar.alpha_deg[0], fit.polar.alpha_deg[-1] + 1e-9, step_deg))
-    table = pd.DataFrame(
-        {
-            "alpha_deg": np.degrees(grid),
-            "CL_s": fit.cl(grid),
-            "dCL_dalpha": fit.cl(grid, 1),
-            "d2CL_dalpha2": fit.cl(grid, 2),
-            "CD": fit.cd(grid),
-            "CS": fit.suction(grid),
-            "k_S": fit.ks(grid),
-            "x0": fit.x0(grid, strict=False),
-            "x0_clipped": fit.x0_flags(grid).astype(int),
-        }
-    )
-    meta = {
-        "polar": fit.polar.source,
-        "airfoil": fit.polar.airfoil,
-        "reynolds": fit.polar.reynolds,
-        "cd_friction": fit.cd_friction,
-        "cd_friction_source": fit.cd_friction_source,
-        "smoothing": "GCV" if np.isnan(fit.lam_cl) else fit.lam_cl,
-        "fit": fit.curve,
-        **fit.extrema(),
-        "curvature_sign_changes_deg": fit.curvature_sign_changes(),
-        "not_converged_deg": list(fit.polar.missing_deg),
-        "notes": list(fit.polar.notes),
-    }
-    return table, meta

@@ -18,7 +18,8 @@ from pathlib import Path
 
 import numpy as np
 
-from .polar import MIN_POINTS, Polar, PolarError, read_polar, read_xfoil
+from .formats import read_polar, read_xfoil
+from .polar import MIN_POINTS, Polar, PolarError
 
 __all__ = [
     "parse_naca",

@@ -11,7 +11,8 @@ import numpy as np
 
 from ..files import write_atomic
 from ..records import mean_lift_uncertainty
-from .polar import Polar, write_csv
+from .formats import write_csv
+from .polar import Polar
 from .sources import SourceError
 
 __all__ = ["cfd_polar", "branch_polar", "write_branch_polar"]

@@ -9,7 +9,7 @@ from common import logged
 
 from rom.figures import theory_figure
 from rom.plots.common import save
-from rom.polars.fits import read_fit
+from rom.polars.fit_file import read_fit
 
 with logged(snakemake.log[0]):
     spec = theory_figure(snakemake.wildcards.fig)

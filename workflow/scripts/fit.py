@@ -5,7 +5,8 @@ import json
 
 from common import logged
 
-from rom.polars.fits import fit_table, load_fit, save_fit
+from rom.polars.fit_file import fit_table, save_fit
+from rom.polars.fits import load_fit
 
 with logged(snakemake.log[0]):
     fit = load_fit(snakemake.input.polar, snakemake.params.spec)

@@ -8,7 +8,7 @@ from common import logged
 from rom.analysis.formulas import read_derived
 from rom.analysis.tables import PREDICTION_TABLES, table_provenance
 from rom.files import write_atomic
-from rom.polars.fits import read_fit
+from rom.polars.fit_file import read_fit
 
 with logged(snakemake.log[0]):
     name = snakemake.wildcards.table
