@@ -19,7 +19,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from rom.kinematics import effective_amplitude_deg, period
+from rom.kinematics import Kinematics, effective_amplitude_deg, period
 from rom.parameters import DEFAULT_A_EFF_DEG, DEFAULT_K, HALF_CHORD, plunge_amplitude
 
 from .geometry import naca4
@@ -152,6 +152,11 @@ class PlungeCase:
             )
         if self.steps_per_cycle < 20 or self.cycles < 1:
             raise CaseError("need at least 20 steps per cycle and 1 cycle")
+
+    @property
+    def motion(self) -> Kinematics:
+        """The case's motion (3.1) in :mod:`rom.kinematics`' terms (α* the flow's angle)."""
+        return Kinematics(self.flow.alpha_deg, H=self.H, phase_deg=self.phase_deg, k=self.k)
 
     @property
     def period(self) -> float:

@@ -188,15 +188,83 @@ def grid_note(config: Mapping, name: str, polar_range: tuple[float, float]) -> s
     )
 
 
-def _polar_range(spec: Mapping, base: Path, name: str) -> tuple[float, float]:
+def yaml_problem(path: Path | str) -> str | None:
+    """Why a configuration file is not YAML, as one line naming the file, the line and the
+    column (``my.yaml, line 4, column 11: …``), or None if it parses.  Snakemake's own message
+    names neither, so the project's runners (``make all``, ``make plan``) ask this first."""
+    import yaml
+
+    path = Path(path)
+    try:
+        yaml.safe_load(path.read_text())
+    except OSError as err:
+        return f"{path}: cannot read the configuration ({err.strerror or err})"
+    except yaml.MarkedYAMLError as err:
+        mark = err.problem_mark
+        where = f", line {mark.line + 1}, column {mark.column + 1}" if mark else ""
+        what = " ".join(x for x in (err.context, err.problem) if x)
+        start = err.context_mark
+        if start is not None and mark is not None and start.line != mark.line:
+            what += f"; it began at line {start.line + 1}, column {start.column + 1}"
+        return (
+            f"{path}{where}: not YAML ({what}); check the brackets, quotes and indentation "
+            "there (spaces, not tabs)"
+        )
+    except yaml.YAMLError as err:
+        return f"{path}: not YAML ({err})"
+    return None
+
+
+def resolve_polar_paths(
+    config: dict, configfiles: list[Path | str], base: Path | str
+) -> dict[str, Path]:
+    """A relative ``polar_sets.<name>.path`` read from the folder of the config file that set it,
+    if the file is there, else from the project root (the shipped configs' paths are the
+    root's): the config's path is rewritten to the file found (relative to the root when
+    inside it).  Returns, for each set whose path came from a config file elsewhere, that
+    file's folder: :func:`check_config` names it when the polar is in neither place."""
+    import yaml
+
+    base = Path(base).resolve()
+    folder_of: dict[str, Path] = {}
+    for name, spec in config.get("polar_sets", {}).items():
+        given = spec.get("path") if isinstance(spec, dict) else None
+        if spec.get("source") != "file" or not isinstance(given, str) or Path(given).is_absolute():
+            continue
+        folders = []
+        for f in configfiles:  # the last file that sets the path is the one it came from
+            try:
+                sets = (yaml.safe_load(Path(f).read_text()) or {}).get("polar_sets") or {}
+            except (OSError, yaml.YAMLError, AttributeError):
+                continue
+            if isinstance(sets.get(name), dict) and sets[name].get("path") == given:
+                folders.append(Path(f).resolve().parent)
+        if not folders or folders[-1] == base:
+            continue
+        folder_of[name] = folders[-1]
+        beside = folders[-1] / given
+        if beside.exists():
+            resolved = beside.resolve()
+            spec["path"] = (
+                str(resolved.relative_to(base)) if resolved.is_relative_to(base) else str(resolved)
+            )
+    return folder_of
+
+
+def _polar_range(
+    spec: Mapping, base: Path, name: str, beside: Path | None = None
+) -> tuple[float, float]:
     """The α range (degrees) the fitted polar of a set will cover."""
     lo_fit, hi_fit = spec["fit_range_deg"]
     if spec["source"] == "file":
         path = base / spec["path"]
         if not path.exists():
+            where = f" (looked in its config file's folder {beside} and in {base})"
+            where = where if beside else ""
             raise ConfigError(
-                f"polar_sets.{name}.path: {spec['path']} does not exist; give an existing "
-                "polar file (CSV, XFOIL .pol, AeroDyn table)"
+                f"polar_sets.{name}.path: {spec['path']} does not exist{where}; give an "
+                "existing polar file (CSV, XFOIL .pol, AeroDyn table), relative to the config "
+                "file's folder or the project's"
             )
         try:
             polar = read_polar(path, mirror=spec["mirror"])
@@ -216,11 +284,16 @@ def regime_case_name(case: Mapping) -> str:
     return f"a{case['alpha_star_deg']:g}_k{case['k']:g}_aeff{case['a_eff_deg']:g}"
 
 
-def check_config(config: Mapping, base: Path | str = ".") -> dict[str, tuple[float, float]]:
+def check_config(
+    config: Mapping, base: Path | str = ".", config_folders: Mapping[str, Path] | None = None
+) -> dict[str, tuple[float, float]]:
     """Checks beyond the schema: names, files, tools, and that every oscillation stays on the
     polar.  Returns the α range (degrees) each active polar set's fit will cover, which
-    :func:`polar_set_config` turns into the set's grid of mean angles."""
+    :func:`polar_set_config` turns into the set's grid of mean angles.  ``config_folders``:
+    where a set's config file is (:func:`resolve_polar_paths`), for the message of a missing
+    polar."""
     base = Path(base)
+    config_folders = config_folders or {}
     sets = config["polar_sets"]
     for name in config["active_polar_sets"]:
         if name not in sets:
@@ -233,7 +306,7 @@ def check_config(config: Mapping, base: Path | str = ".") -> dict[str, tuple[flo
     for name in config["active_polar_sets"]:
         spec = sets[name]
         _check_source(spec, name)
-        lo, hi = ranges[name] = _polar_range(spec, base, name)
+        lo, hi = ranges[name] = _polar_range(spec, base, name, config_folders.get(name))
         grid = alpha_grid(polar_set_config(config, name, (lo, hi)))
         need_lo, need_hi = grid[0] - a_eff, grid[-1] + a_eff
         if need_lo < lo - 1e-9 or need_hi > hi + 1e-9:  # only a set's own grid can get here
@@ -326,3 +399,33 @@ def _check_source(spec: Mapping, name: str) -> None:
         raise ConfigError(
             f"polar_sets.{name}.source: {source} is not installed here; {_TOOLS[source]}"
         )
+
+
+def config_files(argv: list[str]) -> list[str]:
+    """The config files a Snakemake command line names (``--configfile A B``, ``--configfiles``)."""
+    files, taking = [], False
+    for a in argv:
+        if a in ("--configfile", "--configfiles"):
+            taking = True
+        elif a.startswith("-"):
+            taking = False
+        elif taking:
+            files.append(a)
+    return files
+
+
+def main(argv: list[str] | None = None) -> int:
+    """``python -m rom.config [snakemake arguments]``: every config file they name parses as
+    YAML, else one line each naming the file, the line and the column (exit 2)."""
+    import sys
+
+    problems = [
+        p for f in config_files(sys.argv[1:] if argv is None else argv) if (p := yaml_problem(f))
+    ]
+    for p in problems:
+        print(p, file=sys.stderr)
+    return 2 if problems else 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -119,7 +119,7 @@ def test_the_motion_has_one_set_of_defaults():
     from cfd_cases.plunge import run_plunge
     from cfd_cases.specs import Flow, PlungeCase
     from rom.analysis.verification import StudyConfig
-    from rom.kinematics import Kinematics, effective_amplitude_deg
+    from rom.kinematics import Kinematics
     from rom.numerics.problem import Case
     from rom.parameters import DEFAULT_A_EFF_DEG, DEFAULT_K
 
@@ -144,7 +144,7 @@ def test_the_motion_has_one_set_of_defaults():
     assert Kinematics(1.0).k == Case(0.0).k == StudyConfig().k == DEFAULT_K
     case = PlungeCase(Flow())
     assert case.k == DEFAULT_K
-    assert effective_amplitude_deg(case.H, case.k) == pytest.approx(DEFAULT_A_EFF_DEG, abs=1e-12)
+    assert case.motion.plunge_a_eff_deg == pytest.approx(DEFAULT_A_EFF_DEG, abs=1e-12)
 
 
 def test_the_effective_angle_follows_the_papers_sign():

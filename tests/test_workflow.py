@@ -71,6 +71,8 @@ def test_bad_configurations_fail_at_parse_time(tmp_path, mutate, needles):
         assert n in text, text[-2000:]
     assert not (tmp_path / "results").exists()  # nothing was produced
     assert len(text.splitlines()) < 40, "the message, not a schema dump"
+    # our message alone: not wrapped in Snakemake's "ValueError in file …, line …" and a trace
+    assert "Error in file" not in text and 'File "' not in text, text[-2000:]
 
 
 def test_a_global_grid_beyond_the_polar_follows_it_and_says_so(tmp_path):
@@ -128,3 +130,40 @@ def test_every_schema_problem_is_reported_at_once(tmp_path):
     ):
         assert needle in text, text[-2000:]
     assert "did you mean rom.k_hf" in text
+
+
+def test_a_relative_polar_path_is_read_beside_its_config_file(tmp_path):
+    """A config file in its own folder names its polar relative to that folder (a user's
+    project next to their data); the shipped configs' paths, relative to the project root,
+    still resolve there."""
+    shutil.copy2(ROOT / "resources/polars/naca0012_re700000_sheldahl1981.csv", tmp_path / "my.csv")
+
+    def beside(c):
+        name = next(iter(c["polar_sets"]))
+        c["polar_sets"][name]["path"] = "my.csv"
+
+    proc = dry_run(tmp_path, beside)
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    (tmp_path / "my.csv").unlink()
+    proc = dry_run(tmp_path, beside)
+    assert proc.returncode != 0
+    assert f"my.csv does not exist (looked in its config file's folder {tmp_path}" in proc.stderr
+    assert str(ROOT) in proc.stderr
+
+
+def test_a_config_file_that_is_not_yaml_names_its_line(tmp_path):
+    """Snakemake's own message names neither the file nor the line: the runners of make all and
+    make plan ask first."""
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("polar_sets:\n  mine:\n    source: file\n    path: [oops\n")
+    for argv in (
+        [str(ROOT / "workflow/run_workflow.sh"), "-n", "--configfile", str(bad)],
+        [sys.executable, str(ROOT / "workflow/plan_report.py"), "--out", str(tmp_path / "p")]
+        + ["--configfile", str(bad)],
+    ):
+        env = {**__import__("os").environ, "SNAKEMAKE": SNAKEMAKE}
+        proc = subprocess.run(argv, cwd=ROOT, capture_output=True, text=True, env=env)
+        assert proc.returncode == 2, proc.stdout + proc.stderr
+        assert f"{bad}, line 5, column 1: not YAML" in proc.stderr
+        assert "it began at line 4, column 11" in proc.stderr
+        assert len(proc.stderr.splitlines()) == 1, proc.stderr

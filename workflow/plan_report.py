@@ -194,6 +194,12 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--out", type=Path, default=ROOT / "results/plan")
     ap.add_argument("--exit-code", action="store_true", help="exit 1 where jobs would run")
     known, rest = ap.parse_known_args(argv)
+    from rom.config import config_files, yaml_problem
+
+    problems = [p for f in config_files(rest) if (p := yaml_problem(f))]
+    if problems:  # Snakemake's own message names neither the file nor the line
+        print("\n".join(problems), file=sys.stderr)
+        return 2
     code, text = dry_run(rest)
     if code:
         print(text[-3000:], file=sys.stderr)

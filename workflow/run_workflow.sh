@@ -44,4 +44,8 @@ if [ -n "$(ls -A .snakemake/locks 2>/dev/null)" ]; then
   echo "make all: clearing the lock of an interrupted run (no Snakemake process runs here)"
   "$SNAKEMAKE" --unlock "$@" >/dev/null
 fi
+# a config file that is not YAML: its file, line and column (Snakemake's message names neither)
+PYTHON=$(dirname "$(command -v "$SNAKEMAKE")")/python
+[ -x "$PYTHON" ] || PYTHON=python3
+"$PYTHON" -m rom.config "$@" || exit 2
 "$SNAKEMAKE" "$@" 9>&-

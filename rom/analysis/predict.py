@@ -274,17 +274,7 @@ def _periodic_model(fit, kin: Kinematics, settings: ROMSettings, alphas, eps: fl
         else float(fit.ks(alphas[0]) if settings.k_S_constant is None else settings.k_S_constant)
     )
     params = _model_parameters(fit, settings, suction)
-    cases = [
-        Case(
-            float(alpha),
-            np.radians(kin.pitch_amplitude_deg),
-            kin.H,
-            np.radians(kin.phase_deg),
-            kin.k,
-            1.0 / eps,
-        )
-        for alpha in alphas
-    ]
+    cases = [Case.from_kinematics(kin, alpha, 1.0 / eps) for alpha in alphas]
     return params, cases
 
 

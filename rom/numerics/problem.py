@@ -11,6 +11,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..engine.model import ROMOptions
+from ..kinematics import Kinematics
 from ..parameters import DEFAULT_K, ROMConstants
 
 __all__ = [
@@ -139,6 +140,18 @@ class Case:
     phase: float = 0.0
     k: float = DEFAULT_K
     U: float = 1.0
+
+    @classmethod
+    def from_kinematics(cls, kin: Kinematics, alpha_star: float, U: float = 1.0) -> Case:
+        """The motion ``kin`` (degrees) at one mean angle ``alpha_star`` (radians), speed U."""
+        return cls(
+            float(alpha_star),
+            np.radians(kin.pitch_amplitude_deg),
+            kin.H,
+            np.radians(kin.phase_deg),
+            kin.k,
+            U,
+        )
 
 
 @dataclass

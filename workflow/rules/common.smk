@@ -14,6 +14,7 @@ from rom.config import (
     grid_note,
     polar_set_config,
     regime_case_name,
+    resolve_polar_paths,
     schema_problem,
     typed_overrides,
 )
@@ -24,18 +25,26 @@ from rom.layers import ENGINE_FILES, code_files
 SCHEMA = yaml.safe_load(
     (Path(workflow.basedir) / "workflow/schemas/config.schema.yaml").read_text()
 )
+
+
+def refuse(message):
+    """A configuration the workflow cannot run: the message alone (no traceback), exit 1."""
+    print(message, file=sys.stderr)
+    sys.exit(1)
+
+
 typed_overrides(config, SCHEMA)  # --config 'kinematics={k: 1}' arrives as text
 problem = schema_problem(config, SCHEMA)  # a line each, naming the key: no dump
 if problem:
-    raise ValueError(
-        f"config (config/config.yaml and any --configfile/--config):\n{problem}"
-    )
+    refuse(f"config (config/config.yaml and any --configfile/--config):\n{problem}")
 validate(config, schema="../schemas/config.schema.yaml")
+# a relative polar path is read beside the config file that gives it, else from the root
+CONFIG_FOLDERS = resolve_polar_paths(config, workflow.configfiles, workflow.basedir)
 try:
     # the α range each polar set's fit covers: a set's α* grid follows it (rom.config)
-    POLAR_RANGES = check_config(config, Path(workflow.basedir))
+    POLAR_RANGES = check_config(config, Path(workflow.basedir), CONFIG_FOLDERS)
 except ConfigError as err:
-    raise ValueError(f"config: {err}") from None
+    refuse(f"config: {err}")
 for (
     name,
     polar_range,
