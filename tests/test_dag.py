@@ -571,3 +571,53 @@ def test_the_front_page_reads_like_the_paper(built, tmp_path):
     assert pixels.shape[:2] == (2400, 1200)
     ink = (pixels[..., :3].mean(axis=2) < 0.5).mean()  # dark pixels: text, lines, figures
     assert 0.01 < ink < 0.6, f"the page drew {ink:.1%} dark pixels"
+
+
+def test_every_link_and_image_of_the_front_page_resolves(built):
+    """Each ``href`` and ``src`` of the page as headless Chromium loaded it (its DOM): an anchor
+    names an element of the page, a file link (a table's whole CSV, the formulas page) a file
+    that exists beside the results, an image a PNG inline."""
+    import base64
+    import html.parser
+    from urllib.parse import unquote, urlparse
+
+    page = Path(built["config"]["results_dir"]) / "report/index.html"
+    if CHROMIUM is None:
+        pytest.skip("Chromium is not installed (apt-get install chromium): no DOM to follow")
+    proc = subprocess.run(
+        [CHROMIUM, "--headless", "--no-sandbox", "--disable-gpu", "--dump-dom", page.as_uri()],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
+    assert proc.returncode == 0 and "<body" in proc.stdout, proc.stderr[-2000:]
+
+    class Links(html.parser.HTMLParser):
+        def __init__(self):
+            super().__init__()
+            self.ids, self.links = set(), []
+
+        def handle_starttag(self, tag, attrs):
+            attrs = dict(attrs)
+            if "id" in attrs:
+                self.ids.add(attrs["id"])
+            for key in ("href", "src"):
+                if key in attrs:
+                    self.links.append((tag, key, attrs[key]))
+
+    dom = Links()
+    dom.feed(proc.stdout)
+    files = [v for _, _, v in dom.links if not v.startswith(("#", "data:"))]
+    assert files, "the tables link their CSVs and the text the formulas page"
+    for tag, key, value in dom.links:
+        if value.startswith("#"):
+            assert value[1:] in dom.ids, f"<{tag} {key}={value}>: no element with that id"
+        elif value.startswith("data:"):
+            assert value.startswith("data:image/png;base64,"), value[:40]
+            assert base64.b64decode(value.split(",", 1)[1])[:8] == b"\x89PNG\r\n\x1a\n"
+        else:
+            url = urlparse(value)
+            assert url.scheme in ("", "file"), f"<{tag} {key}={value}>: outside the results"
+            target = (page.parent / unquote(url.path)).resolve()
+            assert target.is_file(), f"<{tag} {key}={value}>: {target} does not exist"
+    assert any(v.endswith("derived/formulas.html") for v in files)

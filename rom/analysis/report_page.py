@@ -40,6 +40,7 @@ OUTPUTS = {
 }
 SUCTION = {"constant": "constant k_S", "alpha": "k_S(α_eff)"}
 
+
 @dataclass(frozen=True)
 class Figure:
     """A figure of the page: its anchor, its title and caption, and the PNG it shows."""
@@ -174,10 +175,12 @@ SHOWN_COLUMNS = {
 SHOWN_COLUMNS["model_ranking_by_regime"] = ("regime", *SHOWN_COLUMNS["model_ranking"])
 
 
-def _table_html(csv: Path, max_rows: int = 60, max_columns: int = 30) -> str:
+def _table_html(
+    csv: Path, max_rows: int = 60, max_columns: int = 30, link: str | None = None
+) -> str:
     """A CSV as an HTML table: its chosen columns (:data:`SHOWN_COLUMNS`) or its first ones,
     cut to its first rows (the CSVs put what a reader looks at first; a note names the file
-    that holds the rest)."""
+    that holds the rest, ``link`` its address from the page)."""
     frame = pd.read_csv(csv, comment="#")
     cut = []
     chosen = [c for c in SHOWN_COLUMNS.get(csv.stem, ()) if c in frame]
@@ -190,8 +193,20 @@ def _table_html(csv: Path, max_rows: int = 60, max_columns: int = 30) -> str:
     if frame.shape[1] > max_columns:
         cut.append(f"first {max_columns} of {frame.shape[1]} columns")
         frame = frame.iloc[:, :max_columns]
-    note = f"<p class='note'>{'; '.join(cut)}; all in {csv.name}</p>" if cut else ""
+    whole = f"<a href='{html.escape(link)}'>{csv.name}</a>" if link else csv.name
+    note = f"<p class='note'>{'; '.join(cut)}; all in {whole}</p>" if cut else ""
+    if link and not cut:
+        note = f"<p class='note'>The table as a file: {whole}</p>"
     return frame.to_html(index=False, float_format=lambda v: f"{v:.4g}", na_rep="–") + note
+
+
+def _relative(target: Path, page: Path | None) -> str | None:
+    """The address of ``target`` from the page's folder (None without a page)."""
+    if page is None:
+        return None
+    import os
+
+    return Path(os.path.relpath(Path(target).resolve(), Path(page).resolve().parent)).as_posix()
 
 
 STYLE = """
@@ -207,9 +222,12 @@ math{font-size:1.05em}.formula{overflow-x:auto;max-width:820px}
 """
 
 
-def front_page(title: str, subtitle: str, sections: Sequence[Section]) -> str:
+def front_page(
+    title: str, subtitle: str, sections: Sequence[Section], page: Path | None = None
+) -> str:
     """The whole page: contents with a link to every section, figure and table, then the
-    sections in order."""
+    sections in order.  ``page``: where the page is written, so that each table links to its
+    whole CSV (relative to the page)."""
     toc = []
     body = []
     for s in sections:
@@ -231,7 +249,8 @@ def front_page(title: str, subtitle: str, sections: Sequence[Section]) -> str:
         for t in s.tables:
             part.append(
                 f"<h3 id='{t.anchor}'>{html.escape(t.title)}</h3>"
-                f"<p class='note'>{html.escape(t.caption)}</p>{_table_html(t.csv)}"
+                f"<p class='note'>{html.escape(t.caption)}</p>"
+                f"{_table_html(t.csv, link=_relative(t.csv, page))}"
             )
         body.append("".join(part))
     return (

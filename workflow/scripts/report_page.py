@@ -2,6 +2,7 @@
 figures, tables, derived formulas and errata."""
 
 import json
+import os
 from pathlib import Path
 
 import markdown
@@ -51,6 +52,11 @@ with logged(snakemake.log[0]):
     order = [f.id for f in URANS_FIGURES]  # the registry's (rom.figures)
     urans.sort(key=lambda f: order.index(f.png.stem) if f.png.stem in order else len(order))
     records = json.loads(Path(inp.derived).read_text())
+    page_dir = Path(snakemake.output[0]).resolve().parent
+    # the derivation's own page, beside derived.json (made by the same job)
+    formulas_page = os.path.relpath(
+        Path(inp.derived).resolve().with_name("formulas.html"), page_dir
+    )
     sections = [
         Section(
             "model",
@@ -67,7 +73,8 @@ with logged(snakemake.log[0]):
             "the project's symbolic engine (Lie brackets, the variation-of-constants series and "
             "averaging) for the paper's model; C_L,s′, C_L,s″, … are derivatives of the steady "
             "lift curve at α*, H the plunge and A_α the pitch amplitude, k the reduced "
-            "frequency. Every variant is on the formulas page (derived/formulas.html).",
+            "frequency. Every variant is on the "
+            f"<a href='{formulas_page}'>formulas page</a>.",
             html_body=formulas_section(records),
             figures=theory_figures(theory_ids("averaged")),
         ),
@@ -107,5 +114,6 @@ with logged(snakemake.log[0]):
         "A rebuild of H. E. Taha, L. Pla Olea, N. Khalifa, C. Gonzalez and A. S. Rezaei, J. Fluid "
         "Mech. (2021), doi:10.1017/jfm.2021.826, from the polar sets " + ", ".join(sets) + ".",
         sections,
+        Path(snakemake.output[0]),
     )
     Path(snakemake.output[0]).write_text(page)
