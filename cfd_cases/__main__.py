@@ -14,6 +14,7 @@
     python -m cfd_cases export-reference --from results/cfd/coarse --to cfd_cases/reference/coarse
     python -m cfd_cases branch-polar --direction up --alphas-deg 14 15 16 --summaries DIR
         --campaign DIR --to DIR [--start SUMMARY]
+    python -m cfd_cases campaign-polar --summaries DIR [DIR ...] --to FILE.csv
     python -m cfd_cases checkpoint --to FILE.tar.xz PATH... [--base DIR] [--start-state CASE...]
     python -m cfd_cases restore FILE.tar.xz [--into DIR]
 
@@ -29,7 +30,9 @@ stopped with SIGTERM (kill, a scheduler, Snakemake) writes its state before it s
 `status` lists every case under a directory with a solver running: its process, whether that
 is stopped (SIGSTOP; exit status 1 if one is: `kill -CONT PID` runs it on) and its status line.
 `branch-polar` writes a finished branch's polar_{up,down}.csv and its provenance from the
-sweep's per-angle summaries and the campaign's static summaries below the branch.
+sweep's per-angle summaries and the campaign's static summaries below the branch;
+`campaign-polar` the polar of static summaries (the a*.json of each directory; an angle in two
+is refused), as the workflow's cfd_polar job does, with FILE_provenance.json beside it.
 `checkpoint` packs cases (each as what its resume needs: no mesh, only its latest complete
 time, its solver logs as digests; with `--start-state`, only the fields a next case starts
 from) and any other files into one .tar.xz, named relative to `--base` (default: here);
@@ -191,6 +194,9 @@ def parser() -> argparse.ArgumentParser:
     e = sub.add_parser("export-reference", help="copy a campaign's small summaries")
     e.add_argument("--from", dest="src", type=Path, required=True)
     e.add_argument("--to", dest="dst", type=Path, required=True)
+    cp = sub.add_parser("campaign-polar", help="the polar of static summaries")
+    cp.add_argument("--summaries", type=Path, nargs="+", required=True, help="a*.json here")
+    cp.add_argument("--to", type=Path, required=True, help="the CSV to write")
     c = sub.add_parser("checkpoint", help="pack cases' resumable state and files in one file")
     c.add_argument("paths", type=Path, nargs="+", help="case directories, summaries, files")
     c.add_argument("--to", type=Path, required=True, help="the .tar.xz to write")
@@ -278,6 +284,8 @@ def main(argv: list[str] | None = None) -> int:
             out = branch_polar_files(
                 args.direction, args.alphas_deg, args.summaries, args.campaign, args.dst, args.start
             )
+        elif args.cmd == "campaign-polar":
+            out = campaign_polar_file(args.summaries, args.to)
         elif args.cmd == "checkpoint":
             out = pack(args.paths, args.to, args.base, args.start_state)
         elif args.cmd == "restore":
@@ -342,6 +350,27 @@ def branch_polar_files(
         "branch": direction,
         "angles_deg": written["angles_deg"],
     }
+
+
+def campaign_polar_file(directories: list[Path], csv: Path) -> dict:
+    """Write the polar of the static summaries in ``directories`` to ``csv``, its provenance
+    beside it (``<stem>_provenance.json``); an angle summarised twice is refused."""
+    from rom.polars.urans import write_campaign_polar
+
+    paths = [p for d in directories for p in sorted(Path(d).glob("a*.json"))]
+    if not paths:
+        raise ValueError(f"{', '.join(map(str, directories))}: no static summaries (a*.json)")
+    summaries = [StaticResult.from_json(p) for p in paths]
+    seen: dict[float, Path] = {}
+    for path, s in zip(paths, summaries, strict=True):
+        if s.alpha_deg in seen:
+            raise ValueError(
+                f"{path} and {seen[s.alpha_deg]} both summarise {s.alpha_deg:g} deg; keep one"
+            )
+        seen[s.alpha_deg] = path
+    provenance = csv.with_name(f"{csv.stem}_provenance.json")
+    prov = write_campaign_polar(csv, provenance, summaries)
+    return {"polar": str(csv), "provenance": str(provenance), "angles_deg": prov["angles_deg"]}
 
 
 def export_reference(src: Path, dst: Path) -> dict:

@@ -124,6 +124,34 @@ def test_the_polar_is_the_static_summaries():
         assert tuple(point) == pytest.approx(means[round(float(a), 6)], rel=1e-7, abs=1e-9)
 
 
+# the campaign's polar, and where its static angles were carried past 25 deg (for the regime
+# sweep's A_eff = 10 deg cases) the polar extended by them
+CAMPAIGN_POLARS = [("polar", ("static",))]
+if (REFERENCE / "polar_extended.csv").exists():
+    CAMPAIGN_POLARS.append(("polar_extended", ("static", "static_extended")))
+
+
+@pytest.mark.parametrize("name,sources", CAMPAIGN_POLARS, ids=[n for n, _ in CAMPAIGN_POLARS])
+def test_each_campaign_polar_is_made_from_its_committed_summaries(name, sources, tmp_path):
+    """`campaign-polar` on the committed static summaries writes the committed polar and its
+    provenance byte for byte: no point edited, none left out."""
+    from cfd_cases.__main__ import campaign_polar_file
+
+    campaign_polar_file([REFERENCE / s for s in sources], tmp_path / f"{name}.csv")
+    for end in (".csv", "_provenance.json"):
+        assert (tmp_path / f"{name}{end}").read_bytes() == (REFERENCE / f"{name}{end}").read_bytes()
+
+
+def test_a_static_angle_summarised_twice_is_refused(tmp_path):
+    from cfd_cases.__main__ import campaign_polar_file
+
+    twice = tmp_path / "twice"
+    twice.mkdir()
+    (twice / "a25.json").write_bytes((REFERENCE / "static/a25.json").read_bytes())
+    with pytest.raises(ValueError, match="both summarise 25 deg; keep one"):
+        campaign_polar_file([REFERENCE / "static", twice], tmp_path / "p.csv")
+
+
 @pytest.mark.parametrize("polar", BRANCH_POLARS, ids=lambda p: p.stem)
 def test_each_committed_branch_polar_is_made_from_its_committed_summaries(polar, tmp_path):
     """`branch-polar` run again on the committed summaries (the branch's angles of

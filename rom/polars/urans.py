@@ -15,7 +15,7 @@ from .formats import write_csv
 from .polar import Polar
 from .sources import SourceError
 
-__all__ = ["cfd_polar", "branch_polar", "write_branch_polar"]
+__all__ = ["cfd_polar", "branch_polar", "write_campaign_polar", "write_branch_polar"]
 
 
 def cfd_polar(summaries: list[dict]) -> tuple[Polar, dict]:
@@ -99,4 +99,15 @@ def write_branch_polar(
     polar, prov = branch_polar(campaign, branch, direction, start)
     write_csv(polar, polar_path)
     write_atomic(Path(provenance_path), json.dumps(prov, indent=1))
+    return prov
+
+
+def write_campaign_polar(
+    polar_path: Path | str, provenance_path: Path | str, summaries: list[dict]
+) -> dict:
+    """Write the campaign's static polar (:func:`cfd_polar`) as CSV and its provenance as JSON,
+    each whole or not at all; returns the provenance."""
+    polar, prov = cfd_polar(summaries)
+    write_csv(polar, polar_path)
+    write_atomic(Path(provenance_path), json.dumps(prov, indent=1) + "\n")
     return prov

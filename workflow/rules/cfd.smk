@@ -225,7 +225,7 @@ rule cfd_regime_plunge:
 
 rule regime_validation:
     input:
-        polar=f"{CFD_SOURCE}/polar.csv",
+        polar=regime_polar(),
         plunge=validation_plunges(),
         regime=regime_plunges(),
         derived=f"{R}/derived/derived.json",

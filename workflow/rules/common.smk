@@ -283,6 +283,16 @@ def regime_targets():
     ]
 
 
+def regime_polar():
+    """The polar the regime sweep is scored on: the campaign's, or where its static angles were
+    carried past 25 deg (an oscillation of A_eff = 10 deg leaves the campaign's), the polar
+    extended by them (cfd_cases/reference/README.md)."""
+    extended = f"{CFD_SOURCE}/polar_extended.csv"
+    if not CFD["enabled"] and Path(workflow.basedir, extended).exists():
+        return extended
+    return f"{CFD_SOURCE}/polar.csv"
+
+
 def validation_vorticity():
     """Snapshots for Figs 11 and 13: the configured (campaign) or committed (reference) ones."""
     out = {}
