@@ -188,69 +188,6 @@ def grid_note(config: Mapping, name: str, polar_range: tuple[float, float]) -> s
     )
 
 
-def yaml_problem(path: Path | str) -> str | None:
-    """Why a configuration file is not YAML, as one line naming the file, the line and the
-    column (``my.yaml, line 4, column 11: …``), or None if it parses.  Snakemake's own message
-    names neither, so the project's runners (``make all``, ``make plan``) ask this first."""
-    import yaml
-
-    path = Path(path)
-    try:
-        yaml.safe_load(path.read_text())
-    except OSError as err:
-        return f"{path}: cannot read the configuration ({err.strerror or err})"
-    except yaml.MarkedYAMLError as err:
-        mark = err.problem_mark
-        where = f", line {mark.line + 1}, column {mark.column + 1}" if mark else ""
-        what = " ".join(x for x in (err.context, err.problem) if x)
-        start = err.context_mark
-        if start is not None and mark is not None and start.line != mark.line:
-            what += f"; it began at line {start.line + 1}, column {start.column + 1}"
-        return (
-            f"{path}{where}: not YAML ({what}); check the brackets, quotes and indentation "
-            "there (spaces, not tabs)"
-        )
-    except yaml.YAMLError as err:
-        return f"{path}: not YAML ({err})"
-    return None
-
-
-def resolve_polar_paths(
-    config: dict, configfiles: list[Path | str], base: Path | str
-) -> dict[str, Path]:
-    """A relative ``polar_sets.<name>.path`` read from the folder of the config file that set it,
-    if the file is there, else from the project root (the shipped configs' paths are the
-    root's): the config's path is rewritten to the file found (relative to the root when
-    inside it).  Returns, for each set whose path came from a config file elsewhere, that
-    file's folder: :func:`check_config` names it when the polar is in neither place."""
-    import yaml
-
-    base = Path(base).resolve()
-    folder_of: dict[str, Path] = {}
-    for name, spec in config.get("polar_sets", {}).items():
-        given = spec.get("path") if isinstance(spec, dict) else None
-        if spec.get("source") != "file" or not isinstance(given, str) or Path(given).is_absolute():
-            continue
-        folders = []
-        for f in configfiles:  # the last file that sets the path is the one it came from
-            try:
-                sets = (yaml.safe_load(Path(f).read_text()) or {}).get("polar_sets") or {}
-            except (OSError, yaml.YAMLError, AttributeError):
-                continue
-            if isinstance(sets.get(name), dict) and sets[name].get("path") == given:
-                folders.append(Path(f).resolve().parent)
-        if not folders or folders[-1] == base:
-            continue
-        folder_of[name] = folders[-1]
-        beside = folders[-1] / given
-        if beside.exists():
-            resolved = beside.resolve()
-            spec["path"] = (
-                str(resolved.relative_to(base)) if resolved.is_relative_to(base) else str(resolved)
-            )
-    return folder_of
-
-
 def _polar_range(
     spec: Mapping, base: Path, name: str, beside: Path | None = None
 ) -> tuple[float, float]:
@@ -399,33 +336,3 @@ def _check_source(spec: Mapping, name: str) -> None:
         raise ConfigError(
             f"polar_sets.{name}.source: {source} is not installed here; {_TOOLS[source]}"
         )
-
-
-def config_files(argv: list[str]) -> list[str]:
-    """The config files a Snakemake command line names (``--configfile A B``, ``--configfiles``)."""
-    files, taking = [], False
-    for a in argv:
-        if a in ("--configfile", "--configfiles"):
-            taking = True
-        elif a.startswith("-"):
-            taking = False
-        elif taking:
-            files.append(a)
-    return files
-
-
-def main(argv: list[str] | None = None) -> int:
-    """``python -m rom.config [snakemake arguments]``: every config file they name parses as
-    YAML, else one line each naming the file, the line and the column (exit 2)."""
-    import sys
-
-    problems = [
-        p for f in config_files(sys.argv[1:] if argv is None else argv) if (p := yaml_problem(f))
-    ]
-    for p in problems:
-        print(p, file=sys.stderr)
-    return 2 if problems else 0
-
-
-if __name__ == "__main__":
-    raise SystemExit(main())

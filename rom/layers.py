@@ -10,7 +10,8 @@ time, and the import-graph test checks that no module imports from a higher laye
  1    ``engine/``                   the symbolic engine: ROM, Lie brackets, VOC, averaging
  1    ``polars/``                   reading, sourcing and fitting steady polars
  2    ``numerics/``                 time integration of the ROM, numeric evaluation
- 2    ``config``                    the workflow configuration's checks
+ 2    ``config``, ``config_files``  the workflow configuration's checks; its files (YAML
+                                    errors with their line, relative polar paths)
  3    ``analysis/``                 predictions, tables, the paper's claims, ε-study, URANS
  4    ``plots/``                    figures only: they draw tables, they compute nothing
  5    ``cli``, ``__init__``         the command line and the public API
@@ -41,6 +42,7 @@ LAYERS = {
     "polars": 1,
     "numerics": 2,
     "config": 2,
+    "config_files": 2,
     "analysis": 3,
     "plots": 4,
     "cli": 5,

@@ -135,7 +135,7 @@ if (REFERENCE / "polar_extended.csv").exists():
 def test_each_campaign_polar_is_made_from_its_committed_summaries(name, sources, tmp_path):
     """`campaign-polar` on the committed static summaries writes the committed polar and its
     provenance byte for byte: no point edited, none left out."""
-    from cfd_cases.__main__ import campaign_polar_file
+    from cfd_cases.reference_data import campaign_polar_file
 
     campaign_polar_file([REFERENCE / s for s in sources], tmp_path / f"{name}.csv")
     for end in (".csv", "_provenance.json"):
@@ -143,7 +143,7 @@ def test_each_campaign_polar_is_made_from_its_committed_summaries(name, sources,
 
 
 def test_a_static_angle_summarised_twice_is_refused(tmp_path):
-    from cfd_cases.__main__ import campaign_polar_file
+    from cfd_cases.reference_data import campaign_polar_file
 
     twice = tmp_path / "twice"
     twice.mkdir()
@@ -156,7 +156,7 @@ def test_a_static_angle_summarised_twice_is_refused(tmp_path):
 def test_each_committed_branch_polar_is_made_from_its_committed_summaries(polar, tmp_path):
     """`branch-polar` run again on the committed summaries (the branch's angles of
     `cfd.branches`, in its sweep's order) writes the committed polar: no point edited."""
-    from cfd_cases.__main__ import branch_polar_files
+    from cfd_cases.reference_data import branch_polar_files
 
     direction = polar.stem.removeprefix("polar_")
     branches = REFERENCE / "branches"

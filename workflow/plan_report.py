@@ -194,7 +194,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--out", type=Path, default=ROOT / "results/plan")
     ap.add_argument("--exit-code", action="store_true", help="exit 1 where jobs would run")
     known, rest = ap.parse_known_args(argv)
-    from rom.config import config_files, yaml_problem
+    from rom.config_files import config_files, yaml_problem
 
     problems = [p for f in config_files(rest) if (p := yaml_problem(f))]
     if problems:  # Snakemake's own message names neither the file nor the line

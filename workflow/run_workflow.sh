@@ -47,5 +47,5 @@ fi
 # a config file that is not YAML: its file, line and column (Snakemake's message names neither)
 PYTHON=$(dirname "$(command -v "$SNAKEMAKE")")/python
 [ -x "$PYTHON" ] || PYTHON=python3
-"$PYTHON" -m rom.config "$@" || exit 2
+"$PYTHON" -m rom.config_files "$@" || exit 2
 "$SNAKEMAKE" "$@" 9>&-

@@ -14,10 +14,10 @@ from rom.config import (
     grid_note,
     polar_set_config,
     regime_case_name,
-    resolve_polar_paths,
     schema_problem,
     typed_overrides,
 )
+from rom.config_files import resolve_polar_paths
 from rom.figures import theory_figure, theory_ids, vorticity_figures
 from rom.figures import validation_figures as urans_validation_figures
 from rom.layers import ENGINE_FILES, code_files
