@@ -192,14 +192,9 @@ class _Model:
         self.nstate = len(self.c.rom.states)
 
     def full_state(self, y: np.ndarray, theta: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        alpha, alphadot, hdot, ua, uh = (v[:, 0] for v in _kinematics(self.cases, theta))
-        x = np.zeros((self.nstate, self.m))
-        x[self.c.aero] = y
-        rom = self.c.rom
-        x[rom.index[SYM.alpha]] = alpha
-        x[rom.index[SYM.alphadot]] = alphadot
-        x[rom.index[SYM.hdot]] = hdot
-        return x, ua, uh
+        """:meth:`states_on_grid` at one phase θ: the full states (n_states, m), u_α, u_h (m,)."""
+        x, ua, uh = self.states_on_grid(np.atleast_1d(float(theta)), y[..., None])
+        return x[..., 0], ua[:, 0], uh[:, 0]
 
     def dy_dtheta(self, theta: float, yflat: np.ndarray) -> np.ndarray:
         y = yflat.reshape(self.na, self.m)
