@@ -92,7 +92,15 @@ def export_reference(src: Path, dst: Path) -> dict:
         if (src / name).exists():
             shutil.copy2(src / name, dst / name)
             copied.append(name)
-    for sub in ("static", "plunge", "regime", "branches", "branches/up", "branches/down"):
+    for sub in (
+        "static",
+        "static_extended",
+        "plunge",
+        "regime",
+        "branches",
+        "branches/up",
+        "branches/down",
+    ):
         if (src / sub).exists():
             (dst / sub).mkdir(exist_ok=True)
             found = [*(src / sub).glob("*.json"), *(src / sub).glob("*.npz")]

@@ -30,6 +30,9 @@ PLUNGES = sorted((REFERENCE / "plunge").glob("a*.json"))
 CONVERGENCE = ROOT / "cfd_cases" / "reference" / "convergence"
 REFINED = sorted(CONVERGENCE.glob("*/plunge_a*.json"))
 STATICS = sorted((REFERENCE / "static").glob("a*.json"))
+# the campaign's static angles carried past 25 deg, each from the last (the regime sweep's
+# A_eff = 10 deg cases leave the polar there)
+EXTENDED = sorted((REFERENCE / "static_extended").glob("a*.json"))
 REGIME = sorted((REFERENCE / "regime").glob("a*.json"))  # the regime sweep, as cases finish
 REFUSED = sorted((REFERENCE / "regime/refused").glob("a*.json"))  # its cases refused
 BRANCH_ANGLES = sorted((REFERENCE / "branches").glob("*/a*.json"))  # as they finish
@@ -106,7 +109,7 @@ def test_each_refused_regime_case_ran_to_the_limit_and_says_why(path):
     assert change > 5e-3 and change == pytest.approx(stated, rel=0.01)
 
 
-@pytest.mark.parametrize("path", STATICS, ids=lambda p: p.stem)
+@pytest.mark.parametrize("path", STATICS + EXTENDED, ids=lambda p: f"{p.parent.name}/{p.stem}")
 def test_each_static_mean_settled(path):
     d = _load(path)
     tol = d.get("settling_tolerance") or SETTLING_TOL
