@@ -526,7 +526,7 @@ def test_the_front_page_reads_like_the_paper(built, tmp_path):
     )
     figures = re.findall(r"<figure id='([\w-]+)'><img src='data:image/png;base64,", page)
     assert len(figures) == len(pngs) + 1  # every figure of the build, and the verification's
-    captions = re.findall(r"<figcaption><b>([^<]+)\.</b> ([^<]+)</figcaption>", page)
+    captions = re.findall(r"<figcaption><b>([^<]+)\.</b> (.+?)</figcaption>", page)
     assert len(captions) == len(figures) and all(len(c) > 40 for _, c in captions)
     assert len({c for _, c in captions}) == len(captions), "each figure its own caption"
     links = set(re.findall(r"<a href='#([\w-]+)'>", page))
@@ -546,6 +546,7 @@ def test_the_front_page_reads_like_the_paper(built, tmp_path):
     reader = Text()
     reader.feed(page)
     assert PS in reader.text and SECOND_SET in reader.text
+    assert "`" not in reader.text, "raw markup: a literal shows as <code>, not as backticks"
     if CHROMIUM is None:
         pytest.skip("Chromium is not installed (apt-get install chromium): no screenshot")
     shot = tmp_path / "front_page.png"

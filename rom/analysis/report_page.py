@@ -200,6 +200,13 @@ def _table_html(
     return frame.to_html(index=False, float_format=lambda v: f"{v:.4g}", na_rep="–") + note
 
 
+def _inline(text: str) -> str:
+    """A caption as HTML: escaped, its reStructuredText/Markdown literals (``x`` or `x`, as
+    the captions files write them) as <code>, never as raw backticks."""
+    escaped = html.escape(text)
+    return re.sub(r"``?([^`]+?)``?", r"<code>\1</code>", escaped)
+
+
 def _relative(target: Path, page: Path | None) -> str | None:
     """The address of ``target`` from the page's folder (None without a page)."""
     if page is None:
@@ -243,13 +250,13 @@ def front_page(
         for f in s.figures:
             part.append(
                 f"<figure id='{f.anchor}'><img src='{_png(f.png)}' alt='{html.escape(f.title)}'>"
-                f"<figcaption><b>{html.escape(f.title)}.</b> {html.escape(f.caption)}"
+                f"<figcaption><b>{html.escape(f.title)}.</b> {_inline(f.caption)}"
                 "</figcaption></figure>"
             )
         for t in s.tables:
             part.append(
                 f"<h3 id='{t.anchor}'>{html.escape(t.title)}</h3>"
-                f"<p class='note'>{html.escape(t.caption)}</p>"
+                f"<p class='note'>{_inline(t.caption)}</p>"
                 f"{_table_html(t.csv, link=_relative(t.csv, page))}"
             )
         body.append("".join(part))
