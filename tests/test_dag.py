@@ -526,7 +526,7 @@ def test_the_front_page_reads_like_the_paper(built, tmp_path):
     )
     figures = re.findall(r"<figure id='([\w-]+)'><img src='data:image/png;base64,", page)
     assert len(figures) == len(pngs) + 1  # every figure of the build, and the verification's
-    captions = re.findall(r"<figcaption><b>([^<]+)\.</b> (.+?)</figcaption>", page)
+    captions = re.findall(r"<figcaption><b>([^<]+)\.</b> (.+?)</figcaption>", page, re.S)
     assert len(captions) == len(figures) and all(len(c) > 40 for _, c in captions)
     assert len({c for _, c in captions}) == len(captions), "each figure its own caption"
     links = set(re.findall(r"<a href='#([\w-]+)'>", page))
