@@ -50,19 +50,24 @@ def resolve_polar_paths(
     import yaml
 
     base = Path(base).resolve()
+    given_sets = []  # each config file's polar sets, read once: (its folder, its sets)
+    for f in configfiles:
+        try:
+            sets = (yaml.safe_load(Path(f).read_text()) or {}).get("polar_sets") or {}
+        except (OSError, yaml.YAMLError, AttributeError):
+            continue
+        given_sets.append((Path(f).resolve().parent, sets))
     folder_of: dict[str, Path] = {}
     for name, spec in config.get("polar_sets", {}).items():
-        given = spec.get("path") if isinstance(spec, dict) else None
+        given = spec.get("path")
         if spec.get("source") != "file" or not isinstance(given, str) or Path(given).is_absolute():
             continue
-        folders = []
-        for f in configfiles:  # the last file that sets the path is the one it came from
-            try:
-                sets = (yaml.safe_load(Path(f).read_text()) or {}).get("polar_sets") or {}
-            except (OSError, yaml.YAMLError, AttributeError):
-                continue
-            if isinstance(sets.get(name), dict) and sets[name].get("path") == given:
-                folders.append(Path(f).resolve().parent)
+        # the last file that sets the path is the one it came from
+        folders = [
+            folder
+            for folder, sets in given_sets
+            if isinstance(sets.get(name), dict) and sets[name].get("path") == given
+        ]
         if not folders or folders[-1] == base:
             continue
         folder_of[name] = folders[-1]

@@ -205,11 +205,10 @@ def main(argv: list[str] | None = None) -> int:
         print(text[-3000:], file=sys.stderr)
         return 2
     config = yaml.safe_load((ROOT / "config/config.yaml").read_text())
-    for i, a in enumerate(rest):  # a --configfile on top, as Snakemake merges it (one level)
-        if a in ("--configfile", "--configfiles") and i + 1 < len(rest):
-            extra = yaml.safe_load(Path(rest[i + 1]).read_text()) or {}
-            for k, v in extra.items():
-                config[k] = {**config[k], **v} if isinstance(v, dict) and k in config else v
+    for path in config_files(rest):  # each --configfile on top, as Snakemake merges it
+        extra = yaml.safe_load(Path(path).read_text()) or {}
+        for k, v in extra.items():
+            config[k] = {**config[k], **v} if isinstance(v, dict) and k in config else v
     jobs = parse(text)
     estimate(jobs, config)
     md = report(jobs, rest)
