@@ -26,7 +26,7 @@ from .directories import MANIFEST, START_FIELDS
 from .foam import time_directories
 from .forces import solver_runs
 from .guards import DIVERGED
-from .resume import RESUME_FIELDS, complete_time
+from .resume import RESUME_FIELDS, complete_time, latest_resumable_time
 from .specs import CaseError
 
 # the first line of a packed solver log (not "# ...": that line is a run's command)
@@ -55,8 +55,12 @@ def _case_members(case: Path, start_state: bool = False) -> list[tuple[Path, str
                 f"{case}: decomposed, its latest time ({ahead[0][0]:g}) in processor* only; "
                 "fix: run reconstructPar -latestTime in it before packing"
             )
-    # the latest complete time (0 where the run has not begun) is all a resume reads; a case
-    # that diverged keeps none: its record refuses a rerun at once (run_case)
+    # the time a resume starts from (0 where the run has not begun) is all it reads: of a case,
+    # the latest its force record reaches too (a later one a resume sets aside); a case that
+    # diverged keeps none: its record refuses a rerun at once (run_case)
+    if not start_state:
+        resume = latest_resumable_time(case)
+        complete = [(t, d) for t, d in complete if t <= resume]
     times = [d for _, d in complete[-1:]] if not (case / DIVERGED).exists() else []
     if start_state:
         if not times or times[0].name == "0":

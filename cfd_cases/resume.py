@@ -11,20 +11,32 @@ from foamlib import FoamFile
 
 from .foam import time_directories
 
-__all__ = ["RESUME_FIELDS", "complete_time", "set_aside_incomplete_times", "next_scheduled_write"]
+__all__ = [
+    "RESUME_FIELDS",
+    "complete_time",
+    "latest_resumable_time",
+    "set_aside_incomplete_times",
+    "next_scheduled_write",
+]
 
 # OpenFOAM ends every file it writes with this line: a file without it was cut short
 _FOOTER = b"// ************************************************************************* //"
 
 
-# what every written time of the project's cases holds, and so what a resume reads of one (a
-# moving mesh adds polyMesh/points); a checkpoint packs these (cfd_cases.checkpoint)
+# what every written time of the project's cases holds, and so what a resume reads of one; a
+# checkpoint packs these (cfd_cases.checkpoint)
 RESUME_FIELDS = ("U", "p", "phi", "k", "omega", "nut", "uniform/time")
+# and a moving mesh's: its points, and the face velocity its flux correction reads (resumed
+# without it, a tiny plunge ended 1.6e-4 off in C_L, against 1e-7 with it)
+MOVING_MESH_FIELDS = ("Uf", "polyMesh/points")
 
 
 def complete_time(time_dir: Path, fields: tuple[str, ...] = RESUME_FIELDS) -> bool:
     """Whether OpenFOAM finished writing ``time_dir``: its ``fields`` (by default all a resume
-    reads) are there and every file in it ends with OpenFOAM's closing line."""
+    reads, with :data:`MOVING_MESH_FIELDS` in a case with a moving mesh) are there and every
+    file in it ends with OpenFOAM's closing line."""
+    if fields == RESUME_FIELDS and (time_dir.parent / "constant" / "dynamicMeshDict").is_file():
+        fields = RESUME_FIELDS + MOVING_MESH_FIELDS
     if not all((time_dir / name).is_file() for name in fields):
         return False
     for f in (p for p in time_dir.rglob("*") if p.is_file()):
@@ -45,24 +57,33 @@ def _record_end(case: Path) -> float:
         return math.inf
 
 
-def set_aside_incomplete_times(case: Path) -> list[Path]:
-    """Rename the latest written times that a killed run left half-written (``5.5`` →
-    ``5.5.incomplete``), so that the resumed run starts from the last complete one; kept, not
-    deleted. Returns the new names.
+def latest_resumable_time(case: Path, fields: tuple[str, ...] = RESUME_FIELDS) -> float:
+    """The latest written time a resume of ``case`` starts from: complete (:func:`complete_time`
+    with ``fields``) and reached by the force record, or 0.
 
-    Half-written too: a time beyond the force record.  The solver writes a step's fields before
-    its function objects record that step's forces (at the top of the next step), so a kill in
-    between leaves a complete time the record does not reach; resumed from it, the record would
-    lack that step."""
-    moved = []
+    The solver writes a step's fields before its function objects record that step's forces (at
+    the top of the next step), so a kill in between leaves a complete time the record does not
+    reach; resumed from it, the record would lack that step."""
     recorded = None
     for t, d in reversed(time_directories(case)):
         if t == 0:
             break
-        if complete_time(d):
+        if complete_time(d, fields):
             recorded = _record_end(case) if recorded is None else recorded
             if t <= recorded * (1 + 1e-9) + 1e-9:
-                break
+                return t
+    return 0.0
+
+
+def set_aside_incomplete_times(case: Path) -> list[Path]:
+    """Rename the written times after :func:`latest_resumable_time` that a killed run left
+    half-written or unrecorded (``5.5`` → ``5.5.incomplete``), so that the resumed run starts
+    from the last complete one; kept, not deleted. Returns the new names."""
+    moved = []
+    resume = latest_resumable_time(case)
+    for t, d in reversed(time_directories(case)):
+        if t <= resume:
+            break
         target = d.with_name(d.name + ".incomplete")
         n = 1
         while target.exists():

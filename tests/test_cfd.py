@@ -29,7 +29,7 @@ from cfd_cases.geometry import GeometryError, naca4
 from cfd_cases.guards import CaseDiverged
 from cfd_cases.mesh import LEVELS, cell_count
 from cfd_cases.periodicity import plunge_summary
-from cfd_cases.resume import complete_time
+from cfd_cases.resume import complete_time, latest_resumable_time
 from cfd_cases.run import CaseInterrupted, openfoam_available, run_case
 from cfd_cases.specs import CaseError, Flow, PlungeCase, StaticCase
 from cfd_cases.wall import WallResolution, wall_y_plus
@@ -434,34 +434,63 @@ def _tiny_plunge(tmp_path: Path, cycles: int, *names: str):
     cases = [write_case(spec, tmp_path / name) for name in names]
     for case in cases:
         initialize_from(case, static)
+        _solved_exactly(case)
     return spec, cases
+
+
+# each linear solve of a step to this absolute residual, none stopped early by a relative one
+EXACT_SOLVES = 1e-12
+
+
+def _solved_exactly(case: Path) -> None:
+    """Every linear solve of ``case`` to :data:`EXACT_SOLVES` with no relative tolerance.
+
+    The product's solves stop at 1 % (pFinal) to 10 % (U, k, ω) of a step's initial residual:
+    a state that differs in its 10th digit can take one iteration more or fewer and land up
+    to 1e-4 away in a coefficient, and a resume's state is such a state.  Solved exactly, a
+    step is a function of the state it starts from, which a resume restores to 10 digits."""
+    from foamlib import FoamFile
+
+    solution = FoamFile(case / "system" / "fvSolution")
+    for name in list(solution["solvers"]):
+        solution["solvers", name, "tolerance"] = EXACT_SOLVES
+        solution["solvers", name, "relTol"] = 0
 
 
 def _same_forces_as(whole: Path, cut: Path) -> None:
     """Assert that a run stopped and resumed ends with the forces of a run never stopped.
 
-    Both runs go through states equal to the 10 digits a time is written with; from there the
-    linear solvers (p to 1e-7, U, k, ω to 1e-8) leave each within ~1e-6 of the exact discrete
-    solution in a coefficient.  A resume from a wrong time or a lost field is off by > 1e-3.
+    Each step solved exactly (:func:`_solved_exactly`), a resumed run is a deterministic
+    function of the time it resumes from: on the tiny plunge it stays within 5e-7 of the run
+    never stopped in either coefficient, the same with fields written to 10 digits or to 16
+    (so not their rounding: what a restart rebuilds rather than reads; the first step after
+    it differs by 3e-8).  A resume from a wrong time or with a lost field is off by more than
+    1e-3; 1e-5 lies between, 20× above the one and 100× below the other.
     """
     a, b = read_force_coefficients(whole), read_force_coefficients(cut)
     assert np.allclose(a["Time"], b["Time"], rtol=0, atol=1e-9)
     for c in ("Cl", "Cd"):
-        assert np.abs(a[c].to_numpy() - b[c].to_numpy()).max() < 1e-5, c
+        diff = np.abs(a[c].to_numpy() - b[c].to_numpy())
+        assert diff.max() < 1e-5, c
 
 
 def test_a_time_the_force_record_does_not_reach_is_set_aside_for_the_resume(tmp_path):
     """A solver writes a step's fields before it records the step's forces (at the top of the
     next step): killed in between, it leaves a complete time beyond the record.  Resumed from
     there, the merged record would lack that step (a record of 39 steps against 40); the time is
-    set aside (kept), and the resume starts from the last time the record reaches."""
+    set aside (kept), and the resume starts from the last time the record reaches, which is
+    also the time a checkpoint packs (packing time 2 alone, the resume would find nothing)."""
+    from cfd_cases.checkpoint import pack
     from cfd_cases.resume import set_aside_incomplete_times
 
     for t in ("0", "1", "2"):
         _written_time(tmp_path / t)
+    (tmp_path / "case.json").write_text("{}")
     record = tmp_path / "postProcessing" / "forceCoeffs1" / "0" / "coefficient.dat"
     steps = np.arange(1, 8) * 0.25  # to t = 1.75: time 2's step was not recorded
     _coeff_file(record, ["Time", "Cd", "Cl"], steps, [0.1 + 0 * steps, 0.5 + 0 * steps])
+    packed = pack([tmp_path], tmp_path.parent / "packed.tar.xz", base=tmp_path.parent)
+    assert packed["cases"] == [{"case": tmp_path.name, "time": 1.0, "as": "resumable"}]
     assert set_aside_incomplete_times(tmp_path) == [tmp_path / "2.incomplete"]
     assert [t for t, _ in time_directories(tmp_path)] == [0, 1]
     _coeff_file(record, ["Time", "Cd", "Cl"], [*steps, 2.0], [[0.1] * 8, [0.5] * 8])
@@ -509,7 +538,7 @@ def test_a_case_packed_mid_way_resumes_on_another_machine_with_the_same_result(t
     with pytest.raises(CaseInterrupted):
         run_case(cut)
     killer.join()
-    latest = [t for t, d in time_directories(cut) if complete_time(d)][-1]
+    latest = latest_resumable_time(cut)  # what the resume starts from, and so what is packed
     assert 0 < latest < end_time(cut), "killed mid-way"
     before = solver_times(cut)
     (tmp_path / "branch").mkdir()
