@@ -42,7 +42,6 @@ needs_of = pytest.mark.skipif(
 )
 
 
-
 def _patch(monkeypatch, name, value):
     """Replace ``name`` in every module of the campaign that uses it (static, branch, plunge)."""
     from cfd_cases import branch, campaign, plunge, static
@@ -51,6 +50,7 @@ def _patch(monkeypatch, name, value):
     assert found, name
     for module in found:
         monkeypatch.setattr(module, name, value)
+
 
 def test_naca_geometry():
     up, lo = naca4("NACA 0012", 101)
