@@ -6,7 +6,8 @@
         [--cycles 8] [--max-cycles 16] [--steps-per-cycle 430] [--time-scheme Euler]
         [--stationary-tolerance 0.02]
     python -m cfd_cases sweep --alphas-deg 14 15 16 --start CASE --root DIR [--summaries DIR]
-        [--level coarse] [--urans-time 120] [--urans-dt 0.01]
+        [--level coarse] [--urans-time 120] [--urans-dt 0.01] [--mean-uncertainty 0.005]
+        [--urans-max-time 240]
     python -m cfd_cases y-plus --case DIR [--time T] [--patch airfoil]
     python -m cfd_cases assess --case DIR [--tolerance T] [--stationary-tolerance 0.02]
     python -m cfd_cases save (--case DIR | --under DIR) [--timeout 600]
@@ -230,6 +231,8 @@ def main(argv: list[str] | None = None) -> int:
                 urans=args.urans,
                 outer_correctors=args.outer_correctors,
                 start_from=args.start_from,
+                mean_uncertainty=args.mean_uncertainty,
+                urans_max_time=args.urans_max_time,
             )
         elif args.cmd == "sweep":
             out = run_sweep(
@@ -245,6 +248,8 @@ def main(argv: list[str] | None = None) -> int:
                 urans_dt=args.urans_dt,
                 processes=args.processes,
                 outer_correctors=args.outer_correctors,
+                mean_uncertainty=args.mean_uncertainty,
+                urans_max_time=args.urans_max_time,
             )
         elif args.cmd == "plunge":
             out = run_plunge(
@@ -304,7 +309,25 @@ def _static_options(p: argparse.ArgumentParser) -> None:
     p.add_argument("--reynolds", type=float, default=5e5)
     p.add_argument("--airfoil", default="NACA 0012")
     p.add_argument("--iterations", type=int, default=STEADY_ITERATIONS)
-    p.add_argument("--urans-time", type=float, default=URANS_TIME)
+    p.add_argument(
+        "--urans-time",
+        type=float,
+        default=URANS_TIME,
+        help="length of a static URANS run (c/U); with --mean-uncertainty its shortest",
+    )
+    p.add_argument(
+        "--urans-max-time",
+        type=float,
+        default=None,
+        help="the longest a static URANS is run on to (default: twice --urans-time)",
+    )
+    p.add_argument(
+        "--mean-uncertainty",
+        type=float,
+        default=None,
+        help="run a static URANS on until the standard uncertainty of its mean C_L "
+        "(the polar's cl_std) is at most this",
+    )
     p.add_argument("--urans-dt", type=float, default=URANS_DT)
     p.add_argument("--processes", type=int, default=1)
     p.add_argument(

@@ -51,6 +51,10 @@ def run_sweep(
     keys = ("reynolds", "airfoil", "iterations", "urans_time", "urans_dt", "tol")
     keys += ("outer_correctors",)
     asked = {"level": level, **{k: static_kw.get(k, defaults[k].default) for k in keys}}
+    # the window's settings where given (a summary from before they existed had neither)
+    for k in ("mean_uncertainty", "urans_max_time"):
+        if static_kw.get(k) is not None:
+            asked[k] = static_kw[k]
     done = []
     for a in alphas_deg:
         path = branch_summary_path(out_dir, a) if out_dir is not None else None

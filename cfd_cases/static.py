@@ -6,7 +6,12 @@ finished URANS angle), its settled mean taken; the summary a static angle leaves
 from __future__ import annotations
 
 import sys
+from dataclasses import dataclass
 from pathlib import Path
+
+import pandas as pd
+
+from rom.records import correlation_time, mean_standard_error
 
 from .acceptance import NotSettled, UnresolvedLift, static_summary, urans_static_summary
 from .campaign import (
@@ -43,6 +48,8 @@ def run_static(
     outer_correctors: int = StaticCase.outer_correctors,
     start_from: Path | str | None = None,
     branch_from: Path | str | None = None,
+    mean_uncertainty: float | None = None,
+    urans_max_time: float | None = None,
 ) -> dict:
     """Run (or resume) one static angle; return its summary.
 
@@ -50,10 +57,14 @@ def run_static(
     diverge, and always with ``urans`` (past stall: a steady RANS solution that settles there
     is one separated state, not the mean of the unsteady flow).  URANS runs ``urans_time``; a
     mean that has not settled then is run on, by half that length at a time, up to twice
-    ``urans_time`` before the angle is refused.  The URANS takes ``outer_correctors`` PIMPLE
-    iterations per step (default 2); a record whose lift jumps at the step scale is rerun with
-    the plunging cases' 10.  Asking for 10 at once skips the 2-iteration attempt where it is
-    known to burst; the 10-iteration case is the same either way.
+    ``urans_time`` (or ``urans_max_time``) before the angle is refused.  With
+    ``mean_uncertainty`` the window ends by the mean's own error instead (:class:`UransWindow`):
+    a settled mean whose standard error is above it is run on the same way until it is not,
+    so that ``urans_time`` is the shortest run, and refused at ``urans_max_time``.  The URANS
+    takes ``outer_correctors`` PIMPLE iterations per step (default 2); a record whose lift
+    jumps at the step scale is rerun with the plunging cases' 10.  Asking for 10 at once skips
+    the 2-iteration attempt where it is known to burst; the 10-iteration case is the same
+    either way.
 
     Where the steady iterations diverge, the URANS starts from ``start_from`` (a finished case
     on the same mesh level, e.g. a converged lower angle) if given, else from the nearest
@@ -71,21 +82,26 @@ def run_static(
                 f"that case first (a finished case on the same mesh level) or drop {name}"
             )
     flow = Flow(airfoil, reynolds, alpha_deg)
-    urans_args = (flow, level, root, urans_time, urans_dt, processes, tol, outer_correctors)
+    window = UransWindow(urans_time, urans_max_time or 2 * urans_time, mean_uncertainty)
+    if not window.shortest <= window.longest:
+        raise ValueError(
+            f"--urans-max-time {window.longest:g} is below --urans-time {urans_time:g}; fix: "
+            "give a maximum at least as long as the first run"
+        )
+    urans_args = (flow, level, root, window, urans_dt, processes, tol, outer_correctors)
     if branch_from is not None:  # one branch: no steady iterations, from the neighbour's state
         start = Path(branch_from)
         ran: list[Path] = []
         source, df, s, scheme, notes = _urans_retrying(*urans_args, start, ran)
         method = f"transient pimpleFoam URANS, {scheme}" + "".join(f"; {n}" for n in notes)
         method += f"; branch from {start.parent.name}/{start.name}"
-        spectrum = lift_spectrum(df, start=df["Time"].iloc[-1] / 2)
-        return _static_record(alpha_deg, s, method, source, level, reynolds, airfoil, ran, spectrum)
+        out = _static_record(alpha_deg, s, method, source, level, reynolds, airfoil, ran, df)
+        return window.recorded(out)
     steady = write_case(
         StaticCase(flow, level, True, iterations, processes=processes),
         root / f"steady_a{alpha_deg:g}",
     )
     method = "steady simpleFoam"
-    spectrum = None
     ran = [steady]  # the cases behind the result, for its CPU time
     source = steady  # the case whose record gave the mean (a plunge at this angle starts there)
     try:
@@ -113,11 +129,12 @@ def run_static(
         method += "".join(f"; {n}" for n in notes)
         if start is not None and start != steady:
             method += f"; started from {start.name}"
-        spectrum = lift_spectrum(df, start=df["Time"].iloc[-1] / 2)
-    return _static_record(alpha_deg, s, method, source, level, reynolds, airfoil, ran, spectrum)
+        out = _static_record(alpha_deg, s, method, source, level, reynolds, airfoil, ran, df)
+        return window.recorded(out)
+    return _static_record(alpha_deg, s, method, source, level, reynolds, airfoil, ran)
 
 
-def _urans_retrying(flow, level, root, urans_time, urans_dt, processes, tol, outer, start, ran):
+def _urans_retrying(flow, level, root, window, urans_dt, processes, tol, outer, start, ran):
     """The static URANS of an angle, retried as the campaign's policy says: Euler where
     backward diverges; the plunging cases' PIMPLE iterations where the lift jumps at the step
     scale (unconverged iterations), or where Euler diverges too (unconverged iterations that
@@ -130,7 +147,7 @@ def _urans_retrying(flow, level, root, urans_time, urans_dt, processes, tol, out
         ran.append(_urans_dir(root, flow.alpha_deg, scheme, outer))
         try:
             source, df, s = _static_urans(
-                flow, level, root, urans_time, urans_dt, processes, tol, scheme, outer, start
+                flow, level, root, window, urans_dt, processes, tol, scheme, outer, start
             )
             break
         except CaseDiverged as why:
@@ -161,8 +178,9 @@ def _urans_retrying(flow, level, root, urans_time, urans_dt, processes, tol, out
     return source, df, s, scheme, notes
 
 
-def _static_record(alpha_deg, s, method, source, level, reynolds, airfoil, ran, spectrum) -> dict:
-    """The summary of a static angle (:func:`run_static`) from its settled mean ``s``."""
+def _static_record(alpha_deg, s, method, source, level, reynolds, airfoil, ran, df=None) -> dict:
+    """The summary of a static angle (:func:`run_static`) from its settled mean ``s``; of a
+    URANS one (its record ``df``) with the lift spectrum of the record's last half."""
     out = {
         "alpha_deg": alpha_deg,
         "CL": s.CL,
@@ -182,10 +200,16 @@ def _static_record(alpha_deg, s, method, source, level, reynolds, airfoil, ran, 
             **case_times(*ran),
         ),
     }
-    if spectrum is not None:
+    if df is not None:
+        spectrum = lift_spectrum(df, start=df["Time"].iloc[-1] / 2)
         out["shedding_frequency"] = shedding_frequency(spectrum)
-        out["spectrum"] = spectrum.iloc[:200].to_dict(orient="list")
+        out["spectrum"] = _spectrum_record(spectrum)
     return out
+
+
+def _spectrum_record(spectrum) -> dict:
+    """The lowest 200 bins of a lift spectrum, as a summary keeps them."""
+    return spectrum.iloc[:200].to_dict(orient="list")
 
 
 def static_solution(root: Path | str, summary: dict) -> Path:
@@ -225,11 +249,57 @@ def has_solution(case: Path) -> bool:
     return any(t > 0 for t, _ in time_directories(case))
 
 
-def _static_urans(flow, level, root, urans_time, urans_dt, processes, tol, scheme, outer, start):
-    """One static URANS case run to a settled mean: up to two extensions by half its length.
-    A case already run longer (a run-on, or by hand) keeps its length: runs grow, never shrink."""
+# A mean's standard error from one record is trustworthy only where the window spans many
+# correlation times: at 12 it comes out about 20 % low (rom.records.mean_standard_error), and
+# a short record's own estimate of τ is low too (red noise of τ = 2 c/U read 0.8 over 15 c/U)
+MIN_CORRELATION_TIMES = 20
+
+
+@dataclass(frozen=True)
+class UransWindow:
+    """How long a static URANS runs: ``shortest`` first (c/U), then on by half its length at a
+    time, up to ``longest``, while its mean has not settled or, with ``mean_uncertainty``, while
+    the standard error of its mean C_L (the sampling part of the polar point's ``cl_std``,
+    :func:`rom.records.mean_lift_uncertainty`) is above it or its window spans fewer than
+    :data:`MIN_CORRELATION_TIMES` correlation times."""
+
+    shortest: float
+    longest: float
+    mean_uncertainty: float | None = None
+
+    def open(self, df: pd.DataFrame, s) -> str | None:
+        """Why the settled mean ``s`` of record ``df`` does not meet the target yet, else None
+        (no target: never)."""
+        if self.mean_uncertainty is None:
+            return None
+        spectrum = _spectrum_record(lift_spectrum(df, start=df["Time"].iloc[-1] / 2))
+        length = s.window[1] - s.window[0]
+        error = mean_standard_error(spectrum["frequency"], spectrum["amplitude"], length)
+        tau = correlation_time(spectrum["frequency"], spectrum["amplitude"])
+        if error > self.mean_uncertainty:
+            return (
+                f"the mean C_L's standard error {error:.2g} is above the {self.mean_uncertainty:g}"
+            )
+        if length < MIN_CORRELATION_TIMES * tau:
+            return (
+                f"the window ({length:.3g} c/U) spans {length / tau:.3g} correlation times of "
+                f"{tau:.2g} c/U, fewer than the {MIN_CORRELATION_TIMES} its standard error needs"
+            )
+        return None
+
+    def recorded(self, summary: dict) -> dict:
+        """``summary`` with the target it was run to, where it had one."""
+        if self.mean_uncertainty is None:
+            return summary
+        return {**summary, "mean_uncertainty_target": self.mean_uncertainty}
+
+
+def _static_urans(flow, level, root, window, urans_dt, processes, tol, scheme, outer, start):
+    """One static URANS case run to a settled mean (and to ``window``'s uncertainty): extended by
+    half its length at a time up to ``window.longest``.  A case already run longer (a run-on, or
+    by hand) keeps its length: runs grow, never shrink."""
     case_dir = _urans_dir(root, flow.alpha_deg, scheme, outer)
-    end = max(urans_time, written_length(case_dir, "end_time", urans_time))
+    end = max(window.shortest, written_length(case_dir, "end_time", window.shortest))
     while True:
         case = write_case(
             StaticCase(
@@ -251,8 +321,18 @@ def _static_urans(flow, level, root, urans_time, urans_dt, processes, tol, schem
         run_case(case)
         df = read_force_coefficients(case)
         try:
-            return case, df, urans_static_summary(df, tol, str(case))
+            s = urans_static_summary(df, tol, str(case))
         except NotSettled:
-            if end >= 2 * urans_time - 1e-9:
+            if end >= window.longest - 1e-9:
                 raise
-            end = min(1.5 * end, 2 * urans_time)
+            end = min(1.5 * end, window.longest)
+            continue
+        why = window.open(df, s)
+        if why is None:
+            return case, df, s
+        if end >= window.longest - 1e-9:
+            raise NotSettled(
+                f"{case}: after {end:g} c/U {why} asked for (--mean-uncertainty); fix: a "
+                "longer --urans-max-time (the run resumes) or a larger --mean-uncertainty"
+            )
+        end = min(1.5 * end, window.longest)

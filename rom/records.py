@@ -35,6 +35,7 @@ __all__ = [
     "read_result",
     "mean_lift_uncertainty",
     "mean_standard_error",
+    "correlation_time",
 ]
 
 # the summaries written so far carry no version key: they are version 1
@@ -240,10 +241,25 @@ def mean_standard_error(
     comes out about 20 % low).  Periodic shedding adds only its leakage into the lowest bins:
     the error of averaging over a window that is not a whole number of its periods.
     """
+    if not duration > 0:
+        raise ValueError("a duration > 0")
+    s0, _ = _spectral_density_at_zero(frequency, amplitude, bandwidth)
+    return float(np.sqrt(s0 / duration))
+
+
+def correlation_time(frequency, amplitude, bandwidth: float = SE_BANDWIDTH) -> float:
+    """The integrated correlation time τ = S(0)/(2σ²) of a record from its amplitude spectrum,
+    as :func:`mean_standard_error` estimates it: a mean over T is worth T/(2τ) independent
+    samples, and its standard error is trustworthy where T spans many τ."""
+    return _spectral_density_at_zero(frequency, amplitude, bandwidth)[1]
+
+
+def _spectral_density_at_zero(frequency, amplitude, bandwidth: float) -> tuple[float, float]:
+    """S(0) and τ of :func:`mean_standard_error`'s estimate."""
     f = np.asarray(frequency, float)[1:]
     power = np.asarray(amplitude, float)[1:] ** 2
-    if f.size < SE_MIN_BINS or not f[0] > 0 or not duration > 0:
-        raise ValueError("a spectrum of at least two bins above f = 0, and a duration > 0")
+    if f.size < SE_MIN_BINS or not f[0] > 0:
+        raise ValueError("a spectrum of at least two bins above f = 0")
     record = 1.0 / f[0]  # the spectrum's own record length T_s
     peak = f[int(np.argmax(power))]
     below = max(SE_MIN_BINS, int(np.sum(f <= peak / 2)))
@@ -257,4 +273,4 @@ def mean_standard_error(
         if new == bins:
             break
         bins = new
-    return float(np.sqrt(s0 / duration))
+    return s0, tau

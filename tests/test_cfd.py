@@ -1133,9 +1133,73 @@ def test_a_static_urans_run_longer_by_hand_keeps_its_length(tmp_path, monkeypatc
     _patch(monkeypatch, "run_case", fake_run)
     _patch(monkeypatch, "read_force_coefficients", lambda case: steady)
     args = (Flow(alpha_deg=20.0), "tiny", tmp_path)
-    static._static_urans(*args, 240.0, 0.02, 1, 2e-3, "backward", 2, None)
-    static._static_urans(*args, 120.0, 0.02, 1, 2e-3, "backward", 2, None)
+    static._static_urans(
+        *args, static.UransWindow(240.0, 480.0), 0.02, 1, 2e-3, "backward", 2, None
+    )
+    static._static_urans(
+        *args, static.UransWindow(120.0, 240.0), 0.02, 1, 2e-3, "backward", 2, None
+    )
     assert ends == [240.0, 240.0]
+
+
+def test_a_static_urans_window_ends_by_the_mean_s_own_standard_error(tmp_path, monkeypatch):
+    """With ``mean_uncertainty`` a static URANS runs its shortest length, then on by half its
+    length at a time while its mean's standard error is above the target or its window spans
+    too few correlation times for that error to be trusted, and stops at the first length
+    where neither holds; one that cannot get there by the longest is refused, naming the case,
+    the value and the fix.  Without a target: the shortest length, settled.  The lift is
+    shedding plus red noise of correlation time τ = 2 c/U and standard deviation 0.03, whose
+    mean over a window W has the standard error 0.03 √(2τ/W): 0.005 needs W ≥ 144 c/U."""
+    from cfd_cases import static
+
+    t = np.arange(1, 96001) * 0.01
+    rng = np.random.default_rng(7)
+    red, e = np.zeros(len(t)), rng.standard_normal(len(t))
+    for i in range(1, len(t)):  # AR(1): e^(-dt/τ) with τ = 2 c/U
+        red[i] = 0.995 * red[i - 1] + np.sqrt(1 - 0.995**2) * e[i]
+    cl = 0.9 + 0.05 * np.sin(3.3 * t) + 0.03 * red
+    history = pd.DataFrame({"Time": t, "Cl": cl, "Cd": 0.4 + 0 * t})
+    ends = []
+
+    def fake_run(case):
+        text = (case / "system" / "controlDict").read_text()
+        ends.append(float(re.search(r"endTime\s+([\d.eE+-]+);", text).group(1)))
+        (case / "1").mkdir(exist_ok=True)
+
+    _patch(monkeypatch, "run_case", fake_run)
+    _patch(monkeypatch, "read_force_coefficients", lambda case: history[history.Time <= ends[-1]])
+
+    def run(root, window):
+        case, df, summary = static._static_urans(
+            Flow(alpha_deg=20.0), "tiny", root, window, 0.01, 1, 2e-3, "backward", 2, None
+        )
+        return df, summary
+
+    window = static.UransWindow(40.0, 960.0, 0.005)
+    df, summary = run(tmp_path / "a", window)
+    assert ends[0] == 40.0 and np.allclose(np.diff(ends) / ends[:-1], 0.5)  # on by half
+    assert window.open(df, summary) is None  # reached
+    # the window it stopped at holds the 144 c/U the error needs, to the scatter of an error
+    # estimated from one record (± 40 %: a factor 2 in W) and the run-on's step of 1.5
+    assert 144 / 2 <= summary.window[1] - summary.window[0] <= 144 * 2 * 1.5
+    shorter = history[history.Time <= ends[-2]]
+    assert window.open(shorter, static.urans_static_summary(shorter, 2e-3)) is not None
+    record = window.recorded({"CL": summary.CL})
+    assert record == {"CL": summary.CL, "mean_uncertainty_target": 0.005}
+    ends.clear()
+    with pytest.raises(
+        NotSettled,
+        match=r"urans_a20: after 90 c/U the .* asked for "
+        r"\(--mean-uncertainty\); fix: a longer --urans-max-time",
+    ):
+        run(tmp_path / "b", static.UransWindow(40.0, 90.0, 1e-3))  # fmt: skip
+    assert ends == [40.0, 60.0, 90.0]
+    ends.clear()
+    run(tmp_path / "c", static.UransWindow(40.0, 80.0))  # no target: settled is enough
+    assert ends == [40.0]
+    assert static.UransWindow(40.0, 80.0).recorded({"CL": 1.0}) == {"CL": 1.0}
+    with pytest.raises(ValueError, match=r"--urans-max-time 30 is below --urans-time 40"):
+        static.run_static(20.0, tmp_path / "d", "tiny", urans_time=40.0, urans_max_time=30.0)
 
 
 def _frame(t, cl):
