@@ -228,3 +228,25 @@ def test_the_simulation_sees_the_delayed_stall_term(stall_table):
             assert abs(term) > 100 * abs(row["c2_derived"]), (model, curve, motion, term)
             checked.append((model, curve, motion))
     assert len(checked) == 4  # each model on the peak curve, plunging and pitching
+
+
+def test_kirchhoff_separation_inverts_kirchhoff_lift_and_is_what_the_fits_evaluate():
+    """x0 of (5.21) is (4.15) solved for x: the lift at x0(C) is C wherever the flow is not
+    fully separated (√x0 ≥ 0), and a fit's numeric x0 is that expression at its C_L,s."""
+    from pathlib import Path
+
+    from rom.engine.model import kirchhoff_separation
+    from rom.polars.fits import fit_polar
+    from rom.polars.formats import read_polar
+
+    a, c = sp.symbols("alpha C", positive=True)
+    x0 = kirchhoff_separation(a, c)
+    for av, cv in ((0.1, 0.5), (0.2, 1.2), (0.3, 0.9)):  # C/(2π sin α) from 0.48 to 1.0
+        assert abs(float(kirchhoff_lift(a, x0).subs({a: av, c: cv})) - cv) < 1e-14
+    shipped = Path(__file__).resolve().parents[1] / "resources/polars"
+    fit = fit_polar(read_polar(shipped / "naca0012_re700000_sheldahl1981.csv", mirror=True))
+    angles = np.radians(np.linspace(3.0, 20.0, 18))
+    inside = ~fit.x0_flags(angles)
+    numeric = sp.lambdify((a, c), x0, modules="numpy")(angles, fit.cl(angles))
+    assert inside.sum() > 5
+    assert np.allclose(fit.x0(angles)[inside], numeric[inside], rtol=1e-13, atol=0)

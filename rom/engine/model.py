@@ -31,6 +31,7 @@ __all__ = [
     "companion_realization",
     "transfer_function",
     "kirchhoff_lift",
+    "kirchhoff_separation",
     "fully_separated_lift",
     "fully_separated_curve",
     "oye_lift",
@@ -50,6 +51,13 @@ STALL_MODEL_CHOICES = ("none", "kirchhoff", "oye")
 def kirchhoff_lift(alpha: sp.Expr, x: sp.Expr) -> sp.Expr:
     """Kirchhoff's lift (4.15) at separation point x: 2π sin α ((1 + √x)/2)²."""
     return 2 * sp.pi * sp.sin(alpha) * ((1 + sp.sqrt(x)) / 2) ** 2
+
+
+def kirchhoff_separation(alpha: sp.Expr, lift: sp.Expr) -> sp.Expr:
+    """Kirchhoff's separation point x0 of (5.21): (4.15) solved for x at the lift ``lift``,
+    x0 = (2√(C/(2π sin α)) − 1)², the inverse of :func:`kirchhoff_lift` on its branch
+    √x ≥ 0 (C/(2π sin α) ≥ 1/4; below it the flow is fully separated, x0 = 0)."""
+    return (2 * sp.sqrt(lift / (2 * sp.pi * sp.sin(alpha))) - 1) ** 2
 
 
 def fully_separated_lift(alpha: sp.Expr, x0: sp.Expr) -> sp.Expr:

@@ -183,6 +183,7 @@ class PolarFit(_OnThePolar):
                 f"far above 1 (limit {KIRCHHOFF_RATIO_MAX}): Kirchhoff's x0 (5.21) is undefined; "
                 "check the polar's units or leave this angle out of the separation analysis"
             )
+        # (5.21), rom.engine.model.kirchhoff_separation, in terms of the ratio (its limit at 0)
         root = 2 * np.sqrt(ratio) - 1
         return np.clip(np.where(root < 0, 0.0, root**2), 0.0, 1.0)  # √x0 < 0: fully separated
 

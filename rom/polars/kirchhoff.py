@@ -15,9 +15,11 @@ def _kirchhoff_derivative_functions():
     """x0, x0′, x0″ of (5.21) in terms of α, C, C′, C″ (chain rule, derived once by sympy)."""
     import sympy as sp
 
+    from ..engine.model import kirchhoff_separation
+
     al = sp.Symbol("alpha")
     C = sp.Function("C")(al)
-    x0 = (2 * sp.sqrt(C / (2 * sp.pi * sp.sin(al))) - 1) ** 2
+    x0 = kirchhoff_separation(al, C)
     c0, c1, c2 = sp.symbols("c0 c1 c2")
     sub = {sp.Derivative(C, (al, 2)): c2, sp.Derivative(C, al): c1}
     exprs = [x0, sp.diff(x0, al), sp.diff(x0, al, 2)]
