@@ -202,7 +202,7 @@ def test_stall_series_leave_an_error_of_order_three(stall_table):
 def test_the_simulation_sees_the_delayed_stall_term(stall_table):
     """Without the delayed-stall terms (the paper's series on the models' steady curve) the error of
     the lift would be O(ε²): its ε² coefficient is the term itself, far above the fit residual."""
-    from rom.analysis.verification import CURVES, _parameters, _values
+    from rom.analysis.verification import CURVES, _parameters, _values, study_case
     from rom.numerics.evaluate import evaluate
 
     cfg = StudyConfig()
@@ -213,7 +213,8 @@ def test_the_simulation_sees_the_delayed_stall_term(stall_table):
     ):
         opts = DeriveOptions(motion, "convective", "finite", "alpha", stall_model=model)
         params = _parameters(CURVES[curve], "alpha", "finite", "convective", cfg, model)
-        vals = _values(CURVES[curve], "alpha", motion, phase, cfg, 1.0, params)
+        case = study_case(CURVES[curve].alpha_star, motion, phase, 1.0, cfg)
+        vals = _values(CURVES[curve], "alpha", case, cfg, params)
         lift_term = delayed_stall_terms(opts, simplify=False)["lift"]
         term = float(evaluate(lift_term, vals))
         row = s_.loc[(model, curve, motion, "lift")]

@@ -116,10 +116,16 @@ class StudyConfig:
 MOTION_SET = (("plunge", 0.0), ("pitch", 0.0), ("combined", 0.0), ("combined", np.pi / 2))
 
 
-def _amplitudes(motion: str, cfg: StudyConfig) -> tuple[float, float]:
-    return (
-        cfg.A0 if motion in ("pitch", "combined") else 0.0,
-        cfg.H0 if motion in ("plunge", "combined") else 0.0,
+def study_case(alpha_star: float, motion: str, phase: float, eps: float, cfg: StudyConfig) -> Case:
+    """The motion of one study case: the amplitudes of ``cfg`` scaled by ε (those ``motion``
+    moves: pitch, plunge or both), at the frequency ω = 1/ε (k fixed, U = 1/ε)."""
+    return Case(
+        alpha_star,
+        eps * cfg.A0 if motion in ("pitch", "combined") else 0.0,
+        eps * cfg.H0 if motion in ("plunge", "combined") else 0.0,
+        phase,
+        cfg.k,
+        1.0 / eps,
     )
 
 
@@ -143,25 +149,18 @@ def _parameters(
 
 
 def _values(
-    curve: AnalyticCurve,
-    suction: str,
-    motion: str,
-    phase: float,
-    cfg: StudyConfig,
-    eps: float,
-    params: ModelParameters,
+    curve: AnalyticCurve, suction: str, case: Case, cfg: StudyConfig, params: ModelParameters
 ) -> dict[str, object]:
-    A0, H0 = _amplitudes(motion, cfg)
     g = complex(params.transfer.transfer(1j * cfg.k))
     derivatives = {name: list(curve.derivatives(name)) for name in ("C_Ls", "x_0", "k_S")}
     if suction == "constant":
         derivatives["k_S"][:3] = [2 * np.pi, 0.0, 0.0]
     return formula_values(
-        alpha_star=curve.alpha_star,
-        A_alpha=eps * A0,
-        H=eps * H0,
-        k=cfg.k,
-        phi=phase,
+        alpha_star=case.alpha_star,
+        A_alpha=case.A_alpha,
+        H=case.H,
+        k=case.k,
+        phi=case.phase,
         k_hf=params.k_hf,
         k_alphadot=params.k_ad,
         hinge_a=cfg.hinge_a,
@@ -227,8 +226,7 @@ def run_study(
         params = _parameters(curve, suction, tau_v, lift, cfg, stall)
         cases, keys = [], []
         for (motion, phase), e in itertools.product(motions, eps):
-            A0, H0 = _amplitudes(motion, cfg)
-            cases.append(Case(curve.alpha_star, e * A0, e * H0, phase, cfg.k, 1.0 / e))
+            cases.append(study_case(curve.alpha_star, motion, phase, e, cfg))
             keys.append((motion, phase, e))
         sim = simulate_periodic(params, cases)
         print(
@@ -239,7 +237,7 @@ def run_study(
         for i, (motion, phase, e) in enumerate(keys):
             opts = DeriveOptions(motion, lift, tau_v, suction, stall_model=stall)
             derived = derive(opts)
-            vals = _values(curve, suction, motion, phase, cfg, e, params)
+            vals = _values(curve, suction, cases[i], cfg, params)
             for out, mean, steady in (
                 ("lift", sim.CL_mean[i], sim.CL_s[i]),
                 ("drag", sim.CD_mean[i], sim.CD_s[i]),
