@@ -267,7 +267,8 @@ def _periodic_model(fit, kin: Kinematics, settings: ROMSettings, alphas, eps: fl
     the cases (U = 1/ε, b = 1), after refusing an oscillation off the polar or its x0."""
     for alpha in alphas:
         fit.check_range(alpha - kin.a_eff, alpha + kin.a_eff, what="the oscillation α* ± A_eff")
-        fit.x0(np.linspace(alpha - kin.a_eff, alpha + kin.a_eff, 41))  # an undefined x0: now
+    # an undefined x0 anywhere on the oscillations: refused now, every angle's in one call
+    fit.x0(np.linspace(np.subtract(alphas, kin.a_eff), np.add(alphas, kin.a_eff), 41).ravel())
     suction = (
         "alpha"
         if settings.suction == "alpha"

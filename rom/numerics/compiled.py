@@ -167,6 +167,23 @@ def _kinematics(cases: Sequence[Case], theta: np.ndarray):
     return alpha, alphadot, hdot, u_alpha, u_h
 
 
+def _repeated(curve: Callable[[np.ndarray], np.ndarray], size: int = 8):
+    """``curve`` remembering its values at the last ``size`` argument arrays (by value)."""
+    seen: dict[tuple, np.ndarray] = {}
+
+    def remembered(a):
+        a = np.asarray(a, dtype=float)
+        key = (a.shape, a.tobytes())
+        hit = seen.get(key)
+        if hit is None:
+            if len(seen) >= size:
+                seen.pop(next(iter(seen)))
+            hit = seen[key] = np.asarray(curve(a))
+        return hit
+
+    return remembered
+
+
 def _validate(cases: Sequence[Case]) -> None:
     for c in cases:
         for name in ("alpha_star", "A_alpha", "H", "phase", "k", "U"):
@@ -190,6 +207,15 @@ class _Model:
         self.omega = np.array([cs.k * cs.U for cs in cases], dtype=float)
         self.vals = self.c.values(self.U)
         self.nstate = len(self.c.rom.states)
+        self.num = self.c.num  # the compiled ROM on the params' curves
+        self._on_grid: tuple[bytes, tuple] | None = None
+
+    def with_repeated_curves(self) -> None:
+        """Evaluate each curve once per argument array it is called with again (a harmonic
+        balance's sweeps call them at the same motion every sweep): a small cache by value."""
+        self.num = self.num.with_functions(
+            {name: _repeated(f) for name, f in self.num.functions.items()}
+        )
 
     def full_state(self, y: np.ndarray, theta: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """:meth:`states_on_grid` at one phase θ: the full states (n_states, m), u_α, u_h (m,)."""
@@ -199,7 +225,7 @@ class _Model:
     def dy_dtheta(self, theta: float, yflat: np.ndarray) -> np.ndarray:
         y = yflat.reshape(self.na, self.m)
         x, ua, uh = self.full_state(y, theta)
-        dx = self.c.num.rhs(x, ua, uh, self.vals)
+        dx = self.num.rhs(x, ua, uh, self.vals)
         return (dx[self.c.aero] / self.omega).ravel()
 
     @cached_property
@@ -231,7 +257,10 @@ class _Model:
     def states_on_grid(self, theta: np.ndarray, y: np.ndarray):
         """The full states (n_states, m, N) on a θ grid from the aerodynamic states y, shape
         (na, m, N), with the prescribed kinematics, and the inputs u_α, u_h (m, N)."""
-        alpha, alphadot, hdot, ua, uh = _kinematics(self.cases, theta)
+        key = theta.tobytes()
+        if self._on_grid is None or self._on_grid[0] != key:  # the same grid every sweep
+            self._on_grid = (key, _kinematics(self.cases, theta))
+        alpha, alphadot, hdot, ua, uh = self._on_grid[1]
         x = np.zeros((self.nstate, self.m, theta.size))
         x[self.c.aero] = y
         rom = self.c.rom
@@ -248,9 +277,9 @@ class _Model:
         """C_L, C_D, x_s from full states x, shape (n_states, m, N), and inputs (m, N)."""
         vals = self.grid_values
         q = (self.U**2)[:, None]
-        CL = self.c.num.output("lift", x, ua, uh, vals) / q
-        CD = self.c.num.output("drag", x, ua, uh, vals) / q
-        xs = np.broadcast_to(self.c.num.output("separation", x, ua, uh, vals), CL.shape)
+        CL = self.num.output("lift", x, ua, uh, vals) / q
+        CD = self.num.output("drag", x, ua, uh, vals) / q
+        xs = np.broadcast_to(self.num.output("separation", x, ua, uh, vals), CL.shape)
         return CL, CD, np.array(xs)
 
     def steady(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

@@ -44,7 +44,7 @@ def _state_part(model: _Model, theta: np.ndarray, y: np.ndarray) -> np.ndarray:
     """ẏ(y) − M y along the motion: the forcing, plus whatever of the states the constant
     matrix M does not carry (zero for the paper's ROM), shape (na, m, N)."""
     x, ua, uh = model.states_on_grid(theta, y)
-    dx = model.c.num.rhs(x, ua, uh, model.grid_values)[model.c.aero]
+    dx = model.num.rhs(x, ua, uh, model.grid_values)[model.c.aero]
     dx = np.broadcast_to(dx, y.shape)
     return dx - np.einsum("mij,jmn->imn", model.M, y)
 
@@ -81,19 +81,21 @@ def finite_amplitude_periodic(
     if samples < 8 or samples % 2:
         raise ValueError(f"samples = {samples}: give an even number of at least 8")
     model = _Model(params, cases)
+    model.with_repeated_curves()  # every sweep evaluates the curves along the same motion
     theta = np.linspace(0.0, 2 * np.pi, samples, endpoint=False)
     n = np.arange(samples // 2 + 1)
     eye = np.eye(model.na)
-    # (i n ω I − M) per case and harmonic, factorised once
-    lhs = [1j * n[:, None, None] * model.omega[i] * eye - model.M[i][None] for i in range(model.m)]
+    # (i n ω I − M)⁻¹ per case and harmonic, shape (m, harmonics, na, na), inverted once for
+    # every sweep (it does not change), each sweep's solves one batched product
+    resolvent = np.linalg.inv(
+        1j * (model.omega[:, None] * n[None, :])[:, :, None, None] * eye - model.M[:, None]
+    )
     y = np.zeros((model.na, model.m, samples))
     scale = model.scale().reshape(model.na, model.m)[:, :, None]
     change = np.inf
     for _ in range(max_iterations):
-        R = np.fft.rfft(_state_part(model, theta, y), axis=-1)
-        Y = np.empty_like(R)
-        for i in range(model.m):
-            Y[:, i, :] = np.linalg.solve(lhs[i], R[:, i, :].T[:, :, None])[:, :, 0].T
+        R = np.fft.rfft(_state_part(model, theta, y), axis=-1)  # (na, m, harmonics)
+        Y = np.einsum("mhij,jmh->imh", resolvent, R)
         new = np.fft.irfft(Y, n=samples, axis=-1)
         with np.errstate(invalid="ignore", over="ignore"):
             change = float(np.max(np.abs(new - y) / scale))
