@@ -535,6 +535,12 @@ def test_the_front_page_reads_like_the_paper(built, tmp_path):
     assert len(maths) >= 12  # 3 motions x (lift, drag, separation) x suction laws, as derived
     for m in maths:
         ET.fromstring(m)  # well-formed: a browser draws what it can parse
+    # the errata's formulas rendered too: every printed result, and the derivation's beside
+    # each one that is a whole result of its own, (5.13), (5.14), (5.19), (5.20)
+    from rom.analysis.paper import PRINTED
+
+    errata = page[page.index("<h2 id='errata'>") :]
+    assert errata.count('<math display="block">') == len(PRINTED) + 4
     assert page.count("<table") >= 6 and "src='http" not in page and "href='http" not in page
 
     class Text(html.parser.HTMLParser):

@@ -19,6 +19,7 @@ import pandas as pd
 
 from ..engine.derive import eval_srepr
 from .notation import mathml_name
+from .paper import PRINTED
 
 __all__ = [
     "Figure",
@@ -78,10 +79,14 @@ def _character(entity: re.Match) -> str:
 def formula_mathml(srepr: str) -> str:
     """A derived expression (its ``srepr`` from ``derived.json``) as presentation MathML, in
     the paper's notation: C_L,s″ for the second derivative of the steady lift curve at α*."""
+    return expr_mathml(eval_srepr(srepr))
+
+
+def expr_mathml(expr) -> str:
+    """A SymPy expression in the engine's symbols as presentation MathML (paper notation)."""
     import sympy as sp
     from sympy.printing.mathml import mathml
 
-    expr = eval_srepr(srepr)
     names: dict[str, str] = {}
     subs = {}
     for i, sym in enumerate(sorted(expr.free_symbols, key=lambda s: s.name)):
@@ -123,6 +128,38 @@ def formulas_section(records: Sequence[Mapping]) -> str:
                 f"<th>cycle mean minus steady value, O(ε²)</th></tr>{''.join(rows)}</table>"
             )
     return "".join(parts)
+
+
+def printed_against_derived(records: Sequence[Mapping]) -> str:
+    """The paper's printed averaged results (:data:`rom.analysis.paper.PRINTED`) beside the
+    engine's for the same motion and output (the §5 settings, constant k_S), both rendered;
+    a printed part of a result (its added-mass or k_S-derivative part) or a special case is
+    shown with what it is part of, the verdicts being the errata table's below."""
+    derived = {
+        (r["motion"], r["output"]): r["correction_srepr"]
+        for r in records
+        if all(r.get(k) == v for k, v in SHOWN.items())
+        and r.get("stall_model", "none") == "none"
+        and r["suction"] == "constant"
+    }
+    rows = []
+    for eq, f in PRINTED.items():
+        theirs = derived.get((f.motion, f.output)) if f.kind == "mean change" else None
+        if eq == "5.15":  # Garrick's thrust: (5.14) in potential flow, not a result of its own
+            cell = "the potential-flow case of the plunge drag above (errata table)"
+        elif theirs:
+            cell = f"<div class='formula'>{formula_mathml(theirs)}</div>"
+        else:
+            cell = html.escape(f"{f.kind} of the {f.motion} {f.output} result (errata table)")
+        rows.append(
+            f"<tr><td>({eq})</td><td>{html.escape(f.motion)}, {html.escape(f.output)}</td>"
+            f"<td><div class='formula'>{expr_mathml(f.expr)}</div>"
+            f"<div class='reading'>{html.escape(f.reading)}</div></td><td>{cell}</td></tr>"
+        )
+    return (
+        "<table class='formulas'><tr><th>eq.</th><th>motion, output</th><th>printed</th>"
+        f"<th>derived (the engine)</th></tr>{''.join(rows)}</table>"
+    )
 
 
 def _png(path: Path) -> str:

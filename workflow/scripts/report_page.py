@@ -9,7 +9,14 @@ import markdown
 import yaml
 from common import logged
 
-from rom.analysis.report_page import Figure, Section, Table, formulas_section, front_page
+from rom.analysis.report_page import (
+    Figure,
+    Section,
+    Table,
+    formulas_section,
+    front_page,
+    printed_against_derived,
+)
 from rom.figures import URANS_FIGURES, theory_ids
 
 with logged(snakemake.log[0]):
@@ -108,6 +115,7 @@ with logged(snakemake.log[0]):
         )
     )
     errata = markdown.markdown(Path(inp.errata).read_text(), extensions=["tables"])
+    errata = printed_against_derived(records) + errata
     sections.append(Section("errata", "Errata of the printed paper", html_body=errata))
     page = front_page(
         "Geometric-control averaging of an oscillating wing",
