@@ -12,6 +12,7 @@ case resumes from it (:mod:`cfd_cases.resume`).
 from __future__ import annotations
 
 import json
+import os
 import re
 import shutil
 import signal
@@ -124,6 +125,17 @@ def _run(
                 signal.signal(signal.SIGTERM, previous)
 
 
+def _slurm_slots(nproc: int) -> list[str]:
+    """mpirun's options inside a Slurm job that holds ``nproc`` CPUs for its one task (how a
+    Snakemake job with that many threads is submitted): Open MPI counts the allocation's tasks
+    as its slots, one, and refuses a second rank; the ranks may share the task's CPUs, which
+    are theirs.  Nothing outside Slurm, or where the task holds fewer CPUs (a real lack)."""
+    cpus = os.environ.get("SLURM_CPUS_PER_TASK", "")
+    if os.environ.get("SLURM_JOB_ID") and cpus.isdigit() and int(cpus) >= nproc:
+        return ["--oversubscribe"]
+    return []
+
+
 def _on_sigterm_interrupt():
     """Make SIGTERM (how Snakemake and schedulers stop a job) interrupt like Ctrl-C, so the
     solver is stopped too instead of running on as an orphan; returns the old handler."""
@@ -219,7 +231,7 @@ def run_case(
             p = _run(["decomposePar", "-force"], case, logs / "decomposePar.log", timeout)
             if p.returncode != 0:
                 raise CaseDiverged(f"{case}: decomposePar failed; see {logs / 'decomposePar.log'}")
-        cmd = ["mpirun", "-np", str(nproc), application, "-parallel"]
+        cmd = ["mpirun", "-np", str(nproc), *_slurm_slots(nproc), application, "-parallel"]
     else:
         cmd = [application]
     cmd += signal_switches(nproc)

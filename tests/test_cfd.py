@@ -1515,3 +1515,18 @@ def test_a_stopped_steady_run_is_not_taken_for_a_diverged_one(tmp_path, monkeypa
         static.run_static(3.0, tmp_path, "tiny")
     assert ran == ["steady_a3"]  # no URANS attempted
     assert not (tmp_path / "urans_a3").exists()
+
+
+def test_mpirun_inside_a_slurm_job_may_use_the_cpus_of_its_one_task(monkeypatch):
+    """Snakemake submits a job of N threads as one Slurm task of N CPUs; Open MPI counts that
+    allocation as one slot and refuses ``mpirun -np N``.  Inside such a job (and only where the
+    task holds N CPUs) the ranks are let share them; outside Slurm nothing changes."""
+    from cfd_cases.run import _slurm_slots
+
+    for name in ("SLURM_JOB_ID", "SLURM_CPUS_PER_TASK"):
+        monkeypatch.delenv(name, raising=False)
+    assert _slurm_slots(2) == []
+    monkeypatch.setenv("SLURM_JOB_ID", "7")
+    monkeypatch.setenv("SLURM_CPUS_PER_TASK", "2")
+    assert _slurm_slots(2) == ["--oversubscribe"]
+    assert _slurm_slots(4) == []  # fewer CPUs than ranks: Open MPI's refusal stands

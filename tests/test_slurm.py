@@ -336,3 +336,64 @@ def test_the_slurm_profile_runs_the_test_workflow_on_a_real_slurm(local_slurm, t
     there = read_fit(project / results / "fit.npz")
     for name in ("cl_spline", "ks_spline"):
         np.testing.assert_array_equal(getattr(there, name).c, getattr(here, name).c)
+
+
+def test_the_slurm_profile_runs_a_tiny_urans_campaign_under_mpi(local_slurm, tmp_path):
+    """The expensive part on the cluster: a static angle and the plunging case started from it
+    (the .test tiny campaign's 2°), each a Slurm job of 2 CPUs in which OpenFOAM runs
+    decomposed under ``mpirun -np 2`` (``cfd.processes: 2``); sacct records each job completed
+    with the 2 CPUs asked for, and the summaries equal those of the same targets run on this
+    machine serially, to what the decomposition may change (below)."""
+    if local_slurm != "accounting":
+        pytest.skip("the jobs' CPUs are read from sacct: run with the accounting database")
+    import json
+
+    project = project_copy(tmp_path / "project")
+    (project / ".test/config/mpi.yaml").write_text("cfd:\n  processes: 2\n")
+    configs = [".test/config/config.yaml", ".test/config/cfd.yaml"]
+    targets = ["cfd/tiny/static/a2.json", "cfd/tiny/plunge/a2.json"]
+    snakemake = str(project / ".venv/bin/snakemake")
+    local = subprocess.run(  # the targets first: --config takes every value after it
+        [snakemake, *(f".test/serial/{t}" for t in targets), "--cores", "2", "--configfile",
+         *configs, "--config", "results_dir=.test/serial"],
+        cwd=project, env=environment(project), capture_output=True, text=True, timeout=600,
+    )  # fmt: skip
+    assert local.returncode == 0, (local.stdout + local.stderr)[-4000:]
+    cmd = [snakemake, "--profile", "workflow/profiles/slurm", "--configfile", *configs,
+           ".test/config/mpi.yaml", *_with_account("rom-test"),
+           "--slurm-init-seconds-before-status-checks", "2", "--seconds-between-status-checks",
+           "2", "--jobs", "2", *(f".test/results/{t}" for t in targets)]  # fmt: skip
+    run = subprocess.run(
+        cmd, cwd=project, env=environment(project), capture_output=True, text=True, timeout=900
+    )
+    log = run.stdout + run.stderr
+    assert run.returncode == 0, log[-4000:]
+    submitted = re.findall(r"submitted with SLURM jobid (\d+)", log)
+    assert len(submitted) == 2, log[-4000:]
+    ask = [_tool("sacct"), "-X", "-n", "-P", "--format=JobIDRaw,State,AllocCPUS"]
+    record = subprocess.run(
+        [*ask, "-j", ",".join(submitted)], capture_output=True, text=True, check=True
+    ).stdout
+    rows = {job: (state, cpus) for job, state, cpus in (r.split("|") for r in record.split())}
+    assert all(rows.get(j) == ("COMPLETED", "2") for j in submitted), (submitted, record)
+    cases = project / ".test/results/cfd/tiny/cases"
+    for solver_log in ("steady_a2/logs/simpleFoam.log", "plunge_a2_k0.5_aeff3/logs/pimpleFoam.log"):
+        text = (cases / solver_log).read_text()
+        assert "# mpirun -np 2" in text and "nProcs : 2" in text, solver_log  # decomposed
+    mpi, serial = (
+        [json.loads((project / d / t).read_text()) for t in targets]
+        for d in (".test/results", ".test/serial")
+    )
+    # the decomposition changes only the linear solvers' path (each processor's own
+    # preconditioner), which every converged step forgets: the steady angle agrees to its
+    # settling tolerance (2e-3, the change its summary allows), the cycle means to the
+    # plunge's periodicity tolerance (5e-3)
+    assert abs(mpi[0]["CL"] - serial[0]["CL"]) < 2e-3 and abs(mpi[0]["CD"] - serial[0]["CD"]) < 2e-3
+    for key in ("CL_mean", "CD_mean"):
+        assert abs(mpi[1][key] - serial[1][key]) < 5e-3, (key, mpi[1][key], serial[1][key])
+    print(
+        {
+            "static": (mpi[0]["CL"], serial[0]["CL"]),
+            "plunge": (mpi[1]["CL_mean"], serial[1]["CL_mean"]),
+        }
+    )
