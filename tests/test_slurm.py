@@ -391,9 +391,3 @@ def test_the_slurm_profile_runs_a_tiny_urans_campaign_under_mpi(local_slurm, tmp
     assert abs(mpi[0]["CL"] - serial[0]["CL"]) < 2e-3 and abs(mpi[0]["CD"] - serial[0]["CD"]) < 2e-3
     for key in ("CL_mean", "CD_mean"):
         assert abs(mpi[1][key] - serial[1][key]) < 5e-3, (key, mpi[1][key], serial[1][key])
-    print(
-        {
-            "static": (mpi[0]["CL"], serial[0]["CL"]),
-            "plunge": (mpi[1]["CL_mean"], serial[1]["CL_mean"]),
-        }
-    )
