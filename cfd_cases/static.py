@@ -260,8 +260,9 @@ class UransWindow:
     """How long a static URANS runs: ``shortest`` first (c/U), then on by half its length at a
     time, up to ``longest``, while its mean has not settled or, with ``mean_uncertainty``, while
     the standard error of its mean C_L (the sampling part of the polar point's ``cl_std``,
-    :func:`rom.records.mean_lift_uncertainty`) is above it or its window spans fewer than
-    :data:`MIN_CORRELATION_TIMES` correlation times."""
+    :func:`rom.records.mean_lift_uncertainty`) is above it, or while its window spans fewer
+    than :data:`MIN_CORRELATION_TIMES` correlation times and the spread of C_L in it (which
+    bounds its mean's error whatever the correlation) is above it too."""
 
     shortest: float
     longest: float
@@ -280,10 +281,13 @@ class UransWindow:
             return (
                 f"the mean C_L's standard error {error:.2g} is above the {self.mean_uncertainty:g}"
             )
-        if length < MIN_CORRELATION_TIMES * tau:
+        # too short a window for its own error estimate: judged by the spread of C_L in it,
+        # which bounds the error of its mean however long the correlation
+        if length < MIN_CORRELATION_TIMES * tau and s.CL_std > self.mean_uncertainty:
             return (
                 f"the window ({length:.3g} c/U) spans {length / tau:.3g} correlation times of "
-                f"{tau:.2g} c/U, fewer than the {MIN_CORRELATION_TIMES} its standard error needs"
+                f"{tau:.2g} c/U, fewer than the {MIN_CORRELATION_TIMES} its standard error "
+                f"needs, and C_L's spread {s.CL_std:.2g} is above the {self.mean_uncertainty:g}"
             )
         return None
 

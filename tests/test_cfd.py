@@ -1197,6 +1197,12 @@ def test_a_static_urans_window_ends_by_the_mean_s_own_standard_error(tmp_path, m
     ends.clear()
     run(tmp_path / "c", static.UransWindow(40.0, 80.0))  # no target: settled is enough
     assert ends == [40.0]
+    # a nearly steady lift (spread 1e-3, correlated over 2 c/U as above): a window too short
+    # for its error estimate is taken at once, its spread bounding its mean's error
+    ends.clear()
+    history["Cl"] = 0.9 + 1e-3 * red
+    run(tmp_path / "e", static.UransWindow(40.0, 960.0, 0.005))
+    assert ends == [40.0]
     assert static.UransWindow(40.0, 80.0).recorded({"CL": 1.0}) == {"CL": 1.0}
     with pytest.raises(ValueError, match=r"--urans-max-time 30 is below --urans-time 40"):
         static.run_static(20.0, tmp_path / "d", "tiny", urans_time=40.0, urans_max_time=30.0)
