@@ -528,6 +528,13 @@ def test_the_front_page_reads_like_the_paper(built, tmp_path):
     assert len(figures) == len(pngs) + 1  # every figure of the build, and the verification's
     captions = re.findall(r"<figcaption><b>([^<]+)\.</b> (.+?)</figcaption>", page, re.S)
     assert len(captions) == len(figures) and all(len(c) > 40 for _, c in captions)
+    # numbered in order, figures and tables each; one title for the page, none repeated
+    numbers = [int(re.match(r"Figure (\d+)\. ", t).group(1)) for t, _ in captions]
+    assert numbers == list(range(1, len(captions) + 1))
+    tables = re.findall(r"<h3 id='[\w-]+'>Table (\d+)\. [A-Z]", page)
+    assert [int(n) for n in tables] == list(range(1, len(tables) + 1)) and len(tables) >= 2
+    assert page.count("<h1>") == 1
+    assert "<th>α* (°)</th>" in page and "<th>alpha_star_deg</th>" not in page  # quantities
     assert len({c for _, c in captions}) == len(captions), "each figure its own caption"
     links = set(re.findall(r"<a href='#([\w-]+)'>", page))
     assert set(figures) | set(sections) <= links

@@ -211,6 +211,33 @@ SHOWN_COLUMNS = {
 }
 SHOWN_COLUMNS["model_ranking_by_regime"] = ("regime", *SHOWN_COLUMNS["model_ranking"])
 
+# what a reader sees above a shown column (the CSV keeps its names): the quantity, its source
+# and its unit
+COLUMN_LABELS = {
+    "alpha_star_deg": "α* (°)",
+    "CL_s_cfd": "C_L,s, URANS",
+    "CL_mean_cfd": "C̄_L, URANS",
+    "dCL_cfd": "ΔC̄_L, URANS",
+    "dCL_theory": "ΔC̄_L, series (5.13)",
+    "dCL_rom": "ΔC̄_L, ROM (4.17)",
+    "dCL_kirchhoff_pchip": "ΔC̄_L, stall-aware ROM",
+    "dCL_kirchhoff_pchip_cv": "ΔC̄_L, stall-aware ROM, τ̂₁ fitted elsewhere",
+    "tau1_hat_cv": "τ̂₁ fitted elsewhere",
+    "dCL_oye_pchip": "ΔC̄_L, Øye",
+    "dCL_hgm_pchip": "ΔC̄_L, HGM",
+    "chi_T_cfd": "χ_T, URANS",
+    "chi_T_theory": "χ_T, series (6.2)",
+    "response_period_cycles": "response period (cycles)",
+    "urans_case": "URANS case",
+    "not_scored_because": "not scored because",
+    "lift_curve": "lift curve",
+    "fitted_to_urans": "fitted to URANS",
+    "rms_dCL": "rms ΔC̄_L error",
+    "max_abs_dCL": "max |ΔC̄_L error|",
+    "sign_agreement": "sign of ΔC̄_L right",
+    "rms_dCD": "rms ΔC̄_D error",
+}
+
 
 def _table_html(
     csv: Path, max_rows: int = 60, max_columns: int = 30, link: str | None = None
@@ -234,6 +261,7 @@ def _table_html(
     note = f"<p class='note'>{'; '.join(cut)}; all in {whole}</p>" if cut else ""
     if link and not cut:
         note = f"<p class='note'>The table as a file: {whole}</p>"
+    frame = frame.rename(columns=COLUMN_LABELS)
     return frame.to_html(index=False, float_format=lambda v: f"{v:.4g}", na_rep="–") + note
 
 
@@ -274,6 +302,7 @@ def front_page(
     whole CSV (relative to the page)."""
     toc = []
     body = []
+    figure_number = table_number = 0
     for s in sections:
         items = [
             f"<li><a href='#{f.anchor}'>{html.escape(f.title)}</a></li>" for f in s.figures
@@ -285,14 +314,16 @@ def front_page(
             part.append(f"<p>{s.intro}</p>")
         part.append(s.html_body)
         for f in s.figures:
+            figure_number += 1
             part.append(
                 f"<figure id='{f.anchor}'><img src='{_png(f.png)}' alt='{html.escape(f.title)}'>"
-                f"<figcaption><b>{html.escape(f.title)}.</b> {_inline(f.caption)}"
-                "</figcaption></figure>"
+                f"<figcaption><b>Figure {figure_number}. {html.escape(f.title)}.</b> "
+                f"{_inline(f.caption)}</figcaption></figure>"
             )
         for t in s.tables:
+            table_number += 1
             part.append(
-                f"<h3 id='{t.anchor}'>{html.escape(t.title)}</h3>"
+                f"<h3 id='{t.anchor}'>Table {table_number}. {html.escape(t.title)}</h3>"
                 f"<p class='note'>{_inline(t.caption)}</p>"
                 f"{_table_html(t.csv, link=_relative(t.csv, page))}"
             )

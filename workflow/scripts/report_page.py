@@ -40,7 +40,7 @@ with logged(snakemake.log[0]):
         return [
             Table(
                 Path(p).stem,
-                Path(p).stem.replace("_", " "),
+                Path(p).stem.replace("_", " ").capitalize(),
                 table_captions[key.get(Path(p).stem, Path(p).stem)],
                 Path(p),
             )
@@ -114,7 +114,11 @@ with logged(snakemake.log[0]):
             tables=tables([inp.verification_table]),
         )
     )
-    errata = markdown.markdown(Path(inp.errata).read_text(), extensions=["tables"])
+    # the file's own title is the section's: not repeated under it
+    text = Path(inp.errata).read_text()
+    if text.startswith("# "):
+        text = text.split("\n", 1)[1]
+    errata = markdown.markdown(text, extensions=["tables"])
     errata = printed_against_derived(records) + errata
     sections.append(Section("errata", "Errata of the printed paper", html_body=errata))
     page = front_page(
