@@ -2,6 +2,7 @@
 code inputs read from the scripts' imports."""
 
 import ast
+import re
 from pathlib import Path
 
 import pytest
@@ -152,3 +153,15 @@ def test_no_module_outgrows_one_responsibility(path):
     does, and give each part its row in docs/architecture.md."""
     lines = len(path.read_text().splitlines())
     assert lines <= 400, f"{path.relative_to(ROOT)}: {lines} lines"
+
+
+def test_symbols_become_numbers_in_one_place():
+    """SymPy's code generation (``lambdify``) is called by ``rom.engine.numeric`` alone: the
+    compiled ROM, a derived formula's value, Kirchhoff's x0, Øye's separated lift and the
+    verification's curves all go through its ``numpy_function``."""
+    callers = sorted(
+        str(p.relative_to(PACKAGE))
+        for p in PACKAGE.rglob("*.py")
+        if re.search(r"\blambdify\(", p.read_text())
+    )
+    assert callers == ["engine/numeric.py"]

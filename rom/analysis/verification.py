@@ -19,6 +19,7 @@ import pandas as pd
 import sympy as sp
 
 from ..engine.derive import DeriveOptions, derive
+from ..engine.numeric import numpy_function
 from ..files import replacing
 from ..numerics.evaluate import evaluate, formula_values
 from ..numerics.problem import Case, ModelParameters
@@ -68,7 +69,7 @@ class AnalyticCurve:
 
     def function(self, which: str):
         expr = {"C_Ls": self.lift, "x_0": self.separation, "k_S": self.suction}[which]
-        return sp.lambdify(_x, expr, modules="numpy")
+        return numpy_function(_x, expr)
 
 
 CURVES = {

@@ -23,6 +23,8 @@ from functools import cached_property, lru_cache
 import numpy as np
 import sympy as sp
 
+from .numeric import numpy_function
+
 __all__ = [
     "ROMOptions",
     "ROM",
@@ -95,7 +97,7 @@ def stall_lift(stall_model: str, alpha: sp.Expr, x: sp.Expr) -> sp.Expr:
 @lru_cache(maxsize=1)
 def _fully_separated_numeric() -> Callable[[np.ndarray, np.ndarray], np.ndarray]:
     a, x = sp.symbols("a x", real=True)
-    return sp.lambdify((a, x), fully_separated_lift(a, x), modules="numpy")
+    return numpy_function((a, x), fully_separated_lift(a, x))
 
 
 def fully_separated_curve(separation_curve: Callable[[np.ndarray], np.ndarray]):

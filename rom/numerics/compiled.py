@@ -1,6 +1,6 @@
-"""The ROM (4.17) compiled for numbers: one ``lambdify`` per structure and constants (the curves
-are call-time arguments, so a new polar costs no new compilation), and the aerodynamic block
-ẏ = M y + r(θ) of a set of cases, vectorised over them.
+"""The ROM (4.17) compiled for numbers: one compilation (:func:`rom.engine.numeric.numpy_function`)
+per structure and constants (the curves are call-time arguments, so a new polar costs no new
+compilation), and the aerodynamic block ẏ = M y + r(θ) of a set of cases, vectorised over them.
 """
 
 from __future__ import annotations
@@ -14,6 +14,7 @@ import numpy as np
 import sympy as sp
 
 from ..engine.model import ROM, SYM, build_rom, fully_separated_curve, kirchhoff_lift
+from ..engine.numeric import numpy_function
 from .problem import Case, ModelParameters
 
 __all__ = ["NumericROM"]
@@ -48,7 +49,6 @@ class NumericROM:
         self._names = tuple(sorted(self.functions))
         curves = [sp.Symbol(name) for name in self._names]
         args = [*self.rom.states, SYM.u_alpha, SYM.u_h, *self.free, *curves]
-        modules = "numpy"
         subs = {k: sp.Float(v) for k, v in self.parameters.items()}
         rhs = (self.rom.f + self.rom.g_alpha * SYM.u_alpha + self.rom.g_h * SYM.u_h).subs(subs)
         outs = {name: expr.subs(subs) for name, expr in self.rom.outputs.items()}
@@ -57,10 +57,8 @@ class NumericROM:
         )
         if missing:
             raise ValueError(f"missing parameter values: {sorted(map(str, missing))}")
-        self._rhs = sp.lambdify(args, list(rhs), modules=modules, cse=True)
-        self._out = {
-            name: sp.lambdify(args, expr, modules=modules, cse=True) for name, expr in outs.items()
-        }
+        self._rhs = numpy_function(args, list(rhs), cse=True)
+        self._out = {name: numpy_function(args, expr, cse=True) for name, expr in outs.items()}
 
     def with_functions(self, functions: Mapping[str, Callable[[np.ndarray], np.ndarray]]):
         """The same compiled model on other curves (the same names): no new compilation."""
@@ -297,9 +295,7 @@ class _Model:
         return cl, cd, x0
 
 
-_KIRCHHOFF_LIFT = sp.lambdify(
-    (SYM.alpha, SYM.x_s), kirchhoff_lift(SYM.alpha, SYM.x_s), modules="numpy"
-)
+_KIRCHHOFF_LIFT = numpy_function((SYM.alpha, SYM.x_s), kirchhoff_lift(SYM.alpha, SYM.x_s))
 
 
 _CACHE: dict[int, _Compiled] = {}

@@ -3,9 +3,10 @@
 The derived corrections are expressions in the kinematics (A_α, H, k, φ), the ROM's constants
 (k_hf, k_α̇, a, μ_v, τ̂'s, G(ik)) and the derivatives at α* of the steady curves (symbols
 ``C_Ls_j``, ``x_0_j``, ``k_S_j``; Øye's fully separated lift ``C_Lfs_j``, a curve of x0, from
-those of x0 unless given).  :func:`evaluate` substitutes numbers (arrays broadcast) via a
-cached ``lambdify``; :func:`formula_values` is the one place where a motion, the ROM's
-constants and a polar's derivatives are bound to the engine's symbols (``SYM``).
+those of x0 unless given).  :func:`evaluate` substitutes numbers (arrays broadcast) through a
+cached :func:`rom.engine.numeric.numpy_function`; :func:`formula_values` is the one place where a
+motion, the ROM's constants and a polar's derivatives are bound to the engine's symbols
+(``SYM``).
 """
 
 from __future__ import annotations
@@ -17,6 +18,7 @@ import numpy as np
 import sympy as sp
 
 from ..engine.model import SYM
+from ..engine.numeric import numpy_function
 from ..engine.stall import fully_separated_derivatives
 
 __all__ = ["evaluate", "formula_values"]
@@ -76,10 +78,9 @@ def _compiled(expr: sp.Expr, names: tuple[str, ...]):
     missing = [x.name for x in syms if x.name not in names]
     if missing:
         raise ValueError(f"no value for {missing} in the derived formula")
-    return sp.lambdify(
+    return numpy_function(
         [sp.Symbol(n) for n in names],
         expr.xreplace({x: sp.Symbol(x.name) for x in syms}),
-        modules="numpy",
     ), tuple(names)
 
 

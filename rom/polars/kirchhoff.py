@@ -16,6 +16,7 @@ def _kirchhoff_derivative_functions():
     import sympy as sp
 
     from ..engine.model import kirchhoff_separation
+    from ..engine.numeric import numpy_function
 
     al = sp.Symbol("alpha")
     C = sp.Function("C")(al)
@@ -24,7 +25,7 @@ def _kirchhoff_derivative_functions():
     sub = {sp.Derivative(C, (al, 2)): c2, sp.Derivative(C, al): c1}
     exprs = [x0, sp.diff(x0, al), sp.diff(x0, al, 2)]
     exprs = [e.subs(sub).subs(C, c0) for e in exprs]
-    return sp.lambdify((al, c0, c1, c2), exprs, modules="numpy")
+    return numpy_function((al, c0, c1, c2), exprs)
 
 
 _KIRCHHOFF_D = None
