@@ -37,6 +37,8 @@ REGIME = sorted((REFERENCE / "regime").glob("a*.json"))  # the regime sweep, as 
 REFUSED = sorted((REFERENCE / "regime/refused").glob("a*.json"))  # its cases refused
 BRANCH_ANGLES = sorted((REFERENCE / "branches").glob("*/a*.json"))  # as they finish
 BRANCH_POLARS = sorted((REFERENCE / "branches").glob("polar_*.csv"))  # a branch once complete
+# the medium mesh's static polar, as its angles finish (its URANS windows ended by their error)
+MEDIUM_STATICS = sorted((ROOT / "cfd_cases/reference/medium/static").glob("a*.json"))
 SETTLING_TOL = inspect.signature(run_static).parameters["tol"].default  # the campaign's own
 
 
@@ -109,11 +111,33 @@ def test_each_refused_regime_case_ran_to_the_limit_and_says_why(path):
     assert change > 5e-3 and change == pytest.approx(stated, rel=0.01)
 
 
-@pytest.mark.parametrize("path", STATICS + EXTENDED, ids=lambda p: f"{p.parent.name}/{p.stem}")
+@pytest.mark.parametrize(
+    "path", STATICS + EXTENDED + MEDIUM_STATICS, ids=lambda p: f"{p.parent.name}/{p.stem}"
+)
 def test_each_static_mean_settled(path):
     d = _load(path)
     tol = d.get("settling_tolerance") or SETTLING_TOL
     assert d["settling_change"] <= tol, f"{path}: unsettled mean"
+
+
+@pytest.mark.parametrize("path", MEDIUM_STATICS, ids=lambda p: f"medium/{p.stem}")
+def test_each_medium_angle_is_on_the_medium_mesh_and_met_its_window_s_target(path):
+    """A medium angle's summary names its mesh, and a URANS one the target its window was run
+    to (cfd_cases.static.UransWindow), which its standard error met, or its C_L's spread where
+    the window spans too few correlation times for that error."""
+    from cfd_cases.static import MIN_CORRELATION_TIMES
+    from rom.records import correlation_time, mean_standard_error
+
+    d = _load(path)
+    assert d["provenance"]["mesh_level"] == "medium"
+    if "spectrum" not in d:
+        assert d["method"] == "steady simpleFoam"
+        return
+    target = d["mean_uncertainty_target"]
+    f, a = d["spectrum"]["frequency"], d["spectrum"]["amplitude"]
+    length = d["window"][1] - d["window"][0]
+    assert mean_standard_error(f, a, length) <= target
+    assert length >= MIN_CORRELATION_TIMES * correlation_time(f, a) or d["CL_std"] <= target
 
 
 def test_the_polar_is_the_static_summaries():
