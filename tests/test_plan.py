@@ -83,6 +83,36 @@ def test_the_report_of_a_run_lists_its_jobs_and_their_cost(tmp_path):
     assert "jobs would run" in md and "| `derive` | 1 |" in md
     assert "Missing output files" in md
     assert (tmp_path / "plan.html").read_text().startswith("<!DOCTYPE html>")
+    # the rule graph: every rule of the run a box, those with jobs to run filled; in the page
+    import xml.etree.ElementTree as ET
+
+    svg = (tmp_path / "rulegraph.svg").read_text()
+    tree = ET.fromstring(svg)
+    ns = "{http://www.w3.org/2000/svg}"
+    groups = list(tree.iter(f"{ns}g"))
+    boxes = {g.find(f"{ns}title").text: g.find(f"{ns}rect").get("fill") for g in groups}
+    assert {"all", "derive", "fit", "polar", "report_page"} <= set(boxes)
+    assert boxes["derive"] != "#ffffff" and boxes["fit"] != "#ffffff"  # all of it would run
+    assert len(list(tree.iter(f"{ns}line"))) >= len(boxes) - 1  # connected
+    assert svg in (tmp_path / "plan.html").read_text() and "rulegraph.svg" in md
+
+
+def test_the_rule_graph_puts_each_rule_below_what_it_reads():
+    """A rule sits in the row of its longest chain of inputs, the ones with jobs filled."""
+    import xml.etree.ElementTree as ET
+
+    names = {0: "all", 1: "fit", 2: "polar", 3: "figure"}
+    edges = [(2, 1), (1, 3), (2, 3), (3, 0), (1, 0)]  # polar → fit → figure → all
+    svg = plan_report.rule_graph_svg(names, edges, running={"figure", "all"})
+    ns = "{http://www.w3.org/2000/svg}"
+    y = {}
+    for g in ET.fromstring(svg).iter(f"{ns}g"):
+        rect = g.find(f"{ns}rect")
+        y[g.find(f"{ns}title").text] = (float(rect.get("y")), rect.get("fill"))
+    assert y["polar"][0] < y["fit"][0] < y["figure"][0] < y["all"][0]
+    assert [y[n][1] == "#ffffff" for n in ("polar", "fit", "figure", "all")] == [
+        True, True, False, False,
+    ]  # fmt: skip
 
 
 @pytest.mark.parametrize("level", ["coarse", "medium"])

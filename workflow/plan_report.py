@@ -3,9 +3,9 @@
     python workflow/plan_report.py [--out results/plan] [SNAKEMAKE ARGUMENTS ...]
 
 Runs Snakemake's dry run with the given arguments (``--configfile my.yaml``, targets, …) and
-writes ``plan.md`` and ``plan.html`` under ``--out``: every job that would run, grouped by
-rule, with Snakemake's reasons (changed parameters, code and input files: what changed since
-the last build) and an estimate of its cost:
+writes ``plan.md``, ``plan.html`` and ``rulegraph.svg`` under ``--out``: every job that would
+run, grouped by rule, with Snakemake's reasons (changed parameters, code and input files: what
+changed since the last build) and an estimate of its cost:
 
 * a job run before: its own last wall time (Snakemake's metadata of its outputs), else the
   median of its rule's recorded jobs, times its threads for the CPU;
@@ -160,6 +160,75 @@ def _why(jobs: list[Job], shown: int = 3) -> str:
     return "; ".join(parts)
 
 
+NODE = re.compile(r'^\s*(\d+)\[label = "([^"]+)"', re.M)
+EDGE = re.compile(r"^\s*(\d+) -> (\d+)", re.M)
+
+
+def rule_graph(args: list[str]) -> tuple[dict[int, str], list[tuple[int, int]]]:
+    """The rules of the run and which feeds which (Snakemake's ``--rulegraph``)."""
+    code, text = dry_run(["--rulegraph", *args])
+    if code:
+        return {}, []
+    return (
+        {int(i): name for i, name in NODE.findall(text)},
+        [(int(a), int(b)) for a, b in EDGE.findall(text)],
+    )
+
+
+def rule_graph_svg(names: dict[int, str], edges: list[tuple[int, int]], running: set[str]) -> str:
+    """The rule graph drawn as SVG, without Graphviz: each rule in the row of its longest chain
+    of inputs, the rules that would run filled; an arrow from a rule to each that reads it."""
+    import html
+
+    inputs = defaultdict(list)
+    for a, b in edges:
+        inputs[b].append(a)
+    row: dict[int, int] = {}
+
+    def depth(n: int, seen: frozenset = frozenset()) -> int:
+        if n not in row:
+            row[n] = 1 + max((depth(m, seen | {n}) for m in inputs[n] if m not in seen), default=-1)
+        return row[n]
+
+    for n in names:
+        depth(n)
+    rows = defaultdict(list)
+    for n in sorted(names, key=lambda n: names[n]):
+        rows[row[n]].append(n)
+    box_h, gap_x, gap_y, char_w = 24, 14, 46, 7.0
+    width = {n: 16 + char_w * len(names[n]) for n in names}
+    where: dict[int, tuple[float, float]] = {}
+    total_w = max(sum(width[n] + gap_x for n in ns) for ns in rows.values()) + gap_x
+    for r, ns in rows.items():
+        x = (total_w - sum(width[n] + gap_x for n in ns) + gap_x) / 2
+        for n in ns:
+            where[n] = (x, 10 + r * (box_h + gap_y))
+            x += width[n] + gap_x
+    height = 20 + (max(rows) + 1) * (box_h + gap_y) - gap_y
+    parts = [
+        f"<svg xmlns='http://www.w3.org/2000/svg' width='{total_w:.0f}' height='{height:.0f}' "
+        "font-family='sans-serif' font-size='11'><defs><marker id='a' viewBox='0 0 8 8' "
+        "refX='8' refY='4' markerWidth='7' markerHeight='7' orient='auto'>"
+        "<path d='M0,0 L8,4 L0,8 z' fill='#888'/></marker></defs>"
+    ]
+    for a, b in edges:
+        (xa, ya), (xb, yb) = where[a], where[b]
+        parts.append(
+            f"<line x1='{xa + width[a] / 2:.1f}' y1='{ya + box_h:.1f}' x2='{xb + width[b] / 2:.1f}'"
+            f" y2='{yb:.1f}' stroke='#888' stroke-width='1.2' marker-end='url(#a)'/>"
+        )
+    for n, name in names.items():
+        x, y = where[n]
+        fill = "#ffd98a" if name in running else "#ffffff"
+        parts.append(
+            f"<g><title>{html.escape(name)}</title><rect x='{x:.1f}' y='{y:.1f}' rx='6' "
+            f"width='{width[n]:.1f}' height='{box_h}' fill='{fill}' stroke='#555'/>"
+            f"<text x='{x + width[n] / 2:.1f}' y='{y + 16:.1f}' text-anchor='middle'>"
+            f"{html.escape(name)}</text></g>"
+        )
+    return "".join(parts) + "</svg>"
+
+
 def report(jobs: list[Job], args: list[str]) -> str:
     by_rule = defaultdict(list)
     for j in jobs:
@@ -213,10 +282,16 @@ def main(argv: list[str] | None = None) -> int:
     estimate(jobs, config)
     md = report(jobs, rest)
     known.out.mkdir(parents=True, exist_ok=True)
+    names, edges = rule_graph(rest)
+    svg = rule_graph_svg(names, edges, {j.rule for j in jobs}) if names else ""
+    if svg:
+        (known.out / "rulegraph.svg").write_text(svg)
+        md += "\n## Rule graph\n\n`rulegraph.svg`: each rule below those it reads; filled, "
+        md += "the rules with jobs to run.\n"
     (known.out / "plan.md").write_text(md)
     import markdown
 
-    body = markdown.markdown(md, extensions=["tables"])
+    body = markdown.markdown(md, extensions=["tables"]) + svg
     (known.out / "plan.html").write_text(
         "<!DOCTYPE html><html lang='en'><head><meta charset='utf-8'><title>Workflow plan"
         "</title><style>body{font-family:sans-serif;max-width:1100px;margin:2em auto}"
