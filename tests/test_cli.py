@@ -93,3 +93,20 @@ def test_fitting_a_polar_loads_no_symbolic_engine_and_no_plotting(tmp_path):
     proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=root)
     assert proc.returncode == 0, proc.stderr
     assert proc.stderr.strip() == ""
+
+
+def test_a_prediction_loads_no_time_integration_and_no_plotting():
+    """`rom averaged` (the series and the finite-amplitude route alike) integrates nothing in
+    time: SciPy's integrators and matplotlib stay unloaded (`rom simulate` loads them)."""
+    code = (
+        "import sys; from rom.cli import main; "
+        "args = ['averaged', '--polar', 'resources/polars/naca0012_re700000_sheldahl1981.csv', "
+        "'--mirror', '--alpha-deg', '10', '--plunge-aeff-deg', '5']; "
+        "main(args); main(args + ['--method', 'finite', '--stall-model', 'kirchhoff']); "
+        "print(','.join(m for m in ('scipy.integrate', 'matplotlib') if m in sys.modules), "
+        "file=sys.stderr)"
+    )
+    root = Path(__file__).resolve().parents[1]
+    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=root)
+    assert proc.returncode == 0, proc.stderr
+    assert proc.stderr.strip() == ""

@@ -13,7 +13,6 @@ from ..kinematics import Kinematics
 from ..numerics.evaluate import evaluate, formula_values
 from ..numerics.finite_amplitude import finite_amplitude_periodic
 from ..numerics.problem import Case, ModelParameters, jones_wagner
-from ..numerics.simulate import simulate_periodic
 from ..parameters import AVERAGING_METHODS, DEFAULT_SUCTION, ROMConstants
 from ..polars.kirchhoff import kirchhoff_derivatives
 
@@ -358,6 +357,10 @@ def simulated(fit, kin: Kinematics, settings: ROMSettings | None = None, eps: fl
         raise ValueError("simulated() takes one mean angle at a time")
     alpha = float(np.radians(kin.alpha_deg))
     params, cases = _periodic_model(fit, kin, settings, [alpha], eps)
+    # time integration (SciPy's integrators) only here: the formulas and the finite route
+    # need none of it, and a prediction loads none of it
+    from ..numerics.simulate import simulate_periodic
+
     means = _case_means(simulate_periodic(params, cases), 0)
     return {
         "alpha_deg": kin.alpha_deg,
