@@ -25,6 +25,10 @@ onstart:
     print(startup_message())
 
 
+onsuccess:
+    record_build_config(GIVEN_CONFIG, R)
+
+
 rule all:
     default_target: True
     input:

@@ -9,7 +9,14 @@ from __future__ import annotations
 
 from pathlib import Path
 
-__all__ = ["yaml_problem", "resolve_polar_paths", "config_files"]
+__all__ = [
+    "yaml_problem",
+    "resolve_polar_paths",
+    "config_files",
+    "BUILD_CONFIG",
+    "record_build_config",
+    "config_changes",
+]
 
 
 def yaml_problem(path: Path | str) -> str | None:
@@ -91,6 +98,39 @@ def config_files(argv: list[str]) -> list[str]:
         elif taking:
             files.append(a)
     return files
+
+
+# the configuration of a results tree's last successful run (the workflow's onsuccess writes
+# it): what a dry-run report compares the current one with
+BUILD_CONFIG = ".build_config.yaml"
+
+
+def record_build_config(config: dict, results_dir: Path | str) -> Path:
+    """Write ``config`` (the merged configuration of a run that succeeded) beside its results."""
+    import yaml
+
+    from .files import write_atomic
+
+    path = Path(results_dir) / BUILD_CONFIG
+    path.parent.mkdir(parents=True, exist_ok=True)
+    write_atomic(path, yaml.safe_dump(config, sort_keys=True))
+    return path
+
+
+def _flat(value, prefix: str = "") -> dict[str, object]:
+    if isinstance(value, dict):
+        out: dict[str, object] = {}
+        for k, v in value.items():
+            out.update(_flat(v, f"{prefix}{k}."))
+        return out
+    return {prefix.rstrip("."): value}
+
+
+def config_changes(old: dict, new: dict) -> list[tuple[str, object, object]]:
+    """The keys (dotted: ``kinematics.k``) whose values differ between two configurations, with
+    the old and the new value (``None`` where a key is absent from one), in key order."""
+    a, b = _flat(old), _flat(new)
+    return [(k, a.get(k), b.get(k)) for k in sorted(a.keys() | b.keys()) if a.get(k) != b.get(k)]
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -497,6 +497,27 @@ def test_a_second_run_at_once_is_refused_with_a_message(project):
     assert "another run of the workflow is going on" in proc.stderr
 
 
+def test_a_build_records_the_config_it_was_given_for_the_next_plan(built):
+    """The workflow's onsuccess writes the configuration the run was given (config.yaml, then
+    the --configfiles) beside its results: what ``make plan`` compares a new one with."""
+    import yaml
+
+    from rom.config_files import BUILD_CONFIG
+
+    results = Path(built["config"]["results_dir"])
+    recorded = yaml.safe_load((results / BUILD_CONFIG).read_text())
+
+    def within(given, record, where=""):  # every value given is recorded (config.yaml's too)
+        if isinstance(given, dict):
+            for k, v in given.items():
+                within(v, record[k], f"{where}.{k}")
+        else:
+            assert record == given, where
+
+    within(built["config"], recorded)
+    assert set(recorded["polar_sets"]) > set(built["config"]["polar_sets"])  # config.yaml's
+
+
 def test_a_caption_change_redoes_the_front_page_only(built):
     project = built["project"]
     jobs = edited(

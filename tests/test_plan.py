@@ -122,3 +122,26 @@ def test_a_finer_mesh_costs_more_in_proportion_to_its_cells(level):
     model = fit_cost_model(ROOT / "cfd_cases/reference")
     ratio = model.plunging(level, 430, 8, 10) / model.plunging("tiny", 430, 8, 10)
     assert ratio == pytest.approx(cell_count(LEVELS[level]) / cell_count(LEVELS["tiny"]))
+
+
+def test_the_plan_names_each_config_key_changed_since_the_last_build(tmp_path):
+    """A successful run records the configuration it was given beside its results (the
+    workflow's onsuccess); the plan compares the configuration it is given with it, key by
+    key, both values shown; without a record it says so."""
+    from rom.config_files import BUILD_CONFIG, config_changes, record_build_config
+
+    assert config_changes({"a": {"b": 1, "c": 2}}, {"a": {"b": 1, "c": 3}, "d": 4}) == [
+        ("a.c", 2, 3),
+        ("d", None, 4),
+    ]
+    results = tmp_path / "results"
+    args = ["--configfile", ".test/config/config.yaml", "--config", f"results_dir={results}"]
+    given = plan_report.given_config(args)
+    assert given["results_dir"] == str(results) and given["kinematics"]["k"] == 0.5
+    assert "No build recorded" in plan_report.changed_since_last_build(given)
+    record_build_config(given, results)
+    assert (results / BUILD_CONFIG).is_file()
+    assert "No config key changed." in plan_report.changed_since_last_build(given)
+    now = plan_report.given_config([*args, "kinematics={k: 1.0, a_eff_deg: 5.0}"])
+    section = plan_report.changed_since_last_build(now)
+    assert "| `kinematics.k` | 0.5 | 1.0 |" in section and section.count("| `") == 1

@@ -12,7 +12,10 @@ changed since the last build) and an estimate of its cost:
 * a CFD job (a static angle, a plunging case): the solver CPU of its settings by the cost model
   fitted to the committed summaries' provenance (cells, steps, PIMPLE iterations → CPU;
   :mod:`cfd_cases.cost`);
-* otherwise: unknown (said so).
+* otherwise: unknown (said so);
+
+and every config key whose value differs from the last successful run's (each run records the
+configuration it was given beside its results, ``rom.config_files.BUILD_CONFIG``).
 
 The exit status: 0 the report is written; with ``--exit-code``, 1 where jobs would run (for a
 CI step that fails on a change that reruns something); 2 the dry run failed (its message
@@ -258,6 +261,53 @@ def report(jobs: list[Job], args: list[str]) -> str:
     return "\n".join(lines) + "\n"
 
 
+def _merge(base: dict, extra: dict) -> dict:
+    """``extra`` on top of ``base``, dictionaries merged key by key (as Snakemake merges
+    config files)."""
+    out = dict(base)
+    for k, v in extra.items():
+        out[k] = _merge(out[k], v) if isinstance(v, dict) and isinstance(out.get(k), dict) else v
+    return out
+
+
+def given_config(args: list[str]) -> dict:
+    """The configuration a run with ``args`` is given: config/config.yaml, each --configfile on
+    top, then each --config KEY=VALUE (a YAML value)."""
+    from rom.config_files import config_files
+
+    config = yaml.safe_load((ROOT / "config/config.yaml").read_text())
+    for path in config_files(args):
+        config = _merge(config, yaml.safe_load(Path(path).read_text()) or {})
+    overrides, taking = {}, False
+    for a in args:
+        if a == "--config":
+            taking = True
+        elif a.startswith("-"):
+            taking = False
+        elif taking and "=" in a:
+            key, value = a.split("=", 1)
+            overrides[key] = yaml.safe_load(value)
+    return _merge(config, overrides)
+
+
+def changed_since_last_build(config: dict) -> str:
+    """The config keys whose values differ from the last successful run's (recorded beside its
+    results, ``rom.config_files.BUILD_CONFIG``), as a section of the plan."""
+    from rom.config_files import BUILD_CONFIG, config_changes
+
+    recorded = ROOT / config.get("results_dir", "results") / BUILD_CONFIG
+    if not recorded.is_file():
+        return "\n## Config since the last build\n\nNo build recorded in this results folder.\n"
+    changes = config_changes(yaml.safe_load(recorded.read_text()) or {}, config)
+    lines = ["", "## Config since the last build", ""]
+    if not changes:
+        lines.append("No config key changed.")
+    else:
+        lines += ["| key | last build | now |", "|---|---|---|"]
+        lines += [f"| `{k}` | {json.dumps(a)} | {json.dumps(b)} |" for k, a, b in changes]
+    return "\n".join(lines) + "\n"
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--out", type=Path, default=ROOT / "results/plan")
@@ -273,14 +323,11 @@ def main(argv: list[str] | None = None) -> int:
     if code:
         print(text[-3000:], file=sys.stderr)
         return 2
-    config = yaml.safe_load((ROOT / "config/config.yaml").read_text())
-    for path in config_files(rest):  # each --configfile on top, as Snakemake merges it
-        extra = yaml.safe_load(Path(path).read_text()) or {}
-        for k, v in extra.items():
-            config[k] = {**config[k], **v} if isinstance(v, dict) and k in config else v
+    config = given_config(rest)
     jobs = parse(text)
     estimate(jobs, config)
     md = report(jobs, rest)
+    md += changed_since_last_build(config)
     known.out.mkdir(parents=True, exist_ok=True)
     names, edges = rule_graph(rest)
     svg = rule_graph_svg(names, edges, {j.rule for j in jobs}) if names else ""
