@@ -35,6 +35,8 @@ STATICS = sorted((REFERENCE / "static").glob("a*.json"))
 EXTENDED = sorted((REFERENCE / "static_extended").glob("a*.json"))
 REGIME = sorted((REFERENCE / "regime").glob("a*.json"))  # the regime sweep, as cases finish
 REFUSED = sorted((REFERENCE / "regime/refused").glob("a*.json"))  # its cases refused
+# the history check: a sweep case's plunge again, from the other static state at its α*
+HISTORY = sorted((REFERENCE / "history").glob("a*.json"))
 BRANCH_ANGLES = sorted((REFERENCE / "branches").glob("*/a*.json"))  # as they finish
 BRANCH_POLARS = sorted((REFERENCE / "branches").glob("polar_*.csv"))  # a branch once complete
 # the medium mesh's static polar, as its angles finish (its URANS windows ended by their error)
@@ -54,7 +56,7 @@ def test_the_reference_holds_the_issue_7_sweep():
 
 
 @pytest.mark.parametrize(
-    "path", PLUNGES + REFINED + REGIME, ids=lambda p: f"{p.parent.name}/{p.stem}"
+    "path", PLUNGES + REFINED + REGIME + HISTORY, ids=lambda p: f"{p.parent.name}/{p.stem}"
 )
 def test_each_plunging_last_cycle_is_periodic_and_resolved_at_the_step_scale(path):
     d = _load(path)
