@@ -81,32 +81,32 @@ def test_parsing_the_command_line_loads_nothing_heavy():
     assert proc.stdout.strip() == ""
 
 
-def test_fitting_a_polar_loads_no_symbolic_engine_and_no_plotting(tmp_path):
+SHIPPED_POLAR = "resources/polars/naca0012_re700000_sheldahl1981.csv"
+
+
+def _loaded_by(calls: list[list[str]], modules: tuple[str, ...]) -> list[str]:
+    """Which of ``modules`` a fresh process has loaded after ``rom`` ran each command line of
+    ``calls`` (from the project's root)."""
     code = (
-        "import sys; from rom.cli import main; "
-        "main(['fit', '--polar', 'resources/polars/naca0012_re700000_sheldahl1981.csv', "
-        "'--mirror']); "
-        "print(','.join(m for m in ('sympy', 'symengine', 'matplotlib') if m in sys.modules), "
-        "file=sys.stderr)"
+        "import sys; from rom.cli import main\n"
+        f"for argv in {calls!r}: main(argv)\n"
+        f"print(','.join(m for m in {modules!r} if m in sys.modules), file=sys.stderr)"
     )
     root = Path(__file__).resolve().parents[1]
     proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=root)
     assert proc.returncode == 0, proc.stderr
-    assert proc.stderr.strip() == ""
+    return [m for m in proc.stderr.strip().split(",") if m]
+
+
+def test_fitting_a_polar_loads_no_symbolic_engine_and_no_plotting():
+    fit = ["fit", "--polar", SHIPPED_POLAR, "--mirror"]
+    assert _loaded_by([fit], ("sympy", "symengine", "matplotlib")) == []
 
 
 def test_a_prediction_loads_no_time_integration_and_no_plotting():
     """`rom averaged` (the series and the finite-amplitude route alike) integrates nothing in
     time: SciPy's integrators and matplotlib stay unloaded (`rom simulate` loads them)."""
-    code = (
-        "import sys; from rom.cli import main; "
-        "args = ['averaged', '--polar', 'resources/polars/naca0012_re700000_sheldahl1981.csv', "
-        "'--mirror', '--alpha-deg', '10', '--plunge-aeff-deg', '5']; "
-        "main(args); main(args + ['--method', 'finite', '--stall-model', 'kirchhoff']); "
-        "print(','.join(m for m in ('scipy.integrate', 'matplotlib') if m in sys.modules), "
-        "file=sys.stderr)"
-    )
-    root = Path(__file__).resolve().parents[1]
-    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=root)
-    assert proc.returncode == 0, proc.stderr
-    assert proc.stderr.strip() == ""
+    series = ["averaged", "--polar", SHIPPED_POLAR, "--mirror", "--alpha-deg", "10"]
+    series += ["--plunge-aeff-deg", "5"]
+    finite = [*series, "--method", "finite", "--stall-model", "kirchhoff"]
+    assert _loaded_by([series, finite], ("scipy.integrate", "matplotlib")) == []
