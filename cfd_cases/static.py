@@ -207,9 +207,12 @@ def _static_record(alpha_deg, s, method, source, level, reynolds, airfoil, ran, 
     return out
 
 
+SUMMARY_BINS = 200  # the lowest bins of a lift spectrum that a summary keeps
+
+
 def _spectrum_record(spectrum) -> dict:
-    """The lowest 200 bins of a lift spectrum, as a summary keeps them."""
-    return spectrum.iloc[:200].to_dict(orient="list")
+    """The lowest :data:`SUMMARY_BINS` bins of a lift spectrum, as a summary keeps them."""
+    return spectrum.iloc[:SUMMARY_BINS].to_dict(orient="list")
 
 
 def static_solution(root: Path | str, summary: dict) -> Path:
@@ -273,17 +276,20 @@ class UransWindow:
         (no target: never)."""
         if self.mean_uncertainty is None:
             return None
-        spectrum = _spectrum_record(lift_spectrum(df, start=df["Time"].iloc[-1] / 2))
+        # the spectrum the summary keeps (its lowest bins of the record's last half)
+        spectrum = lift_spectrum(df, start=df["Time"].iloc[-1] / 2).iloc[:SUMMARY_BINS]
+        f, a = spectrum["frequency"].to_numpy(), spectrum["amplitude"].to_numpy()
         length = s.window[1] - s.window[0]
-        error = mean_standard_error(spectrum["frequency"], spectrum["amplitude"], length)
-        tau = correlation_time(spectrum["frequency"], spectrum["amplitude"])
+        error = mean_standard_error(f, a, length)
         if error > self.mean_uncertainty:
             return (
                 f"the mean C_L's standard error {error:.2g} is above the {self.mean_uncertainty:g}"
             )
-        # too short a window for its own error estimate: judged by the spread of C_L in it,
-        # which bounds the error of its mean however long the correlation
-        if length < MIN_CORRELATION_TIMES * tau and s.CL_std > self.mean_uncertainty:
+        if s.CL_std <= self.mean_uncertainty:
+            return None  # C_L's spread bounds its mean's error however long the correlation
+        # else the error estimate must be one to trust: a window of many correlation times
+        tau = correlation_time(f, a)
+        if length < MIN_CORRELATION_TIMES * tau:
             return (
                 f"the window ({length:.3g} c/U) spans {length / tau:.3g} correlation times of "
                 f"{tau:.2g} c/U, fewer than the {MIN_CORRELATION_TIMES} its standard error "

@@ -16,6 +16,8 @@ __all__ = [
     "BUILD_CONFIG",
     "record_build_config",
     "config_changes",
+    "GIVEN_CONFIG_ENV",
+    "share_given_config",
 ]
 
 
@@ -115,6 +117,21 @@ def record_build_config(config: dict, results_dir: Path | str) -> Path:
     path.parent.mkdir(parents=True, exist_ok=True)
     write_atomic(path, yaml.safe_dump(config, sort_keys=True))
     return path
+
+
+# a dry-run report (workflow/plan_report.py) names a file here: the workflow writes the
+# configuration it was given to it, Snakemake's own merge of config.yaml and the arguments
+GIVEN_CONFIG_ENV = "ROM_GIVEN_CONFIG"
+
+
+def share_given_config(config: dict) -> None:
+    """Write ``config`` as JSON to the file ``$ROM_GIVEN_CONFIG`` names, if it names one."""
+    import json
+    import os
+
+    path = os.environ.get(GIVEN_CONFIG_ENV)
+    if path:
+        Path(path).write_text(json.dumps(config))
 
 
 def _flat(value, prefix: str = "") -> dict[str, object]:

@@ -464,8 +464,8 @@ def _same_forces_as(whole: Path, cut: Path) -> None:
     function of the time it resumes from: on the tiny plunge it stays within 5e-7 of the run
     never stopped in either coefficient, the same with fields written to 10 digits or to 16
     (so not their rounding: what a restart rebuilds rather than reads; the first step after
-    it differs by 3e-8).  A resume from a wrong time or with a lost field is off by more than
-    1e-3; 1e-5 lies between, 20× above the one and 100× below the other.
+    it differs by 3e-8).  A resume that loses a field it reads is off by more (without ``Uf``,
+    1.6e-4, measured); 1e-5 lies between, 20× above the one and 16× below the other.
     """
     a, b = read_force_coefficients(whole), read_force_coefficients(cut)
     assert np.allclose(a["Time"], b["Time"], rtol=0, atol=1e-9)

@@ -126,8 +126,10 @@ def test_a_finer_mesh_costs_more_in_proportion_to_its_cells(level):
 
 def test_the_plan_names_each_config_key_changed_since_the_last_build(tmp_path):
     """A successful run records the configuration it was given beside its results (the
-    workflow's onsuccess); the plan compares the configuration it is given with it, key by
-    key, both values shown; without a record it says so."""
+    workflow's onsuccess); the plan compares the configuration the workflow is given now (its
+    dry run writes it) with it, key by key, both values shown; without a record it says so."""
+    import yaml
+
     from rom.config_files import BUILD_CONFIG, config_changes, record_build_config
 
     assert config_changes({"a": {"b": 1, "c": 2}}, {"a": {"b": 1, "c": 3}, "d": 4}) == [
@@ -136,12 +138,24 @@ def test_the_plan_names_each_config_key_changed_since_the_last_build(tmp_path):
     ]
     results = tmp_path / "results"
     args = ["--configfile", ".test/config/config.yaml", "--config", f"results_dir={results}"]
-    given = plan_report.given_config(args)
+
+    def plan(*extra):
+        proc = subprocess.run(
+            [sys.executable, str(ROOT / "workflow/plan_report.py"), "--out", str(tmp_path), *args]
+            + list(extra),
+            cwd=ROOT,
+            capture_output=True,
+            text=True,
+        )
+        assert proc.returncode == 0, proc.stderr[-2000:]
+        return (tmp_path / "plan.md").read_text()
+
+    assert "No build recorded" in plan()
+    given = yaml.safe_load((tmp_path / "given_config.json").read_text())
     assert given["results_dir"] == str(results) and given["kinematics"]["k"] == 0.5
-    assert "No build recorded" in plan_report.changed_since_last_build(given)
     record_build_config(given, results)
     assert (results / BUILD_CONFIG).is_file()
-    assert "No config key changed." in plan_report.changed_since_last_build(given)
-    now = plan_report.given_config([*args, "kinematics={k: 1.0, a_eff_deg: 5.0}"])
-    section = plan_report.changed_since_last_build(now)
-    assert "| `kinematics.k` | 0.5 | 1.0 |" in section and section.count("| `") == 1
+    assert "No config key changed." in plan()
+    section = plan("kinematics={k: 1.0, a_eff_deg: 5.0}").split("## Config since")[1]
+    assert "| `kinematics.k` | 0.5 | 1.0 |" in section
+    assert section.split("## Rule graph")[0].count("| `") == 1

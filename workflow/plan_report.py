@@ -58,10 +58,21 @@ class Job:
     cpu_s: float | None = field(default=None)
 
 
-def dry_run(args: list[str]) -> tuple[int, str]:
+def dry_run(args: list[str], given_config: Path | None = None) -> tuple[int, str]:
+    """Snakemake's dry run with ``args``; with ``given_config`` the workflow writes the
+    configuration it was given there (as a successful run records it)."""
+    import os
+
     snakemake = Path(sys.executable).with_name("snakemake")
+    from rom.config_files import GIVEN_CONFIG_ENV
+
+    env = {**os.environ, GIVEN_CONFIG_ENV: str(given_config)} if given_config else None
     proc = subprocess.run(
-        [str(snakemake), "-n", "--cores", "2", *args], cwd=ROOT, capture_output=True, text=True
+        [str(snakemake), "-n", "--cores", "2", *args],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        env=env,
     )
     return proc.returncode, proc.stdout + proc.stderr
 
@@ -261,35 +272,6 @@ def report(jobs: list[Job], args: list[str]) -> str:
     return "\n".join(lines) + "\n"
 
 
-def _merge(base: dict, extra: dict) -> dict:
-    """``extra`` on top of ``base``, dictionaries merged key by key (as Snakemake merges
-    config files)."""
-    out = dict(base)
-    for k, v in extra.items():
-        out[k] = _merge(out[k], v) if isinstance(v, dict) and isinstance(out.get(k), dict) else v
-    return out
-
-
-def given_config(args: list[str]) -> dict:
-    """The configuration a run with ``args`` is given: config/config.yaml, each --configfile on
-    top, then each --config KEY=VALUE (a YAML value)."""
-    from rom.config_files import config_files
-
-    config = yaml.safe_load((ROOT / "config/config.yaml").read_text())
-    for path in config_files(args):
-        config = _merge(config, yaml.safe_load(Path(path).read_text()) or {})
-    overrides, taking = {}, False
-    for a in args:
-        if a == "--config":
-            taking = True
-        elif a.startswith("-"):
-            taking = False
-        elif taking and "=" in a:
-            key, value = a.split("=", 1)
-            overrides[key] = yaml.safe_load(value)
-    return _merge(config, overrides)
-
-
 def changed_since_last_build(config: dict) -> str:
     """The config keys whose values differ from the last successful run's (recorded beside its
     results, ``rom.config_files.BUILD_CONFIG``), as a section of the plan."""
@@ -319,16 +301,17 @@ def main(argv: list[str] | None = None) -> int:
     if problems:  # Snakemake's own message names neither the file nor the line
         print("\n".join(problems), file=sys.stderr)
         return 2
-    code, text = dry_run(rest)
+    known.out.mkdir(parents=True, exist_ok=True)
+    given = known.out / "given_config.json"
+    code, text = dry_run(rest, given_config=given)
     if code:
         print(text[-3000:], file=sys.stderr)
         return 2
-    config = given_config(rest)
+    config = json.loads(given.read_text())  # the workflow's own merge of config.yaml and args
     jobs = parse(text)
     estimate(jobs, config)
     md = report(jobs, rest)
     md += changed_since_last_build(config)
-    known.out.mkdir(parents=True, exist_ok=True)
     names, edges = rule_graph(rest)
     svg = rule_graph_svg(names, edges, {j.rule for j in jobs}) if names else ""
     if svg:

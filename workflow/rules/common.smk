@@ -17,7 +17,11 @@ from rom.config import (
     schema_problem,
     typed_overrides,
 )
-from rom.config_files import record_build_config, resolve_polar_paths
+from rom.config_files import (
+    record_build_config,
+    resolve_polar_paths,
+    share_given_config,
+)
 from rom.figures import theory_figure, theory_ids, vorticity_figures
 from rom.figures import validation_figures as urans_validation_figures
 from rom.layers import ENGINE_FILES, code_files
@@ -37,6 +41,8 @@ typed_overrides(config, SCHEMA)  # --config 'kinematics={k: 1}' arrives as text
 # the configuration as given (before the schema's defaults): what a successful run records
 # for the next dry-run report to compare with (rom.config_files.record_build_config)
 GIVEN_CONFIG = json.loads(json.dumps(config))
+# and, where a dry-run report asks for it (workflow/plan_report.py), to that report
+share_given_config(GIVEN_CONFIG)
 problem = schema_problem(config, SCHEMA)  # a line each, naming the key: no dump
 if problem:
     refuse(f"config (config/config.yaml and any --configfile/--config):\n{problem}")
