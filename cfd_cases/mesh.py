@@ -68,7 +68,8 @@ LEVELS = {
     "tiny": MeshLevel("tiny", 1e-3, 12, 16, 14, 20, radius=8.0, le_cell=0.01, wake_length=7.0),
     "coarse": MeshLevel("coarse", 1e-4, 35, 50, 45, 55),
     "medium": MeshLevel("medium", 5e-5, 55, 80, 65, 85, le_cell=0.0025),
-    "fine": MeshLevel("fine", 2.5e-5, 80, 115, 90, 120, le_cell=0.0015),
+    # 1.5× the medium's cells in each direction, its first cell the paper's (§6: 2.15e-5 c)
+    "fine": MeshLevel("fine", 2.15e-5, 83, 120, 98, 128, le_cell=0.0025 / 1.5),
 }
 
 

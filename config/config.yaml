@@ -51,6 +51,17 @@ polar_sets:
     cd_friction: null
     fit: gcv
 
+  openfoam_medium:        # the medium mesh's URANS polar (34k cells; run on, its range grows)
+    source: file
+    path: cfd_cases/reference/medium/polar.csv
+    airfoil: NACA 0012
+    reynolds: 500000
+    mirror: true
+    fit_range_deg: [-30.0, 30.0]
+    smoothing: null
+    cd_friction: null
+    fit: gcv
+
 active_polar_sets: [naca0012_re7e5_sheldahl, openfoam_reference]
 
 # Kinematics (3.1) of the predictions and figures.
@@ -102,6 +113,11 @@ cfd:
   enabled: false
   reference: cfd_cases/reference/coarse  # committed summaries behind the figures when off; null: none
   convergence: cfd_cases/reference/convergence  # mesh/step study of the plunging cases; null: none
+  # the ranking per mesh: each level's committed reference (its polar.csv and plunge/), every
+  # case scored against its own mesh's polar; null: none
+  mesh_references:
+    coarse: cfd_cases/reference/coarse
+    medium: cfd_cases/reference/medium
   level: coarse                   # mesh level: tiny | coarse | medium | fine
   processes: 1                    # threads of each CFD job = OpenFOAM numberOfSubdomains
   airfoil: NACA 0012

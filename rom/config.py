@@ -258,7 +258,9 @@ def check_config(
             if not lo <= a <= hi:
                 raise ConfigError(
                     f"lesp.alpha_star_deg: {a:g} deg lies outside polar set {name!r} "
-                    f"({lo:g}..{hi:g} deg)"
+                    f"({lo:g}..{hi:g} deg); give angles within it in your config "
+                    f"(lesp: {{alpha_star_deg: [...]}}) or leave {name!r} out of "
+                    "active_polar_sets"
                 )
     cfd = config["cfd"]
     if cfd["max_cycles"] < cfd["cycles"]:
@@ -312,6 +314,12 @@ def check_config(
             f"cfd.reference: {base / ref} is not a directory; point it at exported campaign "
             "summaries (`python -m cfd_cases export-reference`) or set cfd.reference: null"
         )
+    for mesh, directory in (cfd.get("mesh_references") or {}).items():
+        if not (base / directory).is_dir():
+            raise ConfigError(
+                f"cfd.mesh_references.{mesh}: {base / directory} is not a directory; point it at "
+                f"the {mesh} mesh's committed reference (its polar.csv and plunge/) or drop it"
+            )
     return ranges
 
 

@@ -57,6 +57,7 @@ CHANGES: dict[str, object] = {
     "verification.quick": False,
     "cfd.convergence": None,  # the study dropped
     "cfd.regime": None,  # the regime sweep dropped
+    "cfd.mesh_references": {"coarse": "cfd_cases/reference/coarse"},  # the medium dropped
     "cfd.branches.up_from_deg": 12.0,
     "cfd.k": 0.4,
     "cfd.a_eff_deg": 4.0,

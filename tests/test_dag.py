@@ -79,7 +79,10 @@ VALIDATION = {"plunge_validation"} | ({"branch_validation"} if BRANCHES_COMMITTE
 # the regime sweep's committed case (.test/config: cfd.regime): its validation reads the ROM's
 # constants, its figures draw its tables
 REGIME = {"regime_validation", "regime_figures"}
-ROM = downstream_of_tables(*TABLES) | VALIDATION | REGIME
+# the ranking per mesh (config/config.yaml: cfd.mesh_references, the committed coarse and
+# medium references) reads the ROM's constants, the derived formulas and the summaries
+MESHES = {"mesh_validation"}
+ROM = downstream_of_tables(*TABLES) | VALIDATION | REGIME | MESHES
 GRID = downstream_of_tables("plunge", "pitch", "added_mass")  # Fig. 7 spans the polar's range
 LESP_KINEMATICS = {f"lesp[ps={PS}]", f"figure[ps={PS}, fig=fig12]"}
 NOTHING: set[str] = set()
@@ -124,6 +127,7 @@ EXPECTED = {
     # the URANS kinematics of the theory curve; the campaign's keys while it is off: nothing
     "cfd.convergence": {"report_page"},  # dropping the study: the page loses its table
     "cfd.regime": {"report_page"},  # dropping the sweep: the page loses its tables, figures
+    "cfd.mesh_references": MESHES,  # the medium mesh dropped: the ranking per mesh again
     "cfd.k": VALIDATION,
     "cfd.a_eff_deg": VALIDATION,
     **{
@@ -156,7 +160,7 @@ for key in [k for k in EXPECTED if k.startswith(("kinematics.", "rom."))]:
 # of the jobs that make them is
 PAGE_SOURCES = ("derive", "figure[", "verification", "plunge_validation", "mesh_sensitivity")
 PAGE_SOURCES += ("plunge_convergence", "branch_validation", "static_hysteresis_figure")
-PAGE_SOURCES += ("regime_validation", "regime_figures")
+PAGE_SOURCES += ("regime_validation", "regime_figures", "mesh_validation")
 
 
 def with_front_page(jobs: set[str]) -> set[str]:
@@ -327,7 +331,8 @@ def test_committed_branch_polars_add_their_two_jobs_which_run(built):
 def test_an_engine_change_reruns_the_derivation_and_what_uses_its_formulas(built):
     project = built["project"]
     jobs = edited(project / "rom/engine/lie.py", lambda: planned(built["path"], project))
-    uses_formulas = {"derive", "verification", "verification_figure"} | VALIDATION | REGIME
+    uses_formulas = {"derive", "verification", "verification_figure"}
+    uses_formulas |= VALIDATION | REGIME | MESHES
     for ps in (PS, SECOND_SET):
         uses_formulas |= downstream_of_tables(*TABLES, ps=ps)
     # not the polars, fits, LESP or Figs 4, 5(a), 12; the front page shows the formulas
@@ -336,12 +341,12 @@ def test_an_engine_change_reruns_the_derivation_and_what_uses_its_formulas(built
 
 def test_an_edit_of_the_result_records_reruns_what_reads_a_summary(built):
     """With the campaign off, the jobs that read the committed URANS summaries (the validation,
-    the regime sweep's scores, the convergence table) rerun, and nothing that fits a polar file
-    or derives a formula."""
+    the regime sweep's scores, the ranking per mesh, the convergence table) rerun, and nothing
+    that fits a polar file or derives a formula."""
     project = built["project"]
     jobs = edited(project / "rom/records.py", lambda: planned(built["path"], project))
     # and what draws their tables (the regime figures), as after any change of those tables
-    assert jobs == VALIDATION | REGIME | {"plunge_convergence", "report_page"}
+    assert jobs == VALIDATION | REGIME | MESHES | {"plunge_convergence", "report_page"}
     assert not any(j.startswith(("polar[", "fit[", "derive", "predictions[")) for j in jobs)
 
 
@@ -383,7 +388,7 @@ def test_cfd_cases_is_a_code_input_of_the_cfd_jobs_only(tmp_path):
     assert {r for r, files in rules.items() if "cfd_cases/mesh.py" in files} == runs_cases
     reads = {r for r, files in rules.items() if "rom/records.py" in files}
     summaries = {"cfd_polar", "cfd_mesh_study", "plunge_validation", "branch_validation"}
-    summaries |= {"regime_validation", "plunge_convergence"}
+    summaries |= {"regime_validation", "plunge_convergence", "mesh_validation"}
     assert reads == runs_cases | summaries
     assert not rules["fit"] & {"rom/records.py", "cfd_cases/mesh.py"}
 

@@ -276,6 +276,23 @@ def test_a_missing_reference_directory_is_a_config_error(config):
     check_config({**config, "cfd": {**config["cfd"], "reference": None}}, ROOT)  # none: fine
 
 
+def test_a_missing_mesh_reference_is_a_config_error(config):
+    from rom.config import ConfigError, check_config
+
+    meshes = {"coarse": "cfd_cases/reference/coarse", "medium": "no/such/medium"}
+    bad = {**config, "cfd": {**config["cfd"], "mesh_references": meshes}}
+    with pytest.raises(ConfigError, match="cfd.mesh_references.medium: .*no/such/medium is not"):
+        check_config(bad, ROOT)
+
+
+def test_a_lesp_angle_off_an_active_polar_names_the_set_and_the_fix(config):
+    from rom.config import ConfigError, check_config
+
+    bad = {**config, "lesp": {**config["lesp"], "alpha_star_deg": [15.0, 40.0]}}
+    with pytest.raises(ConfigError, match=r"40 deg lies outside polar set .*leave .* out of"):
+        check_config(bad, ROOT)
+
+
 def test_a_run_on_limit_below_the_cycles_is_a_config_error(config):
     from rom.config import ConfigError, check_config
 

@@ -40,7 +40,9 @@ HISTORY = sorted((REFERENCE / "history").glob("a*.json"))
 BRANCH_ANGLES = sorted((REFERENCE / "branches").glob("*/a*.json"))  # as they finish
 BRANCH_POLARS = sorted((REFERENCE / "branches").glob("polar_*.csv"))  # a branch once complete
 # the medium mesh's static polar, as its angles finish (its URANS windows ended by their error)
-MEDIUM_STATICS = sorted((ROOT / "cfd_cases/reference/medium/static").glob("a*.json"))
+MEDIUM = ROOT / "cfd_cases/reference/medium"
+MEDIUM_STATICS = sorted((MEDIUM / "static").glob("a*.json"))
+MEDIUM_PLUNGES = sorted((MEDIUM / "plunge").glob("a*.json"))  # its own polar's cases
 SETTLING_TOL = inspect.signature(run_static).parameters["tol"].default  # the campaign's own
 
 
@@ -56,7 +58,9 @@ def test_the_reference_holds_the_issue_7_sweep():
 
 
 @pytest.mark.parametrize(
-    "path", PLUNGES + REFINED + REGIME + HISTORY, ids=lambda p: f"{p.parent.name}/{p.stem}"
+    "path",
+    PLUNGES + REFINED + MEDIUM_PLUNGES + REGIME + HISTORY,
+    ids=lambda p: f"{p.parent.parent.name}/{p.parent.name}/{p.stem}",
 )
 def test_each_plunging_last_cycle_is_periodic_and_resolved_at_the_step_scale(path):
     d = _load(path)
@@ -142,11 +146,14 @@ def test_each_medium_angle_is_on_the_medium_mesh_and_met_its_window_s_target(pat
     assert length >= MIN_CORRELATION_TIMES * correlation_time(f, a) or d["CL_std"] <= target
 
 
-def test_the_polar_is_the_static_summaries():
-    """Its means, and each point's uncertainty (cl_std) as the summary gives it."""
-    polar = read_polar(REFERENCE / "polar.csv")
+@pytest.mark.parametrize("mesh", [REFERENCE, MEDIUM], ids=lambda p: p.name)
+def test_the_polar_is_the_static_summaries(mesh):
+    """Its means, and each point's uncertainty (cl_std) as the summary gives it: every summary
+    of the mesh's static/ and nothing else."""
+    polar = read_polar(mesh / "polar.csv")
+    statics = sorted((mesh / "static").glob("a*.json"))
     means = {
-        d["alpha_deg"]: (d["CL"], d["CD"], mean_lift_uncertainty(d)) for d in map(_load, STATICS)
+        d["alpha_deg"]: (d["CL"], d["CD"], mean_lift_uncertainty(d)) for d in map(_load, statics)
     }
     assert len(polar.alpha_deg) == len(means)
     for a, *point in zip(polar.alpha_deg, polar.cl, polar.cd, polar.cl_std, strict=True):
@@ -254,3 +261,32 @@ def test_the_wall_resolution_names_each_mesh_level_as_the_code_builds_it():
     for row in data["cases"]:
         assert row["first_cell"] == LEVELS[row["level"]].first_cell, row["case"]
         assert 0 < row["y_plus_min"] <= row["y_plus_average"] <= row["y_plus_max"], row["case"]
+
+
+@pytest.mark.parametrize("path", MEDIUM_STATICS + MEDIUM_PLUNGES, ids=lambda p: p.stem)
+def test_each_case_of_the_medium_reference_ran_on_the_medium_mesh(path):
+    """The ranking per mesh scores these against the medium polar: a coarse case here would
+    be scored against another mesh's static lift."""
+    provenance = _load(path)["provenance"]
+    assert (provenance["mesh_level"], provenance["cells"]) == ("medium", 34000)
+
+
+@pytest.mark.parametrize(
+    "name",
+    [
+        n
+        for n, s in yaml.safe_load((ROOT / "config/config.yaml").read_text())["polar_sets"].items()
+        if s["source"] == "file"
+    ],
+)
+def test_every_shipped_polar_set_reads_and_fits_as_configured(name):
+    """Active or not, a shipped set is one config line from a user's analysis: its file must
+    read and fit with its own keys, over the whole of its polar within its fit range."""
+    from rom.polars.fits import load_fit
+
+    spec = yaml.safe_load((ROOT / "config/config.yaml").read_text())["polar_sets"][name]
+    fit = load_fit(ROOT / spec["path"], spec)
+    lo, hi = read_polar(ROOT / spec["path"], mirror=spec["mirror"]).alpha_range_deg
+    lo, hi = max(lo, spec["fit_range_deg"][0]), min(hi, spec["fit_range_deg"][1])
+    assert (np.degrees(fit.alpha_min), np.degrees(fit.alpha_max)) == pytest.approx((lo, hi))
+    assert np.isfinite(fit.cl(np.radians(np.linspace(lo, hi, 50)))).all()

@@ -14,9 +14,8 @@ from pathlib import Path
 
 import pandas as pd
 
-from ..polars import read_polar
 from .ranking import CROSS_VALIDATED, model_ranking
-from .validation import plunge_validation
+from .validation import plunge_validation, within_polar
 
 __all__ = ["regime_of", "regime_label", "regime_validation", "LEAVE_ONE_REGIME_OUT"]
 
@@ -56,15 +55,7 @@ def regime_validation(
         :func:`rom.analysis.ranking.model_ranking` per regime (``regime``; ``all``: every
         scored case), the same columns.
     """
-    polar = read_polar(polar_csv, mirror=True)
-    lo, hi = polar.alpha_range_deg
-    scored = [
-        p
-        for p in plunges
-        if lo - 1e-9 <= p.alpha_star_deg - p.a_eff_deg
-        and p.alpha_star_deg + p.a_eff_deg <= hi + 1e-9
-    ]
-    kept = {id(p) for p in scored}
+    scored, off_polar = within_polar(polar_csv, plunges)
     config = {k: v for k, v in config.items() if k != "uncertainty"}  # no bands here
     table, _, _ = plunge_validation(polar_csv, scored, config, formulas, folds_by=regime_of)
     order = sorted(scored, key=lambda s: s.alpha_star_deg)  # the table's rows
@@ -80,11 +71,9 @@ def regime_validation(
             "scored": False,
             "alpha_star_deg": p.alpha_star_deg,
             "CL_mean_cfd": p.CL_mean,
-            "not_scored_because": f"α* ± A_eff = {p.alpha_star_deg - p.a_eff_deg:g}.."
-            f"{p.alpha_star_deg + p.a_eff_deg:g} deg leaves the polar ({lo:g}..{hi:g} deg)",
+            "not_scored_because": why,
         }
-        for p in plunges
-        if id(p) not in kept
+        for p, why in off_polar
     ]
     if left:
         table = pd.concat([table, pd.DataFrame(left)], ignore_index=True)

@@ -210,6 +210,16 @@ SHOWN_COLUMNS = {
     ),
 }
 SHOWN_COLUMNS["model_ranking_by_regime"] = ("regime", *SHOWN_COLUMNS["model_ranking"])
+SHOWN_COLUMNS["model_ranking_by_mesh"] = (
+    "mesh",
+    "cells",
+    "cases_scored",
+    *SHOWN_COLUMNS["model_ranking"],
+)
+SHOWN_COLUMNS["mesh_validation"] = (
+    "mesh",
+    *(c for c in SHOWN_COLUMNS["regime_validation"] if c != "regime"),
+)
 
 # what a reader sees above a shown column (the CSV keeps its names): the quantity, its source
 # and its unit
@@ -230,6 +240,7 @@ COLUMN_LABELS = {
     "response_period_cycles": "response period (cycles)",
     "urans_case": "URANS case",
     "not_scored_because": "not scored because",
+    "cases_scored": "cases scored",
     "lift_curve": "lift curve",
     "fitted_to_urans": "fitted to URANS",
     "rms_dCL": "rms ΔC̄_L error",

@@ -24,7 +24,31 @@ from .ranking import SEPARATION_LAG_GRID, cross_validated_lag, model_columns, mo
 from .tables import prediction_ensemble, settings_from_config
 from .urans_cases import cycles_to_periodicity, urans_label
 
-__all__ = ["plunge_validation", "branch_validation", "quasi_steady_lift_change"]
+__all__ = [
+    "plunge_validation",
+    "within_polar",
+    "branch_validation",
+    "quasi_steady_lift_change",
+]
+
+
+def within_polar(
+    polar_csv: Path | str, plunges: list[PlungeResult]
+) -> tuple[list[PlungeResult], list[tuple[PlungeResult, str]]]:
+    """The cases a model of this polar can predict, and the others with the reason: an
+    oscillation α* ± A_eff that leaves the polar's range (mirrored) has no lift curve to
+    follow, and extrapolating one would score the extrapolation, not the model."""
+    lo, hi = read_polar(polar_csv, mirror=True).alpha_range_deg
+    scored, off = [], []
+    for p in plunges:
+        low, high = p.alpha_star_deg - p.a_eff_deg, p.alpha_star_deg + p.a_eff_deg
+        if lo - 1e-9 <= low and high <= hi + 1e-9:
+            scored.append(p)
+        else:
+            off.append(
+                (p, f"α* ± A_eff = {low:g}..{high:g} deg leaves the polar ({lo:g}..{hi:g} deg)")
+            )
+    return scored, off
 
 
 def plunge_validation(

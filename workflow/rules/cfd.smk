@@ -409,3 +409,39 @@ rule plunge_convergence:
         mem_mb=500,
     script:
         "../scripts/plunge_convergence.py"
+
+
+rule mesh_validation:
+    input:
+        unpack(mesh_validation_inputs),
+        derived=f"{R}/derived/derived.json",
+        code=CODE["mesh_validation"],
+    output:
+        table=report(
+            f"{R}/cfd_reference/meshes/mesh_validation.csv",
+            caption="../report/mesh_validation.rst",
+            category="URANS validation",
+        ),
+        ranking=report(
+            f"{R}/cfd_reference/meshes/model_ranking_by_mesh.csv",
+            caption="../report/model_ranking_by_mesh.rst",
+            category="URANS validation",
+        ),
+        comparison=report(
+            f"{R}/cfd_reference/meshes/paper_comparison_by_mesh.csv",
+            caption="../report/paper_comparison_by_mesh.rst",
+            category="URANS validation",
+        ),
+    log:
+        f"{R}/cfd_reference/meshes/logs/mesh_validation.log",
+    conda:
+        "../envs/rom.yaml"
+    resources:
+        runtime=10,
+        mem_mb=1000,
+    params:
+        meshes=list(MESH_REFERENCES),
+        # what plunge_validation reads: the models' ROM constants (no bands here)
+        config=config_subset({"rom": ALL}),
+    script:
+        "../scripts/mesh_validation.py"

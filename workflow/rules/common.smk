@@ -228,13 +228,14 @@ CODE = {
     "verification_figure": code("verification_figure.py"),
     "mesh_sensitivity_figure": code("mesh_sensitivity_figure.py"),
     "convergence": code("plunge_convergence.py"),
+    "mesh_validation": code("mesh_validation.py"),
     "report_page": code("report_page.py"),
 }
 
 
-def _reference_summaries(kind):
+def _reference_summaries(kind, reference=None):
     base = Path(workflow.basedir)
-    found = (base / (CFD_REFERENCE or "-") / kind).glob(
+    found = (base / (reference or CFD_REFERENCE or "-") / kind).glob(
         "a*.json"
     )  # an absolute path stays
     return sorted(
@@ -330,6 +331,52 @@ def reference_ready():
     """Committed summaries to validate against: plunging cases and the static polar."""
     polar = Path(workflow.basedir, CFD_REFERENCE or "-", "polar.csv")
     return bool(validation_plunges()) and polar.exists()
+
+
+def _mesh_references():
+    """The meshes of the ranking per mesh (cfd.mesh_references) whose directory holds a
+    polar and plunging cases; the others named in a note."""
+    found, missing = {}, []
+    for mesh, directory in (CFD.get("mesh_references") or {}).items():
+        polar = f"{directory}/polar.csv"
+        plunges = _reference_summaries("plunge", directory)
+        observations = f"{directory}/observations.json"  # the LEV from its snapshots
+        if Path(workflow.basedir, polar).is_file() and plunges:
+            found[mesh] = {"polar": polar, "plunge": plunges}
+            if Path(workflow.basedir, observations).is_file():
+                found[mesh]["observations"] = [observations]
+        else:
+            missing.append(f"{mesh} ({directory})")
+    if missing:
+        print(
+            f"note: cfd.mesh_references: no polar.csv and plunge/a*.json in "
+            f"{', '.join(missing)}; the ranking per mesh leaves them out",
+            file=sys.stderr,
+        )
+    return found
+
+
+MESH_REFERENCES = _mesh_references()  # once: its note is said once
+
+
+def mesh_validation_inputs(wildcards):
+    """Each mesh's polar, plunging cases and LEV observations (where it has them), named
+    polar_<mesh>, plunge_<mesh>, observations_<mesh>."""
+    return {
+        f"{key}_{mesh}": files
+        for mesh, ref in MESH_REFERENCES.items()
+        for key, files in ref.items()
+    }
+
+
+def mesh_targets():
+    if not MESH_REFERENCES:
+        return []
+    return [
+        f"{R}/cfd_reference/meshes/mesh_validation.csv",
+        f"{R}/cfd_reference/meshes/model_ranking_by_mesh.csv",
+        f"{R}/cfd_reference/meshes/paper_comparison_by_mesh.csv",
+    ]
 
 
 def convergence_summaries():
@@ -455,6 +502,7 @@ def front_page_urans_tables():
         tables
         + (more if tables else [])
         + [t for t in convergence_targets() if t.endswith(".csv")]
+        + mesh_targets()
     )
 
 
@@ -472,7 +520,7 @@ def all_targets():
         targets += [f"{R}/{ps}/predictions_{t}.csv" for t in PREDICTIONS]
         targets += [f"{R}/{ps}/lesp.csv"]
         targets += [f"{R}/{ps}/figures/{fig}.png" for fig in FIGURES]
-    targets += cfd_targets() + convergence_targets()
+    targets += cfd_targets() + convergence_targets() + mesh_targets()
     return targets
 
 

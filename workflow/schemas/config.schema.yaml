@@ -147,6 +147,10 @@ properties:
       enabled: {type: boolean}
       reference: {type: [string, "null"]}
       convergence: {type: [string, "null"]}  # a committed convergence study (cases.json)
+      mesh_references:  # mesh level -> committed reference directory (polar.csv, plunge/)
+        type: [object, "null"]
+        propertyNames: {enum: [tiny, coarse, medium, fine]}
+        additionalProperties: {type: string}
       level: {type: string, enum: [tiny, coarse, medium, fine]}
       processes: {type: integer, minimum: 1}
       airfoil: {type: string}
