@@ -315,7 +315,7 @@ def check_config(
             "summaries (`python -m cfd_cases export-reference`) or set cfd.reference: null"
         )
     for mesh, directory in (cfd.get("mesh_references") or {}).items():
-        if not (base / directory).is_dir():
+        if directory is not None and not (base / directory).is_dir():
             raise ConfigError(
                 f"cfd.mesh_references.{mesh}: {base / directory} is not a directory; point it at "
                 f"the {mesh} mesh's committed reference (its polar.csv and plunge/) or drop it"

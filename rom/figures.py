@@ -107,6 +107,7 @@ URANS_FIGURES = (
     ),
     FigureSpec("regime_lift_change", "urans", "urans:regime_lift_change", job="regime_figures"),
     FigureSpec("regime_error_map", "urans", "urans:regime_error_map", job="regime_figures"),
+    FigureSpec("mesh_lift_change", "urans", "urans:mesh_lift_change", job="mesh_validation"),
 )
 
 

@@ -57,7 +57,7 @@ CHANGES: dict[str, object] = {
     "verification.quick": False,
     "cfd.convergence": None,  # the study dropped
     "cfd.regime": None,  # the regime sweep dropped
-    "cfd.mesh_references": {"coarse": "cfd_cases/reference/coarse"},  # the medium dropped
+    "cfd.mesh_references.medium": None,  # the medium mesh left out of the ranking per mesh
     "cfd.branches.up_from_deg": 12.0,
     "cfd.k": 0.4,
     "cfd.a_eff_deg": 4.0,
@@ -102,7 +102,7 @@ def set_key(cfg: dict, dotted: str, value) -> dict:
     *path, last = dotted.split(".")
     node = cfg
     for p in path:
-        node = node[p]
+        node = node.setdefault(p, {})  # a key the .test config leaves to config/config.yaml
     node[last] = value
     return cfg
 

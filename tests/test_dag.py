@@ -127,7 +127,7 @@ EXPECTED = {
     # the URANS kinematics of the theory curve; the campaign's keys while it is off: nothing
     "cfd.convergence": {"report_page"},  # dropping the study: the page loses its table
     "cfd.regime": {"report_page"},  # dropping the sweep: the page loses its tables, figures
-    "cfd.mesh_references": MESHES,  # the medium mesh dropped: the ranking per mesh again
+    "cfd.mesh_references.medium": MESHES,  # the medium left out: the ranking per mesh again
     "cfd.k": VALIDATION,
     "cfd.a_eff_deg": VALIDATION,
     **{

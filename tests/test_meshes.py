@@ -59,6 +59,9 @@ def test_each_mesh_is_scored_against_its_own_polar(validated):
     assert coarse["scored"].all()
     assert list(medium.index[~medium["scored"].astype(bool)]) == [16.0]
     assert "leaves the polar (-19..19 deg)" in medium.loc[16.0, "not_scored_because"]
+    # unscored, but its URANS change against the medium's own static lift at 16° stands
+    expected = medium.loc[16.0, "CL_mean_cfd"] - 1.03 * coarse.loc[16.0, "CL_s_cfd"]
+    assert medium.loc[16.0, "dCL_cfd"] == pytest.approx(expected, rel=1e-7, abs=1e-9)
     # the same URANS means, the other static lift: ΔC̄_L from the scaled C_L,s(α*)
     for a in (0.0, 14.0):
         cl_s = coarse.loc[a, "CL_s_cfd"]

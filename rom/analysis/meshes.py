@@ -14,8 +14,10 @@ from __future__ import annotations
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 
+from ..polars import read_polar
 from ..records import PlungeResult
 from .claims import paper_comparison
 from .ranking import model_ranking
@@ -43,6 +45,16 @@ def _cells(plunges: Sequence[PlungeResult]) -> int | None:
     return cells.pop() if len(cells) == 1 else None
 
 
+def _urans_change(polar, plunge: PlungeResult) -> dict:
+    """The URANS ΔC̄_L of a case its mesh's polar cannot score, against that polar's C_L,s(α*)
+    where the polar reaches α* (empty where it does not)."""
+    lo, hi = polar.alpha_range_deg
+    if not lo <= plunge.alpha_star_deg <= hi:
+        return {}
+    cl_s = float(np.interp(plunge.alpha_star_deg, polar.alpha_deg, polar.cl))
+    return {"CL_s_cfd": cl_s, "dCL_cfd": plunge.CL_mean - cl_s}
+
+
 def mesh_validation(
     meshes: Mapping[str, MeshReference], config: Mapping, formulas=None
 ) -> tuple[pd.DataFrame, pd.DataFrame]:
@@ -50,7 +62,8 @@ def mesh_validation(
     plunging cases, on that mesh's static polar.
 
     A case whose oscillation leaves its mesh's polar (:func:`within_polar`: a polar still
-    being run) is listed with its URANS mean and ``scored`` False, and left out.
+    being run) is listed with its URANS mean (and its ΔC̄_L where the polar reaches α*) and
+    ``scored`` False, and left out of the ranking.
 
     Parameters
     ----------
@@ -72,11 +85,14 @@ def mesh_validation(
     tables = []
     for mesh, (polar_csv, plunges) in meshes.items():
         scored, off_polar = within_polar(polar_csv, list(plunges))
+        polar = read_polar(polar_csv, mirror=True)
         rows = [
             {
                 "scored": False,
                 "alpha_star_deg": p.alpha_star_deg,
                 "CL_mean_cfd": p.CL_mean,
+                # the URANS change still, where the polar reaches α* itself
+                **_urans_change(polar, p),
                 "not_scored_because": why,
             }
             for p, why in off_polar

@@ -262,43 +262,86 @@ def fig_static_hysteresis(campaign, up, down, branch_deg: list[float]) -> plt.Fi
 REGIME_MODELS = (
     ("dCL_theory", "theory (5.13), spline", "s"),
     ("dCL_kirchhoff_pchip", "stall-aware ROM, PCHIP, paper's τ̂₁", "o"),
-    ("dCL_kirchhoff_pchip_cv", "stall-aware ROM, PCHIP, τ̂₁ from the other regimes", "D"),
+    # τ̂₁ fitted on other cases than the one drawn: other regimes, or the other half of a mesh's
+    ("dCL_kirchhoff_pchip_cv", "stall-aware ROM, PCHIP, τ̂₁ cross-validated", "D"),
     ("dCL_oye_pchip", "Øye (1991), PCHIP", "^"),
     ("dCL_hgm_pchip", "Hansen–Gaunaa–Madsen (2004), PCHIP", "v"),
     ("dCL_quasi_steady_polar", "quasi-steady polar", "x"),
 )
 
 
-def regime_lift_change(table: pd.DataFrame) -> plt.Figure:
-    """ΔC̄_L against α* for each regime of (k, A_eff): the URANS (black) and the models on the
-    URANS polar (:func:`rom.analysis.regimes.regime_validation`), one panel a regime."""
+def lift_change_panels(
+    table: pd.DataFrame, by: str, title: str, sharey: bool = False
+) -> plt.Figure:
+    """ΔC̄_L against α*, one panel for each value of ``by`` (a regime of (k, A_eff), a mesh):
+    the URANS (black) and the models, from a validation table's scored rows; ``sharey``: one
+    ΔC̄_L axis for all (where the panels are to be read against each other)."""
     scored = table[table["scored"].astype(bool)]
-    regimes = list(dict.fromkeys(scored["regime"]))
-    n = max(len(regimes), 1)
+    groups = list(dict.fromkeys(scored[by]))
+    n = max(len(groups), 1)
     cols = min(n, 3)
     rows = -(-n // cols)
-    fig, axes = plt.subplots(rows, cols, figsize=(4.2 * cols, 3.4 * rows), squeeze=False)
+    fig, axes = plt.subplots(
+        rows, cols, figsize=(4.2 * cols, 3.4 * rows), squeeze=False, sharey=sharey
+    )
     span = (scored["alpha_star_deg"].min() - 1, scored["alpha_star_deg"].max() + 1)
-    for ax, regime in zip(axes.flat, regimes, strict=False):
-        g = scored[scored["regime"] == regime].sort_values("alpha_star_deg")
+    for ax, group in zip(axes.flat, groups, strict=False):
+        g = scored[scored[by] == group].sort_values("alpha_star_deg")
         x = g["alpha_star_deg"]
-        for col, label, marker in REGIME_MODELS:
+        for i, (col, label, marker) in enumerate(REGIME_MODELS):  # a model's colour in all
             if col in g and g[col].notna().any():
-                ax.plot(x, g[col], marker=marker, ms=4, lw=0.9, label=label)
+                ax.plot(x, g[col], marker=marker, ms=4, lw=0.9, color=f"C{i}", label=label)
         ax.plot(x, g["dCL_cfd"], "k*", ms=9, label="URANS", zorder=5)
+        # a case the group's polar cannot score but whose static lift at α* it has
+        off = table[~table["scored"].astype(bool) & (table[by] == group)]
+        if "dCL_cfd" in off and off["dCL_cfd"].notna().any():
+            ax.plot(
+                off["alpha_star_deg"],
+                off["dCL_cfd"],
+                "*",
+                mfc="none",
+                mec="k",
+                ms=9,
+                label="URANS, not scored (its oscillation leaves the polar)",
+                zorder=5,
+            )
         ax.axhline(0, color="grey", lw=0.7)
-        ax.set_title(regime, fontsize=10)
+        ax.set_title(str(group), fontsize=10)
         ax.set_xlim(*span)  # every panel on the same α* axis
         ax.set_xlabel(r"$\alpha^*$ (deg)")
         ax.set_ylabel(r"$\Delta\bar C_L$")
         ax.grid(alpha=0.3)
-    for ax in list(axes.flat)[len(regimes) :]:
+    for ax in list(axes.flat)[len(groups) :]:
         ax.axis("off")
-    handles, labels = axes.flat[0].get_legend_handles_labels()
-    fig.legend(handles, labels, loc="lower center", ncol=4, fontsize=7, frameon=False)
-    fig.suptitle("Mean-lift change of plunging per regime: URANS (coarse mesh) and models")
+    legend = {}  # every panel's entries, once (one panel may have what another lacks)
+    for ax in axes.flat:
+        for handle, label in zip(*ax.get_legend_handles_labels(), strict=True):
+            legend.setdefault(label, handle)
+    fig.legend(
+        legend.values(), legend.keys(), loc="lower center", ncol=4, fontsize=7, frameon=False
+    )
+    fig.suptitle(title)
     fig.tight_layout(rect=(0, 0.08, 1, 0.96))
     return fig
+
+
+def regime_lift_change(table: pd.DataFrame) -> plt.Figure:
+    """ΔC̄_L against α* for each regime of (k, A_eff): the URANS (black) and the models on the
+    URANS polar (:func:`rom.analysis.regimes.regime_validation`), one panel a regime."""
+    return lift_change_panels(
+        table, "regime", "Mean-lift change of plunging per regime: URANS (coarse mesh) and models"
+    )
+
+
+def mesh_lift_change(table: pd.DataFrame) -> plt.Figure:
+    """ΔC̄_L against α* for each mesh: its URANS (black) and the models on its own polar
+    (:func:`rom.analysis.meshes.mesh_validation`), one panel a mesh."""
+    return lift_change_panels(
+        table,
+        "mesh",
+        "Mean-lift change of plunging per mesh: URANS and models on its own polar",
+        sharey=True,  # the mesh's effect on the truth is what the panels show
+    )
 
 
 def regime_error_map(ranking: pd.DataFrame) -> plt.Figure:

@@ -165,6 +165,13 @@ urans:
       case, from model_ranking_by_regime.csv: the regime of validity that the ε-analysis
       implies, measured. The cross-validated stall-aware ROM takes its separation lag from the
       other regimes (leave-one-regime-out).
+  mesh_lift_change:
+    title: "The mean-lift change per mesh"
+    caption: >-
+      ΔC̄_L of plunging (k = 0.5, A_eff = 5°) against α*, one panel per mesh
+      (cfd.mesh_references): each mesh's URANS (stars), against its own static lift, and the
+      models on that mesh's own polar. A mesh's case whose oscillation leaves its polar (a polar
+      still being run) is not drawn (meshes/mesh_validation.csv names it).
   mesh_sensitivity:
     title: "Mesh sensitivity of the static URANS polar"
     caption: >-

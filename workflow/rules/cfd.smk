@@ -432,6 +432,11 @@ rule mesh_validation:
             caption="../report/paper_comparison_by_mesh.rst",
             category="URANS validation",
         ),
+        figure=report(
+            f"{R}/cfd_reference/meshes/figures/mesh_lift_change.png",
+            caption="../report/cfd_figures.rst",
+            category="URANS validation",
+        ),
     log:
         f"{R}/cfd_reference/meshes/logs/mesh_validation.log",
     conda:

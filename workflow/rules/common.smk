@@ -338,6 +338,8 @@ def _mesh_references():
     polar and plunging cases; the others named in a note."""
     found, missing = {}, []
     for mesh, directory in (CFD.get("mesh_references") or {}).items():
+        if directory is None:  # left out (a config on top can set a key, not remove it)
+            continue
         polar = f"{directory}/polar.csv"
         plunges = _reference_summaries("plunge", directory)
         observations = f"{directory}/observations.json"  # the LEV from its snapshots
@@ -376,6 +378,7 @@ def mesh_targets():
         f"{R}/cfd_reference/meshes/mesh_validation.csv",
         f"{R}/cfd_reference/meshes/model_ranking_by_mesh.csv",
         f"{R}/cfd_reference/meshes/paper_comparison_by_mesh.csv",
+        f"{R}/cfd_reference/meshes/figures/mesh_lift_change.png",
     ]
 
 
@@ -488,7 +491,7 @@ def polar_source_input(wildcards):
 
 def front_page_urans_figures():
     """The URANS figures the front page shows: those the validation draws, if it runs."""
-    return [f for f in cfd_targets() if f.endswith(".png")]
+    return [f for f in cfd_targets() + mesh_targets() if f.endswith(".png")]
 
 
 def front_page_urans_tables():
@@ -501,8 +504,7 @@ def front_page_urans_tables():
     return (
         tables
         + (more if tables else [])
-        + [t for t in convergence_targets() if t.endswith(".csv")]
-        + mesh_targets()
+        + [t for t in convergence_targets() + mesh_targets() if t.endswith(".csv")]
     )
 
 

@@ -150,7 +150,7 @@ properties:
       mesh_references:  # mesh level -> committed reference directory (polar.csv, plunge/)
         type: [object, "null"]
         propertyNames: {enum: [tiny, coarse, medium, fine]}
-        additionalProperties: {type: string}
+        additionalProperties: {type: [string, "null"]}  # null: that mesh left out
       level: {type: string, enum: [tiny, coarse, medium, fine]}
       processes: {type: integer, minimum: 1}
       airfoil: {type: string}

@@ -1,5 +1,6 @@
 """Rule mesh_validation: every model against each mesh's URANS plunges, scored against that
-mesh's own static polar, ranked per mesh (rom.analysis.meshes)."""
+mesh's own static polar, ranked per mesh (rom.analysis.meshes), with the paper's claims per
+mesh and the figure of ΔC̄_L per mesh."""
 
 import json
 from pathlib import Path
@@ -9,6 +10,8 @@ from common import logged
 from rom.analysis.formulas import read_derived
 from rom.analysis.meshes import mesh_validation, paper_comparison_by_mesh
 from rom.analysis.ranking import reproducible
+from rom.plots.common import save
+from rom.plots.urans import mesh_lift_change
 from rom.records import PlungeResult
 
 with logged(snakemake.log[0]):
@@ -31,5 +34,6 @@ with logged(snakemake.log[0]):
     }
     comparison = paper_comparison_by_mesh(table, lev)
     comparison.to_csv(snakemake.output.comparison, index=False)
+    save(mesh_lift_change(table), Path(snakemake.output.figure).with_suffix(""))
     print(comparison[["mesh", "claim", "ours", "verdict", "urans"]].to_string())
     print(ranking[["mesh", "cases_scored", "column", "cases", "rms_dCL"]].to_string())
