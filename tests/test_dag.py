@@ -259,6 +259,7 @@ def test_a_plot_change_reruns_figures_only(built):
         "mesh_sensitivity_figure",
         "plunge_validation",
         "regime_figures",
+        "mesh_validation",  # draws its figure in the job that makes its tables, as the above
         "report_page",
     } | ({"static_hysteresis_figure"} if BRANCHES_COMMITTED else set())
 
