@@ -14,14 +14,13 @@ from __future__ import annotations
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 
-import numpy as np
 import pandas as pd
 
 from ..polars import read_polar
 from ..records import PlungeResult
 from .claims import paper_comparison
 from .ranking import model_ranking
-from .validation import plunge_validation, within_polar
+from .validation import plunge_validation, urans_means, within_polar
 
 __all__ = [
     "MeshReference",
@@ -46,13 +45,10 @@ def _cells(plunges: Sequence[PlungeResult]) -> int | None:
 
 
 def _urans_change(polar, plunge: PlungeResult) -> dict:
-    """The URANS ΔC̄_L of a case its mesh's polar cannot score, against that polar's C_L,s(α*)
-    where the polar reaches α* (empty where it does not)."""
+    """The URANS means of a case its mesh's polar cannot score (:func:`urans_means`), where
+    the polar reaches α* itself (nothing where it does not)."""
     lo, hi = polar.alpha_range_deg
-    if not lo <= plunge.alpha_star_deg <= hi:
-        return {}
-    cl_s = float(np.interp(plunge.alpha_star_deg, polar.alpha_deg, polar.cl))
-    return {"CL_s_cfd": cl_s, "dCL_cfd": plunge.CL_mean - cl_s}
+    return urans_means(polar, plunge) if lo <= plunge.alpha_star_deg <= hi else {}
 
 
 def mesh_validation(
@@ -139,11 +135,18 @@ def mesh_validation(
     return table, pd.concat(rankings, ignore_index=True)
 
 
+def _with_urans_change(table: pd.DataFrame) -> pd.DataFrame:
+    """The rows of :func:`mesh_validation`'s table with a URANS ΔC̄_L: the scored cases and
+    those whose mesh's polar reaches α* but not the whole oscillation (the URANS truth is
+    there; only the models cannot be scored)."""
+    return table[table["dCL_cfd"].notna()] if "dCL_cfd" in table else table.iloc[:0]
+
+
 def most_refined(table: pd.DataFrame) -> pd.DataFrame:
-    """Of :func:`mesh_validation`'s scored rows, the one with the most cells at each α*: the
-    sweep as the most refined URANS of each angle gives it (each ΔC̄_L still against its own
-    mesh's static lift)."""
-    ok = table[table["scored"].astype(bool)]
+    """Of :func:`mesh_validation`'s cases with a URANS ΔC̄_L, the one with the most cells at
+    each α*: the sweep as the most refined URANS of each angle gives it (each ΔC̄_L against its
+    own mesh's static lift)."""
+    ok = _with_urans_change(table)
     best = (
         ok.sort_values(["alpha_star_deg", "cells"], kind="stable").groupby("alpha_star_deg").tail(1)
     )
@@ -154,11 +157,12 @@ def paper_comparison_by_mesh(
     table: pd.DataFrame, lev: Mapping[str, Mapping[float, bool]] | None = None
 ) -> pd.DataFrame:
     """The paper's stated URANS results (:func:`rom.analysis.claims.paper_comparison`) against
-    each mesh's sweep, and against the most refined case of each α* (:func:`most_refined`;
-    its ``urans`` column names the mesh of every case it used). ``lev``: per mesh, the
-    leading-edge vortex judged from that mesh's snapshots, where it has them."""
+    each mesh's sweep (every case with a URANS ΔC̄_L, scored by the models or not), and
+    against the most refined case of each α* (:func:`most_refined`; its ``urans`` column names
+    the mesh of every case it used). ``lev``: per mesh, the leading-edge vortex judged from
+    that mesh's snapshots, where it has them."""
     lev = dict(lev or {})
-    ok = table[table["scored"].astype(bool)]
+    ok = _with_urans_change(table)
     parts = [
         paper_comparison(rows, lev.get(mesh)).assign(mesh=mesh)
         for mesh, rows in ok.groupby("mesh", sort=False)

@@ -27,9 +27,33 @@ from .urans_cases import cycles_to_periodicity, urans_label
 __all__ = [
     "plunge_validation",
     "within_polar",
+    "urans_means",
     "branch_validation",
     "quasi_steady_lift_change",
 ]
+
+
+def urans_means(polar: Polar, plunge: PlungeResult) -> dict:
+    """A plunging URANS case's cycle means against the static polar of its own mesh: C_L,s and
+    C_D,s at α* (interpolated), the changes ΔC̄_L (also as a percentage of C_L,s, NaN where the
+    static lift is near zero), ΔC̄_D, χ_T by (6.2): −ΔC̄_D/(H²k²/4), and what the case was run
+    on (:func:`urans_label`)."""
+    a = plunge.alpha_star_deg
+    cl_s = float(np.interp(a, polar.alpha_deg, polar.cl))
+    cd_s = float(np.interp(a, polar.alpha_deg, polar.cd))
+    q = plunge.H**2 * plunge.k**2 / 4
+    return {
+        "CL_s_cfd": cl_s,
+        "CL_mean_cfd": plunge.CL_mean,
+        "dCL_cfd": plunge.CL_mean - cl_s,
+        # a percentage of a lift near zero (α* ≈ 0) means nothing
+        "dCL_cfd_percent": 100 * (plunge.CL_mean - cl_s) / cl_s if abs(cl_s) > 0.05 else np.nan,
+        "CD_s_cfd": cd_s,
+        "CD_mean_cfd": plunge.CD_mean,
+        "dCD_cfd": plunge.CD_mean - cd_s,
+        "chi_T_cfd": -(plunge.CD_mean - cd_s) / q,
+        "urans_case": urans_label(plunge),
+    }
 
 
 def within_polar(
@@ -103,9 +127,6 @@ def plunge_validation(
         settings = settings_from_config(config, suction="alpha", stall_model="none")
         stall = replace(settings, stall_model="kirchhoff")
         oye_form = replace(settings, stall_model="oye")
-        cl_s = float(np.interp(a, polar.alpha_deg, polar.cl))
-        cd_s = float(np.interp(a, polar.alpha_deg, polar.cd))
-        q = p.H**2 * k**2 / 4
         a_eff = p.a_eff_deg
         # every ranked model, by its column suffix: the call giving its cycle means
         finite = {"method": "finite"}
@@ -147,19 +168,14 @@ def plunge_validation(
             c0 = time.process_time()
             record = averaged(on_points, kin, replace(stall, tau1_hat=tau), method="finite")
             lagged[-1].append((record, 1e3 * (time.process_time() - c0)))
+        urans = urans_means(polar, p)
+        lift = ("CL_s_cfd", "CL_mean_cfd", "dCL_cfd", "dCL_cfd_percent")
         rows.append(
             {
                 "alpha_star_deg": a,
-                "CL_s_cfd": cl_s,
-                "CL_mean_cfd": p.CL_mean,
-                "dCL_cfd": p.CL_mean - cl_s,
-                # a percentage of a lift near zero (α* ≈ 0) means nothing
-                "dCL_cfd_percent": 100 * (p.CL_mean - cl_s) / cl_s if abs(cl_s) > 0.05 else np.nan,
+                **{k: urans[k] for k in lift},
                 **{k: v for k, v in means.items() if k.startswith("dCL_")},
-                "CD_s_cfd": cd_s,
-                "CD_mean_cfd": p.CD_mean,
-                "dCD_cfd": p.CD_mean - cd_s,
-                "chi_T_cfd": -(p.CD_mean - cd_s) / q,
+                **{k: urans[k] for k in ("CD_s_cfd", "CD_mean_cfd", "dCD_cfd", "chi_T_cfd")},
                 "chi_T_theory": means.pop("chi_T_theory"),
                 "chi_T_rom": means.pop("chi_T_rom"),
                 "periodicity": p["periodicity"],
@@ -168,7 +184,7 @@ def plunge_validation(
                 "cycles_to_periodicity": cycles_to_periodicity(
                     p["cycle_means"], p["periodicity_tolerance"], p["response_period_cycles"]
                 ),
-                "urans_case": urans_label(p),
+                "urans_case": urans["urans_case"],
                 **{k: v for k, v in means.items() if not k.startswith("dCL_")},
             }
         )
