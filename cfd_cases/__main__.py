@@ -299,6 +299,13 @@ def main(argv: list[str] | None = None) -> int:
     except (ValueError, RuntimeError) as err:
         print(f"cfd_cases {args.cmd}: error: {err}", file=sys.stderr)
         return 2
+    except KeyboardInterrupt as why:  # Ctrl-C, or SIGTERM from a scheduler (cfd_cases.run)
+        print(
+            f"cfd_cases {args.cmd}: stopped ({why or 'interrupted'}); a running solver was asked "
+            "to write its state first: rerun the same command to resume from there",
+            file=sys.stderr,
+        )
+        return 130
     print(json.dumps(to_jsonable(out)))
     return 0
 

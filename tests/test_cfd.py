@@ -236,6 +236,21 @@ def test_assess_says_whether_a_running_case_would_be_accepted_and_why_not(tmp_pa
     assert "no case.json" in capsys.readouterr().err
 
 
+def test_a_stopped_command_says_so_and_how_to_resume(tmp_path, monkeypatch, capsys):
+    """A scheduler's SIGTERM reaches the command as KeyboardInterrupt (cfd_cases.run, after the
+    solver wrote its state): the command ends with a sentence, not a traceback, and the exit
+    status of an interrupted program (130), which no finished run gives."""
+    import cfd_cases.__main__ as cli
+
+    def stopped(*args, **kwargs):
+        raise KeyboardInterrupt("signal 15")
+
+    monkeypatch.setattr(cli, "run_static", stopped)
+    assert cli.main(["static", "--alpha-deg", "20", "--root", str(tmp_path)]) == 130
+    err = capsys.readouterr().err
+    assert "stopped (signal 15)" in err and "rerun the same command to resume" in err
+
+
 def test_a_force_table_cut_at_its_end_is_read_and_one_cut_inside_is_refused(tmp_path):
     """A run stopped mid-write leaves its last row short: that row is dropped.  A short or
     non-number row anywhere else is not a record to trust: refused, naming the file and row."""
