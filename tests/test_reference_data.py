@@ -267,8 +267,11 @@ def test_the_wall_resolution_names_each_mesh_level_as_the_code_builds_it():
 def test_each_case_of_the_medium_reference_ran_on_the_medium_mesh(path):
     """The ranking per mesh scores these against the medium polar: a coarse case here would
     be scored against another mesh's static lift."""
+    from cfd_cases.mesh import LEVELS, cell_count
+
     provenance = _load(path)["provenance"]
-    assert (provenance["mesh_level"], provenance["cells"]) == ("medium", 34000)
+    assert provenance["mesh_level"] == "medium"
+    assert provenance["cells"] == cell_count(LEVELS["medium"])  # the level as the code builds it
 
 
 @pytest.mark.parametrize(
