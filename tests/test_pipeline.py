@@ -492,6 +492,76 @@ def test_grid_convergence_index_of_solutions_in_the_asymptotic_range():
         grid_convergence_index(f[1:], r)
 
 
+def test_the_observed_order_of_meshes_refined_by_unequal_ratios():
+    """The coarse, medium and fine levels refine by √(34000/14300) and then √(77056/34000):
+    with f(h) = f* + C hᵖ exactly, the order solved from the two changes is p and the
+    extrapolation f* for any p (Celik et al. 2008), to the root finder's tolerance; a constant
+    ratio's closed form, ln(ε₃₂/ε₂₁)/ln r, is the same root."""
+    from cfd_cases.mesh import LEVELS, cell_count
+    from rom.analysis.convergence import grid_convergence_index, observed_order
+
+    cells = [cell_count(LEVELS[n]) for n in ("coarse", "medium", "fine")]
+    ratios = [np.sqrt(cells[1] / cells[0]), np.sqrt(cells[2] / cells[1])]
+    assert ratios[0] != pytest.approx(ratios[1], rel=1e-3)  # unequal: the case solved here
+    h = [ratios[0] * ratios[1], ratios[1], 1.0]  # coarse → fine, the finest 1
+    exact, c = 1.2, -0.4
+    for p in (0.6, 1.0, 2.0, 3.5):
+        f = [exact + c * x**p for x in h]
+        g = grid_convergence_index(f, ratios)
+        assert g["order"] == pytest.approx(p, rel=1e-10) and g["observed"] == 1.0
+        assert g["extrapolated"] == pytest.approx(exact, rel=1e-10)
+        # the medium solution's GCI from the same extrapolation: its error C h₂ᵖ
+        assert g["gci_coarser"] == pytest.approx(1.25 * abs(c * h[1] ** p / f[1]), rel=1e-9)
+        equal = [exact + c * x**p for x in (4.0, 2.0, 1.0)]
+        assert observed_order(equal, [2.0, 2.0]) == pytest.approx(p, rel=1e-12)
+    # a change that grows with refinement (for unequal ratios: grows more than the ratios
+    # allow at p → 0) is not convergence: refused, not a negative or vanishing order
+    for f, r in (([1.0, 1.1, 1.3], [2.0, 2.0]), ([1.0, 1.1, 1.2], ratios)):
+        with pytest.raises(ValueError, match="no positive observed order"):
+            grid_convergence_index(f, r)
+    with pytest.raises(ValueError, match="for each refinement"):
+        grid_convergence_index([1.0, 1.1, 1.15], [1.5])
+
+
+def test_a_convergence_series_reads_its_ratios_from_the_summaries(tmp_path):
+    """``"cells"``: three meshes of one step, h ∝ N^(-1/2); ``"steps"``: two steps of one
+    mesh. Solutions made as f* + C hᵖ on those h give back p and f*; a "cells" series whose
+    cases also differ in the step refines two things and is refused, naming the series."""
+    import json
+
+    from rom.analysis.convergence import convergence_study
+
+    (tmp_path / "s").mkdir()
+    cells, p, exact = [14300, 34000, 77056], 1.7, 1.0
+    h = [(cells[-1] / n) ** 0.5 for n in cells]
+    cases = []
+    for n, x in zip(cells, h, strict=True):
+        summary = _plunge_summary(exact + 0.2 * x**p, 0.4, 430, 10.0)
+        summary["provenance"]["cells"] = n
+        (tmp_path / "s" / f"m{n}.json").write_text(json.dumps(summary))
+        cases.append({"label": f"N{n}", "plunge": f"s/m{n}.json", "static": "s/static.json"})
+    (tmp_path / "s" / "t860.json").write_text(json.dumps(_plunge_summary(1.1, 0.4, 860, 20.0)))
+    cases.append({"label": "T860", "plunge": "s/t860.json", "static": "s/static.json"})
+    (tmp_path / "s" / "static.json").write_text(json.dumps(_static_summary(0.6, 0.25)))
+    series = [
+        {"name": "mesh", "labels": ["N14300", "N34000", "N77056"], "ratio": "cells"},
+        {"name": "step", "labels": ["N14300", "T860"], "ratio": "steps", "order": 1},
+    ]
+    manifest = tmp_path / "cases.json"
+    manifest.write_text(json.dumps({"cases": cases, "series": series}))
+    _, gcis = convergence_study(manifest)
+    mesh = next(g for g in gcis if g["series"] == "mesh" and g["quantity"] == "CL_mean")
+    assert mesh["order"] == pytest.approx(p, rel=1e-10)
+    assert mesh["extrapolated"] == pytest.approx(exact, rel=1e-10)
+    step = next(g for g in gcis if g["series"] == "step" and g["quantity"] == "CL_mean")
+    f430 = exact + 0.2 * h[0] ** p  # halved step (ratio 860/430 = 2), first order
+    assert step["extrapolated"] == pytest.approx(1.1 + (1.1 - f430))
+    series[0]["labels"] = ["N14300", "N34000", "T860"]
+    manifest.write_text(json.dumps({"cases": cases, "series": series}))
+    with pytest.raises(ValueError, match="'mesh': ratio 'cells' refines one thing"):
+        convergence_study(manifest)
+
+
 def _plunge_summary(cl, cd, steps, cpu):
     """A plunging summary as cfd_cases.campaign writes it (the keys the tables read)."""
     return {

@@ -4,11 +4,12 @@ grid convergence index (ASME V&V 20)."""
 from __future__ import annotations
 
 import json
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
+from scipy.optimize import brentq
 
 from rom.records import PlungeResult, StaticResult, mean_lift_uncertainty
 
@@ -17,6 +18,8 @@ from .urans_cases import cycles_to_periodicity
 __all__ = [
     "plunge_convergence",
     "grid_convergence_index",
+    "observed_order",
+    "refinement_ratios",
     "convergence_study",
     "combined_uncertainty",
 ]
@@ -88,34 +91,35 @@ def plunge_convergence(cases: Mapping[str, tuple[dict, dict]]) -> pd.DataFrame:
 
 
 def grid_convergence_index(
-    values: list[float], ratio: float, order: float | None = None
+    values: list[float], ratio: float | Sequence[float], order: float | None = None
 ) -> dict[str, float]:
     """Roache's grid convergence index of the finest of 2 or 3 solutions (coarse → fine) whose
-    mesh size or time step shrinks by the constant factor ``ratio`` > 1 (ASME V&V 20).
+    mesh size or time step shrinks by ``ratio`` > 1 at each refinement (ASME V&V 20): one
+    factor for all, or one per refinement (coarse → fine), as meshes built by hand refine.
 
-    With three solutions and no ``order`` the observed order p = ln(ε₃₂/ε₂₁)/ln r is used
-    with the safety factor 1.25; with two, the formal ``order`` must be given and the factor
-    is 3.  Returns ``order``, ``observed`` (1.0 if p was observed), the Richardson-extrapolated
-    value, the fine solution's estimated error, ``gci`` = factor × |error| / |fine|, and
-    ``gci_coarser``, the same for the next-coarser solution (its error r^p times the fine
-    one's, from the same extrapolation): the uncertainty of a solution at that level, e.g. the
-    step of a case on another mesh.
+    With three solutions and no ``order`` the observed order p is used (:func:`observed_order`:
+    p = ln(ε₃₂/ε₂₁)/ln r for a constant ratio) with the safety factor 1.25; with two, the
+    formal ``order`` must be given and the factor is 3.  Returns ``order``, ``observed`` (1.0 if
+    p was observed), the Richardson-extrapolated value, the fine solution's estimated error,
+    ``gci`` = factor × |error| / |fine|, and ``gci_coarser``, the same for the next-coarser
+    solution (its error r^p times the fine one's, r its refinement to the finest, from the
+    same extrapolation): the uncertainty of a solution at that level, e.g. the step of a case
+    on another mesh.
     """
     f = [float(v) for v in values]
-    if len(f) not in (2, 3) or ratio <= 1:
-        raise ValueError(f"need 2 or 3 solutions and a refinement ratio > 1, got {f}, {ratio}")
+    ratios = [float(ratio)] * (len(f) - 1) if np.isscalar(ratio) else [float(r) for r in ratio]
+    if len(f) not in (2, 3) or len(ratios) != len(f) - 1 or min(ratios) <= 1:
+        raise ValueError(
+            f"need 2 or 3 solutions and a refinement ratio > 1 for each refinement, got {f}, "
+            f"{ratio}"
+        )
     observed = len(f) == 3 and order is None
     if observed:
-        e32, e21 = f[1] - f[0], f[2] - f[1]
-        if e21 == 0 or e32 / e21 <= 0:
-            raise ValueError(
-                f"solutions {f} do not converge monotonically: no observed order; give the "
-                "formal order or refine further"
-            )
-        order = float(np.log(e32 / e21) / np.log(ratio))
+        order = observed_order(f, ratios)
     if order is None:
         raise ValueError("two solutions: give the formal order of the scheme")
-    error = (f[-1] - f[-2]) / (ratio**order - 1)  # Richardson: fine minus the limit
+    last = ratios[-1]  # the refinement to the finest solution
+    error = (f[-1] - f[-2]) / (last**order - 1)  # Richardson: fine minus the limit
     safety = 1.25 if len(f) == 3 else 3.0
     return {
         "order": order,
@@ -123,8 +127,50 @@ def grid_convergence_index(
         "extrapolated": f[-1] + error,
         "error_fine": error,
         "gci": safety * abs(error) / abs(f[-1]),
-        "gci_coarser": safety * abs(error * ratio**order) / abs(f[-2]),
+        "gci_coarser": safety * abs(error * last**order) / abs(f[-2]),
     }
+
+
+def observed_order(values: Sequence[float], ratios: Sequence[float]) -> float:
+    """The order p of three solutions f₃, f₂, f₁ (coarse → fine, ``values``) with f = f* + C hᵖ
+    exactly, their refinement ratios r₃₂, r₂₁ (``ratios``, > 1) taken as exact.
+
+    With h₁ = 1, h₂ = r₂₁, h₃ = r₃₂ r₂₁ the changes' ratio is
+    (f₂ − f₃)/(f₁ − f₂) = r₂₁ᵖ (r₃₂ᵖ − 1)/(r₂₁ᵖ − 1): increasing in p from ln r₃₂/ln r₂₁ at
+    p → 0 (Celik et al. 2008, J. Fluids Eng. 130, 078001, eq. 3, solved as one root), and
+    r^p for a constant ratio r.  Refused (``ValueError``) where the changes alternate in sign
+    (no monotone convergence) or do not shrink fast enough for any p > 0 (the solutions are
+    not in the asymptotic range: refine further).
+    """
+    f3, f2, f1 = (float(v) for v in values)
+    r32, r21 = (float(r) for r in ratios)
+    e32, e21 = f2 - f3, f1 - f2
+    if e21 == 0 or e32 / e21 <= 0:
+        raise ValueError(
+            f"solutions {[f3, f2, f1]} do not converge monotonically: no observed order; give "
+            "the formal order or refine further"
+        )
+    if r32 == r21:
+        p = float(np.log(e32 / e21) / np.log(r21))
+    else:
+        target = np.log(e32 / e21)
+
+        def changes(p: float) -> float:  # ln of the changes' ratio at order p
+            return p * np.log(r21) + np.log(np.expm1(p * np.log(r32)) / np.expm1(p * np.log(r21)))
+
+        p = 0.0  # at or below the p → 0 limit: no positive order
+        if target > np.log(np.log(r32) / np.log(r21)):
+            hi = 1.0
+            while changes(hi) < target:
+                hi *= 2
+            p = float(brentq(lambda q: changes(q) - target, 1e-9, hi, xtol=1e-14, rtol=1e-14))
+    if p <= 0:
+        raise ValueError(
+            f"solutions {[f3, f2, f1]} (refinement ratios {[r32, r21]}) change more at the finer "
+            "refinement than at the coarser: no positive observed order, not in the asymptotic "
+            "range; refine further"
+        )
+    return p
 
 
 def convergence_study(manifest: Path | str) -> tuple[pd.DataFrame, list[dict]]:
@@ -133,7 +179,9 @@ def convergence_study(manifest: Path | str) -> tuple[pd.DataFrame, list[dict]]:
     The manifest lists ``cases`` (``label``, ``plunge`` and ``static`` summaries, paths relative
     to the manifest; ``static`` may be null while that level's static case runs) and
     ``series`` (``labels`` coarse → fine, refinement ``ratio`` of mesh size
-    or time step, the scheme's formal ``order`` where only two solutions exist), and optionally
+    or time step — a number, one per refinement, or ``"cells"``/``"steps"`` to read it from the
+    summaries (:func:`refinement_ratios`) — and the scheme's formal ``order`` where only two
+    solutions exist), and optionally
     ``combined`` (``name``, ``series``: the series in independent directions, each by its name
     (the GCI of its finest solution) or as ``{"name": …, "solution": "coarser"}`` (the GCI at
     its next-coarser level: a step error measured at T/430 → T/860 taken at T/430)).  Each series
@@ -168,6 +216,9 @@ def convergence_study(manifest: Path | str) -> tuple[pd.DataFrame, list[dict]]:
         unknown = [label for label in s["labels"] if label not in by_label.index]
         if unknown:
             raise ValueError(f"{manifest}: series {s['name']!r} names unknown cases {unknown}")
+        ratios = refinement_ratios(
+            by_label.loc[s["labels"]], s["ratio"], f"{manifest}: {s['name']!r}"
+        )
         for quantity in ("CL_mean", "CD_mean", "dCL"):
             values = [float(by_label.loc[label, quantity]) for label in s["labels"]]
             if not np.all(np.isfinite(values)):
@@ -184,7 +235,7 @@ def convergence_study(manifest: Path | str) -> tuple[pd.DataFrame, list[dict]]:
                 )
                 continue
             try:
-                g = grid_convergence_index(values, s["ratio"], s.get("order"))
+                g = grid_convergence_index(values, ratios, s.get("order"))
             except ValueError as why:  # non-monotone three-level series: said, not hidden
                 g = {"error": str(why)}
             u = STANDARD_UNCERTAINTY[quantity]
@@ -198,6 +249,34 @@ def convergence_study(manifest: Path | str) -> tuple[pd.DataFrame, list[dict]]:
     for c in spec.get("combined", []):
         gcis.extend(combined_uncertainty(gcis, c["name"], c["series"]))
     return table, gcis
+
+
+def refinement_ratios(cases: pd.DataFrame, ratio, series: str) -> list[float]:
+    """The refinement ratio of each step of a series (its rows of the convergence table,
+    coarse → fine) as its manifest gives it: a number (every step), one per step, ``"cells"``
+    (the mesh size h ∝ N^(-1/2) of these 2-D meshes, one cell across the span: r = √(N_fine /
+    N_coarse), the time step the same) or ``"steps"`` (the time step: the ratio of the steps
+    per cycle, the mesh the same).  Read from the summaries, a ratio cannot drift from the
+    meshes it describes.  ``series`` names the series in the errors."""
+    if not isinstance(ratio, str):
+        return [float(ratio)] * (len(cases) - 1) if np.isscalar(ratio) else list(ratio)
+    measure, fixed = {
+        "cells": ("cells", "steps_per_cycle"),
+        "steps": ("steps_per_cycle", "cells"),
+    }.get(ratio, (None, None))
+    if measure is None:
+        raise ValueError(
+            f"{series}: ratio {ratio!r}: give a number, one per refinement, 'cells' or 'steps'"
+        )
+    if cases[fixed].nunique() != 1 or cases["time_scheme"].nunique() != 1:
+        raise ValueError(
+            f"{series}: ratio {ratio!r} refines one thing, but its cases differ in "
+            f"{fixed} {list(cases[fixed])} or time scheme {list(cases['time_scheme'])}; fix: a "
+            "series of cases that differ only in the refined one, or give the ratios"
+        )
+    n = cases[measure].to_numpy(dtype=float)
+    r = n[1:] / n[:-1]
+    return list(np.sqrt(r) if ratio == "cells" else r)
 
 
 def combined_uncertainty(gcis: list[dict], name: str, series: list[str]) -> list[dict]:
