@@ -81,8 +81,9 @@ def parser() -> argparse.ArgumentParser:
         "--start-from",
         type=Path,
         default=None,
-        help="a finished case on the same mesh level to start the URANS from where the steady "
-        "iterations diverge (default: the nearest finished URANS angle, else uniform flow)",
+        help="a finished case to start the URANS from where the steady iterations diverge "
+        "(default: the nearest finished URANS angle, else uniform flow); one on another mesh "
+        "level of the same domain is mapped onto this one",
     )
     w = sub.add_parser("sweep", help="one branch of the static polar, angle after angle")
     w.add_argument(
@@ -97,7 +98,8 @@ def parser() -> argparse.ArgumentParser:
         "--start",
         type=Path,
         required=True,
-        help="the finished case the first angle starts from (its branch's state)",
+        help="the finished case the first angle starts from (its branch's state; one on "
+        "another mesh level of the same domain is mapped onto this one)",
     )
     w.add_argument(
         "--summaries",

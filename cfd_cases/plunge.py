@@ -14,9 +14,10 @@ from rom.parameters import DEFAULT_A_EFF_DEG, DEFAULT_K, HALF_CHORD, plunge_ampl
 
 from .acceptance import NotPeriodic
 from .campaign import case_times, provenance, written_length
-from .directories import initialize_from, write_case
+from .directories import write_case
 from .fields import vorticity_snapshots
 from .forces import mesh_displacement, read_force_coefficients
+from .mapping import start_from_solution
 from .periodicity import plunge_summary
 from .run import run_case
 from .specs import Flow, PlungeCase
@@ -99,7 +100,7 @@ def run_plunge(
         )
         write_case(spec, case)
         if fresh:
-            initialize_from(case, static_case)
+            start_from_solution(case, static_case)
             fresh = False
         run_case(case)
         df = read_force_coefficients(case)

@@ -47,7 +47,7 @@ from .resume import (
 )
 from .solvers import signal_switches, stop_signal
 
-__all__ = ["CaseInterrupted", "RunResult", "run_case", "openfoam_available"]
+__all__ = ["CaseInterrupted", "RunResult", "make_mesh", "run_case", "openfoam_available"]
 
 _NUM = solver_log.NUM
 
@@ -182,6 +182,28 @@ def _watch(proc, cmd, case, log, timeout, guards, poll, start, progress=None):
                 )
 
 
+def make_mesh(case: Path | str, timeout: float | None = None) -> None:
+    """Mesh a case written by :func:`cfd_cases.directories.write_case` (blockMesh, then
+    checkMesh), once: a case with a mesh keeps it (blockMesh makes the same mesh to the last
+    digit, so a case whose mesh was not kept gets it back)."""
+    case = Path(case)
+    logs = case / "logs"
+    if (case / "constant" / "polyMesh" / "points").exists():
+        return
+    p = _run(["blockMesh"], case, logs / "blockMesh.log", timeout)
+    if p.returncode != 0:
+        raise CaseDiverged(
+            f"{case}: blockMesh failed (exit {p.returncode}); see {logs / 'blockMesh.log'}"
+        )
+    p = _run(["checkMesh"], case, logs / "checkMesh.log", timeout)
+    text = (logs / "checkMesh.log").read_text()
+    # boundary-layer cells of a y+ ~ 1 C-grid are long and thin by design: a high aspect
+    # ratio is noted, every other failed check refuses the mesh
+    failed = [f for f in re.findall(r"\*\*\*(.+)", text) if "aspect ratio" not in f]
+    if p.returncode != 0 or failed or "End" not in text:
+        raise CaseDiverged(f"{case}: checkMesh failed: {'; '.join(failed) or 'see log'}")
+
+
 def run_case(
     case: Path | str,
     timeout: float | None = None,
@@ -203,19 +225,7 @@ def run_case(
     guards = case_guards(manifest, max_courant, max_coefficient)
     recorded_divergence(case, asdict(guards))
     logs = case / "logs"
-    if not (case / "constant" / "polyMesh" / "points").exists():
-        p = _run(["blockMesh"], case, logs / "blockMesh.log", timeout)
-        if p.returncode != 0:
-            raise CaseDiverged(
-                f"{case}: blockMesh failed (exit {p.returncode}); see {logs / 'blockMesh.log'}"
-            )
-        p = _run(["checkMesh"], case, logs / "checkMesh.log", timeout)
-        text = (logs / "checkMesh.log").read_text()
-        # boundary-layer cells of a y+ ~ 1 C-grid are long and thin by design: a high aspect
-        # ratio is noted, every other failed check refuses the mesh
-        failed = [f for f in re.findall(r"\*\*\*(.+)", text) if "aspect ratio" not in f]
-        if p.returncode != 0 or failed or "End" not in text:
-            raise CaseDiverged(f"{case}: checkMesh failed: {'; '.join(failed) or 'see log'}")
+    make_mesh(case, timeout)
     application = solver_application(manifest)
     nproc = processes or manifest.get("processes", 1)
     log = logs / f"{application}.log"

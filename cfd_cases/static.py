@@ -22,10 +22,11 @@ from .campaign import (
     provenance,
     written_length,
 )
-from .directories import initialize_from, write_case
+from .directories import write_case
 from .foam import time_directories
 from .forces import read_force_coefficients
 from .guards import DIVERGED, CaseDiverged
+from .mapping import mapped_level, start_from_solution
 from .run import run_case
 from .specs import Flow, PlungeCase, StaticCase
 from .spectra import lift_spectrum, shedding_frequency
@@ -67,20 +68,24 @@ def run_static(
     either way.
 
     Where the steady iterations diverge, the URANS starts from ``start_from`` (a finished case
-    on the same mesh level, e.g. a converged lower angle) if given, else from the nearest
+    of the same domain, e.g. a converged lower angle; on another mesh level its solution is
+    mapped, :func:`cfd_cases.mapping.start_from_solution`) if given, else from the nearest
     finished URANS angle under ``root``, else from uniform flow.
 
-    ``branch_from`` (a finished case at a neighbouring angle on the same mesh level) follows one
+    ``branch_from`` (a finished case at a neighbouring angle, of the same domain) follows one
     branch of a polar with two flow states past stall: no steady iterations (they pick a state
     of their own), the URANS starts from that case's final state (:func:`run_sweep`).
     """
     root = Path(root)
+    mapped = {}  # the level of a given start on another level of the domain, mapped
     for name, given in (("--start-from", start_from), ("--branch-from", branch_from)):
         if given is not None and not (Path(given).is_dir() and has_solution(given)):
             raise ValueError(
                 f"{given}: no solution to start the URANS at {alpha_deg:g} deg from; fix: run "
-                f"that case first (a finished case on the same mesh level) or drop {name}"
+                f"that case first (a finished case of the same domain) or drop {name}"
             )
+        if given is not None:  # another domain refused now, not after the steady iterations
+            mapped[name] = mapped_level(given, level, airfoil)
     flow = Flow(airfoil, reynolds, alpha_deg)
     window = UransWindow(urans_time, urans_max_time or 2 * urans_time, mean_uncertainty)
     if not window.shortest <= window.longest:
@@ -95,6 +100,8 @@ def run_static(
         source, df, s, scheme, notes = _urans_retrying(*urans_args, start, ran)
         method = f"transient pimpleFoam URANS, {scheme}" + "".join(f"; {n}" for n in notes)
         method += f"; branch from {start.parent.name}/{start.name}"
+        if mapped["--branch-from"] is not None:
+            method += f" (its {mapped['--branch-from']}-level solution mapped)"
         out = _static_record(alpha_deg, s, method, source, level, reynolds, airfoil, ran, df)
         return window.recorded(out)
     steady = write_case(
@@ -129,6 +136,8 @@ def run_static(
         method += "".join(f"; {n}" for n in notes)
         if start is not None and start != steady:
             method += f"; started from {start.name}"
+            if start_from is not None and start == Path(start_from) and mapped["--start-from"]:
+                method += f" (its {mapped['--start-from']}-level solution mapped)"
         out = _static_record(alpha_deg, s, method, source, level, reynolds, airfoil, ran, df)
         return window.recorded(out)
     return _static_record(alpha_deg, s, method, source, level, reynolds, airfoil, ran)
@@ -327,7 +336,7 @@ def _static_urans(flow, level, root, window, urans_dt, processes, tol, scheme, o
         # a case that diverged is refused by run_case at once: nothing to start it from (a
         # restored checkpoint keeps no fields of it, cfd_cases.checkpoint)
         if not has_solution(case) and start is not None and not (case / DIVERGED).exists():
-            initialize_from(case, start)
+            start_from_solution(case, start)
         run_case(case)
         df = read_force_coefficients(case)
         try:

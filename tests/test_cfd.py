@@ -981,7 +981,7 @@ def test_a_plunge_not_yet_periodic_runs_on_up_to_max_cycles(tmp_path, monkeypatc
 
     _patch(monkeypatch, "run_case", fake_run)
     _patch(monkeypatch, "read_force_coefficients", fake_forces)
-    _patch(monkeypatch, "initialize_from", lambda case, source: 0.0)
+    _patch(monkeypatch, "start_from_solution", lambda case, source: 0.0)
     _patch(monkeypatch, "mesh_displacement", lambda case: 1.0)
     period = 2 * math.pi * 0.5 / 0.5
     kw = dict(level="tiny", steps_per_cycle=40, tol=5e-3)
@@ -1025,7 +1025,7 @@ def test_a_stationary_plunge_is_run_on_until_its_mean_is_known_then_summarised(
         "read_force_coefficients",
         lambda case: history[history["Time"] <= ran[-1] * period + 1e-9],
     )
-    _patch(monkeypatch, "initialize_from", lambda case, source: 0.0)
+    _patch(monkeypatch, "start_from_solution", lambda case, source: 0.0)
     _patch(monkeypatch, "mesh_displacement", lambda case: 1.0)
     _patch(monkeypatch, "plunge_amplitude", lambda k, a: 2.0 * math.tan(0.1))
     kw = dict(level="tiny", steps_per_cycle=24, tol=5e-3, k=0.5, a_eff_deg=5.0)
@@ -1282,7 +1282,7 @@ def test_an_unresolved_static_urans_is_rerun_with_more_pimple_iterations(
 
     _patch(monkeypatch, "run_case", fake_run)
     _patch(monkeypatch, "read_force_coefficients", fake_forces)
-    _patch(monkeypatch, "initialize_from", lambda case, source: 0.0)
+    _patch(monkeypatch, "start_from_solution", lambda case, source: 0.0)
     _patch(monkeypatch, "solver_times", lambda case: (1.0, 1.0))
     out = static.run_static(18.0, tmp_path, "tiny", urans=True, urans_time=120.0, urans_dt=0.01)
     assert out["CL"] == pytest.approx(0.9, abs=1e-3)
@@ -1331,7 +1331,7 @@ def test_a_static_urans_that_diverges_in_both_schemes_is_rerun_with_more_iterati
 
     _patch(monkeypatch, "run_case", fake_run)
     _patch(monkeypatch, "read_force_coefficients", lambda case: _frame(t, shedding))
-    _patch(monkeypatch, "initialize_from", lambda case, source: 0.0)
+    _patch(monkeypatch, "start_from_solution", lambda case, source: 0.0)
     _patch(monkeypatch, "solver_times", lambda case: (1.0, 1.0))
     out = static.run_static(16.0, tmp_path, "tiny", urans=True, urans_time=120.0, urans_dt=0.01)
     assert out["CL"] == pytest.approx(0.9, abs=1e-3) and out["case"] == "urans_it10_a16"
@@ -1399,9 +1399,9 @@ def test_a_sweep_starts_each_angle_from_the_one_before_and_resumes(tmp_path, mon
     settled = pd.DataFrame({"Time": t, "Cl": 0.9 + 0.05 * np.sin(t), "Cd": 0.4 + 0 * t})
     _patch(monkeypatch, "run_case", fake_run)
     _patch(monkeypatch, "read_force_coefficients", lambda case: settled)
-    _patch(monkeypatch, "initialize_from", lambda case, src: started.append(src.name))
+    _patch(monkeypatch, "start_from_solution", lambda case, src: started.append(src.name))
     _patch(monkeypatch, "solver_times", lambda case: (1.0, 1.0))
-    first = tmp_path / "start"
+    first = write_case(StaticCase(Flow(alpha_deg=13.0), "tiny", False), tmp_path / "start")
     (first / "5").mkdir(parents=True)
     root, out = tmp_path / "up", tmp_path / "summaries"
     summaries = branch.run_sweep([14.0, 15.0, 16.0], root, first, "tiny", summaries=out)
@@ -1551,3 +1551,51 @@ def test_mpirun_inside_a_slurm_job_may_use_the_cpus_of_its_one_task(monkeypatch)
     monkeypatch.setenv("SLURM_CPUS_PER_TASK", "2")
     assert _slurm_slots(2) == ["--oversubscribe"]
     assert _slurm_slots(4) == []  # fewer CPUs than ranks: Open MPI's refusal stands
+
+
+@needs_of
+def test_a_case_starts_from_a_solution_on_another_level_of_its_domain_mapped(tmp_path):
+    """Mesh sequencing: a tiny-level solution mapped by mapFields onto a level of the same
+    domain with 1.5× its cells each way. The mapped fields cover the new mesh, within the
+    source's range (an interpolation makes no new extremes), the case keeps its own boundary
+    conditions and fields, and its first step's lift is the source's state, not a start's: much
+    closer to the source's converged lift than the same case's first step from uniform flow.
+    A level of another domain is refused before anything runs."""
+    from dataclasses import replace
+
+    from foamlib import FoamFieldFile
+
+    from cfd_cases.mapping import start_from_solution
+    from cfd_cases.static import run_static
+
+    flow = Flow(alpha_deg=5.0)
+    source = write_case(StaticCase(flow, mesh="tiny", iterations=60), tmp_path / "tiny")
+    run_case(source)
+    cl_source = read_force_coefficients(source)["Cl"].iloc[-1]
+    t = LEVELS["tiny"]
+    refined = replace(t, name="tiny_x1.5", n_front=18, n_aft=24, n_wake=21, n_radial=30)
+    spec = StaticCase(flow, mesh=refined, iterations=1)
+    fresh = write_case(spec, tmp_path / "uniform")
+    mapped = write_case(spec, tmp_path / "mapped")
+    own = {f.name: (mapped / "0" / f.name).read_text() for f in (mapped / "0").iterdir()}
+    assert start_from_solution(mapped, source) == 60
+    assert sorted(f.name for f in (mapped / "0").iterdir()) == sorted(own)
+    u_src = np.asarray(FoamFieldFile(source / "60" / "U").internal_field)
+    u_map = np.asarray(FoamFieldFile(mapped / "0" / "U").internal_field)
+    assert u_map.shape == (cell_count(refined), 3)
+    lo, hi = u_src[:, 0].min() - 1e-9, u_src[:, 0].max() + 1e-9
+    assert lo <= u_map[:, 0].min() <= u_map[:, 0].max() <= hi
+    far = FoamFieldFile(mapped / "0" / "U")["boundaryField"]["farfield"]
+    written = FoamFieldFile(fresh / "0" / "U")["boundaryField"]["farfield"]
+    assert far["type"] == written["type"]
+    assert np.allclose(far["freestreamValue"], written["freestreamValue"])
+    run_case(fresh)
+    run_case(mapped)
+    cl_fresh, cl_mapped = (read_force_coefficients(c)["Cl"].iloc[0] for c in (fresh, mapped))
+    assert abs(cl_mapped - cl_source) < abs(cl_fresh - cl_source) / 5
+    # another domain: the coarse level's far field is at 16 chords, the tiny one's at 8
+    with pytest.raises(CaseError, match=r"another domain \(radius 8.0 against 16.0"):
+        start_from_solution(write_case(StaticCase(flow, mesh="coarse"), tmp_path / "c"), source)
+    with pytest.raises(CaseError, match="another domain"):
+        run_static(20.0, tmp_path / "runs", "coarse", branch_from=source)
+    assert not (tmp_path / "runs").exists()  # refused before anything was written
