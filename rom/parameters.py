@@ -152,6 +152,19 @@ class ROMConstants:
         tau_v_scaling(self.tau_v_hat)  # refuses a negative lag
         if self.tau1_hat <= 0:
             raise ValueError(f"tau1_hat must be > 0, got {self.tau1_hat}")
+        # each a physical magnitude: a negative one computes a number, but of no flow
+        for name, why in (
+            ("k_hf", "the lift's high-frequency gain D of (4.8): negative turns the lift against "
+             "the angle"),
+            ("mu_v", "the added mass over πρb²: negative is no fluid's"),
+            ("tau2_hat", "the Goman–Khrabrov delay, x0 at α − τ₂α̇: negative is an advance, "
+             "the separation ahead of its cause"),
+        ):  # fmt: skip
+            if getattr(self, name) < 0:
+                raise ValueError(
+                    f"{name} must be >= 0 ({why}), got {getattr(self, name)}; fix: give a "
+                    f"non-negative {name} (the paper's: {getattr(ROMConstants, name)})"
+                )
 
     @property
     def k_ad(self) -> float:

@@ -242,6 +242,10 @@ CASES = [
         ("strictly between 0 and 1",),
     ),
     Case("negative bootstrap", (*AVG, *A, "--bootstrap", "-1"), 2, ("must be >= 0",)),
+    # physical magnitudes of the ROM: a negative one would compute a number of no flow
+    Case("negative high-frequency gain", (*AVG, *A, "--khf", "-0.5"), 2, ("--khf", ">= 0")),
+    Case("negative added mass", (*AVG, *A, "--mu-v", "-1"), 2, ("--mu-v", ">= 0")),
+    Case("negative separation delay", (*AVG, *A, "--tau2-hat", "-3"), 2, ("--tau2-hat", ">= 0")),
     Case("unknown stall model", (*AVG, *A, "--stall-model", "beddoes"), 2, ("invalid choice",)),
     Case(
         "a range that runs backwards",

@@ -94,6 +94,28 @@ def test_derived_quantities_of_the_vocabulary():
         ROMConstants(lift_dynamics="quasi-steady")
 
 
+def test_a_negative_physical_magnitude_of_the_rom_is_refused_where_it_is_given():
+    """The high-frequency gain, the added mass and the separation delay are magnitudes: the
+    constants, the configuration's schema and the command line each refuse a negative one
+    (zero is a model: no feed-through, no added mass, no delay) and name it."""
+    from rom.cli.parser import build_parser
+    from rom.config import schema_problem
+
+    config = yaml.safe_load((ROOT / "config/config.yaml").read_text())
+    schema = yaml.safe_load((ROOT / "workflow/schemas/config.schema.yaml").read_text())
+    flags = {"k_hf": "--khf", "mu_v": "--mu-v", "tau2_hat": "--tau2-hat"}
+    for name, flag in flags.items():
+        assert ROMConstants(**{name: 0.0}).constants()[name] == 0.0
+        with pytest.raises(ValueError, match=rf"{name} must be >= 0 .*got -0.1; fix"):
+            ROMConstants(**{name: -0.1})
+        bad = {**config, "rom": {**config["rom"], name: -0.1}}
+        assert f"rom.{name}" in schema_problem(bad, schema)
+        with pytest.raises(SystemExit):
+            build_parser().parse_args(
+                ["averaged", "--polar", "p.csv", "--alpha-deg", "5", flag, "-0.1"]
+            )
+
+
 def test_the_command_lines_vocabulary_is_the_engines():
     """The copies the parser offers (rom.parameters, so that parsing needs no sympy) are the
     engine's lists, and the suction default is the predictions'."""

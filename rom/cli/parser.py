@@ -118,7 +118,7 @@ def _add_motion_args(p: argparse.ArgumentParser, grid: bool = False) -> None:
     )
     p.add_argument(
         "--khf",
-        type=finite,
+        type=nonnegative,
         default=d.k_hf,
         help="high-frequency lift gain (default: %(default)s)",
     )
@@ -135,7 +135,7 @@ def _add_motion_args(p: argparse.ArgumentParser, grid: bool = False) -> None:
         help="pitch axis a·b behind mid-chord (default: %(default)s, quarter chord)",
     )
     p.add_argument(
-        "--mu-v", type=finite, default=d.mu_v, help="added mass / πρb² (default: %(default)s)"
+        "--mu-v", type=nonnegative, default=d.mu_v, help="added mass / πρb² (default: %(default)s)"
     )
     p.add_argument(
         "--stall-model",
@@ -161,7 +161,7 @@ def _add_motion_args(p: argparse.ArgumentParser, grid: bool = False) -> None:
     )
     p.add_argument(
         "--tau2-hat",
-        type=finite,
+        type=nonnegative,
         default=d.tau2_hat,
         help="Goman–Khrabrov delay (default: %(default)s)",
     )

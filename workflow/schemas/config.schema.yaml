@@ -101,14 +101,14 @@ properties:
     type: object
     additionalProperties: false
     properties:
-      k_hf: {type: number}
+      k_hf: {type: number, minimum: 0}
       lift_dynamics: {type: string, enum: [paper, convective]}
       hinge_a: {type: number}
       k_alphadot: {$ref: "#/definitions/number_or_null"}
-      mu_v: {type: number}
+      mu_v: {type: number, minimum: 0}
       tau_v_hat: {type: [number, "null"], minimum: 0}
       tau1_hat: {type: number, exclusiveMinimum: 0}
-      tau2_hat: {type: number}
+      tau2_hat: {type: number, minimum: 0}
       stall_model: {type: string, enum: [none, kirchhoff, oye]}
     required: [k_hf, lift_dynamics, hinge_a, k_alphadot, mu_v, tau_v_hat, tau1_hat, tau2_hat, stall_model]
   alpha_grid:
