@@ -274,5 +274,3 @@ def taylor_compose(
         if dk != 0:
             total = total + power * (dk / factorial(k))
     return total.truncate(order)
-
-

@@ -21,7 +21,6 @@ _ELEMENTARY = (sp.sin, sp.cos, sp.tan, sp.atan, sp.exp, sp.log, sp.cot, sp.sec, 
 
 
 @cache
-
 def _elementary_derivative(func: type, a0: sp.Expr, k: int) -> sp.Expr:
     """F^(k)(a0) of an elementary function, simplified; shared by every derivation of a
     process (the same functions are expanded about the same points in each)."""

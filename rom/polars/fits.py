@@ -331,5 +331,3 @@ def load_fit(
     fit.data_range_deg = whole.alpha_range_deg
     fit.range_name = range_name
     return fit
-
-

@@ -241,5 +241,3 @@ def finalize(
         notes=tuple(notes),
         **meta,
     )
-
-
