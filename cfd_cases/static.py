@@ -100,7 +100,7 @@ def run_static(
         source, df, s, scheme, notes = _urans_retrying(*urans_args, start, ran)
         method = f"transient pimpleFoam URANS, {scheme}" + "".join(f"; {n}" for n in notes)
         method += f"; branch from {start.parent.name}/{start.name}"
-        if mapped["--branch-from"] is not None:
+        if mapped.get("--branch-from") is not None:
             method += f" (its {mapped['--branch-from']}-level solution mapped)"
         out = _static_record(alpha_deg, s, method, source, level, reynolds, airfoil, ran, df)
         return window.recorded(out)
@@ -136,7 +136,7 @@ def run_static(
         method += "".join(f"; {n}" for n in notes)
         if start is not None and start != steady:
             method += f"; started from {start.name}"
-            if start_from is not None and start == Path(start_from) and mapped["--start-from"]:
+            if start_from is not None and start == Path(start_from) and mapped.get("--start-from"):
                 method += f" (its {mapped['--start-from']}-level solution mapped)"
         out = _static_record(alpha_deg, s, method, source, level, reynolds, airfoil, ran, df)
         return window.recorded(out)
