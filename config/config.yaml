@@ -126,6 +126,11 @@ cfd:
   iterations: 2500                # steady simpleFoam iterations before falling back to URANS
   urans_time: 120.0               # transient static URANS length, chords travelled
   urans_dt: 0.01
+  # the static URANS window ended by its mean's own standard error in C_L (docs/decisions.md
+  # D17: run on by half urans_time at a time while above it, or while the window spans fewer
+  # than 20 correlation times); null: settled means only, the committed coarse polar's way
+  urans_mean_uncertainty: null
+  urans_max_time: null            # the longest static URANS run, chords; null: twice urans_time
   urans_from_deg: 15.0            # static angles from here on always run transient URANS (past stall)
   plunge_alpha_star_deg: [0, 12, 14, 15, 16, 17, 18, 20]
   k: 0.5

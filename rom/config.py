@@ -268,6 +268,12 @@ def check_config(
             f"cfd.max_cycles = {cfd['max_cycles']} is below cfd.cycles = {cfd['cycles']}: "
             "the run-on limit must be at least the cycles every case runs; raise it"
         )
+    longest = cfd.get("urans_max_time")
+    if longest is not None and longest < cfd["urans_time"]:
+        raise ConfigError(
+            f"cfd.urans_max_time = {longest:g} is below cfd.urans_time = {cfd['urans_time']:g}: "
+            "the longest static URANS run must be at least the first; raise it or set it null"
+        )
     study = cfd.get("mesh_study")
     if study:
         if study["level"] == cfd["level"]:

@@ -66,6 +66,8 @@ CHANGES: dict[str, object] = {
     "cfd.iterations": 1000,
     "cfd.urans_time": 30.0,
     "cfd.urans_dt": 0.01,
+    "cfd.urans_mean_uncertainty": 0.01,
+    "cfd.urans_max_time": 300.0,
     "cfd.urans_from_deg": 16.0,
     "cfd.steps_per_cycle": 400,
     "cfd.cycles": 6,

@@ -138,6 +138,8 @@ EXPECTED = {
             "iterations",
             "urans_time",
             "urans_dt",
+            "urans_mean_uncertainty",
+            "urans_max_time",
             "urans_from_deg",
             "steps_per_cycle",
             "cycles",

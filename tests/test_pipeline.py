@@ -301,6 +301,19 @@ def test_a_run_on_limit_below_the_cycles_is_a_config_error(config):
         check_config(bad, ROOT)
 
 
+def test_a_longest_static_run_below_the_first_is_a_config_error(config):
+    """The static URANS window runs from urans_time to urans_max_time: a maximum below the
+    first run cannot be met, said before a case is written (run_static would refuse it only
+    when the job starts)."""
+    from rom.config import ConfigError, check_config
+
+    bad = {**config, "cfd": {**config["cfd"], "urans_max_time": 60.0}}
+    with pytest.raises(ConfigError, match="cfd.urans_max_time = 60 is below cfd.urans_time = 120"):
+        check_config(bad, ROOT)
+    for longest in (None, 120.0, 240.0):
+        check_config({**config, "cfd": {**config["cfd"], "urans_max_time": longest}}, ROOT)
+
+
 @pytest.mark.parametrize(
     "study,needle",
     [

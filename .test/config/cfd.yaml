@@ -10,6 +10,8 @@ cfd:
   iterations: 600
   urans_time: 12.0
   urans_dt: 0.02
+  urans_mean_uncertainty: 0.05  # the window ended by the mean's error (the branches' URANS)
+  urans_max_time: 24.0
   plunge_alpha_star_deg: [2, 4]
   k: 0.5
   a_eff_deg: 3.0

@@ -24,7 +24,15 @@ rule cfd_static:
         # only what defines a static case: a changed sweep list must not rerun finished cases
         cfd=lambda w: {
             "level": w.level,
-            **cfd_keys("airfoil", "reynolds", "iterations", "urans_time", "urans_dt"),
+            **cfd_keys(
+                "airfoil",
+                "reynolds",
+                "iterations",
+                "urans_time",
+                "urans_dt",
+                "urans_mean_uncertainty",
+                "urans_max_time",
+            ),
         },
         urans=lambda w: float(w.alpha) >= CFD["urans_from_deg"],
         cases=lambda w: f"{R}/cfd/{w.level}/cases",
@@ -76,7 +84,14 @@ rule cfd_branch:
         mem_mb=3000,
     params:
         cfd=cfd_keys(
-            "level", "airfoil", "reynolds", "iterations", "urans_time", "urans_dt"
+            "level",
+            "airfoil",
+            "reynolds",
+            "iterations",
+            "urans_time",
+            "urans_dt",
+            "urans_mean_uncertainty",
+            "urans_max_time",
         ),
         alpha_deg=lambda w: BRANCHES["alpha_deg"],
         cases=lambda w: f"{CFD_DIR}/cases/branch_{w.direction}",

@@ -159,6 +159,8 @@ properties:
       iterations: {type: integer, minimum: 10}
       urans_time: {type: number, exclusiveMinimum: 0}
       urans_dt: {type: number, exclusiveMinimum: 0}
+      urans_mean_uncertainty: {type: [number, "null"], exclusiveMinimum: 0, default: null}
+      urans_max_time: {type: [number, "null"], exclusiveMinimum: 0, default: null}
       urans_from_deg: {type: number}
       plunge_alpha_star_deg: {type: array, items: {type: number, minimum: -30, maximum: 30}}
       k: {type: number, exclusiveMinimum: 0, default: 0.5}  # the sweep's: DEFAULT_K

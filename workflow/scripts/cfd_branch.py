@@ -26,6 +26,8 @@ with logged(snakemake.log[0]):
         iterations=c["iterations"],
         urans_time=c["urans_time"],
         urans_dt=c["urans_dt"],
+        mean_uncertainty=c["urans_mean_uncertainty"],
+        urans_max_time=c["urans_max_time"],
         processes=snakemake.threads,
     )
     campaign = [StaticResult.from_json(p) for p in snakemake.input.campaign]

@@ -20,6 +20,8 @@ with logged(snakemake.log[0]):
         c["urans_dt"],
         snakemake.threads,
         urans=snakemake.params.urans,
+        mean_uncertainty=c["urans_mean_uncertainty"],
+        urans_max_time=c["urans_max_time"],
     )
     with open(snakemake.output[0], "w") as f:
         json.dump(to_jsonable(out), f, indent=1)
