@@ -534,6 +534,9 @@ def test_the_observed_order_of_meshes_refined_by_unequal_ratios():
             grid_convergence_index(f, r)
     with pytest.raises(ValueError, match="for each refinement"):
         grid_convergence_index([1.0, 1.1, 1.15], [1.5])
+    # a coarse change 1e14 times the fine one (an order near 80) is no order: refused
+    with pytest.raises(ValueError, match="observed order above 64"):
+        grid_convergence_index([0.0, 1.0, 1.0 + 1e-14], ratios)
 
 
 def test_a_convergence_series_reads_its_ratios_from_the_summaries(tmp_path):

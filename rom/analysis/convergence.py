@@ -28,6 +28,9 @@ __all__ = [
 STANDARD_UNCERTAINTY = {"CL_mean": "CL_mean_u", "CD_mean": "CD_mean_u", "dCL": "dCL_u"}
 # two solutions whose difference is within this many standard errors of it are not told apart
 NOISE_SIGMAS = 2.0
+# an observed order past this is no discretisation error of the campaign's schemes (second
+# order at most): the search for it stops there, long before r^p overflows
+MAX_OBSERVED_ORDER = 64
 
 
 def plunge_convergence(cases: Mapping[str, tuple[dict, dict]]) -> pd.DataFrame:
@@ -163,6 +166,13 @@ def observed_order(values: Sequence[float], ratios: Sequence[float]) -> float:
             hi = 1.0
             while changes(hi) < target:
                 hi *= 2
+                if hi > MAX_OBSERVED_ORDER:
+                    raise ValueError(
+                        f"solutions {[f3, f2, f1]}: the coarser change is "
+                        f"{e32 / e21:.3g} times the finer, an observed order above "
+                        f"{MAX_OBSERVED_ORDER}: not a discretisation error (a coarse solution "
+                        "of another flow state?); check the cases or refine further"
+                    )
             p = float(brentq(lambda q: changes(q) - target, 1e-9, hi, xtol=1e-14, rtol=1e-14))
     if p <= 0:
         raise ValueError(
