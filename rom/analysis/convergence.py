@@ -261,15 +261,16 @@ def convergence_study(manifest: Path | str) -> tuple[pd.DataFrame, list[dict]]:
     return table, gcis
 
 
-def refinement_ratios(cases: pd.DataFrame, ratio, series: str) -> list[float]:
+def refinement_ratios(cases: pd.DataFrame, ratio, series: str) -> float | list[float]:
     """The refinement ratio of each step of a series (its rows of the convergence table,
-    coarse → fine) as its manifest gives it: a number (every step), one per step, ``"cells"``
+    coarse → fine) as its manifest gives it: a number (every step) or one per step, passed on
+    as given (:func:`grid_convergence_index` checks them), ``"cells"``
     (the mesh size h ∝ N^(-1/2) of these 2-D meshes, one cell across the span: r = √(N_fine /
     N_coarse), the time step the same) or ``"steps"`` (the time step: the ratio of the steps
     per cycle, the mesh the same).  Read from the summaries, a ratio cannot drift from the
     meshes it describes.  ``series`` names the series in the errors."""
     if not isinstance(ratio, str):
-        return [float(ratio)] * (len(cases) - 1) if np.isscalar(ratio) else list(ratio)
+        return ratio
     measure, fixed = {
         "cells": ("cells", "steps_per_cycle"),
         "steps": ("steps_per_cycle", "cells"),
