@@ -84,6 +84,25 @@ def test_parsing_the_command_line_loads_nothing_heavy():
 SHIPPED_POLAR = "resources/polars/naca0012_re700000_sheldahl1981.csv"
 
 
+def test_the_examples_in_rom_help_are_command_lines_rom_takes():
+    """The examples `rom --help` ends with (a user's first commands) parse with today's flags
+    and name files that the project ships: a renamed flag or a moved polar fails here."""
+    import shlex
+
+    from rom.cli import build_parser
+
+    parser = build_parser()
+    text = parser.format_help().split("examples:\n", 1)[1].split("\n\n", 1)[0]
+    examples = [shlex.split(line) for line in text.replace("\\\n", " ").splitlines()]
+    assert {e[1] for e in examples} >= {"derive", "averaged", "simulate", "verify"}
+    root = Path(__file__).resolve().parents[1]
+    for argv in examples:
+        assert argv[0] == "rom"
+        args = parser.parse_args(argv[1:])  # exits 2, failing the test, on a flag rom refuses
+        polar = getattr(args, "polar", None)
+        assert polar is None or (root / polar).is_file(), argv
+
+
 def _loaded_by(calls: list[list[str]], modules: tuple[str, ...]) -> list[str]:
     """Which of ``modules`` a fresh process has loaded after ``rom`` ran each command line of
     ``calls`` (from the project's root)."""

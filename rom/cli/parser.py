@@ -185,8 +185,30 @@ def _version() -> str:
     return f"{package_version()} ({Path(__file__).resolve().parent.parent})"
 
 
+_DESCRIPTION = """\
+Cycle-mean lift, drag and separation of a pitching-plunging airfoil from its steady polar:
+the averaging analysis of Taha et al. (J. Fluid Mech. 2021, doi:10.1017/jfm.2021.826), the
+formulas its symbolic engine derives, the time-periodic ROM they average, and its check by
+simulation."""
+# what `rom --help` shows a user first: one command per subcommand, on the shipped polar
+_EXAMPLES = """examples:
+  rom derive --motion plunge --output lift
+  rom averaged --polar resources/polars/naca0012_re700000_sheldahl1981.csv --mirror \\
+      --alpha-deg 12 --plunge-aeff-deg 5 --k 0.5 --json
+  rom simulate --polar resources/polars/naca0012_re700000_sheldahl1981.csv --mirror \\
+      --alpha-deg 12 --plunge-aeff-deg 5 --k 0.5 --json
+  rom verify --quick --out rom-verification
+
+'rom SUBCOMMAND --help' lists a subcommand's flags; README.md explains each."""
+
+
 def build_parser() -> argparse.ArgumentParser:
-    parser = _Parser(prog="rom", description=__doc__)
+    parser = _Parser(
+        prog="rom",
+        description=_DESCRIPTION,
+        epilog=_EXAMPLES,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
     parser.add_argument("--version", action="version", version=f"%(prog)s {_version()}")
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
     d = sub.add_parser(
