@@ -91,6 +91,16 @@ def write_case(spec: StaticCase | PlungeCase, case: Path | str) -> Path:
 START_FIELDS = ("U", "p", "k", "omega", "nut")
 
 
+def latest_solution(source: Path | str) -> tuple[float, Path]:
+    """The latest written time of case ``source`` and its directory, the solution a case
+    started from it takes; refused (:class:`CaseError`) where it has none beyond time 0 (the
+    initial conditions, not a solution)."""
+    t, latest = time_directories(Path(source))[-1]
+    if t == 0:
+        raise CaseError(f"{source} has no solution beyond time 0; run it first")
+    return t, latest
+
+
 def initialize_from(case: Path | str, source: Path | str) -> float:
     """Start ``case`` from the latest solution of ``source`` (same mesh): copy the internal fields
     of :data:`START_FIELDS` into ``case/0`` keeping ``case``'s boundary conditions.  Returns the
@@ -98,9 +108,7 @@ def initialize_from(case: Path | str, source: Path | str) -> float:
     from foamlib import FoamFieldFile
 
     case, source = Path(case), Path(source)
-    t, latest = time_directories(source)[-1]
-    if t == 0:
-        raise CaseError(f"{source} has no solution beyond time 0; run it first")
+    t, latest = latest_solution(source)
     for name in START_FIELDS:
         src = FoamFieldFile(latest / name)
         dst = FoamFieldFile(case / "0" / name)

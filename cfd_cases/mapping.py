@@ -9,8 +9,7 @@ import json
 import shutil
 from pathlib import Path
 
-from .directories import MANIFEST, initialize_from
-from .foam import time_directories
+from .directories import MANIFEST, initialize_from, latest_solution
 from .mesh import MeshLevel
 from .run import _run, make_mesh
 from .specs import CaseError, mesh_level
@@ -37,9 +36,7 @@ def start_from_solution(case: Path | str, source: Path | str) -> float:
     level = MeshLevel(**manifest["mesh"])  # a level of LEVELS or one given whole
     if mapped_level(source, level, manifest["flow"]["airfoil"]) is None:
         return initialize_from(case, source)
-    t, latest = time_directories(source)[-1]
-    if t == 0:
-        raise CaseError(f"{source} has no solution beyond time 0; run it first")
+    t, latest = latest_solution(source)
     make_mesh(case)
     make_mesh(source)  # a source restored from a packed checkpoint kept its fields, not its mesh
     written = {f.name for f in (case / "0").iterdir()}

@@ -1599,3 +1599,25 @@ def test_a_case_starts_from_a_solution_on_another_level_of_its_domain_mapped(tmp
     with pytest.raises(CaseError, match="another domain"):
         run_static(20.0, tmp_path / "runs", "coarse", branch_from=source)
     assert not (tmp_path / "runs").exists()  # refused before anything was written
+
+
+@pytest.mark.parametrize("level", ["tiny", "tiny_x1.5"], ids=["copied", "mapped"])
+def test_a_start_from_a_case_that_has_not_run_is_refused(tmp_path, level):
+    """A source with only its time 0 (written, never run) holds initial conditions, not a
+    solution: a case started from it, on its own level (fields copied) or on another level of
+    its domain (mapped), is refused naming the source, before a mesh is made or a field
+    written."""
+    from dataclasses import replace
+
+    from cfd_cases.mapping import start_from_solution
+
+    flow = Flow(alpha_deg=5.0)
+    source = write_case(StaticCase(flow, mesh="tiny", iterations=60), tmp_path / "source")
+    t = LEVELS["tiny"]
+    mesh = t if level == "tiny" else replace(t, name=level, n_front=18, n_aft=24, n_wake=21)
+    case = write_case(StaticCase(flow, mesh=mesh, iterations=1), tmp_path / "case")
+    before = {f.name: f.read_text() for f in (case / "0").iterdir()}
+    with pytest.raises(CaseError, match=rf"{source} has no solution beyond time 0; run it first"):
+        start_from_solution(case, source)
+    assert {f.name: f.read_text() for f in (case / "0").iterdir()} == before
+    assert not (case / "constant" / "polyMesh" / "points").exists()
