@@ -5,12 +5,13 @@ from __future__ import annotations
 import json
 import shutil
 import tempfile
-from dataclasses import asdict
+from dataclasses import asdict, fields
 from pathlib import Path
 
 from .dictionaries import write_dictionaries
 from .foam import time_directories
-from .specs import OPENFOAM_VERSION, CaseError, PlungeCase, StaticCase, mesh_level
+from .mesh import MeshLevel
+from .specs import OPENFOAM_VERSION, CaseError, Flow, PlungeCase, StaticCase, mesh_level
 
 MANIFEST = "case.json"
 
@@ -85,6 +86,35 @@ def write_case(spec: StaticCase | PlungeCase, case: Path | str) -> Path:
         shutil.rmtree(tmp, ignore_errors=True)
         raise
     return case
+
+
+def spec_of(manifest: dict) -> StaticCase | PlungeCase:
+    """The specification a case's manifest (:data:`MANIFEST`) was written from by
+    :func:`write_case`; keys a manifest leaves out (a steady case's transient ones) take their
+    defaults, which its dictionaries do not read."""
+    kind = {"static": StaticCase, "plunge": PlungeCase}[manifest["kind"]]
+    given = {f.name for f in fields(kind) if f.init} - {"flow", "mesh"}
+    return kind(
+        flow=Flow(**manifest["flow"]),
+        mesh=MeshLevel(**manifest["mesh"]),
+        **{k: v for k, v in manifest.items() if k in given},
+    )
+
+
+def restore_dictionaries(case: Path | str) -> bool:
+    """Write back, from its manifest, the ``system/`` and ``constant/`` dictionaries of a case
+    that has none: a start state restored from a checkpoint holds only its manifest and the
+    fields a next case reads (:mod:`cfd_cases.checkpoint`), and a case mapped from it needs its
+    mesh made again.  Its time directories are kept as they are.  Returns whether it wrote."""
+    case = Path(case)
+    if (case / "system" / "controlDict").is_file():
+        return False
+    manifest = json.loads((case / MANIFEST).read_text())
+    with tempfile.TemporaryDirectory() as tmp:
+        write_dictionaries(spec_of(manifest), Path(tmp))
+        for sub in ("system", "constant"):
+            shutil.copytree(Path(tmp) / sub, case / sub, dirs_exist_ok=True)
+    return True
 
 
 # the fields a case started from another takes from it (their internal fields)

@@ -9,7 +9,7 @@ import json
 import shutil
 from pathlib import Path
 
-from .directories import MANIFEST, initialize_from, latest_solution
+from .directories import MANIFEST, initialize_from, latest_solution, restore_dictionaries
 from .mesh import MeshLevel
 from .run import _run, make_mesh
 from .specs import CaseError, mesh_level
@@ -38,7 +38,8 @@ def start_from_solution(case: Path | str, source: Path | str) -> float:
         return initialize_from(case, source)
     t, latest = latest_solution(source)
     make_mesh(case)
-    make_mesh(source)  # a source restored from a packed checkpoint kept its fields, not its mesh
+    restore_dictionaries(source)  # one restored from a checkpoint kept its fields, not its case
+    make_mesh(source)
     written = {f.name for f in (case / "0").iterdir()}
     log = case / "logs" / "mapFields.log"
     cmd = ["mapFields", str(source.resolve()), "-consistent", "-sourceTime", latest.name]

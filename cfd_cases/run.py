@@ -46,6 +46,7 @@ from .resume import (
     written_by,
 )
 from .solvers import signal_switches, stop_signal
+from .specs import CaseError
 
 __all__ = ["CaseInterrupted", "RunResult", "make_mesh", "run_case", "openfoam_available"]
 
@@ -185,15 +186,18 @@ def _watch(proc, cmd, case, log, timeout, guards, poll, start, progress=None):
 def make_mesh(case: Path | str, timeout: float | None = None) -> None:
     """Mesh a case written by :func:`cfd_cases.directories.write_case` (blockMesh, then
     checkMesh), once: a case with a mesh keeps it (blockMesh makes the same mesh to the last
-    digit, so a case whose mesh was not kept gets it back)."""
+    digit, so a case whose mesh was not kept gets it back).  A mesh that cannot be made or
+    fails its checks is the case's setup, not a divergence another time scheme or more PIMPLE
+    iterations would cure: refused (:class:`CaseError`), not retried."""
     case = Path(case)
     logs = case / "logs"
     if (case / "constant" / "polyMesh" / "points").exists():
         return
     p = _run(["blockMesh"], case, logs / "blockMesh.log", timeout)
     if p.returncode != 0:
-        raise CaseDiverged(
-            f"{case}: blockMesh failed (exit {p.returncode}); see {logs / 'blockMesh.log'}"
+        raise CaseError(
+            f"{case}: blockMesh failed (exit {p.returncode}); see {logs / 'blockMesh.log'}; "
+            "fix: a case written by cfd_cases (its system/blockMeshDict)"
         )
     p = _run(["checkMesh"], case, logs / "checkMesh.log", timeout)
     text = (logs / "checkMesh.log").read_text()
@@ -201,7 +205,10 @@ def make_mesh(case: Path | str, timeout: float | None = None) -> None:
     # ratio is noted, every other failed check refuses the mesh
     failed = [f for f in re.findall(r"\*\*\*(.+)", text) if "aspect ratio" not in f]
     if p.returncode != 0 or failed or "End" not in text:
-        raise CaseDiverged(f"{case}: checkMesh failed: {'; '.join(failed) or 'see log'}")
+        raise CaseError(
+            f"{case}: checkMesh failed: {'; '.join(failed) or 'see log'} "
+            f"({logs / 'checkMesh.log'}); fix: the mesh level's cell counts and spacings"
+        )
 
 
 def run_case(

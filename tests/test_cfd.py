@@ -1601,6 +1601,41 @@ def test_a_case_starts_from_a_solution_on_another_level_of_its_domain_mapped(tmp
     assert not (tmp_path / "runs").exists()  # refused before anything was written
 
 
+@needs_of
+def test_a_start_state_restored_from_a_checkpoint_maps_onto_another_level(tmp_path):
+    """A start state packed by ``checkpoint --start-state`` holds only its manifest and the
+    fields a next case reads; on a new machine a case on another level of its domain maps from
+    it as from the case it was packed from (its dictionaries and mesh made again from its
+    manifest): the same mapped fields, to the last digit.  A mesh that cannot be made is
+    refused as a setup fault naming the case (:class:`CaseError`), not reported as a
+    divergence that a retry would run again."""
+    from dataclasses import replace
+
+    from cfd_cases.checkpoint import pack, restore
+    from cfd_cases.mapping import start_from_solution
+    from cfd_cases.run import make_mesh
+
+    flow = Flow(alpha_deg=5.0)
+    source = write_case(StaticCase(flow, mesh="tiny", iterations=30), tmp_path / "a" / "src")
+    run_case(source)
+    pack([], tmp_path / "s.tar.xz", base=tmp_path / "a", start_states=[source])
+    restore(tmp_path / "s.tar.xz", tmp_path / "b")
+    restored = tmp_path / "b" / "src"
+    assert not (restored / "system").exists()  # what a start state keeps: no dictionaries
+    refined = replace(LEVELS["tiny"], name="tiny_x1.5", n_front=18, n_aft=24, n_wake=21)
+    spec = StaticCase(flow, mesh=refined, iterations=1)
+    cases = [write_case(spec, tmp_path / name) for name in ("from_case", "from_restored")]
+    latest = time_directories(source)[-1][0]
+    assert latest > 0
+    assert start_from_solution(cases[0], source) == start_from_solution(cases[1], restored) == latest
+    for name in START_FIELDS:
+        assert (cases[0] / "0" / name).read_text() == (cases[1] / "0" / name).read_text()
+    (cases[0] / "system" / "blockMeshDict").write_text("FoamFile {}\n")
+    shutil.rmtree(cases[0] / "constant" / "polyMesh")
+    with pytest.raises(CaseError, match=rf"{cases[0]}: blockMesh failed .*; fix: "):
+        make_mesh(cases[0])
+
+
 @pytest.mark.parametrize("level", ["tiny", "tiny_x1.5"], ids=["copied", "mapped"])
 def test_a_start_from_a_case_that_has_not_run_is_refused(tmp_path, level):
     """A source with only its time 0 (written, never run) holds initial conditions, not a
