@@ -1627,7 +1627,8 @@ def test_a_start_state_restored_from_a_checkpoint_maps_onto_another_level(tmp_pa
     cases = [write_case(spec, tmp_path / name) for name in ("from_case", "from_restored")]
     latest = time_directories(source)[-1][0]
     assert latest > 0
-    assert start_from_solution(cases[0], source) == start_from_solution(cases[1], restored) == latest
+    times = [start_from_solution(c, s) for c, s in zip(cases, (source, restored), strict=True)]
+    assert times == [latest, latest]
     for name in START_FIELDS:
         assert (cases[0] / "0" / name).read_text() == (cases[1] / "0" / name).read_text()
     (cases[0] / "system" / "blockMeshDict").write_text("FoamFile {}\n")
