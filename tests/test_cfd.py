@@ -104,6 +104,35 @@ def test_case_directories_are_never_reused_across_runs(tmp_path):
         write_case(StaticCase(flow, mesh="tiny"), tmp_path / "b")
 
 
+@pytest.mark.parametrize(
+    "spec",
+    [
+        StaticCase(Flow(alpha_deg=4.0), mesh="tiny"),
+        StaticCase(Flow(alpha_deg=18.0), mesh="tiny", steady=False, outer_correctors=10),
+        PlungeCase(Flow(alpha_deg=12.0), k=0.25, mesh="tiny", cycles=3),
+    ],
+    ids=["steady", "transient", "plunge"],
+)
+def test_a_case_is_written_again_from_its_manifest_alone(tmp_path, spec):
+    """What a start state restored from a checkpoint keeps of its case is the manifest
+    (``case.json``): the specification read back from it (:func:`spec_of`) writes every
+    dictionary of the case to the same text, so its mesh and its time are the case's own."""
+    from cfd_cases.directories import MANIFEST, restore_dictionaries, spec_of
+
+    case = write_case(spec, tmp_path / "case")
+    manifest = json.loads((case / MANIFEST).read_text())
+    assert spec_of(manifest).kind == spec.kind
+    bare = tmp_path / "restored"
+    bare.mkdir()
+    shutil.copy2(case / MANIFEST, bare / MANIFEST)
+    assert restore_dictionaries(bare) and not restore_dictionaries(bare)  # once
+    assert not (bare / "0").exists()  # its times are its own: none written
+    for sub in ("system", "constant"):
+        ours = {p.relative_to(case): p.read_bytes() for p in (case / sub).rglob("*") if p.is_file()}
+        back = {p.relative_to(bare): p.read_bytes() for p in (bare / sub).rglob("*") if p.is_file()}
+        assert ours and back == ours
+
+
 def _written_time(time_dir: Path, fields=None) -> None:
     """A time directory as OpenFOAM leaves one it finished writing: each of ``fields`` (by
     default every field a resume reads) ending with OpenFOAM's closing line."""
