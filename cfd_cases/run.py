@@ -61,6 +61,14 @@ _STOPPED_WRITING = "sigStopAtWriteNow : setting up write and stop"
 STOP_GRACE = 25.0
 
 
+# signals a solver dies of by its own fault (OpenFOAM's FOAM_SIGFPE trap re-raises SIGFPE on a
+# floating-point exception; a segmentation fault, an abort): a failed run, which a rerun from
+# the same time repeats, unlike a stop from outside (SIGTERM, SIGINT, SIGKILL, SIGHUP)
+CRASH_SIGNALS = frozenset(
+    int(s) for s in (signal.SIGFPE, signal.SIGSEGV, signal.SIGABRT, signal.SIGBUS, signal.SIGILL)
+)
+
+
 class CaseInterrupted(RuntimeError):
     """A solver stopped from outside (a signal: kill, a scheduler, a shut-down machine).
 
@@ -263,6 +271,18 @@ def run_case(
         )
         try:
             p = _run(cmd, case, log, timeout, guards, progress=progress, stop=stop)
+            if -p.returncode in CRASH_SIGNALS:  # the solver's own fault, not a stop
+                sig = signal.Signals(-p.returncode)
+                why = (
+                    "a floating-point exception, which OpenFOAM traps: the solution diverged "
+                    "to inf or NaN, or the case divides by a zero step or length"
+                    if sig == signal.SIGFPE
+                    else "the solver failed"
+                )
+                raise CaseDiverged(
+                    f"{case}: {application} crashed with {sig.name} (started at t = {start:g}): "
+                    f"{why}; see the stack trace in {log}"
+                )
             if p.returncode < 0:  # killed by a signal: the run was stopped, it did not fail
                 raise CaseInterrupted(
                     f"{case}: {application} was stopped by signal {-p.returncode} (started at "

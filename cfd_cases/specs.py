@@ -72,6 +72,43 @@ def _check_transient(outer_correctors: int, courant_limit: float) -> None:
         raise CaseError(f"courant_limit = {courant_limit} must be a positive number")
 
 
+def _check_run(processes: int) -> None:
+    if not isinstance(processes, int) or processes < 1:
+        raise CaseError(
+            f"processes = {processes}: need at least 1 (one serial solver); fix: --processes 1 "
+            "(cfd.processes) or more"
+        )
+
+
+# where the command line and the workflow set a static case's length and step
+_STATIC_FLAGS = {
+    "end_time": "--urans-time, cfd.urans_time",
+    "delta_t": "--urans-dt, cfd.urans_dt",
+    "write_every": "the case's write interval",
+}
+
+
+def _check_static_length(iterations, end_time, delta_t, write_every) -> None:
+    """A static case's length and step: what a solver given them would run, or crash on (a
+    zero time step is a floating-point exception in pimpleFoam's first step)."""
+    if not isinstance(iterations, int) or iterations < 1:
+        raise CaseError(
+            f"iterations = {iterations}: need at least 1 steady iteration; fix: a positive "
+            "--iterations (cfd.iterations), e.g. 2500"
+        )
+    for name, value in (("end_time", end_time), ("delta_t", delta_t), ("write_every", write_every)):
+        if not math.isfinite(value) or value <= 0:
+            raise CaseError(
+                f"{name} = {value} (c/U) must be a positive number; fix: a positive "
+                f"{_STATIC_FLAGS[name]}"
+            )
+    if delta_t > end_time:
+        raise CaseError(
+            f"delta_t = {delta_t} is longer than the run, end_time = {end_time} c/U; fix: a "
+            f"shorter step ({_STATIC_FLAGS['delta_t']})"
+        )
+
+
 TIME_SCHEMES = ("Euler", "backward", "CrankNicolson <psi>")
 
 
@@ -115,6 +152,8 @@ class StaticCase:
     def __post_init__(self) -> None:
         _check_transient(self.outer_correctors, self.courant_limit)
         _check_scheme(self.time_scheme)
+        _check_run(self.processes)
+        _check_static_length(self.iterations, self.end_time, self.delta_t, self.write_every)
 
 
 @dataclass(frozen=True)
@@ -152,6 +191,9 @@ class PlungeCase:
             )
         if self.steps_per_cycle < 20 or self.cycles < 1:
             raise CaseError("need at least 20 steps per cycle and 1 cycle")
+        if self.snapshots_per_cycle < 1:
+            raise CaseError(f"snapshots_per_cycle = {self.snapshots_per_cycle}: need at least 1")
+        _check_run(self.processes)
 
     @property
     def motion(self) -> Kinematics:

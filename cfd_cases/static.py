@@ -5,6 +5,7 @@ finished URANS angle), its settled mean taken; the summary a static angle leaves
 
 from __future__ import annotations
 
+import math
 import sys
 from dataclasses import dataclass
 from pathlib import Path
@@ -93,6 +94,18 @@ def run_static(
             f"--urans-max-time {window.longest:g} is below --urans-time {urans_time:g}; fix: "
             "give a maximum at least as long as the first run"
         )
+    # what the URANS would be given, refused now rather than after the steady iterations (or
+    # by the solver: a zero time step is a floating-point exception in its first step)
+    StaticCase(
+        flow,
+        level,
+        False,
+        iterations,
+        window.longest,
+        urans_dt,
+        processes=processes,
+        outer_correctors=outer_correctors,
+    )
     urans_args = (flow, level, root, window, urans_dt, processes, tol, outer_correctors)
     if branch_from is not None:  # one branch: no steady iterations, from the neighbour's state
         start = Path(branch_from)
@@ -279,6 +292,21 @@ class UransWindow:
     shortest: float
     longest: float
     mean_uncertainty: float | None = None
+
+    def __post_init__(self) -> None:
+        if not math.isfinite(self.shortest) or self.shortest <= 0:
+            raise ValueError(
+                f"--urans-time {self.shortest:g} (cfd.urans_time): a static URANS runs a "
+                "positive length; fix: give its shortest run in c/U, e.g. 60"
+            )
+        target = self.mean_uncertainty
+        if target is not None and not (math.isfinite(target) and target > 0):
+            raise ValueError(
+                f"--mean-uncertainty {target:g} (cfd.urans_mean_uncertainty): no record's "
+                "standard error reaches a target that is not positive, so the run would go on "
+                "to its maximum and be refused; fix: a positive target in C_L, e.g. 0.01, or "
+                "none (the window ends when the mean has settled)"
+            )
 
     def open(self, df: pd.DataFrame, s) -> str | None:
         """Why the settled mean ``s`` of record ``df`` does not meet the target yet, else None

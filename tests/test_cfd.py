@@ -75,6 +75,14 @@ def test_naca_geometry():
         (lambda: PlungeCase(Flow(), k=5.0, H=1.0), "arctan"),
         (lambda: PlungeCase(Flow(), time_scheme="CrankNicolson 2"), "0 <= ψ <= 1"),
         (lambda: PlungeCase(Flow(), time_scheme="Euler 0.5"), "choose Euler"),
+        (lambda: PlungeCase(Flow(), processes=0), "processes = 0"),
+        (lambda: PlungeCase(Flow(), snapshots_per_cycle=0), "snapshots_per_cycle = 0"),
+        (lambda: StaticCase(Flow(), processes=0), "processes = 0"),
+        (lambda: StaticCase(Flow(), iterations=-3), "iterations = -3"),
+        (lambda: StaticCase(Flow(), steady=False, delta_t=0.0), "delta_t = 0.0"),
+        (lambda: StaticCase(Flow(), steady=False, end_time=-5.0), "end_time = -5.0"),
+        (lambda: StaticCase(Flow(), steady=False, end_time=1.0, delta_t=2.0), "longer than"),
+        (lambda: StaticCase(Flow(), write_every=float("nan")), "write_every = nan"),
     ],
 )
 def test_bad_case_input_is_refused(make, needle):
@@ -1250,6 +1258,18 @@ def test_a_static_urans_window_ends_by_the_mean_s_own_standard_error(tmp_path, m
     assert static.UransWindow(40.0, 80.0).recorded({"CL": 1.0}) == {"CL": 1.0}
     with pytest.raises(ValueError, match=r"--urans-max-time 30 is below --urans-time 40"):
         static.run_static(20.0, tmp_path / "d", "tiny", urans_time=40.0, urans_max_time=30.0)
+    # inputs no run could satisfy (or the solver would crash on) are refused before one starts
+    for given, needle in [
+        ({"urans_time": -5.0}, r"--urans-time -5 \(cfd.urans_time\).*positive"),
+        ({"mean_uncertainty": 0.0}, r"--mean-uncertainty 0 .*fix: a positive target"),
+        ({"mean_uncertainty": -1.0}, r"--mean-uncertainty -1 "),
+        ({"urans_dt": 0.0}, r"delta_t = 0.0 \(c/U\) must be a positive number"),
+        ({"processes": 0}, r"processes = 0"),
+        ({"iterations": -3}, r"iterations = -3"),
+    ]:
+        with pytest.raises((ValueError, CaseError), match=needle):
+            static.run_static(20.0, tmp_path / "f", "tiny", **given)
+    assert not (tmp_path / "f").exists()
 
 
 def _frame(t, cl):
@@ -1628,6 +1648,27 @@ def test_a_case_starts_from_a_solution_on_another_level_of_its_domain_mapped(tmp
     with pytest.raises(CaseError, match="another domain"):
         run_static(20.0, tmp_path / "runs", "coarse", branch_from=source)
     assert not (tmp_path / "runs").exists()  # refused before anything was written
+
+
+@needs_of
+def test_a_solver_that_crashes_is_a_divergence_not_a_stop(tmp_path):
+    """A solver that dies of its own signal (OpenFOAM's floating-point trap re-raises SIGFPE;
+    here a zero time step, which the case specification refuses, written into a case by hand)
+    failed: the run is refused as diverged, recorded, and a rerun refuses at once, where a
+    stop from outside (SIGTERM, SIGKILL) would say "rerun to resume" and repeat the crash."""
+    from cfd_cases.guards import DIVERGED
+
+    case = write_case(
+        StaticCase(Flow(alpha_deg=4.0), mesh="tiny", steady=False, end_time=0.05, delta_t=0.01),
+        tmp_path / "c",
+    )
+    control = case / "system" / "controlDict"
+    control.write_text(re.sub(r"deltaT\s+[^;]+;", "deltaT 0;", control.read_text()))
+    with pytest.raises(CaseDiverged, match=r"pimpleFoam crashed with SIGFPE .*floating-point"):
+        run_case(case)
+    assert (case / DIVERGED).is_file()
+    with pytest.raises(CaseDiverged):
+        run_case(case)
 
 
 @needs_of
