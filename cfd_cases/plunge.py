@@ -6,6 +6,7 @@ leaves and its last cycle's vorticity.
 from __future__ import annotations
 
 import json
+import math
 from dataclasses import asdict
 from pathlib import Path
 
@@ -73,7 +74,17 @@ def run_plunge(
     H = plunge_amplitude(k, a_eff_deg)
     max_cycles = cycles if max_cycles is None else max_cycles
     if max_cycles < cycles:
-        raise ValueError(f"max_cycles = {max_cycles} is below cycles = {cycles}")
+        raise ValueError(
+            f"max_cycles = {max_cycles} is below cycles = {cycles}; fix: --max-cycles "
+            "(cfd.max_cycles) at least --cycles (cfd.cycles)"
+        )
+    if stationary_tol is not None and not (math.isfinite(stationary_tol) and stationary_tol > 0):
+        raise ValueError(
+            f"--stationary-tolerance {stationary_tol:g} (cfd.plunge_stationary_tolerance): no "
+            "standard error reaches a tolerance that is not positive, so the case would run to "
+            "--max-cycles and be refused; fix: a positive tolerance in C_L (e.g. 0.02) or none "
+            "(a response with no period is refused)"
+        )
     case = plunge_case_dir(root, alpha_star_deg, k, a_eff_deg)
     fresh = not case.exists()
     static_case = Path(static_case)

@@ -1650,6 +1650,25 @@ def test_a_case_starts_from_a_solution_on_another_level_of_its_domain_mapped(tmp
     assert not (tmp_path / "runs").exists()  # refused before anything was written
 
 
+@pytest.mark.parametrize(
+    "given,needle",
+    [
+        ({"max_cycles": 3}, r"max_cycles = 3 is below cycles = 8; fix: --max-cycles"),
+        ({"stationary_tol": 0.0}, r"--stationary-tolerance 0 .*fix: a positive tolerance"),
+        ({"stationary_tol": -1.0}, r"--stationary-tolerance -1 "),
+    ],
+)
+def test_a_plunge_no_run_could_finish_is_refused_before_it_starts(tmp_path, given, needle):
+    """A plunge whose run-on limit is below its first run, or whose stationary tolerance no
+    standard error can meet (it would run its hours to --max-cycles and then be refused), is
+    refused naming the flag, the config key and the fix, before a case is written."""
+    from cfd_cases.plunge import run_plunge
+
+    with pytest.raises((ValueError, CaseError), match=needle):
+        run_plunge(12.0, tmp_path / "static", tmp_path / "runs", "tiny", **given)
+    assert not (tmp_path / "runs").exists()
+
+
 @needs_of
 def test_a_solver_that_crashes_is_a_divergence_not_a_stop(tmp_path):
     """A solver that dies of its own signal (OpenFOAM's floating-point trap re-raises SIGFPE;
