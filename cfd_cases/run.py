@@ -255,7 +255,10 @@ def run_case(
         if not (case / "processor0").exists():
             p = _run(["decomposePar", "-force"], case, logs / "decomposePar.log", timeout)
             if p.returncode != 0:
-                raise CaseDiverged(f"{case}: decomposePar failed; see {logs / 'decomposePar.log'}")
+                raise CaseError(  # the case's setup, which a retry would not cure
+                    f"{case}: decomposePar failed; see {logs / 'decomposePar.log'}; fix: a "
+                    "--processes (cfd.processes) the mesh can be split into"
+                )
         cmd = ["mpirun", "-np", str(nproc), *_slurm_slots(nproc), application, "-parallel"]
     else:
         cmd = [application]

@@ -1670,6 +1670,23 @@ def test_a_plunge_no_run_could_finish_is_refused_before_it_starts(tmp_path, give
 
 
 @needs_of
+def test_a_case_that_cannot_be_meshed_or_decomposed_is_a_setup_fault_not_a_divergence(tmp_path):
+    """A mesh blockMesh cannot make, or a decomposition decomposePar cannot do, is the case's
+    setup: refused (:class:`CaseError`, naming the case, the log and the fix), not a
+    :class:`CaseDiverged` that the static URANS would answer by retrying another time scheme
+    and more PIMPLE iterations on the same setup."""
+    flow = Flow(alpha_deg=4.0)
+    meshless = write_case(StaticCase(flow, mesh="tiny", iterations=5), tmp_path / "m")
+    (meshless / "system" / "blockMeshDict").write_text("FoamFile {}\n")
+    with pytest.raises(CaseError, match=rf"{meshless}: blockMesh failed .*; fix: "):
+        run_case(meshless)
+    split = write_case(StaticCase(flow, mesh="tiny", iterations=5, processes=2), tmp_path / "d")
+    (split / "system" / "decomposeParDict").write_text("FoamFile {}\n")
+    with pytest.raises(CaseError, match=rf"{split}: decomposePar failed; .*fix: a --processes"):
+        run_case(split)
+
+
+@needs_of
 def test_a_solver_that_crashes_is_a_divergence_not_a_stop(tmp_path):
     """A solver that dies of its own signal (OpenFOAM's floating-point trap re-raises SIGFPE;
     here a zero time step, which the case specification refuses, written into a case by hand)
@@ -1695,14 +1712,11 @@ def test_a_start_state_restored_from_a_checkpoint_maps_onto_another_level(tmp_pa
     """A start state packed by ``checkpoint --start-state`` holds only its manifest and the
     fields a next case reads; on a new machine a case on another level of its domain maps from
     it as from the case it was packed from (its dictionaries and mesh made again from its
-    manifest): the same mapped fields, to the last digit.  A mesh that cannot be made is
-    refused as a setup fault naming the case (:class:`CaseError`), not reported as a
-    divergence that a retry would run again."""
+    manifest): the same mapped fields, to the last digit."""
     from dataclasses import replace
 
     from cfd_cases.checkpoint import pack, restore
     from cfd_cases.mapping import start_from_solution
-    from cfd_cases.run import make_mesh
 
     flow = Flow(alpha_deg=5.0)
     source = write_case(StaticCase(flow, mesh="tiny", iterations=30), tmp_path / "a" / "src")
@@ -1720,10 +1734,6 @@ def test_a_start_state_restored_from_a_checkpoint_maps_onto_another_level(tmp_pa
     assert times == [latest, latest]
     for name in START_FIELDS:
         assert (cases[0] / "0" / name).read_text() == (cases[1] / "0" / name).read_text()
-    (cases[0] / "system" / "blockMeshDict").write_text("FoamFile {}\n")
-    shutil.rmtree(cases[0] / "constant" / "polyMesh")
-    with pytest.raises(CaseError, match=rf"{cases[0]}: blockMesh failed .*; fix: "):
-        make_mesh(cases[0])
 
 
 @pytest.mark.parametrize("level", ["tiny", "tiny_x1.5"], ids=["copied", "mapped"])
