@@ -6,7 +6,6 @@ leaves and its last cycle's vorticity.
 from __future__ import annotations
 
 import json
-import math
 from dataclasses import asdict
 from pathlib import Path
 
@@ -21,7 +20,7 @@ from .forces import mesh_displacement, read_force_coefficients
 from .mapping import start_from_solution
 from .periodicity import plunge_summary
 from .run import run_case
-from .specs import Flow, PlungeCase
+from .specs import Flow, PlungeCase, check_error_target
 from .spectra import lift_spectrum
 from .static import has_solution
 
@@ -78,13 +77,13 @@ def run_plunge(
             f"max_cycles = {max_cycles} is below cycles = {cycles}; fix: --max-cycles "
             "(cfd.max_cycles) at least --cycles (cfd.cycles)"
         )
-    if stationary_tol is not None and not (math.isfinite(stationary_tol) and stationary_tol > 0):
-        raise ValueError(
-            f"--stationary-tolerance {stationary_tol:g} (cfd.plunge_stationary_tolerance): no "
-            "standard error reaches a tolerance that is not positive, so the case would run to "
-            "--max-cycles and be refused; fix: a positive tolerance in C_L (e.g. 0.02) or none "
-            "(a response with no period is refused)"
-        )
+    check_error_target(
+        stationary_tol,
+        "--stationary-tolerance",
+        "cfd.plunge_stationary_tolerance",
+        "--max-cycles",
+        "a response with no period is refused",
+    )
     case = plunge_case_dir(root, alpha_star_deg, k, a_eff_deg)
     fresh = not case.exists()
     static_case = Path(static_case)

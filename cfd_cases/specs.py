@@ -80,6 +80,21 @@ def _check_run(processes: int) -> None:
         )
 
 
+def check_error_target(
+    value: float | None, flag: str, key: str, until: str, otherwise: str
+) -> None:
+    """Refuse a standard-error target (a static URANS's ``--mean-uncertainty``, a plunge's
+    ``--stationary-tolerance``) that no record can meet: ``None`` (no such test) or a positive
+    number.  A zero or negative one would run the case on to its limit, ``until``, hours of a
+    core, only to refuse it; ``otherwise`` says what having none means."""
+    if value is not None and not (math.isfinite(value) and value > 0):
+        raise CaseError(
+            f"{flag} {value:g} ({key}): no standard error reaches a target that is not "
+            f"positive, so the case would run on to {until} and be refused; fix: a positive "
+            f"target in C_L, e.g. 0.01, or none ({otherwise})"
+        )
+
+
 # where the command line and the workflow set a static case's length and step
 _STATIC_FLAGS = {
     "end_time": "--urans-time, cfd.urans_time",

@@ -29,7 +29,7 @@ from .forces import read_force_coefficients
 from .guards import DIVERGED, CaseDiverged
 from .mapping import mapped_level, start_from_solution
 from .run import run_case
-from .specs import Flow, PlungeCase, StaticCase
+from .specs import Flow, PlungeCase, StaticCase, check_error_target
 from .spectra import lift_spectrum, shedding_frequency
 
 __all__ = ["run_static", "static_solution"]
@@ -299,14 +299,13 @@ class UransWindow:
                 f"--urans-time {self.shortest:g} (cfd.urans_time): a static URANS runs a "
                 "positive length; fix: give its shortest run in c/U, e.g. 60"
             )
-        target = self.mean_uncertainty
-        if target is not None and not (math.isfinite(target) and target > 0):
-            raise ValueError(
-                f"--mean-uncertainty {target:g} (cfd.urans_mean_uncertainty): no record's "
-                "standard error reaches a target that is not positive, so the run would go on "
-                "to its maximum and be refused; fix: a positive target in C_L, e.g. 0.01, or "
-                "none (the window ends when the mean has settled)"
-            )
+        check_error_target(
+            self.mean_uncertainty,
+            "--mean-uncertainty",
+            "cfd.urans_mean_uncertainty",
+            "--urans-max-time",
+            "the window ends when the mean has settled",
+        )
 
     def open(self, df: pd.DataFrame, s) -> str | None:
         """Why the settled mean ``s`` of record ``df`` does not meet the target yet, else None

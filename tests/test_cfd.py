@@ -1261,7 +1261,7 @@ def test_a_static_urans_window_ends_by_the_mean_s_own_standard_error(tmp_path, m
     # inputs no run could satisfy (or the solver would crash on) are refused before one starts
     for given, needle in [
         ({"urans_time": -5.0}, r"--urans-time -5 \(cfd.urans_time\).*positive"),
-        ({"mean_uncertainty": 0.0}, r"--mean-uncertainty 0 .*fix: a positive target"),
+        ({"mean_uncertainty": 0.0}, r"--mean-uncertainty 0 .*--urans-max-time .*fix: a positive"),
         ({"mean_uncertainty": -1.0}, r"--mean-uncertainty -1 "),
         ({"urans_dt": 0.0}, r"delta_t = 0.0 \(c/U\) must be a positive number"),
         ({"processes": 0}, r"processes = 0"),
@@ -1654,7 +1654,7 @@ def test_a_case_starts_from_a_solution_on_another_level_of_its_domain_mapped(tmp
     "given,needle",
     [
         ({"max_cycles": 3}, r"max_cycles = 3 is below cycles = 8; fix: --max-cycles"),
-        ({"stationary_tol": 0.0}, r"--stationary-tolerance 0 .*fix: a positive tolerance"),
+        ({"stationary_tol": 0.0}, r"--stationary-tolerance 0 .*run on to --max-cycles .*fix"),
         ({"stationary_tol": -1.0}, r"--stationary-tolerance -1 "),
     ],
 )
