@@ -89,11 +89,6 @@ def run_static(
             mapped[name] = mapped_level(given, level, airfoil)
     flow = Flow(airfoil, reynolds, alpha_deg)
     window = UransWindow(urans_time, urans_max_time or 2 * urans_time, mean_uncertainty)
-    if not window.shortest <= window.longest:
-        raise ValueError(
-            f"--urans-max-time {window.longest:g} is below --urans-time {urans_time:g}; fix: "
-            "give a maximum at least as long as the first run"
-        )
     # what the URANS would be given, refused now rather than after the steady iterations (or
     # by the solver: a zero time step is a floating-point exception in its first step)
     StaticCase(
@@ -298,6 +293,11 @@ class UransWindow:
             raise ValueError(
                 f"--urans-time {self.shortest:g} (cfd.urans_time): a static URANS runs a "
                 "positive length; fix: give its shortest run in c/U, e.g. 60"
+            )
+        if not self.shortest <= self.longest:
+            raise ValueError(
+                f"--urans-max-time {self.longest:g} is below --urans-time {self.shortest:g}; "
+                "fix: give a maximum at least as long as the first run"
             )
         check_error_target(
             self.mean_uncertainty,
