@@ -278,7 +278,8 @@ MIN_CORRELATION_TIMES = 20
 @dataclass(frozen=True)
 class UransWindow:
     """How long a static URANS runs: ``shortest`` first (c/U), then on by half its length at a
-    time, up to ``longest``, while its mean has not settled or, with ``mean_uncertainty``, while
+    time (each end rounded up to the case's write interval, so that every run ends on a written
+    time the next angle of a sweep can start from), up to ``longest``, while its mean has not settled or, with ``mean_uncertainty``, while
     the standard error of its mean C_L (the sampling part of the polar point's ``cl_std``,
     :func:`rom.records.mean_lift_uncertainty`) is above it, or while its window spans fewer
     than :data:`MIN_CORRELATION_TIMES` correlation times and the spread of C_L in it (which
@@ -333,6 +334,14 @@ class UransWindow:
             )
         return None
 
+    def run_on(self, end: float, write_every: float) -> float:
+        """The next end after a run to ``end`` that did not meet the window: half as long again,
+        rounded up to a multiple of ``write_every`` (OpenFOAM writes a time only on its write
+        schedule, and a run ending between two writes leaves its last state unwritten),
+        and never past ``longest``."""
+        longer = math.ceil(1.5 * end / write_every - 1e-9) * write_every
+        return min(longer, self.longest)
+
     def recorded(self, summary: dict) -> dict:
         """``summary`` with the target it was run to, where it had one."""
         if self.mean_uncertainty is None:
@@ -347,19 +356,17 @@ def _static_urans(flow, level, root, window, urans_dt, processes, tol, scheme, o
     case_dir = _urans_dir(root, flow.alpha_deg, scheme, outer)
     end = max(window.shortest, written_length(case_dir, "end_time", window.shortest))
     while True:
-        case = write_case(
-            StaticCase(
-                flow,
-                level,
-                False,
-                end_time=end,
-                delta_t=urans_dt,
-                processes=processes,
-                outer_correctors=outer,
-                time_scheme=scheme,
-            ),
-            case_dir,
+        spec = StaticCase(
+            flow,
+            level,
+            False,
+            end_time=end,
+            delta_t=urans_dt,
+            processes=processes,
+            outer_correctors=outer,
+            time_scheme=scheme,
         )
+        case = write_case(spec, case_dir)
         # a case that diverged is refused by run_case at once: nothing to start it from (a
         # restored checkpoint keeps no fields of it, cfd_cases.checkpoint)
         if not has_solution(case) and start is not None and not (case / DIVERGED).exists():
@@ -371,7 +378,7 @@ def _static_urans(flow, level, root, window, urans_dt, processes, tol, scheme, o
         except NotSettled:
             if end >= window.longest - 1e-9:
                 raise
-            end = min(1.5 * end, window.longest)
+            end = window.run_on(end, spec.write_every)
             continue
         why = window.open(df, s)
         if why is None:
@@ -381,4 +388,4 @@ def _static_urans(flow, level, root, window, urans_dt, processes, tol, scheme, o
                 f"{case}: after {end:g} c/U {why} asked for (--mean-uncertainty); fix: a "
                 "longer --urans-max-time (the run resumes) or a larger --mean-uncertainty"
             )
-        end = min(1.5 * end, window.longest)
+        end = window.run_on(end, spec.write_every)
