@@ -277,13 +277,13 @@ MIN_CORRELATION_TIMES = 20
 
 @dataclass(frozen=True)
 class UransWindow:
-    """How long a static URANS runs: ``shortest`` first (c/U), then on by half its length at a
-    time (each end rounded up to the case's write interval, so that every run ends on a written
-    time the next angle of a sweep can start from), up to ``longest``, while its mean has not settled or, with ``mean_uncertainty``, while
-    the standard error of its mean C_L (the sampling part of the polar point's ``cl_std``,
-    :func:`rom.records.mean_lift_uncertainty`) is above it, or while its window spans fewer
-    than :data:`MIN_CORRELATION_TIMES` correlation times and the spread of C_L in it (which
-    bounds its mean's error whatever the correlation) is above it too."""
+    """How long a static URANS runs: ``shortest`` first (c/U), then on by half its length at a time
+    (each end rounded up to the case's write interval, so that every run ends on a written time the
+    next angle of a sweep can start from), up to ``longest``, while its mean has not settled or,
+    with ``mean_uncertainty``, while the standard error of its mean C_L (the sampling part of the
+    polar point's ``cl_std``, :func:`rom.records.mean_lift_uncertainty`) is above it, or while its
+    window spans fewer than :data:`MIN_CORRELATION_TIMES` correlation times and the spread of C_L in
+    it (which bounds its mean's error whatever the correlation) is above it too."""
 
     shortest: float
     longest: float

@@ -1195,13 +1195,13 @@ def test_a_static_urans_run_longer_by_hand_keeps_its_length(tmp_path, monkeypatc
 
 
 def test_a_static_urans_window_ends_by_the_mean_s_own_standard_error(tmp_path, monkeypatch):
-    """With ``mean_uncertainty`` a static URANS runs its shortest length, then on by half its
-    length at a time (ending on the write schedule) while its mean's standard error is above the target or its window spans
-    too few correlation times for that error to be trusted, and stops at the first length
-    where neither holds; one that cannot get there by the longest is refused, naming the case,
-    the value and the fix.  Without a target: the shortest length, settled.  The lift is
-    shedding plus red noise of correlation time τ = 2 c/U and standard deviation 0.03, whose
-    mean over a window W has the standard error 0.03 √(2τ/W): 0.005 needs W ≥ 144 c/U."""
+    """With ``mean_uncertainty`` a static URANS runs its shortest length, then on by half its length
+    at a time (ending on the write schedule) while its mean's standard error is above the target or
+    its window spans too few correlation times for that error to be trusted, and stops at the first
+    length where neither holds; one that cannot get there by the longest is refused, naming the
+    case, the value and the fix. Without a target: the shortest length, settled. The lift is
+    shedding plus red noise of correlation time τ = 2 c/U and standard deviation 0.03, whose mean
+    over a window W has the standard error 0.03 √(2τ/W): 0.005 needs W ≥ 144 c/U."""
     from cfd_cases import static
 
     t = np.arange(1, 96001) * 0.01
@@ -1232,7 +1232,7 @@ def test_a_static_urans_window_ends_by_the_mean_s_own_standard_error(tmp_path, m
     # on by half, each end rounded up to the 5 c/U write interval (a written time to start from)
     assert ends[0] == 40.0 and len(ends) > 4  # past 135, where half again is off the schedule
     assert all(end % 5.0 == 0.0 for end in ends)
-    assert all(1.5 * a <= b < 1.5 * a + 5.0 for a, b in zip(ends, ends[1:]))
+    assert all(1.5 * a <= b < 1.5 * a + 5.0 for a, b in zip(ends[:-1], ends[1:], strict=True))
     assert window.open(df, summary) is None  # reached
     # the window it stopped at holds the 144 c/U the error needs, to the scatter of an error
     # estimated from one record (± 40 %: a factor 2 in W) and the run-on's step of 1.5

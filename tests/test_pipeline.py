@@ -578,6 +578,77 @@ def test_a_convergence_series_reads_its_ratios_from_the_summaries(tmp_path):
         convergence_study(manifest)
 
 
+def test_a_static_point_on_a_finer_level_gives_the_static_lift_s_observed_order(tmp_path):
+    """A fine level with only its static point (``"plunge": null``): its row has the static's
+    mesh and C_L,s and NaN for every plunge column; a series of ``quantities`` ["CL_s"] over
+    three meshes gives C_L,s's observed order and limit, made here as f* + C hᵖ on those h;
+    the plunge's means of the same three levels say the fine one has no plunge yet; the paper
+    comparison takes the most refined case with a plunge; a combination takes only what all
+    its series refine (the time step refines no static point)."""
+    import json
+
+    from rom.analysis.claims import refined_lift_comparison
+    from rom.analysis.convergence import convergence_study
+
+    (tmp_path / "s").mkdir()
+    cells, p, exact = [14300, 34000, 77056], 1.6, 0.95
+    h = [(cells[-1] / n) ** 0.5 for n in cells]
+    cases = []
+    for i, (n, x) in enumerate(zip(cells, h, strict=True)):
+        static = _static_summary(exact - 0.3 * x**p, 0.25)
+        static["provenance"]["cells"] = n
+        (tmp_path / "s" / f"static{n}.json").write_text(json.dumps(static))
+        case = {"label": f"N{n}", "plunge": None, "static": f"s/static{n}.json"}
+        if i < 2:  # the fine level's plunge is still to run
+            plunge = _plunge_summary(1.2 + 0.1 * i, 0.4, 430, 10.0)
+            plunge["provenance"]["cells"] = n
+            (tmp_path / "s" / f"plunge{n}.json").write_text(json.dumps(plunge))
+            case["plunge"] = f"s/plunge{n}.json"
+        cases.append(case)
+    (tmp_path / "s" / "t860.json").write_text(json.dumps(_plunge_summary(1.1, 0.4, 860, 20.0)))
+    cases.append({"label": "T860", "plunge": "s/t860.json", "static": "s/static14300.json"})
+    labels = [f"N{n}" for n in cells]
+    series = [
+        {"name": "static", "labels": labels, "ratio": "cells", "quantities": ["CL_s"]},
+        {"name": "plunge", "labels": labels, "ratio": "cells"},
+        {
+            "name": "mesh",
+            "labels": labels[:2],
+            "ratio": "cells",
+            "order": 2,
+            "quantities": ["CL_mean", "CD_mean", "dCL", "CL_s"],
+        },  # fmt: skip
+        {"name": "step", "labels": ["N14300", "T860"], "ratio": "steps", "order": 1},
+    ]
+    combined = [{"name": "both", "series": ["mesh", "step"]}]
+    manifest = tmp_path / "cases.json"
+    manifest.write_text(json.dumps({"cases": cases, "series": series, "combined": combined}))
+    table, gcis = convergence_study(manifest)
+    fine = table.set_index("case").loc["N77056"]
+    assert (fine["level"], fine["cells"], fine["CL_s"]) == ("coarse", 77056, exact - 0.3)
+    plunge_columns = ["CL_mean", "CD_mean", "dCL", "chi_T", "steps_per_cycle"]
+    assert np.isnan(fine[plunge_columns].astype(float)).all()
+    by = {(g["series"], g["quantity"]): g for g in gcis}
+    static = by["static", "CL_s"]
+    assert static["order"] == pytest.approx(p, rel=1e-10) and static["observed"] == 1.0
+    assert static["extrapolated"] == pytest.approx(exact, rel=1e-10)
+    assert [q for s, q in by if s == "static"] == ["CL_s"]
+    assert "['N77056']: no plunge on that level yet" in by["plunge", "CL_mean"]["error"]
+    assert "no plunge or no static" in by["plunge", "dCL"]["error"]
+    assert by["mesh", "CL_s"]["values"] == pytest.approx([exact - 0.3 * x**p for x in h[:2]])
+    assert [q for s, q in by if s == "both"] == ["CL_mean", "CD_mean", "dCL"]
+    urans = refined_lift_comparison(table)["urans"].tolist()  # the 20° and 15° claims
+    assert "(34000 cells)" in urans[0] and urans[1] == ""  # not 77056: no plunge there
+    series[0]["quantities"] = ["CL_static"]
+    manifest.write_text(json.dumps({"cases": cases, "series": series}))
+    with pytest.raises(ValueError, match=r"'static' refines unknown quantities \['CL_static'\]"):
+        convergence_study(manifest)
+    cases[2]["static"] = None
+    manifest.write_text(json.dumps({"cases": cases, "series": series}))
+    with pytest.raises(ValueError, match="'N77056' names neither a plunge nor a static"):
+        convergence_study(manifest)
+
+
 def _plunge_summary(cl, cd, steps, cpu):
     """A plunging summary as cfd_cases.campaign writes it (the keys the tables read)."""
     return {

@@ -227,6 +227,34 @@ def test_the_convergence_study_names_committed_summaries_of_each_case():
         assert ("gci" in g) != ("error" in g)
 
 
+def test_the_mesh_uncertainty_table_of_the_reference_readme_is_the_study_s():
+    """The table "The mesh's uncertainty at each α*" of cfd_cases/reference/README.md, row by
+    row, is what the convergence study gives from the committed summaries, to the digits it
+    prints (values to 3 decimals, GCIs to 2 significant figures)."""
+    from rom.analysis.convergence import convergence_study
+
+    _, gcis = convergence_study(CONVERGENCE / "cases.json")
+    by = {(g["series"], g["quantity"]): g for g in gcis}
+    text = (ROOT / "cfd_cases" / "reference" / "README.md").read_text()
+    section = text.split("**The mesh's uncertainty at each α*")[1].split("\n\n")[1]
+    rows = [line for line in section.splitlines() if re.match(r"\| \d+° \|", line)]
+    assert len(rows) == 4
+    number = r"([+−-]?[\d.]+)"
+    for row in rows:
+        cells = [c.strip() for c in row.strip("|").split("|")]
+        alpha = int(cells[0].rstrip("°"))
+        name = "mesh (T/430, Euler)" if alpha == 20 else f"mesh (T/430, Euler, {alpha} deg)"
+        for pair, gci, quantity in zip(
+            cells[1::2], cells[2::2], ("CL_s", "CL_mean", "dCL"), strict=True
+        ):
+            g = by[name, quantity]
+            printed = [float(v.replace("−", "-")) for v in re.findall(number, pair)]
+            assert printed == pytest.approx(g["values"], abs=5e-4), (alpha, quantity)
+            percent = float(gci.rstrip(" %"))
+            assert percent == pytest.approx(100 * g["gci"], rel=0.05), (alpha, quantity)
+            assert not g["within_noise"]
+
+
 def test_the_cluster_runtimes_cover_the_measured_case_costs():
     """The SLURM profile's limits come from the committed cases' wall times: a job killed at
     its limit loses hours. Margin 1.5 over the slowest case; a plunging case may run on to

@@ -25,7 +25,20 @@ __all__ = [
 ]
 
 # the standard uncertainty of each quantity of the table, for the statistical check of a series
-STANDARD_UNCERTAINTY = {"CL_mean": "CL_mean_u", "CD_mean": "CD_mean_u", "dCL": "dCL_u"}
+STANDARD_UNCERTAINTY = {
+    "CL_mean": "CL_mean_u",
+    "CD_mean": "CD_mean_u",
+    "dCL": "dCL_u",
+    "CL_s": "CL_s_u",
+}
+# the columns of the convergence table (:func:`plunge_convergence`)
+TABLE_COLUMNS = (
+    "case alpha_star_deg level cells first_cell steps_per_cycle mean_delta_t time_scheme "
+    "CL_mean CD_mean CL_s CD_s dCL chi_T response response_period_cycles cycles_run "
+    "periodic_from_cycle averaged_from_cycle CL_mean_u CD_mean_u dCL_u CL_s_u cpu_time_s"
+).split()
+# what a series refines unless its manifest entry names ``quantities``: the plunge's means
+PLUNGE_QUANTITIES = ("CL_mean", "CD_mean", "dCL")
 # two solutions whose difference is within this many standard errors of it are not told apart
 NOISE_SIGMAS = 2.0
 # an observed order past this is no discretisation error of the campaign's schemes (second
@@ -38,16 +51,21 @@ def plunge_convergence(cases: Mapping[str, tuple[dict, dict]]) -> pd.DataFrame:
 
     ``cases`` maps a label to (plunging summary, static summary at α* on the same mesh level),
     both as written by ``cfd_cases.campaign``; a static summary ``None`` (not run yet on that
-    level) leaves ΔC̄_L and χ_T of the case NaN rather than taking them from another mesh.
+    level) leaves ΔC̄_L and χ_T of the case NaN rather than taking them from another mesh, and
+    a plunging summary ``None`` (a level with only its static point, e.g. a finer mesh whose
+    plunge is still to run) leaves every plunge column NaN, its level and cells the static's.
     One row each: mesh level, cells, first cell, steps per cycle, the mean step taken, time
-    scheme, C̄_L, C̄_D, ΔC̄_L = C̄_L − C_L,s, χ_T by (6.2), the response (periodic, or
+    scheme, C̄_L, C̄_D, C_L,s, ΔC̄_L = C̄_L − C_L,s, χ_T by (6.2), the response (periodic, or
     stationary with no period), its period, the cycle from which it is periodic or averaged,
-    the standard uncertainties of C̄_L, C̄_D and ΔC̄_L (``*_u``: a stationary response's
-    standard errors, a periodic one's last change of its means; with the static point's) and
-    the solver CPU time.
+    the standard uncertainties of C̄_L, C̄_D, ΔC̄_L and C_L,s (``*_u``: a stationary
+    response's standard errors, a periodic one's last change of its means; with the static
+    point's, :func:`rom.records.mean_lift_uncertainty`) and the solver CPU time.
     """
     rows, nan = [], float("nan")
     for label, (p, s) in cases.items():
+        if p is None:
+            rows.append(_static_only_row(label, s))
+            continue
         prov, spec = p["provenance"], p.get("spec", {})
         q = p["H"] ** 2 * p["k"] ** 2 / 4
         period = p.get("response_period_cycles", 1)
@@ -87,10 +105,29 @@ def plunge_convergence(cases: Mapping[str, tuple[dict, dict]]) -> pd.DataFrame:
                 "CD_mean_u": u_cd,
                 # of ΔC̄_L: the plunge's and the static mean's, independent runs
                 "dCL_u": nan if s is None else float(np.hypot(u_cl, mean_lift_uncertainty(s))),
+                "CL_s_u": nan if s is None else mean_lift_uncertainty(s),
                 "cpu_time_s": prov.get("cpu_time_s", float("nan")),
             }
         )
-    return pd.DataFrame(rows)
+    # the columns in a plunge row's order, whatever row comes first (a static-only row: NaN)
+    return pd.DataFrame(rows, columns=TABLE_COLUMNS)
+
+
+def _static_only_row(label: str, s: Mapping) -> dict:
+    """The row of a level that has only its static point (:func:`plunge_convergence`): its mesh
+    and C_L,s, C_D,s; the plunge's columns are filled with NaN by the table."""
+    prov = s["provenance"]
+    return {
+        "case": label,
+        "alpha_star_deg": s["alpha_deg"],
+        "level": prov["mesh_level"],
+        "cells": prov["cells"],
+        "first_cell": prov.get("first_cell"),
+        "CL_s": s["CL"],
+        "CD_s": s["CD"],
+        "CL_s_u": mean_lift_uncertainty(s),
+        "cpu_time_s": prov.get("cpu_time_s", float("nan")),
+    }
 
 
 def grid_convergence_index(
@@ -187,11 +224,14 @@ def convergence_study(manifest: Path | str) -> tuple[pd.DataFrame, list[dict]]:
     """The convergence table and GCIs that a manifest (``cases.json``) describes.
 
     The manifest lists ``cases`` (``label``, ``plunge`` and ``static`` summaries, paths relative
-    to the manifest; ``static`` may be null while that level's static case runs) and
+    to the manifest; ``static`` may be null while that level's static case runs, ``plunge``
+    null for a level that has only its static point) and
     ``series`` (``labels`` coarse → fine, refinement ``ratio`` of mesh size
     or time step — a number, one per refinement, or ``"cells"``/``"steps"`` to read it from the
-    summaries (:func:`refinement_ratios`) — and the scheme's formal ``order`` where only two
-    solutions exist), and optionally
+    summaries (:func:`refinement_ratios`) — the scheme's formal ``order`` where only two
+    solutions exist, and optionally the ``quantities`` it refines, of C̄_L, C̄_D, ΔC̄_L and
+    the static lift C_L,s, by their columns ``CL_mean``, ``CD_mean``, ``dCL``, ``CL_s``; the
+    first three if not given), and optionally
     ``combined`` (``name``, ``series``: the series in independent directions, each by its name
     (the GCI of its finest solution) or as ``{"name": …, "solution": "coarser"}`` (the GCI at
     its next-coarser level: a step error measured at T/430 → T/860 taken at T/430)).  Each series
@@ -205,9 +245,14 @@ def convergence_study(manifest: Path | str) -> tuple[pd.DataFrame, list[dict]]:
     base = manifest.parent
     cases = {}
     for c in spec["cases"]:
+        if c.get("plunge") is None and c.get("static") is None:
+            raise ValueError(
+                f"{manifest}: case {c['label']!r} names neither a plunge nor a static summary; "
+                "fix: give at least one, or leave the case out"
+            )
         summaries = []
         for key in ("plunge", "static"):
-            if key == "static" and c.get(key) is None:
+            if c.get(key) is None:
                 summaries.append(None)
                 continue
             path = base / c[key]
@@ -229,7 +274,14 @@ def convergence_study(manifest: Path | str) -> tuple[pd.DataFrame, list[dict]]:
         ratios = refinement_ratios(
             by_label.loc[s["labels"]], s["ratio"], f"{manifest}: {s['name']!r}"
         )
-        for quantity in ("CL_mean", "CD_mean", "dCL"):
+        quantities = s.get("quantities", PLUNGE_QUANTITIES)
+        unknown = [q for q in quantities if q not in STANDARD_UNCERTAINTY]
+        if unknown:
+            raise ValueError(
+                f"{manifest}: series {s['name']!r} refines unknown quantities {unknown}; fix: "
+                f"name some of {list(STANDARD_UNCERTAINTY)}"
+            )
+        for quantity in quantities:
             values = [float(by_label.loc[label, quantity]) for label in s["labels"]]
             if not np.all(np.isfinite(values)):
                 missing = [
@@ -240,7 +292,7 @@ def convergence_study(manifest: Path | str) -> tuple[pd.DataFrame, list[dict]]:
                         "series": s["name"],
                         "quantity": quantity,
                         "values": values,
-                        "error": f"{missing}: no static C_L,s on that level yet",
+                        "error": f"{missing}: {_NOT_YET[quantity]} on that level yet",
                     }
                 )
                 continue
@@ -303,7 +355,10 @@ def combined_uncertainty(gcis: list[dict], name: str, series: list[str]) -> list
         for r in series
     ]
     out = []
-    for quantity in STANDARD_UNCERTAINTY:
+    # what every series refines (the plunge's means where one is absent: it is said missing)
+    named = [{g["quantity"] for g in gcis if g["series"] == n} for n, _ in refs]
+    common = set.intersection(*named) if all(named) else set(PLUNGE_QUANTITIES)
+    for quantity in [q for q in STANDARD_UNCERTAINTY if q in common]:
         parts = {g["series"]: g for g in gcis if g["quantity"] == quantity}
         missing = [n for n, key in refs if n not in parts or key not in parts[n]]
         row = {"series": name, "quantity": quantity, "combined": list(series)}
@@ -318,3 +373,10 @@ def combined_uncertainty(gcis: list[dict], name: str, series: list[str]) -> list
 
 # which GCI of a series a ``combined`` entry takes, by the solution it names
 _GCI_AT = {"finest": "gci", "coarser": "gci_coarser"}
+# what a level lacks where a quantity of a series is NaN there
+_NOT_YET = {
+    "CL_mean": "no plunge",
+    "CD_mean": "no plunge",
+    "dCL": "no plunge or no static C_L,s",
+    "CL_s": "no static C_L,s",
+}
