@@ -488,7 +488,7 @@ def test_command_line_overrides_arrive_typed(config):
 def test_grid_convergence_index_of_solutions_in_the_asymptotic_range():
     """f(h) = f* + C h^p exactly: Richardson's error of the finest solution is its true error,
     the observed order is p, and the GCI is the safety factor times that error (Roache)."""
-    from rom.analysis.convergence import grid_convergence_index
+    from rom.analysis.gci import grid_convergence_index
 
     exact, c, p, r = 2.0, 0.3, 2.0, 2.0
     f = [exact + c * h**p for h in (1.0, 1 / r, 1 / r**2)]
@@ -511,7 +511,7 @@ def test_the_observed_order_of_meshes_refined_by_unequal_ratios():
     extrapolation f* for any p (Celik et al. 2008), to the root finder's tolerance; a constant
     ratio's closed form, ln(ε₃₂/ε₂₁)/ln r, is the same root."""
     from cfd_cases.mesh import LEVELS, cell_count
-    from rom.analysis.convergence import grid_convergence_index, observed_order
+    from rom.analysis.gci import grid_convergence_index, observed_order
 
     cells = [cell_count(LEVELS[n]) for n in ("coarse", "medium", "fine")]
     ratios = [np.sqrt(cells[1] / cells[0]), np.sqrt(cells[2] / cells[1])]
@@ -588,7 +588,7 @@ def test_a_static_point_on_a_finer_level_gives_the_static_lift_s_observed_order(
     import json
 
     from rom.analysis.claims import refined_lift_comparison
-    from rom.analysis.convergence import convergence_study
+    from rom.analysis.convergence import convergence_study, gci_table
 
     (tmp_path / "s").mkdir()
     cells, p, exact = [14300, 34000, 77056], 1.6, 0.95
@@ -637,6 +637,14 @@ def test_a_static_point_on_a_finer_level_gives_the_static_lift_s_observed_order(
     assert "no plunge or no static" in by["plunge", "dCL"]["error"]
     assert by["mesh", "CL_s"]["values"] == pytest.approx([exact - 0.3 * x**p for x in h[:2]])
     assert [q for s, q in by if s == "both"] == ["CL_mean", "CD_mean", "dCL"]
+    rows = gci_table(gcis).set_index(["series", "quantity"])  # the report's table of them
+    assert len(rows) == len(gcis)
+    row = rows.loc[("static", "CL_s")]
+    assert row["observed_order"] and row["gci_percent"] == 100 * static["gci"]
+    assert row["solutions"].count(" → ") == 2 and row["no_gci_because"] == ""
+    assert "no plunge" in rows.loc[("plunge", "CL_mean"), "no_gci_because"]
+    assert np.isnan(rows.loc[("plunge", "CL_mean"), "gci_percent"])
+    assert rows.loc[("both", "CL_mean"), "combines"] == "mesh; step"
     urans = refined_lift_comparison(table)["urans"].tolist()  # the 20° and 15° claims
     assert "(34000 cells)" in urans[0] and urans[1] == ""  # not 77056: no plunge there
     series[0]["quantities"] = ["CL_static"]

@@ -413,6 +413,11 @@ rule plunge_convergence:
             category="URANS validation",
         ),
         gci=f"{R}/cfd_reference/convergence/gci.json",
+        gci_table=report(
+            f"{R}/cfd_reference/convergence/grid_convergence_index.csv",
+            caption="../report/grid_convergence_index.rst",
+            category="URANS validation",
+        ),
         # the paper's lift claims against the most refined case at each angle
         comparison=f"{R}/cfd_reference/convergence/paper_comparison_refined.csv",
     log:

@@ -404,6 +404,7 @@ def convergence_targets():
         return []
     return [
         f"{R}/cfd_reference/convergence/plunge_convergence.csv",
+        f"{R}/cfd_reference/convergence/grid_convergence_index.csv",
         f"{R}/cfd_reference/convergence/paper_comparison_refined.csv",
     ]
 

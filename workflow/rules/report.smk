@@ -35,6 +35,7 @@ rule report_page:
                 "model_ranking",
                 "model_cost",
                 "plunge_convergence",
+                "grid_convergence_index",
                 "paper_comparison_refined",
                 "campaign_cost",
                 "branch_validation",
