@@ -647,6 +647,10 @@ def test_a_static_point_on_a_finer_level_gives_the_static_lift_s_observed_order(
     assert rows.loc[("both", "CL_mean"), "combines"] == "mesh; step"
     urans = refined_lift_comparison(table)["urans"].tolist()  # the 20° and 15° claims
     assert "(34000 cells)" in urans[0] and urans[1] == ""  # not 77056: no plunge there
+    series[3]["labels"] = ["N77056", "T860"]  # a step series through a static point
+    manifest.write_text(json.dumps({"cases": cases, "series": series}))
+    with pytest.raises(ValueError, match=r"'step': ratio 'steps', but \['N77056'\] have no "):
+        convergence_study(manifest)
     series[0]["quantities"] = ["CL_static"]
     manifest.write_text(json.dumps({"cases": cases, "series": series}))
     with pytest.raises(ValueError, match=r"'static' refines unknown quantities \['CL_static'\]"):

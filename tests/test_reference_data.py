@@ -210,12 +210,13 @@ def test_each_committed_branch_polar_is_made_from_its_committed_summaries(polar,
 def test_the_convergence_study_names_committed_summaries_of_each_case():
     """Every case of the manifest is there; the cases of one α* are the same flow (k, A_eff) on
     different meshes or steps, and a refinement series stays within one α*: a convergence
-    study of each flow (20°, 15° and 0°)."""
+    study of each flow (20°, 15° and 0°). A static-only case (``"plunge": null``) is a static
+    point at its α*."""
     from rom.analysis.convergence import convergence_study
 
     table, gcis = convergence_study(CONVERGENCE / "cases.json")
     spec = json.loads((CONVERGENCE / "cases.json").read_text())
-    plunges = [_load(CONVERGENCE / c["plunge"]) for c in spec["cases"]]
+    plunges = [_load(CONVERGENCE / c["plunge"]) for c in spec["cases"] if c["plunge"]]
     assert len({(p["k"], p["a_eff_deg"]) for p in plunges}) == 1
     for _, flow in table.groupby("alpha_star_deg"):
         labels = [(r.level, r.steps_per_cycle, r.time_scheme) for r in flow.itertuples()]
@@ -228,9 +229,10 @@ def test_the_convergence_study_names_committed_summaries_of_each_case():
 
 
 def test_the_mesh_uncertainty_table_of_the_reference_readme_is_the_study_s():
-    """The table "The mesh's uncertainty at each α*" of cfd_cases/reference/README.md, row by
-    row, is what the convergence study gives from the committed summaries, to the digits it
-    prints (values to 3 decimals, GCIs to 2 significant figures)."""
+    """The tables "The mesh's uncertainty at each α*" and "On like histories …" of
+    cfd_cases/reference/README.md, row by row, are what the convergence study gives from the
+    committed summaries, to the digits they print (values to 3 decimals, GCIs to 2 significant
+    figures)."""
     from rom.analysis.convergence import convergence_study
 
     _, gcis = convergence_study(CONVERGENCE / "cases.json")
@@ -253,6 +255,16 @@ def test_the_mesh_uncertainty_table_of_the_reference_readme_is_the_study_s():
             percent = float(gci.rstrip(" %"))
             assert percent == pytest.approx(100 * g["gci"], rel=0.05), (alpha, quantity)
             assert not g["within_noise"]
+    # the static lift on like histories: the coarse up branch against the medium up sweep
+    section = text.split("**On like histories the meshes agree past stall")[1].split("\n\n")[1]
+    rows = [line for line in section.splitlines() if re.match(r"\| \d+° \|", line)]
+    assert len(rows) == 5
+    for row in rows:
+        alpha, pair, gci = [c.strip() for c in row.strip("|").split("|")]
+        g = by[f"static lift, mesh, upward sweeps ({alpha.rstrip('°')} deg)", "CL_s"]
+        printed = [float(v) for v in re.findall(number, pair)]
+        assert printed == pytest.approx(g["values"], abs=5e-4), alpha
+        assert float(gci.rstrip(" %")) == pytest.approx(100 * g["gci"], rel=0.05), alpha
 
 
 def test_the_cluster_runtimes_cover_the_measured_case_costs():

@@ -237,13 +237,20 @@ def refinement_ratios(cases: pd.DataFrame, ratio, series: str) -> float | list[f
         raise ValueError(
             f"{series}: ratio {ratio!r}: give a number, one per refinement, 'cells' or 'steps'"
         )
-    if cases[fixed].nunique() != 1 or cases["time_scheme"].nunique() != 1:
+    n = cases[measure].to_numpy(dtype=float)
+    if not np.all(np.isfinite(n)):
+        raise ValueError(
+            f"{series}: ratio {ratio!r}, but {list(cases.index[~np.isfinite(n)])} have no "
+            f"{measure} (a static point has no step per cycle); fix: a series of plunges, "
+            "or give the ratios"
+        )
+    # a static point has no step per cycle nor time scheme: unknown is no difference
+    if cases[fixed].nunique() > 1 or cases["time_scheme"].nunique() > 1:
         raise ValueError(
             f"{series}: ratio {ratio!r} refines one thing, but its cases differ in "
             f"{fixed} {list(cases[fixed])} or time scheme {list(cases['time_scheme'])}; fix: a "
             "series of cases that differ only in the refined one, or give the ratios"
         )
-    n = cases[measure].to_numpy(dtype=float)
     r = n[1:] / n[:-1]
     return list(np.sqrt(r) if ratio == "cells" else r)
 
