@@ -100,14 +100,15 @@ URANS_FIGURES = (
     FigureSpec("fig14", "urans", "urans:fig14_thrust", job="plunge_validation"),
     FigureSpec("fig15", "urans", "urans:fig15_spectrum", job="plunge_validation"),
     FigureSpec(
-        "mesh_sensitivity", "urans", "urans:fig_mesh_sensitivity", job="mesh_sensitivity_figure"
+        "mesh_sensitivity", "urans", "meshes:fig_mesh_sensitivity", job="mesh_sensitivity_figure"
     ),
     FigureSpec(
         "static_hysteresis", "urans", "urans:fig_static_hysteresis", job="static_hysteresis_figure"
     ),
     FigureSpec("regime_lift_change", "urans", "urans:regime_lift_change", job="regime_figures"),
     FigureSpec("regime_error_map", "urans", "urans:regime_error_map", job="regime_figures"),
-    FigureSpec("mesh_lift_change", "urans", "urans:mesh_lift_change", job="mesh_validation"),
+    FigureSpec("mesh_static_polars", "urans", "meshes:mesh_static_polars", job="mesh_validation"),
+    FigureSpec("mesh_lift_change", "urans", "meshes:mesh_lift_change", job="mesh_validation"),
 )
 
 

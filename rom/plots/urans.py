@@ -1,5 +1,6 @@
 """The figures of the URANS validation (§6): Figs 9(b), 10, 11, 13, 14, 15, LESP of the cases
-(Fig. 12), the mesh sensitivity of the static polar and its two branches past stall."""
+(Fig. 12), the static polar's two branches past stall and the regimes' lift change (the
+meshes' figures: :mod:`rom.plots.meshes`)."""
 
 from __future__ import annotations
 
@@ -17,10 +18,10 @@ __all__ = [
     "fig15_spectrum",
     "fig_vorticity",
     "fig12_lesp_cfd",
-    "fig_mesh_sensitivity",
     "fig_static_hysteresis",
     "regime_lift_change",
     "regime_error_map",
+    "lift_change_panels",
 ]
 
 
@@ -212,29 +213,6 @@ def fig12_lesp_cfd(lesp: pd.DataFrame, plunges: list[dict], critical: float) -> 
     return fig
 
 
-def fig_mesh_sensitivity(table: pd.DataFrame, levels: dict) -> plt.Figure:
-    """Static C_L and C_D on two mesh levels over the study's angles (top) and the change from
-    the campaign's level in per cent (bottom; ``rom.analysis.urans_cases.mesh_sensitivity``)."""
-    fig, axes = plt.subplots(2, 2, figsize=(10, 6), sharex=True, height_ratios=(2, 1))
-    names = {w: f"{v['mesh_level']} ({v['cells']} cells)" for w, v in levels.items()}
-    a = table["alpha_deg"]
-    for col, c, label in ((0, "CL", r"$C_{L,s}$"), (1, "CD", r"$C_{D,s}$")):
-        top, bottom = axes[0, col], axes[1, col]
-        top.plot(a, table[f"{c}_base"], "k-o", label=names["base"])
-        top.plot(a, table[f"{c}_study"], "s--", color="tab:red", mfc="none", label=names["study"])
-        top.set_ylabel(label)
-        top.legend(fontsize=8)
-        bottom.plot(a, table[f"d{c}_pct"], "s-", color="tab:red")
-        bottom.axhline(0, color="grey", lw=0.8)
-        bottom.set_ylabel(f"change of {label} (%)")
-        bottom.set_xlabel(r"$\alpha$ (deg)")
-        for ax in (top, bottom):
-            ax.grid(alpha=0.3)
-    fig.suptitle("Mesh sensitivity of the static URANS polar (attached range)")
-    fig.tight_layout()
-    return fig
-
-
 def fig_static_hysteresis(campaign, up, down, branch_deg: list[float]) -> plt.Figure:
     """The static hysteresis loop past stall: C_L and C_D of the upward and the
     downward branch (``rom.polars.urans.branch_polar``) over their angles ``branch_deg`` and
@@ -330,17 +308,6 @@ def regime_lift_change(table: pd.DataFrame) -> plt.Figure:
     URANS polar (:func:`rom.analysis.regimes.regime_validation`), one panel a regime."""
     return lift_change_panels(
         table, "regime", "Mean-lift change of plunging per regime: URANS (coarse mesh) and models"
-    )
-
-
-def mesh_lift_change(table: pd.DataFrame) -> plt.Figure:
-    """ΔC̄_L against α* for each mesh: its URANS (black) and the models on its own polar
-    (:func:`rom.analysis.meshes.mesh_validation`), one panel a mesh."""
-    return lift_change_panels(
-        table,
-        "mesh",
-        "Mean-lift change of plunging per mesh: URANS and models on its own polar",
-        sharey=True,  # the mesh's effect on the truth is what the panels show
     )
 
 

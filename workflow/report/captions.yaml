@@ -165,6 +165,17 @@ urans:
       case, from model_ranking_by_regime.csv: the regime of validity that the ε-analysis
       implies, measured. The cross-validated stall-aware ROM takes its separation lag from the
       other regimes (leave-one-regime-out).
+  mesh_static_polars:
+    title: "The static polar of each mesh"
+    caption: >-
+      C_L,s (with each point's standard uncertainty) and C_D,s against α of the static URANS
+      polar each mesh's plunges are scored on (cfd.mesh_references; solid), and of that mesh's
+      upward sweep past stall where its reference has one (branches/polar_up.csv: each angle
+      started from the last; dashed). The coarse campaign's angles each started afresh and
+      some settled into a quiet low-lift state; the medium polar is an upward sweep. On like
+      histories the meshes agree past stall within a few per cent; what the mesh moves is the
+      angle where the lift drops (the coarse mesh between 15° and 16°, the medium between 16°
+      and 17°), and so the static reference of a plunge whose oscillation spans it.
   mesh_lift_change:
     title: "The mean-lift change per mesh"
     caption: >-

@@ -457,6 +457,11 @@ rule mesh_validation:
             caption="../report/cfd_figures.rst",
             category="URANS validation",
         ),
+        polars=report(
+            f"{R}/cfd_reference/meshes/figures/mesh_static_polars.png",
+            caption="../report/cfd_figures.rst",
+            category="URANS validation",
+        ),
     log:
         f"{R}/cfd_reference/meshes/logs/mesh_validation.log",
     conda:

@@ -343,10 +343,13 @@ def _mesh_references():
         polar = f"{directory}/polar.csv"
         plunges = _reference_summaries("plunge", directory)
         observations = f"{directory}/observations.json"  # the LEV from its snapshots
+        upward = f"{directory}/branches/polar_up.csv"  # its upward sweep past stall
         if Path(workflow.basedir, polar).is_file() and plunges:
             found[mesh] = {"polar": polar, "plunge": plunges}
             if Path(workflow.basedir, observations).is_file():
                 found[mesh]["observations"] = [observations]
+            if Path(workflow.basedir, upward).is_file():
+                found[mesh]["upward"] = [upward]
         else:
             missing.append(f"{mesh} ({directory})")
     if missing:
@@ -362,8 +365,8 @@ MESH_REFERENCES = _mesh_references()  # once: its note is said once
 
 
 def mesh_validation_inputs(wildcards):
-    """Each mesh's polar, plunging cases and LEV observations (where it has them), named
-    polar_<mesh>, plunge_<mesh>, observations_<mesh>."""
+    """Each mesh's polar, plunging cases, LEV observations and upward sweep (where it has
+    them), named polar_<mesh>, plunge_<mesh>, observations_<mesh>, upward_<mesh>."""
     return {
         f"{key}_{mesh}": files
         for mesh, ref in MESH_REFERENCES.items()
@@ -379,6 +382,7 @@ def mesh_targets():
         f"{R}/cfd_reference/meshes/model_ranking_by_mesh.csv",
         f"{R}/cfd_reference/meshes/paper_comparison_by_mesh.csv",
         f"{R}/cfd_reference/meshes/figures/mesh_lift_change.png",
+        f"{R}/cfd_reference/meshes/figures/mesh_static_polars.png",
     ]
 
 

@@ -6,10 +6,10 @@ from pathlib import Path
 import pandas as pd
 from common import logged
 
-from rom.plots import urans
+from rom.plots import meshes
 from rom.plots.common import save
 
 with logged(snakemake.log[0]):
     table = pd.read_csv(snakemake.input.table)
     levels = json.loads(Path(snakemake.input.provenance).read_text())
-    save(urans.fig_mesh_sensitivity(table, levels), Path(snakemake.output[0]).with_suffix(""))
+    save(meshes.fig_mesh_sensitivity(table, levels), Path(snakemake.output[0]).with_suffix(""))
