@@ -41,7 +41,7 @@ with logged(snakemake.log[0]):
     }
     upward = {  # a mesh's upward sweep past stall, where its reference has one
         mesh: read_polar(snakemake.input[f"upward_{mesh}"][0])
-        for mesh in meshes_run
+        for mesh in snakemake.params.meshes
         if snakemake.input.get(f"upward_{mesh}")
     }
     save(mesh_static_polars(polars, upward), Path(snakemake.output.polars).with_suffix(""))
