@@ -19,6 +19,7 @@ __all__ = [
     "fit_axis_to_values",
     "shade_validity",
     "stall_aware_label",
+    "static_polar_panels",
 ]
 
 
@@ -127,3 +128,27 @@ def band_yerr(table, column: str):
     below = np.clip(v - table[f"{column}_lo"].to_numpy(), 0.0, None)
     above = np.clip(table[f"{column}_hi"].to_numpy() - v, 0.0, None)
     return np.vstack([below, above])
+
+
+def static_polar_panels(curves, title: str, from_deg: float | None = None) -> plt.Figure:
+    """C_L,s (left) and C_D,s (right) against α of static polars: ``curves`` of (polar,
+    matplotlib style, legend), a style with ``error=True`` drawing C_L's standard uncertainty
+    (the polar's ``cl_std``) as bars; only angles from ``from_deg`` where given."""
+    fig, axes = plt.subplots(1, 2, figsize=(10, 4))
+    for ax, coef, label in ((axes[0], "cl", r"$C_{L,s}$"), (axes[1], "cd", r"$C_{D,s}$")):
+        for polar, style, name in curves:
+            style = dict(style)
+            error = style.pop("error", False)
+            keep = polar.alpha_deg >= (from_deg if from_deg is not None else -np.inf)
+            x, y = polar.alpha_deg[keep], getattr(polar, coef)[keep]
+            if error and coef == "cl" and polar.cl_std is not None:
+                ax.errorbar(x, y, yerr=polar.cl_std[keep], capsize=2, label=name, **style)
+            else:
+                ax.plot(x, y, label=name, **style)
+        ax.set_xlabel(r"$\alpha$ (deg)")
+        ax.set_ylabel(label)
+        ax.grid(alpha=0.3)
+    axes[0].legend(fontsize=8)
+    fig.suptitle(title)
+    fig.tight_layout()
+    return fig

@@ -10,6 +10,7 @@ import matplotlib.pyplot as plt
 import pandas as pd
 
 from ..polars import Polar
+from .common import static_polar_panels
 from .urans import lift_change_panels
 
 __all__ = ["fig_mesh_sensitivity", "mesh_static_polars", "mesh_lift_change"]
@@ -46,27 +47,20 @@ def mesh_static_polars(
     dashed), one colour a mesh, with each point's standard uncertainty where the polar has it:
     where each mesh's lift drops, and whether the meshes agree on a like history past it."""
     upward = upward or {}
-    fig, axes = plt.subplots(1, 2, figsize=(10, 4))
     colours = dict(zip(polars, plt.rcParams["axes.prop_cycle"].by_key()["color"], strict=False))
-    for ax, coef, label in ((axes[0], "cl", r"$C_{L,s}$"), (axes[1], "cd", r"$C_{D,s}$")):
-        for mesh, polar in polars.items():
-            err = polar.cl_std if coef == "cl" else None
-            ax.errorbar(
-                polar.alpha_deg, getattr(polar, coef), yerr=err, color=colours[mesh], marker="o",
-                ms=4, lw=1.2, capsize=2, label=f"{mesh}: scored polar",
-            )  # fmt: skip
-        for mesh, polar in upward.items():
-            ax.plot(
-                polar.alpha_deg, getattr(polar, coef), color=colours.get(mesh, "k"), ls="--",
-                marker="^", ms=5, mfc="none", label=f"{mesh}: upward sweep",
-            )  # fmt: skip
-        ax.set_xlabel(r"$\alpha$ (deg)")
-        ax.set_ylabel(label)
-        ax.grid(alpha=0.3)
-    axes[0].legend(fontsize=8)
-    fig.suptitle("The static URANS polar of each mesh: where the lift drops")
-    fig.tight_layout()
-    return fig
+    solid = dict(marker="o", ms=4, lw=1.2, error=True)
+    dashed = dict(ls="--", marker="^", ms=5, mfc="none")
+    scored = [
+        (polar, dict(solid, color=colours[mesh]), f"{mesh}: scored polar")
+        for mesh, polar in polars.items()
+    ]
+    swept = [
+        (polar, dict(dashed, color=colours.get(mesh, "k")), f"{mesh}: upward sweep")
+        for mesh, polar in upward.items()
+    ]
+    return static_polar_panels(
+        scored + swept, "The static URANS polar of each mesh: where the lift drops"
+    )
 
 
 def mesh_lift_change(table: pd.DataFrame) -> plt.Figure:

@@ -9,7 +9,14 @@ import numpy as np
 import pandas as pd
 
 from ..kinematics import plunge_angle
-from .common import band_label, band_yerr, draw_band, fit_axis_to_values, has_band
+from .common import (
+    band_label,
+    band_yerr,
+    draw_band,
+    fit_axis_to_values,
+    has_band,
+    static_polar_panels,
+)
 
 __all__ = [
     "fig9b_lift_change",
@@ -217,23 +224,15 @@ def fig_static_hysteresis(campaign, up, down, branch_deg: list[float]) -> plt.Fi
     """The static hysteresis loop past stall: C_L and C_D of the upward and the
     downward branch (``rom.polars.urans.branch_polar``) over their angles ``branch_deg`` and
     two degrees below, against the campaign's polar, whose angles each started afresh."""
-    lo_deg = min(branch_deg) - 2.0
-    fig, axes = plt.subplots(1, 2, figsize=(10, 4))
-    for ax, coef, label in ((axes[0], "cl", r"$C_{L,s}$"), (axes[1], "cd", r"$C_{D,s}$")):
-        for polar, style, name in (
+    return static_polar_panels(
+        [
             (campaign, dict(color="k", marker="x", ls="none", ms=7), "campaign (fresh starts)"),
             (up, dict(color="tab:blue", marker="^", ls="-"), "upward sweep"),
             (down, dict(color="tab:red", marker="v", ls="--"), "downward sweep"),
-        ):
-            keep = polar.alpha_deg >= lo_deg
-            ax.plot(polar.alpha_deg[keep], getattr(polar, coef)[keep], label=name, **style)
-        ax.set_xlabel(r"$\alpha$ (deg)")
-        ax.set_ylabel(label)
-        ax.grid(alpha=0.3)
-    axes[0].legend(fontsize=8)
-    fig.suptitle("Static URANS polar past stall: the two branches")
-    fig.tight_layout()
-    return fig
+        ],
+        "Static URANS polar past stall: the two branches",
+        from_deg=min(branch_deg) - 2.0,
+    )
 
 
 # the models the regime figures draw: column of the regime table, legend, marker
