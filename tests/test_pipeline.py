@@ -617,7 +617,7 @@ def test_a_static_point_on_a_finer_level_gives_the_static_lift_s_observed_order(
             "ratio": "cells",
             "order": 2,
             "quantities": ["CL_mean", "CD_mean", "dCL", "CL_s"],
-        },  # fmt: skip
+        },
         {"name": "step", "labels": ["N14300", "T860"], "ratio": "steps", "order": 1},
     ]
     combined = [{"name": "both", "series": ["mesh", "step"]}]

@@ -70,6 +70,7 @@ def plunge_convergence(cases: Mapping[str, tuple[dict, dict]]) -> pd.DataFrame:
         # for a periodic one the change of its means over the last period (what the
         # periodicity test allowed, as a static case's settling change)
         u_cl, u_cd = (p["CL_mean_se"], p["CD_mean_se"]) if stationary else (p["periodicity"],) * 2
+        u_s = nan if s is None else mean_lift_uncertainty(s)  # the static mean's (NaN: none)
         rows.append(
             {
                 "case": label,
@@ -100,8 +101,8 @@ def plunge_convergence(cases: Mapping[str, tuple[dict, dict]]) -> pd.DataFrame:
                 "CL_mean_u": u_cl,
                 "CD_mean_u": u_cd,
                 # of ΔC̄_L: the plunge's and the static mean's, independent runs
-                "dCL_u": nan if s is None else float(np.hypot(u_cl, mean_lift_uncertainty(s))),
-                "CL_s_u": nan if s is None else mean_lift_uncertainty(s),
+                "dCL_u": float(np.hypot(u_cl, u_s)),
+                "CL_s_u": u_s,
                 "cpu_time_s": prov.get("cpu_time_s", float("nan")),
             }
         )
