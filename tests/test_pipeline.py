@@ -505,6 +505,33 @@ def test_grid_convergence_index_of_solutions_in_the_asymptotic_range():
         grid_convergence_index(f[1:], r)
 
 
+def test_three_solutions_with_a_formal_order_take_the_observed_one_only_where_they_agree():
+    """Oberkampf & Roy's rule: with the scheme's formal order p_f given, an observed order
+    within 10 % of it is taken as p_f with the factor 1.25; any other is bounded to
+    [0.5, p_f] with the factor 3. Made as f* + C hᵖ, the solutions' observed order is p, and
+    the fine solution's GCI is the factor times |f₁ − f₂| / (r^p_used − 1) / |f₁|."""
+    from rom.analysis.gci import grid_convergence_index
+
+    exact, c, r, formal = 1.12, -0.05, 1.5, 2.0
+    for p, used, factor in ((2.1, 2.0, 1.25), (5.4, 2.0, 3.0), (1.2, 1.2, 3.0), (0.3, 0.5, 3.0)):
+        f = [exact + c * h**p for h in (r**2, r, 1.0)]
+        g = grid_convergence_index(f, r, order=formal)
+        assert g["observed_p"] == pytest.approx(p, rel=1e-10), p
+        assert (g["order"], g["safety_factor"]) == pytest.approx((used, factor)), p
+        assert g["observed"] == float(used == p)
+        error = (f[2] - f[1]) / (r**used - 1)
+        assert g["gci"] == pytest.approx(factor * abs(error) / abs(f[2]), rel=1e-12), p
+        assert g["extrapolated"] == pytest.approx(f[2] + error, rel=1e-12), p
+        assert g["gci_coarser"] == pytest.approx(factor * abs(error) * r**used / abs(f[1]))
+    # without a formal order the observed one is taken as it is (Roache: factor 1.25)
+    f = [exact + c * h**5.4 for h in (r**2, r, 1.0)]
+    g = grid_convergence_index(f, r)
+    assert (g["order"], g["safety_factor"], g["observed"]) == pytest.approx((5.4, 1.25, 1.0))
+    assert g["extrapolated"] == pytest.approx(exact, rel=1e-10)
+    # two solutions have no observed order
+    assert np.isnan(grid_convergence_index(f[1:], r, order=formal)["observed_p"])
+
+
 def test_the_observed_order_of_meshes_refined_by_unequal_ratios():
     """The coarse, medium and fine levels refine by √(34000/14300) and then √(77056/34000):
     with f(h) = f* + C hᵖ exactly, the order solved from the two changes is p and the

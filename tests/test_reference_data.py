@@ -43,6 +43,8 @@ BRANCH_POLARS = sorted((REFERENCE / "branches").glob("polar_*.csv"))  # a branch
 MEDIUM = ROOT / "cfd_cases/reference/medium"
 MEDIUM_STATICS = sorted((MEDIUM / "static").glob("a*.json"))
 MEDIUM_PLUNGES = sorted((MEDIUM / "plunge").glob("a*.json"))  # its own polar's cases
+FINE = ROOT / "cfd_cases/reference/fine"
+FINE_STATICS = sorted((FINE / "static").glob("a*.json"))  # the third level, as angles finish
 SETTLING_TOL = inspect.signature(run_static).parameters["tol"].default  # the campaign's own
 
 
@@ -118,7 +120,9 @@ def test_each_refused_regime_case_ran_to_the_limit_and_says_why(path):
 
 
 @pytest.mark.parametrize(
-    "path", STATICS + EXTENDED + MEDIUM_STATICS, ids=lambda p: f"{p.parent.name}/{p.stem}"
+    "path",
+    STATICS + EXTENDED + MEDIUM_STATICS + FINE_STATICS,
+    ids=lambda p: f"{p.parent.parent.name}/{p.parent.name}/{p.stem}",
 )
 def test_each_static_mean_settled(path):
     d = _load(path)
@@ -126,16 +130,18 @@ def test_each_static_mean_settled(path):
     assert d["settling_change"] <= tol, f"{path}: unsettled mean"
 
 
-@pytest.mark.parametrize("path", MEDIUM_STATICS, ids=lambda p: f"medium/{p.stem}")
-def test_each_medium_angle_is_on_the_medium_mesh_and_met_its_window_s_target(path):
-    """A medium angle's summary names its mesh, and a URANS one the target its window was run
-    to (cfd_cases.static.UransWindow), which its standard error met, or its C_L's spread where
-    the window spans too few correlation times for that error."""
+@pytest.mark.parametrize(
+    "path", MEDIUM_STATICS + FINE_STATICS, ids=lambda p: f"{p.parent.parent.name}/{p.stem}"
+)
+def test_each_medium_or_fine_angle_is_on_its_mesh_and_met_its_window_s_target(path):
+    """A medium or fine angle's summary names its mesh (the directory's), and a URANS one the
+    target its window was run to (cfd_cases.static.UransWindow), which its standard error met,
+    or its C_L's spread where the window spans too few correlation times for that error."""
     from cfd_cases.static import MIN_CORRELATION_TIMES
     from rom.records import correlation_time, mean_standard_error
 
     d = _load(path)
-    assert d["provenance"]["mesh_level"] == "medium"
+    assert d["provenance"]["mesh_level"] == path.parent.parent.name
     if "spectrum" not in d:
         assert d["method"] == "steady simpleFoam"
         return
@@ -267,6 +273,32 @@ def test_the_mesh_uncertainty_table_of_the_reference_readme_is_the_study_s():
         assert float(gci.rstrip(" %")) == pytest.approx(100 * g["gci"], rel=0.05), alpha
 
 
+def test_the_three_level_table_of_the_reference_readme_is_the_study_s():
+    """The table "Three levels at 12° …" of cfd_cases/reference/README.md, row by row, is
+    what the convergence study gives from the committed summaries: the solutions (3
+    decimals), the observed order (1 decimal), the order used and its factor, and the fine
+    solution's GCI (2 significant figures)."""
+    from rom.analysis.convergence import convergence_study
+
+    _, gcis = convergence_study(CONVERGENCE / "cases.json")
+    by = {(g["series"], g["quantity"]): g for g in gcis}
+    text = (ROOT / "cfd_cases" / "reference" / "README.md").read_text()
+    section = text.split("**Three levels at 12°, where the flow is steady")[1]
+    table = next(block for block in section.split("\n\n") if block.startswith("| α |"))
+    rows = [line for line in table.splitlines() if re.match(r"\| \d+° \|", line)]
+    assert rows, "no row"
+    for row in rows:
+        alpha, values, observed, used, gci = (c.strip() for c in row.strip("|").split("|"))
+        g = by[f"static lift, mesh, three levels ({alpha.rstrip('°')} deg)", "CL_s"]
+        printed = [float(v) for v in re.findall(r"[\d.]+", values)]
+        assert printed == pytest.approx(g["values"], abs=5e-4), alpha
+        assert float(observed) == pytest.approx(g["observed_p"], abs=0.05), alpha
+        order, factor = re.fullmatch(r"([\d.]+) \(factor ([\d.]+)\)", used).groups()
+        assert (float(order), float(factor)) == (g["order"], g["safety_factor"]), alpha
+        assert float(gci.rstrip(" %")) == pytest.approx(100 * g["gci"], rel=0.05), alpha
+        assert not g["within_noise"]
+
+
 def test_the_cluster_runtimes_cover_the_measured_case_costs():
     """The SLURM profile's limits come from the committed cases' wall times: a job killed at
     its limit loses hours. Margin 1.5 over the slowest case; a plunging case may run on to
@@ -303,15 +335,21 @@ def test_the_wall_resolution_names_each_mesh_level_as_the_code_builds_it():
         assert 0 < row["y_plus_min"] <= row["y_plus_average"] <= row["y_plus_max"], row["case"]
 
 
-@pytest.mark.parametrize("path", MEDIUM_STATICS + MEDIUM_PLUNGES, ids=lambda p: p.stem)
-def test_each_case_of_the_medium_reference_ran_on_the_medium_mesh(path):
-    """The ranking per mesh scores these against the medium polar: a coarse case here would
-    be scored against another mesh's static lift."""
+@pytest.mark.parametrize(
+    "path",
+    MEDIUM_STATICS + MEDIUM_PLUNGES + FINE_STATICS,
+    ids=lambda p: f"{p.parent.parent.name}/{p.parent.name}/{p.stem}",
+)
+def test_each_case_of_the_medium_and_fine_references_ran_on_its_mesh(path):
+    """The ranking per mesh scores the medium ones against the medium polar, and the mesh
+    series take their refinement ratios from the cell counts: a case of another level here
+    would be scored against another mesh's static lift, or refine by the wrong ratio."""
     from cfd_cases.mesh import LEVELS, cell_count
 
+    level = path.parent.parent.name
     provenance = _load(path)["provenance"]
-    assert provenance["mesh_level"] == "medium"
-    assert provenance["cells"] == cell_count(LEVELS["medium"])  # the level as the code builds it
+    assert provenance["mesh_level"] == level
+    assert provenance["cells"] == cell_count(LEVELS[level])  # the level as the code builds it
 
 
 @pytest.mark.parametrize(

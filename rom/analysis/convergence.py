@@ -287,7 +287,9 @@ def combined_uncertainty(gcis: list[dict], name: str, series: list[str]) -> list
 
 def gci_table(gcis: Sequence[Mapping]) -> pd.DataFrame:
     """The GCIs of :func:`convergence_study` as a table, one row per series and quantity:
-    its solutions coarse → fine, the order (observed or formal), the Richardson limit, the
+    its solutions coarse → fine, the order used (observed or formal), whether that is the
+    observed one, the observed order p̂ of three solutions and the safety factor
+    (:func:`~rom.analysis.gci.grid_convergence_index`), the Richardson limit, the
     finest solution's GCI in percent, whether its last refinement is within the noise, and
     the reason where there is no GCI; a combination's row has its GCI and the series it
     combines instead of solutions."""
@@ -301,6 +303,8 @@ def gci_table(gcis: Sequence[Mapping]) -> pd.DataFrame:
                 "solutions": " → ".join(f"{v:.4g}" for v in values) if values else "",
                 "order": g.get("order", float("nan")),
                 "observed_order": bool(g.get("observed", 0.0)),
+                "observed_p": g.get("observed_p", float("nan")),
+                "safety_factor": g.get("safety_factor", float("nan")),
                 "extrapolated": g.get("extrapolated", float("nan")),
                 "gci_percent": 100 * g["gci"] if "gci" in g else float("nan"),
                 "within_noise": g.get("within_noise"),

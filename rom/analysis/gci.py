@@ -13,6 +13,11 @@ __all__ = ["grid_convergence_index", "observed_order", "MAX_OBSERVED_ORDER"]
 # an observed order past this is no discretisation error of the campaign's schemes (second
 # order at most): the search for it stops there, long before r^p overflows
 MAX_OBSERVED_ORDER = 64
+# Oberkampf & Roy (2010): an observed order within 10 % of the formal one is taken as
+# the formal order (factor 1.25); otherwise the factor is 3 and the order is bounded to
+# [0.5, formal]
+FORMAL_ORDER_AGREEMENT = 0.1
+MIN_ORDER_USED = 0.5
 
 
 def grid_convergence_index(
@@ -22,14 +27,25 @@ def grid_convergence_index(
     mesh size or time step shrinks by ``ratio`` > 1 at each refinement (ASME V&V 20): one
     factor for all, or one per refinement (coarse → fine), as meshes built by hand refine.
 
-    With three solutions and no ``order`` the observed order p is used (:func:`observed_order`:
-    p = ln(ε₃₂/ε₂₁)/ln r for a constant ratio) with the safety factor 1.25; with two, the
-    formal ``order`` must be given and the factor is 3.  Returns ``order``, ``observed`` (1.0 if
-    p was observed), the Richardson-extrapolated value, the fine solution's estimated error,
-    ``gci`` = factor × |error| / |fine|, and ``gci_coarser``, the same for the next-coarser
-    solution (its error r^p times the fine one's, r its refinement to the finest, from the
-    same extrapolation): the uncertainty of a solution at that level, e.g. the step of a case
-    on another mesh.
+    ``order`` is the scheme's formal order.  With two solutions it must be given and is used
+    with the safety factor 3.  With three the observed order p̂ is solved
+    (:func:`observed_order`: p̂ = ln(ε₃₂/ε₂₁)/ln r for a constant ratio) and returned as
+    ``observed_p``.  Without ``order`` it is used with the factor 1.25 (Roache).  With
+    ``order`` it is used only where it agrees with the formal order within 10 %, and then the
+    formal order is taken with the factor 1.25.  Elsewhere the factor is 3 and the order
+    min(max(0.5, p̂), formal) (Oberkampf & Roy 2010, *Verification and Validation in
+    Scientific Computing*; Roache's own rule reverts to the formal order and the factor 3
+    where p̂ is unreasonable).  An observed order far above
+    the formal one is not taken on trust: it says the coarse solution's error is not yet the
+    scheme's (a wall resolution that also changes, a solution outside the asymptotic range).
+
+    Returns ``order`` (the one used), ``observed`` (1.0 if that is the observed order),
+    ``observed_p`` (p̂; NaN for two solutions), ``safety_factor``, the
+    Richardson-extrapolated value at that order, the fine solution's estimated error, ``gci``
+    = factor × |error| / |fine|, and ``gci_coarser``, the same for the next-coarser solution
+    (its error r^p times the fine one's, r its refinement to the finest, from the same
+    extrapolation): the uncertainty of a solution at that level, e.g. the step of a case on
+    another mesh.
     """
     f = [float(v) for v in values]
     ratios = [float(ratio)] * (len(f) - 1) if np.isscalar(ratio) else [float(r) for r in ratio]
@@ -38,21 +54,28 @@ def grid_convergence_index(
             f"need 2 or 3 solutions and a refinement ratio > 1 for each refinement, got {f}, "
             f"{ratio}"
         )
-    observed = len(f) == 3 and order is None
-    if observed:
-        order = observed_order(f, ratios)
-    if order is None:
+    if len(f) == 2 and order is None:
         raise ValueError("two solutions: give the formal order of the scheme")
+    observed_p = observed_order(f, ratios) if len(f) == 3 else float("nan")
+    if len(f) == 2:
+        used, safety = float(order), 3.0
+    elif order is None:
+        used, safety = observed_p, 1.25
+    elif abs(observed_p - order) <= FORMAL_ORDER_AGREEMENT * order:
+        used, safety = float(order), 1.25
+    else:
+        used, safety = min(max(MIN_ORDER_USED, observed_p), float(order)), 3.0
     last = ratios[-1]  # the refinement to the finest solution
-    error = (f[-1] - f[-2]) / (last**order - 1)  # Richardson: fine minus the limit
-    safety = 1.25 if len(f) == 3 else 3.0
+    error = (f[-1] - f[-2]) / (last**used - 1)  # Richardson: fine minus the limit
     return {
-        "order": order,
-        "observed": float(observed),
+        "order": used,
+        "observed": float(used == observed_p),
+        "observed_p": observed_p,
+        "safety_factor": safety,
         "extrapolated": f[-1] + error,
         "error_fine": error,
         "gci": safety * abs(error) / abs(f[-1]),
-        "gci_coarser": safety * abs(error * last**order) / abs(f[-2]),
+        "gci_coarser": safety * abs(error * last**used) / abs(f[-2]),
     }
 
 
