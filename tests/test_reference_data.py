@@ -48,6 +48,20 @@ FINE_STATICS = sorted((FINE / "static").glob("a*.json"))  # the third level, as 
 SETTLING_TOL = inspect.signature(run_static).parameters["tol"].default  # the campaign's own
 
 
+@pytest.fixture(scope="module")
+def committed_study():
+    """The convergence study of the committed manifest (its table and GCIs), read once for
+    the tests that compare it with the summaries and the reference README."""
+    from rom.analysis.convergence import convergence_study
+
+    return convergence_study(CONVERGENCE / "cases.json")
+
+
+@pytest.fixture(scope="module")
+def gci_by_series(committed_study):
+    return {(g["series"], g["quantity"]): g for g in committed_study[1]}
+
+
 def _load(path: Path) -> dict:
     return json.loads(path.read_text())
 
@@ -133,15 +147,15 @@ def test_each_static_mean_settled(path):
 @pytest.mark.parametrize(
     "path", MEDIUM_STATICS + FINE_STATICS, ids=lambda p: f"{p.parent.parent.name}/{p.stem}"
 )
-def test_each_medium_or_fine_angle_is_on_its_mesh_and_met_its_window_s_target(path):
-    """A medium or fine angle's summary names its mesh (the directory's), and a URANS one the
-    target its window was run to (cfd_cases.static.UransWindow), which its standard error met,
-    or its C_L's spread where the window spans too few correlation times for that error."""
+def test_each_medium_or_fine_angle_met_its_window_s_target(path):
+    """A medium or fine URANS angle's summary names the target its window was run to
+    (cfd_cases.static.UransWindow), which its standard error met, or its C_L's spread where
+    the window spans too few correlation times for that error (its mesh level and cells:
+    test_each_case_of_the_medium_and_fine_references_ran_on_its_mesh)."""
     from cfd_cases.static import MIN_CORRELATION_TIMES
     from rom.records import correlation_time, mean_standard_error
 
     d = _load(path)
-    assert d["provenance"]["mesh_level"] == path.parent.parent.name
     if "spectrum" not in d:
         assert d["method"] == "steady simpleFoam"
         return
@@ -213,14 +227,12 @@ def test_each_committed_branch_polar_is_made_from_its_committed_summaries(polar,
     assert (tmp_path / polar.name).read_text() == polar.read_text()
 
 
-def test_the_convergence_study_names_committed_summaries_of_each_case():
+def test_the_convergence_study_names_committed_summaries_of_each_case(committed_study):
     """Every case of the manifest is there; the cases of one α* are the same flow (k, A_eff) on
     different meshes or steps, and a refinement series stays within one α*: a convergence
     study of each flow (20°, 15° and 0°). A static-only case (``"plunge": null``) is a static
     point at its α*."""
-    from rom.analysis.convergence import convergence_study
-
-    table, gcis = convergence_study(CONVERGENCE / "cases.json")
+    table, gcis = committed_study
     spec = json.loads((CONVERGENCE / "cases.json").read_text())
     plunges = [_load(CONVERGENCE / c["plunge"]) for c in spec["cases"] if c["plunge"]]
     assert len({(p["k"], p["a_eff_deg"]) for p in plunges}) == 1
@@ -234,15 +246,12 @@ def test_the_convergence_study_names_committed_summaries_of_each_case():
         assert ("gci" in g) != ("error" in g)
 
 
-def test_the_mesh_uncertainty_table_of_the_reference_readme_is_the_study_s():
+def test_the_mesh_uncertainty_table_of_the_reference_readme_is_the_study_s(gci_by_series):
     """The tables "The mesh's uncertainty at each α*" and "On like histories …" of
     cfd_cases/reference/README.md, row by row, are what the convergence study gives from the
     committed summaries, to the digits they print (values to 3 decimals, GCIs to 2 significant
     figures)."""
-    from rom.analysis.convergence import convergence_study
-
-    _, gcis = convergence_study(CONVERGENCE / "cases.json")
-    by = {(g["series"], g["quantity"]): g for g in gcis}
+    by = gci_by_series
     text = (ROOT / "cfd_cases" / "reference" / "README.md").read_text()
     section = text.split("**The mesh's uncertainty at each α*")[1].split("\n\n")[1]
     rows = [line for line in section.splitlines() if re.match(r"\| \d+° \|", line)]
@@ -273,15 +282,12 @@ def test_the_mesh_uncertainty_table_of_the_reference_readme_is_the_study_s():
         assert float(gci.rstrip(" %")) == pytest.approx(100 * g["gci"], rel=0.05), alpha
 
 
-def test_the_three_level_table_of_the_reference_readme_is_the_study_s():
+def test_the_three_level_table_of_the_reference_readme_is_the_study_s(gci_by_series):
     """The table "Three levels at 12° …" of cfd_cases/reference/README.md, row by row, is
     what the convergence study gives from the committed summaries: the solutions (3
     decimals), the observed order (1 decimal), the order used and its factor, and the fine
     solution's GCI (2 significant figures)."""
-    from rom.analysis.convergence import convergence_study
-
-    _, gcis = convergence_study(CONVERGENCE / "cases.json")
-    by = {(g["series"], g["quantity"]): g for g in gcis}
+    by = gci_by_series
     text = (ROOT / "cfd_cases" / "reference" / "README.md").read_text()
     section = text.split("**Three levels at 12°, where the flow is steady")[1]
     table = next(block for block in section.split("\n\n") if block.startswith("| α |"))
